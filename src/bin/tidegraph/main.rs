@@ -1,0 +1,95 @@
+//! The `tidegraph` command line.
+
+mod dot;
+mod plan;
+mod render;
+mod validate;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Exit status for invalid input files.
+pub const EXIT_INVALID: u8 = 1;
+/// Exit status for usage and I/O errors.
+pub const EXIT_USAGE: u8 = 2;
+/// Exit status for GPU failures (no adapter, device errors).
+pub const EXIT_GPU: u8 = 3;
+
+/// The graph rendered when none is named.
+pub const DEFAULT_GRAPH: &str = "graphs/water.ron";
+
+#[derive(Parser)]
+#[command(name = "tidegraph", version, about = "A data-driven render graph on wgpu")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render one frame headless to a PNG.
+    Render(render::Args),
+    /// Check graph and scene files without a GPU.
+    Validate {
+        /// Graph or scene files.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Show the schedule: pass order, culled passes and texture lifetimes.
+    Plan(plan::Args),
+    /// Print the graph in Graphviz DOT.
+    Dot {
+        /// The graph file.
+        file: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let code = match cli.command {
+        Command::Render(args) => render::run(args),
+        Command::Validate { files } => validate::run(&files),
+        Command::Plan(args) => plan::run(args),
+        Command::Dot { file } => dot::run(&file),
+    };
+    ExitCode::from(code)
+}
+
+/// Parses `WxH`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT"))?;
+    let w: u32 = w.trim().parse().map_err(|_| format!("bad width in `{s}`"))?;
+    let h: u32 = h.trim().parse().map_err(|_| format!("bad height in `{s}`"))?;
+    if w == 0 || h == 0 {
+        return Err(format!("`{s}`: width and height must be at least 1"));
+    }
+    Ok((w, h))
+}
+
+/// Compiles a graph, printing its diagnostics; `Err` is the exit status.
+pub fn compile_or_report(graph: &std::path::Path, scene: Option<&std::path::Path>) -> Result<tidegraph::Compiled, u8> {
+    if !graph.is_file() {
+        eprintln!("error: cannot read graph file `{}`", graph.display());
+        return Err(EXIT_USAGE);
+    }
+    if let Some(s) = scene {
+        if !s.is_file() {
+            eprintln!("error: cannot read scene file `{}`", s.display());
+            return Err(EXIT_USAGE);
+        }
+    }
+    match tidegraph::compile(graph, scene) {
+        Ok(c) => {
+            if !c.warnings.is_empty() {
+                eprint!("{}", c.warnings);
+            }
+            Ok(c)
+        }
+        Err(d) => {
+            eprint!("{d}");
+            Err(EXIT_INVALID)
+        }
+    }
+}

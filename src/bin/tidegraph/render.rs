@@ -1,0 +1,78 @@
+//! `tidegraph render`
+
+use std::path::PathBuf;
+
+use tidegraph::headless::{dump_textures, render_image, write_png};
+use tidegraph::{Frame, GpuContext};
+
+use crate::{EXIT_GPU, EXIT_USAGE};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The graph file.
+    #[arg(long, default_value = crate::DEFAULT_GRAPH)]
+    graph: PathBuf,
+    /// The scene file (default: the one the graph names).
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// Output size.
+    #[arg(long, default_value = "1280x720", value_parser = crate::parse_size)]
+    size: (u32, u32),
+    /// Time in seconds.
+    #[arg(long, default_value_t = 0.0)]
+    time: f32,
+    /// The PNG to write.
+    #[arg(long, default_value = "frame.png")]
+    out: PathBuf,
+    /// Also write every texture of the graph as DIR/<name>.png.
+    #[arg(long)]
+    dump: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> u8 {
+    let compiled = match crate::compile_or_report(&args.graph, args.scene.as_deref()) {
+        Ok(c) => c,
+        Err(code) => return code,
+    };
+    let ctx = match GpuContext::headless() {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return EXIT_GPU;
+        }
+    };
+    println!("adapter: {}", ctx.describe());
+    let frame = Frame { time: args.time, camera: None };
+    let (renderer, image) = match render_image(&ctx, compiled, args.size, &frame) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return EXIT_GPU;
+        }
+    };
+    if !renderer.uses_clip_distances() {
+        println!("clip planes: discard fallback (no hardware clip distances)");
+    }
+    if let Err(e) = write_png(&args.out, &image) {
+        eprintln!("error: cannot write `{}`: {e}", args.out.display());
+        return EXIT_USAGE;
+    }
+    println!("wrote {} ({}x{})", args.out.display(), args.size.0, args.size.1);
+    if let Some(dir) = &args.dump {
+        match dump_textures(&ctx, &renderer, dir) {
+            Ok(files) => {
+                for f in files {
+                    println!("wrote {}", f.display());
+                }
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                return EXIT_USAGE;
+            }
+        }
+    }
+    for e in ctx.take_uncaptured() {
+        eprintln!("warning: wgpu reported: {e}");
+    }
+    0
+}

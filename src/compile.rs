@@ -1,0 +1,150 @@
+//! The GPU-free front half: load, validate and plan a graph with its scene and shaders.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use crate::desc::GraphDesc;
+use crate::diag::{Code, Diagnostic, Diagnostics};
+use crate::load::{parse_file, resolve};
+use crate::plan::Plan;
+use crate::scene::{load_scene, Scene};
+use crate::shader::ShaderInfo;
+use crate::validate::{validate, Graph};
+
+/// A graph that passed every check, with everything needed to realize it on a device.
+#[derive(Clone, Debug)]
+pub struct Compiled {
+    /// The resolved graph.
+    pub graph: Graph,
+    /// Its schedule.
+    pub plan: Plan,
+    /// The scene it draws.
+    pub scene: Scene,
+    /// Its shaders, by resolved path.
+    pub shaders: BTreeMap<PathBuf, ShaderInfo>,
+    /// Warnings (never errors).
+    pub warnings: Diagnostics,
+}
+
+impl Compiled {
+    /// Every file this graph depends on: the graph, its scene, shaders, images and textures.
+    pub fn files(&self) -> Vec<PathBuf> {
+        let mut files = vec![self.graph.path.clone()];
+        if !self.scene.path.as_os_str().is_empty() {
+            files.push(self.scene.path.clone());
+        }
+        files.extend(self.shaders.keys().cloned());
+        files.extend(self.graph.image_paths.iter().flatten().cloned());
+        for m in &self.scene.materials {
+            files.extend(m.textures.values().cloned());
+        }
+        files.sort();
+        files.dedup();
+        files
+    }
+}
+
+/// Loads, validates and plans `graph_path`, drawing `scene` (or the scene the graph names).
+/// Returns every error found, each located in its file.
+pub fn compile(graph_path: &Path, scene: Option<&Path>) -> Result<Compiled, Diagnostics> {
+    let parsed = parse_file::<GraphDesc>(graph_path, "Graph")?;
+    let mut diags = Diagnostics::default();
+
+    let scene_path = match scene {
+        Some(p) => Some(p.to_path_buf()),
+        None => parsed.value.scene.as_deref().map(|s| resolve(graph_path, s)),
+    };
+    let scene = match &scene_path {
+        Some(p) => match load_scene(p) {
+            Ok(s) => Some(s),
+            Err(e) => {
+                diags.extend(e);
+                None
+            }
+        },
+        None => Some(Scene::empty()),
+    };
+
+    let mut shaders: BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>> = BTreeMap::new();
+    for (i, p) in parsed.value.pipelines.iter().enumerate() {
+        let path = resolve(graph_path, p.shader());
+        if shaders.contains_key(&path) {
+            continue;
+        }
+        let result = if path.is_file() {
+            ShaderInfo::load(&path)
+        } else {
+            Err(Diagnostics(vec![parsed.error(
+                Code::MissingFile,
+                &format!("pipelines[{i}].shader"),
+                format!("shader `{}` does not exist", path.display()),
+            )]))
+        };
+        if let Err(e) = &result {
+            diags.extend(e.clone());
+        }
+        shaders.insert(path, result);
+    }
+
+    let (result, found) = validate(&parsed, scene.as_ref(), &shaders);
+    diags.extend(found);
+    match (result, scene) {
+        (Some((graph, plan)), Some(scene)) if !diags.has_errors() => Ok(Compiled {
+            graph,
+            plan,
+            scene,
+            shaders: shaders.into_iter().filter_map(|(k, v)| v.ok().map(|v| (k, v))).collect(),
+            warnings: diags,
+        }),
+        _ => Err(diags),
+    }
+}
+
+/// Checks a graph file and everything it uses, as `tidegraph validate` does, and returns its
+/// warnings. Use it in your own tests:
+///
+/// ```no_run
+/// let warnings = tidegraph::check("graphs/water.ron").unwrap_or_else(|e| panic!("{e}"));
+/// assert!(warnings.is_empty(), "{warnings}");
+/// ```
+pub fn check(path: impl AsRef<Path>) -> Result<Diagnostics, Diagnostics> {
+    compile(path.as_ref(), None).map(|c| c.warnings)
+}
+
+/// What a `.ron` file holds, judged from its top-level struct name or its fields.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileKind {
+    /// A graph file.
+    Graph,
+    /// A scene file.
+    Scene,
+}
+
+/// Checks a graph or a scene file, whichever it is.
+pub fn check_file(path: &Path) -> Result<Diagnostics, Diagnostics> {
+    let text = std::fs::read(path).map_err(|e| {
+        Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
+    })?;
+    match sniff(&String::from_utf8_lossy(&text)) {
+        FileKind::Scene => load_scene(path).map(|_| Diagnostics::default()),
+        FileKind::Graph => check(path),
+    }
+}
+
+fn sniff(text: &str) -> FileKind {
+    let body = text
+        .lines()
+        .map(str::trim_start)
+        .filter(|l| !l.starts_with("//") && !l.starts_with("#!") && !l.is_empty())
+        .collect::<Vec<_>>()
+        .join("\n");
+    if body.starts_with("Scene") {
+        FileKind::Scene
+    } else if body.starts_with("Graph") {
+        FileKind::Graph
+    } else if body.contains("cameras") && !body.contains("passes") {
+        FileKind::Scene
+    } else {
+        FileKind::Graph
+    }
+}

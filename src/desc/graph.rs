@@ -1,0 +1,674 @@
+//! The graph file: textures, samplers, pipelines and passes.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+
+use super::Format;
+
+/// A whole graph file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(rename = "Graph")]
+pub struct GraphDesc {
+    /// The scene rendered when none is given on the command line, relative to the graph file.
+    #[serde(default)]
+    pub scene: Option<String>,
+    /// The texture that is the frame's result (the surface, the PNG, or the embedder's view).
+    pub output: String,
+    /// Every texture the graph uses.
+    #[serde(default)]
+    pub textures: Vec<TextureDesc>,
+    /// Every sampler the graph uses.
+    #[serde(default)]
+    pub samplers: Vec<SamplerDesc>,
+    /// Pipeline states: a shader, its entry points and fixed-function state.
+    #[serde(default)]
+    pub pipelines: Vec<PipelineDesc>,
+    /// The passes, in any order: the schedule comes from what they read and write.
+    pub passes: Vec<PassDesc>,
+}
+
+/// A texture.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TextureDesc {
+    /// Its name, unique among textures.
+    pub name: String,
+    /// Its format.
+    pub format: Format,
+    /// Its size; the output's size by default.
+    #[serde(default)]
+    pub size: SizeDesc,
+    /// MSAA sample count: 1, 2, 4 or 8.
+    #[serde(default = "one")]
+    pub samples: u32,
+    /// Its lifetime.
+    #[serde(default)]
+    pub kind: TextureKind,
+}
+
+fn one() -> u32 {
+    1
+}
+
+/// The size of a texture.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Deserialize)]
+pub enum SizeDesc {
+    /// The output's size.
+    #[default]
+    Output,
+    /// The output's size times a factor (0.5 is half size), rounded up, at least 1.
+    Scale(f32),
+    /// A fixed size in texels.
+    Fixed(u32, u32),
+}
+
+/// How long a texture's contents live.
+#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
+pub enum TextureKind {
+    /// Lives within one frame; may share memory with other transient textures.
+    #[default]
+    Transient,
+    /// Keeps its contents from one frame to the next; never shared.
+    Persistent,
+    /// An image file loaded once (path relative to the graph file); never written by passes.
+    Image(String),
+}
+
+/// A sampler.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SamplerDesc {
+    /// Its name, unique among samplers.
+    pub name: String,
+    /// Minification and magnification filter.
+    #[serde(default)]
+    pub filter: Filter,
+    /// Address mode in u, v and w.
+    #[serde(default)]
+    pub address: Address,
+    /// Makes it a comparison sampler (for shadow maps).
+    #[serde(default)]
+    pub compare: Option<Compare>,
+}
+
+/// A texture filter.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[allow(missing_docs)]
+pub enum Filter {
+    #[default]
+    Linear,
+    Nearest,
+}
+
+/// A texture address mode.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[allow(missing_docs)]
+pub enum Address {
+    #[default]
+    ClampToEdge,
+    Repeat,
+    MirrorRepeat,
+}
+
+/// A depth comparison.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+#[allow(missing_docs)]
+pub enum Compare {
+    Never,
+    Less,
+    LessEqual,
+    Equal,
+    Greater,
+    GreaterEqual,
+    NotEqual,
+    Always,
+}
+
+/// A pipeline state.
+#[derive(Clone, Debug, Deserialize)]
+pub enum PipelineDesc {
+    /// A render pipeline.
+    Render(RenderPipelineDesc),
+    /// A compute pipeline.
+    Compute(ComputePipelineDesc),
+}
+
+impl PipelineDesc {
+    /// Its name.
+    pub fn name(&self) -> &str {
+        match self {
+            PipelineDesc::Render(p) => &p.name,
+            PipelineDesc::Compute(p) => &p.name,
+        }
+    }
+    /// Its shader path, as written.
+    pub fn shader(&self) -> &str {
+        match self {
+            PipelineDesc::Render(p) => &p.shader,
+            PipelineDesc::Compute(p) => &p.shader,
+        }
+    }
+    /// The framework uniforms it binds.
+    pub fn uniforms(&self) -> &[Uniform] {
+        match self {
+            PipelineDesc::Render(p) => &p.uniforms,
+            PipelineDesc::Compute(p) => &p.uniforms,
+        }
+    }
+}
+
+/// A render pipeline: shader, vertex input and fixed-function state.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RenderPipelineDesc {
+    /// Its name, unique among pipelines.
+    pub name: String,
+    /// The WGSL file, relative to the graph file.
+    pub shader: String,
+    /// The vertex entry point.
+    #[serde(default = "vs_main")]
+    pub vertex: String,
+    /// The fragment entry point; `None` for a depth-only pipeline.
+    #[serde(default = "fs_main")]
+    pub fragment: Option<String>,
+    /// What the vertex shader reads.
+    #[serde(default)]
+    pub vertex_layout: VertexLayout,
+    /// Primitive topology.
+    #[serde(default)]
+    pub topology: Topology,
+    /// Which faces are culled.
+    #[serde(default)]
+    pub cull: Cull,
+    /// Which winding is the front.
+    #[serde(default)]
+    pub front_face: FrontFace,
+    /// Depth test and write; `None` for no depth attachment.
+    #[serde(default)]
+    pub depth: Option<DepthState>,
+    /// One entry per colour attachment.
+    #[serde(default)]
+    pub targets: Vec<TargetDesc>,
+    /// MSAA sample count of its attachments.
+    #[serde(default = "one")]
+    pub samples: u32,
+    /// Framework uniforms the shader binds.
+    #[serde(default)]
+    pub uniforms: Vec<Uniform>,
+    /// Material resources the shader binds in group 1.
+    #[serde(default)]
+    pub material: Vec<MaterialBinding>,
+}
+
+fn vs_main() -> String {
+    "vs_main".into()
+}
+fn fs_main() -> Option<String> {
+    Some("fs_main".into())
+}
+fn cs_main() -> String {
+    "cs_main".into()
+}
+
+/// A compute pipeline.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ComputePipelineDesc {
+    /// Its name, unique among pipelines.
+    pub name: String,
+    /// The WGSL file, relative to the graph file.
+    pub shader: String,
+    /// The compute entry point.
+    #[serde(default = "cs_main")]
+    pub entry: String,
+    /// Framework uniforms the shader binds (only `Frame` makes sense here).
+    #[serde(default)]
+    pub uniforms: Vec<Uniform>,
+}
+
+/// The framework's uniform blocks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+pub enum Uniform {
+    /// `@group(0) @binding(0) var<uniform> frame: TgFrame`: camera, time, lights, clip plane.
+    Frame,
+    /// `@group(1) @binding(0) var<uniform> object: TgObject`: world matrix and material numbers.
+    Object,
+}
+
+/// A material resource bound in group 1.
+#[derive(Clone, Debug, Deserialize)]
+pub enum MaterialBinding {
+    /// The material's texture in a slot (`"diffuse"`, `"specular"`, ...).
+    Texture {
+        /// The WGSL binding in group 1.
+        binding: u32,
+        /// The slot name in the scene's materials.
+        slot: String,
+        /// Whether the image holds sRGB colours (diffuse) rather than data (normals).
+        #[serde(default = "yes")]
+        srgb: bool,
+    },
+    /// A graph sampler.
+    Sampler {
+        /// The WGSL binding in group 1.
+        binding: u32,
+        /// The sampler's name.
+        sampler: String,
+    },
+}
+
+/// What a render pipeline's vertex shader reads.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+pub enum VertexLayout {
+    /// Scene meshes: position (location 0), normal (1), uv (2).
+    #[default]
+    Mesh,
+    /// No vertex buffers (full-screen triangles, generated geometry).
+    None,
+}
+
+/// Primitive topology.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[allow(missing_docs)]
+pub enum Topology {
+    #[default]
+    TriangleList,
+    TriangleStrip,
+    LineList,
+    PointList,
+}
+
+/// Face culling.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[allow(missing_docs)]
+pub enum Cull {
+    None,
+    Front,
+    #[default]
+    Back,
+}
+
+/// Front-face winding.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[allow(missing_docs)]
+pub enum FrontFace {
+    #[default]
+    Ccw,
+    Cw,
+}
+
+/// Depth-stencil state.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DepthState {
+    /// The depth attachment's format.
+    pub format: Format,
+    /// Whether depth is written.
+    #[serde(default = "yes")]
+    pub write: bool,
+    /// The depth test.
+    #[serde(default = "less")]
+    pub compare: Compare,
+}
+
+fn yes() -> bool {
+    true
+}
+fn less() -> Compare {
+    Compare::Less
+}
+
+/// One colour target of a render pipeline.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TargetDesc {
+    /// The attachment's format.
+    pub format: Format,
+    /// How the fragment's colour combines with what is there.
+    #[serde(default)]
+    pub blend: Blend,
+}
+
+/// Colour blending.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+pub enum Blend {
+    /// Overwrite.
+    #[default]
+    Replace,
+    /// Straight alpha blending.
+    Alpha,
+    /// Add to what is there.
+    Additive,
+}
+
+/// A pass.
+#[derive(Clone, Debug, Deserialize)]
+pub enum PassDesc {
+    /// Draws into attachments.
+    Render(RenderPassDesc),
+    /// Dispatches a compute shader.
+    Compute(ComputePassDesc),
+}
+
+impl PassDesc {
+    /// Its name.
+    pub fn name(&self) -> &str {
+        match self {
+            PassDesc::Render(p) => &p.name,
+            PassDesc::Compute(p) => &p.name,
+        }
+    }
+    /// Its pipeline's name.
+    pub fn pipeline(&self) -> &str {
+        match self {
+            PassDesc::Render(p) => &p.pipeline,
+            PassDesc::Compute(p) => &p.pipeline,
+        }
+    }
+    /// The resources it binds.
+    pub fn inputs(&self) -> &[Input] {
+        match self {
+            PassDesc::Render(p) => &p.inputs,
+            PassDesc::Compute(p) => &p.inputs,
+        }
+    }
+    /// Passes it must follow.
+    pub fn after(&self) -> &[String] {
+        match self {
+            PassDesc::Render(p) => &p.after,
+            PassDesc::Compute(p) => &p.after,
+        }
+    }
+    /// Its named parameters.
+    pub fn params(&self) -> &BTreeMap<String, ParamValue> {
+        match self {
+            PassDesc::Render(p) => &p.params,
+            PassDesc::Compute(p) => &p.params,
+        }
+    }
+    /// The camera it renders from, if named.
+    pub fn camera(&self) -> Option<&str> {
+        match self {
+            PassDesc::Render(p) => p.camera.as_deref(),
+            PassDesc::Compute(p) => p.camera.as_deref(),
+        }
+    }
+}
+
+/// A render pass.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RenderPassDesc {
+    /// Its name, unique among passes.
+    pub name: String,
+    /// The render pipeline it draws with.
+    pub pipeline: String,
+    /// Colour attachments, in the pipeline's target order.
+    #[serde(default)]
+    pub color: Vec<ColorAttachment>,
+    /// The depth attachment.
+    #[serde(default)]
+    pub depth: Option<DepthAttachment>,
+    /// Textures, samplers and parameter blocks bound in group 0.
+    #[serde(default)]
+    pub inputs: Vec<Input>,
+    /// What it draws.
+    #[serde(default)]
+    pub draw: Draw,
+    /// The scene camera it renders from; the scene's first camera by default.
+    #[serde(default)]
+    pub camera: Option<String>,
+    /// Reflect every drawn object's world matrix across this scene plane.
+    #[serde(default)]
+    pub mirror_world: Option<String>,
+    /// Reflect the camera (its view matrix) across this scene plane.
+    #[serde(default)]
+    pub mirror_camera: Option<String>,
+    /// Reflect the lights across this scene plane, for this pass only.
+    #[serde(default)]
+    pub mirror_lights: Option<String>,
+    /// Keep only what lies on one side of a plane.
+    #[serde(default)]
+    pub clip: Option<ClipDesc>,
+    /// Pipeline state changed for this pass only.
+    #[serde(default)]
+    pub overrides: StateOverrides,
+    /// Named parameters, written into the shader's parameter block by member name.
+    #[serde(default)]
+    pub params: BTreeMap<String, ParamValue>,
+    /// Passes that must run before this one (to order several loads of one texture).
+    #[serde(default)]
+    pub after: Vec<String>,
+}
+
+/// A compute pass.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ComputePassDesc {
+    /// Its name, unique among passes.
+    pub name: String,
+    /// The compute pipeline it dispatches.
+    pub pipeline: String,
+    /// Resources bound in group 0; `Storage` inputs are what it writes.
+    #[serde(default)]
+    pub inputs: Vec<Input>,
+    /// How many workgroups.
+    pub dispatch: Dispatch,
+    /// The camera whose numbers fill the frame uniforms.
+    #[serde(default)]
+    pub camera: Option<String>,
+    /// Named parameters, as for render passes.
+    #[serde(default)]
+    pub params: BTreeMap<String, ParamValue>,
+    /// Passes that must run before this one.
+    #[serde(default)]
+    pub after: Vec<String>,
+}
+
+/// A colour attachment.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ColorAttachment {
+    /// The texture drawn into.
+    pub texture: String,
+    /// Clear it first, or keep what an earlier pass wrote.
+    #[serde(default)]
+    pub load: LoadColor,
+    /// Whether the result is kept.
+    #[serde(default = "yes")]
+    pub store: bool,
+    /// A single-sampled texture the multisampled attachment resolves into.
+    #[serde(default)]
+    pub resolve: Option<String>,
+}
+
+/// How a colour attachment starts.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+pub enum LoadColor {
+    /// Cleared to this linear RGBA colour.
+    Clear(f64, f64, f64, f64),
+    /// Keeps the contents an earlier pass wrote.
+    Load,
+}
+
+impl Default for LoadColor {
+    fn default() -> Self {
+        LoadColor::Clear(0.0, 0.0, 0.0, 1.0)
+    }
+}
+
+/// A depth attachment.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DepthAttachment {
+    /// The depth texture.
+    pub texture: String,
+    /// Clear it first, or keep what an earlier pass wrote.
+    #[serde(default)]
+    pub load: LoadDepth,
+    /// Whether the result is kept.
+    #[serde(default = "yes")]
+    pub store: bool,
+}
+
+/// How a depth attachment starts.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+pub enum LoadDepth {
+    /// Cleared to this depth.
+    Clear(f32),
+    /// Keeps the contents an earlier pass wrote.
+    Load,
+}
+
+impl Default for LoadDepth {
+    fn default() -> Self {
+        LoadDepth::Clear(1.0)
+    }
+}
+
+/// A resource bound in group 0 of a pass.
+#[derive(Clone, Debug, Deserialize)]
+pub enum Input {
+    /// A texture the pass samples or loads.
+    Texture {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The texture's name.
+        texture: String,
+    },
+    /// A sampler.
+    Sampler {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The sampler's name.
+        sampler: String,
+    },
+    /// A storage texture the (compute) pass writes.
+    Storage {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The texture's name.
+        texture: String,
+    },
+    /// The pass's named parameters, as a uniform struct.
+    Params {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
+}
+
+impl Input {
+    /// Its binding number.
+    pub fn binding(&self) -> u32 {
+        match self {
+            Input::Texture { binding, .. }
+            | Input::Sampler { binding, .. }
+            | Input::Storage { binding, .. }
+            | Input::Params { binding } => *binding,
+        }
+    }
+}
+
+/// What a render pass draws.
+#[derive(Clone, Debug, Default, Deserialize)]
+pub enum Draw {
+    /// Scene objects chosen by tag and by plane side.
+    Objects(Selection),
+    /// One triangle covering the target (vertex index 0..3, no vertex buffer).
+    #[default]
+    FullScreen,
+}
+
+/// A selection of scene objects.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Selection {
+    /// Objects with any of these tags; every object when empty.
+    #[serde(default)]
+    pub tags: Vec<String>,
+    /// Objects with any of these tags are left out.
+    #[serde(default)]
+    pub exclude: Vec<String>,
+    /// Only objects whose bounds reach at least partly to this side of a plane.
+    #[serde(default)]
+    pub touches: Option<PlaneSide>,
+}
+
+/// One side of a named scene plane.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+pub enum PlaneSide {
+    /// The side the normal points to.
+    Above(String),
+    /// The other side.
+    Below(String),
+}
+
+impl PlaneSide {
+    /// The plane's name.
+    pub fn plane(&self) -> &str {
+        match self {
+            PlaneSide::Above(p) | PlaneSide::Below(p) => p,
+        }
+    }
+}
+
+/// Which side of a plane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[allow(missing_docs)]
+pub enum Side {
+    Above,
+    Below,
+}
+
+/// A clip plane for a pass.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClipDesc {
+    /// The scene plane.
+    pub plane: String,
+    /// Which side is kept.
+    pub keep: Side,
+    /// Moves the boundary this far (world units) into the clipped side, keeping a little more.
+    #[serde(default)]
+    pub bias: f32,
+}
+
+/// Pipeline state changed for one pass.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StateOverrides {
+    /// Replaces the pipeline's cull mode.
+    #[serde(default)]
+    pub cull: Option<Cull>,
+    /// Replaces the pipeline's front face.
+    #[serde(default)]
+    pub front_face: Option<FrontFace>,
+}
+
+/// The value of a named parameter.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum ParamValue {
+    /// A switch; a `u32` 0 or 1 in the shader.
+    Bool(bool),
+    /// A number; `f32`, `u32` or `i32` in the shader.
+    Number(f64),
+    /// A vector of 2 to 4 numbers.
+    Vector(Vec<f64>),
+}
+
+/// How many workgroups a compute pass dispatches.
+#[derive(Clone, Debug, Deserialize)]
+pub enum Dispatch {
+    /// Exactly this many.
+    Fixed(u32, u32, u32),
+    /// Enough workgroups of this size to cover a texture.
+    Cover {
+        /// The texture.
+        texture: String,
+        /// The shader's workgroup size in x and y.
+        workgroup: (u32, u32),
+    },
+}

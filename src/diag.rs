@@ -1,0 +1,322 @@
+//! Located diagnostics: every error names a file, a line and a column, shows the source line,
+//! and carries a stable code.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// A stable error code, one per kind of mistake. The text form (`E0200`) never changes meaning.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Code {
+    /// RON syntax error.
+    Syntax,
+    /// A field the format does not know.
+    UnknownField,
+    /// A required field is missing.
+    MissingField,
+    /// An enum variant the format does not know.
+    UnknownVariant,
+    /// The same field twice in one struct.
+    DuplicateField,
+    /// A value of the wrong type.
+    WrongType,
+    /// Nesting deeper than the parser allows.
+    TooDeep,
+    /// The file is empty, not UTF-8, or otherwise unreadable as text.
+    BadFile,
+    /// A name that refers to nothing (texture, sampler, pipeline, plane, pass, camera, ...).
+    UnknownName,
+    /// Two things share one name.
+    DuplicateName,
+    /// A value outside its allowed range (zero size, absurd dispatch, bad sample count).
+    BadValue,
+    /// Passes depend on each other in a cycle.
+    Cycle,
+    /// A texture is read, or loaded, before any pass writes it.
+    ReadBeforeWrite,
+    /// Several passes write a texture and nothing fixes their order.
+    AmbiguousWriteOrder,
+    /// The output texture is never written.
+    OutputNotWritten,
+    /// A pass uses a pipeline of the wrong kind, or a resource in a way it cannot be used.
+    WrongUse,
+    /// An attachment's format differs from what its pipeline declares.
+    FormatMismatch,
+    /// An attachment's sample count differs from what its pipeline declares.
+    SampleCountMismatch,
+    /// The pipeline tests depth but the pass has no depth attachment (or the reverse).
+    DepthMismatch,
+    /// A file the graph names does not exist or cannot be read.
+    MissingFile,
+    /// WGSL that naga cannot parse.
+    WgslParse,
+    /// WGSL that naga parses but does not validate.
+    WgslValidation,
+    /// An entry point the pipeline names is not in the shader.
+    MissingEntryPoint,
+    /// A binding the graph declares that the WGSL does not.
+    BindingNotInShader,
+    /// A binding whose kind differs between the graph and the WGSL.
+    BindingKindMismatch,
+    /// A binding the WGSL declares that the graph does not provide.
+    BindingNotProvided,
+    /// A named parameter that does not match the shader's parameter struct.
+    ParamMismatch,
+    /// A texture larger than the adapter allows.
+    OverLimit,
+    /// Warning: a texture is written and never read.
+    UnreadTexture,
+}
+
+impl Code {
+    /// The stable text form, as printed in `error[E0200]`.
+    pub fn id(self) -> &'static str {
+        use Code::*;
+        match self {
+            Syntax => "E0100",
+            UnknownField => "E0101",
+            MissingField => "E0102",
+            UnknownVariant => "E0103",
+            DuplicateField => "E0104",
+            WrongType => "E0105",
+            TooDeep => "E0106",
+            BadFile => "E0107",
+            UnknownName => "E0200",
+            DuplicateName => "E0201",
+            BadValue => "E0202",
+            Cycle => "E0300",
+            ReadBeforeWrite => "E0301",
+            AmbiguousWriteOrder => "E0302",
+            OutputNotWritten => "E0303",
+            WrongUse => "E0304",
+            FormatMismatch => "E0400",
+            SampleCountMismatch => "E0401",
+            DepthMismatch => "E0402",
+            MissingFile => "E0500",
+            WgslParse => "E0501",
+            WgslValidation => "E0502",
+            MissingEntryPoint => "E0503",
+            BindingNotInShader => "E0504",
+            BindingKindMismatch => "E0505",
+            BindingNotProvided => "E0506",
+            ParamMismatch => "E0507",
+            OverLimit => "E0600",
+            UnreadTexture => "W0001",
+        }
+    }
+
+    /// Whether this code is a warning rather than an error.
+    pub fn is_warning(self) -> bool {
+        self.id().starts_with('W')
+    }
+}
+
+impl fmt::Display for Code {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.id())
+    }
+}
+
+/// A place in a file: 1-based line and column (in characters), and a length to underline.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Location {
+    /// 1-based line; 0 when the file as a whole is meant.
+    pub line: usize,
+    /// 1-based column.
+    pub col: usize,
+    /// How many characters to underline.
+    pub len: usize,
+}
+
+/// One located message.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Diagnostic {
+    /// What kind of mistake.
+    pub code: Code,
+    /// The file it is in, as the user named it.
+    pub file: PathBuf,
+    /// Where in the file.
+    pub location: Location,
+    /// The offending source line, if the file could be read.
+    pub source_line: Option<String>,
+    /// The message, one line.
+    pub message: String,
+    /// A short hint printed under the underline ("did you mean ...").
+    pub help: Option<String>,
+    /// Further lines printed after the snippet.
+    pub notes: Vec<String>,
+}
+
+impl Diagnostic {
+    /// A diagnostic at a location in a source file.
+    pub fn at(code: Code, source: &Source, location: Location, message: impl Into<String>) -> Self {
+        Diagnostic {
+            code,
+            file: source.path.clone(),
+            location,
+            source_line: source.line(location.line).map(str::to_owned),
+            message: message.into(),
+            help: None,
+            notes: Vec::new(),
+        }
+    }
+
+    /// A diagnostic about a whole file (line 1, column 1).
+    pub fn file(code: Code, path: &Path, message: impl Into<String>) -> Self {
+        Diagnostic {
+            code,
+            file: path.to_path_buf(),
+            location: Location { line: 1, col: 1, len: 0 },
+            source_line: None,
+            message: message.into(),
+            help: None,
+            notes: Vec::new(),
+        }
+    }
+
+    /// Adds a hint shown under the underline.
+    pub fn with_help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
+    }
+
+    /// Adds a note line.
+    pub fn with_note(mut self, note: impl Into<String>) -> Self {
+        self.notes.push(note.into());
+        self
+    }
+
+    /// Whether this is a warning.
+    pub fn is_warning(&self) -> bool {
+        self.code.is_warning()
+    }
+}
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let kind = if self.is_warning() { "warning" } else { "error" };
+        let Location { line, col, len } = self.location;
+        writeln!(
+            f,
+            "{}:{}:{}: {kind}[{}]: {}",
+            self.file.display(),
+            line.max(1),
+            col.max(1),
+            self.code,
+            self.message
+        )?;
+        if let Some(text) = &self.source_line {
+            let num = line.to_string();
+            let pad = " ".repeat(num.len());
+            writeln!(f, "{pad} |")?;
+            writeln!(f, "{num} | {}", text.trim_end())?;
+            let lead: String = text
+                .chars()
+                .take(col.saturating_sub(1))
+                .map(|c| if c == '\t' { '\t' } else { ' ' })
+                .collect();
+            let carets = "^".repeat(len.max(1));
+            match &self.help {
+                Some(help) => writeln!(f, "{pad} | {lead}{carets} {help}")?,
+                None => writeln!(f, "{pad} | {lead}{carets}")?,
+            }
+        } else if let Some(help) = &self.help {
+            writeln!(f, "  = help: {help}")?;
+        }
+        for note in &self.notes {
+            writeln!(f, "  = note: {note}")?;
+        }
+        Ok(())
+    }
+}
+
+/// All the diagnostics of one operation, errors and warnings.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Diagnostics(pub Vec<Diagnostic>);
+
+impl Diagnostics {
+    /// Adds one.
+    pub fn push(&mut self, d: Diagnostic) {
+        self.0.push(d);
+    }
+    /// Whether any of them is an error (not a warning).
+    pub fn has_errors(&self) -> bool {
+        self.0.iter().any(|d| !d.is_warning())
+    }
+    /// The errors only.
+    pub fn errors(&self) -> impl Iterator<Item = &Diagnostic> {
+        self.0.iter().filter(|d| !d.is_warning())
+    }
+    /// The warnings only.
+    pub fn warnings(&self) -> impl Iterator<Item = &Diagnostic> {
+        self.0.iter().filter(|d| d.is_warning())
+    }
+    /// Moves all of `other` in.
+    pub fn extend(&mut self, other: Diagnostics) {
+        self.0.extend(other.0);
+    }
+    /// Whether there are none at all.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
+impl fmt::Display for Diagnostics {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for d in &self.0 {
+            writeln!(f, "{d}")?;
+        }
+        let errors = self.errors().count();
+        let warnings = self.warnings().count();
+        if errors > 0 {
+            write!(f, "{errors} error(s)")?;
+            if warnings > 0 {
+                write!(f, ", {warnings} warning(s)")?;
+            }
+            writeln!(f)?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Diagnostics {}
+
+/// The text of a file, kept to locate byte offsets and show source lines.
+#[derive(Clone, Debug)]
+pub struct Source {
+    /// The path as the user named it (printed in messages).
+    pub path: PathBuf,
+    /// The whole text.
+    pub text: String,
+    line_starts: Vec<usize>,
+}
+
+impl Source {
+    /// Wraps a file's text.
+    pub fn new(path: impl Into<PathBuf>, text: String) -> Self {
+        let mut line_starts = vec![0];
+        line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+        Source { path: path.into(), text, line_starts }
+    }
+
+    /// The 1-based line and column (in characters) of a byte offset.
+    pub fn locate(&self, offset: usize, len: usize) -> Location {
+        let offset = offset.min(self.text.len());
+        let line = self.line_starts.partition_point(|&s| s <= offset);
+        let start = self.line_starts[line - 1];
+        let col = self.text.get(start..offset).map_or(1, |s| s.chars().count() + 1);
+        let len = self.text.get(offset..offset + len).map_or(1, |s| s.chars().count());
+        Location { line, col, len }
+    }
+
+    /// The text of a 1-based line, without its newline.
+    pub fn line(&self, line: usize) -> Option<&str> {
+        let start = *self.line_starts.get(line.checked_sub(1)?)?;
+        let end = self.line_starts.get(line).map_or(self.text.len(), |&e| e - 1);
+        self.text.get(start..end).map(|s| s.trim_end_matches('\r'))
+    }
+
+    /// How many lines the text has.
+    pub fn line_count(&self) -> usize {
+        self.line_starts.len()
+    }
+}

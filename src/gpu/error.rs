@@ -1,0 +1,52 @@
+//! Errors from the device side.
+
+/// What went wrong on the GPU side, and what tidegraph was doing.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum GpuError {
+    /// No adapter could be found.
+    #[error("no GPU adapter found ({0}); install a Vulkan, Metal or DX12 driver (on Linux without a GPU: Mesa's mesa-vulkan-drivers)")]
+    NoAdapter(String),
+    /// The adapter refused to open a device.
+    #[error("the adapter `{adapter}` could not open a device: {message}")]
+    Device {
+        /// The adapter's name.
+        adapter: String,
+        /// wgpu's message.
+        message: String,
+    },
+    /// wgpu reported a validation or out-of-memory error while tidegraph was doing `what`.
+    #[error("wgpu error while {what}: {message}")]
+    Wgpu {
+        /// What tidegraph was doing.
+        what: String,
+        /// wgpu's message.
+        message: String,
+    },
+    /// A texture is larger than the device allows.
+    #[error("texture `{texture}` would be {width}x{height}, over the device's max_texture_dimension_2d limit of {limit}")]
+    TooLarge {
+        /// The texture.
+        texture: String,
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// The limit.
+        limit: u32,
+    },
+    /// An image file could not be read.
+    #[error("cannot load image `{path}`: {message}")]
+    Image {
+        /// The file.
+        path: String,
+        /// Why.
+        message: String,
+    },
+    /// The output size is zero or not supported.
+    #[error("output size {0}x{1} is not supported (each side must be between 1 and {2})")]
+    BadSize(u32, u32, u32),
+    /// A texture cannot be read back in its format.
+    #[error("texture `{0}` cannot be read back ({1})")]
+    Readback(String, String),
+}

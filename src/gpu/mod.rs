@@ -1,0 +1,20 @@
+//! The plan realized on a wgpu device, and executed.
+//!
+//! [`GpuContext`] finds an adapter and opens a device; [`Renderer`] creates the graph's
+//! textures, pipelines, bind groups and uniform buffer once, then records frames into one
+//! command encoder with nothing allocated per frame.
+
+mod context;
+mod error;
+mod frame;
+mod pipelines;
+mod readback;
+mod renderer;
+mod resources;
+
+pub use context::GpuContext;
+pub use error::GpuError;
+pub use frame::Frame;
+pub use readback::{read_texture, Image};
+pub use renderer::{Renderer, NO_CLIP_DISTANCES_ENV};
+pub use resources::{texture_bytes, texture_size};

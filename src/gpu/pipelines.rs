@@ -1,0 +1,162 @@
+//! Bind group layouts from the shader's reflected bindings, and pipelines from descriptions.
+
+use std::num::NonZeroU64;
+
+use crate::desc::{Blend, Cull, FrontFace, RenderPipelineDesc, StateOverrides, Topology, VertexLayout};
+use crate::scene::Vertex;
+use crate::shader::{BindingKind, SampleKind, ShaderInfo};
+
+/// The layout of one bind group, as the shader declares it. Binding 0 of group 1 (the object
+/// uniforms) takes a dynamic offset.
+pub fn group_layout(
+    device: &wgpu::Device,
+    shader: &ShaderInfo,
+    group: u32,
+    visibility: wgpu::ShaderStages,
+) -> wgpu::BindGroupLayout {
+    let entries: Vec<wgpu::BindGroupLayoutEntry> = shader
+        .bindings
+        .iter()
+        .filter(|((g, _), _)| *g == group)
+        .filter_map(|(&(g, b), decl)| {
+            let ty = match &decl.kind {
+                BindingKind::Uniform { size, .. } => wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: g == 1 && b == 0,
+                    min_binding_size: NonZeroU64::new(u64::from(*size)),
+                },
+                BindingKind::StorageBuffer => return None,
+                BindingKind::Texture { sample, multisampled, .. } => wgpu::BindingType::Texture {
+                    sample_type: match sample {
+                        SampleKind::Float => wgpu::TextureSampleType::Float { filterable: !multisampled },
+                        SampleKind::Depth => wgpu::TextureSampleType::Depth,
+                        SampleKind::Sint => wgpu::TextureSampleType::Sint,
+                        SampleKind::Uint => wgpu::TextureSampleType::Uint,
+                    },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: *multisampled,
+                },
+                BindingKind::StorageTexture { format, access } => wgpu::BindingType::StorageTexture {
+                    access: if access.contains(naga::StorageAccess::LOAD | naga::StorageAccess::STORE) {
+                        wgpu::StorageTextureAccess::ReadWrite
+                    } else if access.contains(naga::StorageAccess::STORE) {
+                        wgpu::StorageTextureAccess::WriteOnly
+                    } else {
+                        wgpu::StorageTextureAccess::ReadOnly
+                    },
+                    format: storage_format(*format)?,
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                },
+                BindingKind::Sampler { comparison: true } => {
+                    wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison)
+                }
+                BindingKind::Sampler { comparison: false } => {
+                    wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)
+                }
+            };
+            Some(wgpu::BindGroupLayoutEntry { binding: b, visibility, ty, count: None })
+        })
+        .collect();
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: None, entries: &entries })
+}
+
+fn storage_format(f: naga::StorageFormat) -> Option<wgpu::TextureFormat> {
+    use naga::StorageFormat as S;
+    Some(match f {
+        S::Rgba8Unorm => wgpu::TextureFormat::Rgba8Unorm,
+        S::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
+        S::R32Float => wgpu::TextureFormat::R32Float,
+        S::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
+        _ => return None,
+    })
+}
+
+const MESH_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
+
+/// A render pipeline with this pass's state overrides applied.
+pub fn render_pipeline(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    desc: &RenderPipelineDesc,
+    overrides: StateOverrides,
+) -> wgpu::RenderPipeline {
+    let buffers = [Some(wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<Vertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &MESH_ATTRIBUTES,
+    })];
+    let buffers: &[Option<wgpu::VertexBufferLayout>] = match desc.vertex_layout {
+        VertexLayout::Mesh => &buffers,
+        VertexLayout::None => &[],
+    };
+    let targets: Vec<Option<wgpu::ColorTargetState>> = desc
+        .targets
+        .iter()
+        .map(|t| {
+            Some(wgpu::ColorTargetState {
+                format: t.format.to_wgpu(),
+                blend: match t.blend {
+                    Blend::Replace => None,
+                    Blend::Alpha => Some(wgpu::BlendState::ALPHA_BLENDING),
+                    Blend::Additive => Some(wgpu::BlendState {
+                        color: wgpu::BlendComponent {
+                            src_factor: wgpu::BlendFactor::One,
+                            dst_factor: wgpu::BlendFactor::One,
+                            operation: wgpu::BlendOperation::Add,
+                        },
+                        alpha: wgpu::BlendComponent::OVER,
+                    }),
+                },
+                write_mask: wgpu::ColorWrites::ALL,
+            })
+        })
+        .collect();
+    let cull = overrides.cull.unwrap_or(desc.cull);
+    let front = overrides.front_face.unwrap_or(desc.front_face);
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(&desc.name),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some(&desc.vertex),
+            compilation_options: Default::default(),
+            buffers,
+        },
+        primitive: wgpu::PrimitiveState {
+            topology: match desc.topology {
+                Topology::TriangleList => wgpu::PrimitiveTopology::TriangleList,
+                Topology::TriangleStrip => wgpu::PrimitiveTopology::TriangleStrip,
+                Topology::LineList => wgpu::PrimitiveTopology::LineList,
+                Topology::PointList => wgpu::PrimitiveTopology::PointList,
+            },
+            front_face: match front {
+                FrontFace::Ccw => wgpu::FrontFace::Ccw,
+                FrontFace::Cw => wgpu::FrontFace::Cw,
+            },
+            cull_mode: match cull {
+                Cull::None => None,
+                Cull::Front => Some(wgpu::Face::Front),
+                Cull::Back => Some(wgpu::Face::Back),
+            },
+            ..Default::default()
+        },
+        depth_stencil: desc.depth.map(|d| wgpu::DepthStencilState {
+            format: d.format.to_wgpu(),
+            depth_write_enabled: Some(d.write),
+            depth_compare: Some(super::resources::compare(d.compare)),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: wgpu::MultisampleState { count: desc.samples, ..Default::default() },
+        fragment: desc.fragment.as_ref().map(|f| wgpu::FragmentState {
+            module,
+            entry_point: Some(f),
+            compilation_options: Default::default(),
+            targets: &targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}

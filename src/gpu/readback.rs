@@ -1,0 +1,124 @@
+//! Reading a texture back to the CPU as 8-bit RGBA, for PNGs and tests.
+
+use super::GpuError;
+
+/// An 8-bit RGBA image read back from a texture.
+pub type Image = image::RgbaImage;
+
+/// Copies a single-sampled texture to the CPU and converts it to RGBA8: colour formats keep
+/// their stored bytes (sRGB formats stay sRGB-encoded), float formats are clamped and
+/// sRGB-encoded, depth becomes greyscale stretched over the depths present (near is dark).
+pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Image, GpuError> {
+    use wgpu::TextureFormat as F;
+    let (w, h) = (texture.width(), texture.height());
+    let format = texture.format();
+    let name = format!("{format:?}");
+    if texture.sample_count() != 1 {
+        return Err(GpuError::Readback(name, "multisampled textures cannot be copied; read the resolve target".into()));
+    }
+    let bpp = match format {
+        F::R8Unorm => 1,
+        F::Rg8Unorm | F::R16Float => 2,
+        F::Rgba8Unorm | F::Rgba8UnormSrgb | F::Bgra8Unorm | F::Bgra8UnormSrgb | F::R32Float | F::Rg16Float | F::Depth32Float => 4,
+        F::Rgba16Float => 8,
+        F::Rgba32Float => 16,
+        other => return Err(GpuError::Readback(name, format!("{other:?} cannot be copied out"))),
+    };
+    let row = (w * bpp).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size: u64::from(row * h),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(h) },
+        },
+        wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+    );
+    queue.submit([encoder.finish()]);
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| GpuError::Wgpu { what: "waiting for the readback".into(), message: e.to_string() })?;
+    rx.recv()
+        .map_err(|e| GpuError::Readback(name.clone(), e.to_string()))?
+        .map_err(|e| GpuError::Wgpu { what: "mapping the readback buffer".into(), message: e.to_string() })?;
+    let data = buffer
+        .slice(..)
+        .get_mapped_range()
+        .map_err(|e| GpuError::Wgpu { what: "reading the readback buffer".into(), message: e.to_string() })?;
+    let mut texels: Vec<&[u8]> = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        let start = (y * row) as usize;
+        for x in 0..w {
+            let at = start + (x * bpp) as usize;
+            texels.push(&data[at..at + bpp as usize]);
+        }
+    }
+    let f32_at = |t: &[u8], i: usize| f32::from_le_bytes([t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]]);
+    let f16_at = |t: &[u8], i: usize| half_to_f32(u16::from_le_bytes([t[2 * i], t[2 * i + 1]]));
+    let mut out = Vec::with_capacity((w * h * 4) as usize);
+    match format {
+        F::Depth32Float => {
+            let depths: Vec<f32> = texels.iter().map(|t| f32_at(t, 0)).collect();
+            let (lo, hi) = depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
+            for d in depths {
+                let v = if d >= 1.0 || hi <= lo { if d >= 1.0 { 255 } else { 0 } } else { ((d - lo) / (hi - lo) * 254.0) as u8 };
+                out.extend_from_slice(&[v, v, v, 255]);
+            }
+        }
+        _ => {
+            for t in texels {
+                let px: [u8; 4] = match format {
+                    F::R8Unorm => [t[0], t[0], t[0], 255],
+                    F::Rg8Unorm => [t[0], t[1], 0, 255],
+                    F::Rgba8Unorm | F::Rgba8UnormSrgb => [t[0], t[1], t[2], t[3]],
+                    F::Bgra8Unorm | F::Bgra8UnormSrgb => [t[2], t[1], t[0], t[3]],
+                    F::R32Float => grey(f32_at(t, 0)),
+                    F::R16Float => grey(f16_at(t, 0)),
+                    F::Rg16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), 0, 255],
+                    F::Rgba16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), srgb(f16_at(t, 2)), unorm(f16_at(t, 3))],
+                    _ => [srgb(f32_at(t, 0)), srgb(f32_at(t, 1)), srgb(f32_at(t, 2)), unorm(f32_at(t, 3))],
+                };
+                out.extend_from_slice(&px);
+            }
+        }
+    }
+    drop(data);
+    buffer.unmap();
+    Image::from_raw(w, h, out).ok_or_else(|| GpuError::Readback(name, "size mismatch".into()))
+}
+
+fn grey(v: f32) -> [u8; 4] {
+    let g = srgb(v);
+    [g, g, g, 255]
+}
+
+fn unorm(v: f32) -> u8 {
+    (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+fn srgb(v: f32) -> u8 {
+    let v = v.clamp(0.0, 1.0);
+    let s = if v <= 0.003_130_8 { v * 12.92 } else { 1.055 * v.powf(1.0 / 2.4) - 0.055 };
+    unorm(s)
+}
+
+fn half_to_f32(h: u16) -> f32 {
+    let sign = if h & 0x8000 != 0 { -1.0 } else { 1.0 };
+    let exp = (h >> 10) & 0x1f;
+    let frac = f32::from(h & 0x3ff);
+    sign * match exp {
+        0 => frac * 2f32.powi(-24),
+        31 => f32::INFINITY,
+        e => (1.0 + frac / 1024.0) * 2f32.powi(i32::from(e) - 15),
+    }
+}

@@ -1,0 +1,572 @@
+//! A compiled graph on a device: everything created once, then frames recorded into one
+//! command encoder without allocating.
+
+use std::collections::HashMap;
+use std::num::NonZeroU64;
+
+use super::frame::PassTransforms;
+use super::pipelines::{group_layout, render_pipeline};
+use super::resources::{create_sampler, create_texture, decode_image, texture_size, upload_image, usages, GpuMesh, GpuTexture, MaterialImages};
+use super::{Frame, GpuError};
+use crate::compile::Compiled;
+use crate::desc::{Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc, StateOverrides, TextureKind, Uniform};
+use crate::shader::{BindingKind, CLIP_DISTANCES};
+use crate::uniforms::{FrameUniforms, ObjectUniforms};
+
+/// Set to force the discard fallback even where the adapter has hardware clip distances.
+pub const NO_CLIP_DISTANCES_ENV: &str = "TIDEGRAPH_NO_CLIP_DISTANCES";
+
+/// A graph realized on a device.
+pub struct Renderer {
+    compiled: Compiled,
+    size: (u32, u32),
+    clip_distances: bool,
+    textures: Vec<Option<GpuTexture>>,
+    images: Vec<Option<GpuTexture>>,
+    samplers: Vec<wgpu::Sampler>,
+    meshes: Vec<GpuMesh>,
+    materials: MaterialImages,
+    pipelines: Vec<PassPipeline>,
+    passes: Vec<GpuPass>,
+    transforms: Vec<PassTransforms>,
+    slots: Vec<PassSlots>,
+    arena: wgpu::Buffer,
+    arena_cpu: Vec<u8>,
+}
+
+enum PassPipeline {
+    Render { pipeline: wgpu::RenderPipeline, group0: wgpu::BindGroupLayout, group1: wgpu::BindGroupLayout },
+    Compute { pipeline: wgpu::ComputePipeline, group0: wgpu::BindGroupLayout },
+}
+
+/// Where a scheduled pass's uniforms live in the arena buffer.
+struct PassSlots {
+    frame: u64,
+    params: Option<(u64, u64)>,
+    objects: Vec<(usize, u64)>,
+}
+
+struct GpuPass {
+    bind0: wgpu::BindGroup,
+    bind1: Vec<wgpu::BindGroup>,
+    draws: Vec<DrawItem>,
+    dispatch: [u32; 3],
+    target: (u32, u32),
+}
+
+struct DrawItem {
+    object: usize,
+    mesh: usize,
+    bind1: usize,
+    offset: u32,
+}
+
+impl Renderer {
+    /// Realizes a compiled graph at an output size. wgpu errors are caught and returned.
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, compiled: Compiled, size: (u32, u32)) -> Result<Renderer, GpuError> {
+        check_size(device, size)?;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let clip_distances =
+            device.features().contains(wgpu::Features::CLIP_DISTANCES) && std::env::var_os(NO_CLIP_DISTANCES_ENV).is_none();
+        let result = Self::build(device, queue, compiled, size, clip_distances);
+        let error = pollster::block_on(scope.pop());
+        match (result, error) {
+            (Ok(r), None) => Ok(r),
+            (Err(e), _) => Err(e),
+            (Ok(_), Some(e)) => Err(GpuError::Wgpu { what: "creating the graph's pipelines and resources".into(), message: e.to_string() }),
+        }
+    }
+
+    fn build(device: &wgpu::Device, queue: &wgpu::Queue, compiled: Compiled, size: (u32, u32), clip_distances: bool) -> Result<Renderer, GpuError> {
+        let g = &compiled.graph.desc;
+        let defines: &[&str] = if clip_distances { &[CLIP_DISTANCES] } else { &[] };
+        let mut modules: HashMap<usize, wgpu::ShaderModule> = HashMap::new();
+        let mut cache: HashMap<(usize, StateOverrides), PassPipeline> = HashMap::new();
+        let mut pipelines = Vec::new();
+        for &p in &compiled.plan.order {
+            let pass = &g.passes[p];
+            let pi = compiled.graph.pipelines[pass.pipeline()];
+            let overrides = match pass {
+                PassDesc::Render(r) => r.overrides,
+                PassDesc::Compute(_) => StateOverrides::default(),
+            };
+            let shader = &compiled.shaders[&compiled.graph.shader_paths[pi]];
+            let module = modules.entry(pi).or_insert_with(|| {
+                device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label: Some(&compiled.graph.shader_paths[pi].display().to_string()),
+                    source: wgpu::ShaderSource::Wgsl(shader.gpu_source(defines).into()),
+                })
+            });
+            let built = cache.entry((pi, overrides)).or_insert_with(|| match &g.pipelines[pi] {
+                PipelineDesc::Render(desc) => {
+                    let vis = wgpu::ShaderStages::VERTEX_FRAGMENT;
+                    let group0 = group_layout(device, shader, 0, vis);
+                    let group1 = group_layout(device, shader, 1, vis);
+                    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                        label: Some(&desc.name),
+                        bind_group_layouts: &[Some(&group0), Some(&group1)],
+                        immediate_size: 0,
+                    });
+                    let pipeline = render_pipeline(device, module, &layout, desc, overrides);
+                    PassPipeline::Render { pipeline, group0, group1 }
+                }
+                PipelineDesc::Compute(desc) => {
+                    let group0 = group_layout(device, shader, 0, wgpu::ShaderStages::COMPUTE);
+                    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                        label: Some(&desc.name),
+                        bind_group_layouts: &[Some(&group0)],
+                        immediate_size: 0,
+                    });
+                    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                        label: Some(&desc.name),
+                        layout: Some(&layout),
+                        module,
+                        entry_point: Some(&desc.entry),
+                        compilation_options: Default::default(),
+                        cache: None,
+                    });
+                    PassPipeline::Compute { pipeline, group0 }
+                }
+            });
+            pipelines.push(match built {
+                PassPipeline::Render { pipeline, group0, group1 } => {
+                    PassPipeline::Render { pipeline: pipeline.clone(), group0: group0.clone(), group1: group1.clone() }
+                }
+                PassPipeline::Compute { pipeline, group0 } => {
+                    PassPipeline::Compute { pipeline: pipeline.clone(), group0: group0.clone() }
+                }
+            });
+        }
+
+        let scene = &compiled.scene;
+        let meshes = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
+        let samplers = g.samplers.iter().map(|s| create_sampler(device, s)).collect();
+        let mut images = Vec::new();
+        for (t, path) in g.textures.iter().zip(&compiled.graph.image_paths) {
+            images.push(match path {
+                Some(p) => Some(upload_image(
+                    device,
+                    queue,
+                    &t.name,
+                    &decode_image(p)?,
+                    t.format.to_wgpu(),
+                    wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
+                )),
+                None => None,
+            });
+        }
+
+        // The arena: every pass's frame and parameter block and every drawn object's block.
+        let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
+        let up = |x: u64| x.div_ceil(align) * align;
+        let mut cursor = 0u64;
+        let mut slots = Vec::new();
+        let mut transforms = Vec::new();
+        for &p in &compiled.plan.order {
+            let pass = &g.passes[p];
+            transforms.push(PassTransforms::new(pass, scene));
+            let frame = cursor;
+            cursor = up(cursor + std::mem::size_of::<FrameUniforms>() as u64);
+            let params = params_size(&compiled, p).map(|s| {
+                let at = cursor;
+                cursor = up(cursor + s);
+                (at, s)
+            });
+            let mut objects = Vec::new();
+            if let PassDesc::Render(r) = pass {
+                if let Draw::Objects(sel) = &r.draw {
+                    for (o, obj) in scene.objects.iter().enumerate() {
+                        let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
+                        let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
+                        let side = sel.touches.as_ref().is_none_or(|s| {
+                            let side = match s {
+                                crate::desc::PlaneSide::Above(_) => crate::desc::Side::Above,
+                                crate::desc::PlaneSide::Below(_) => crate::desc::Side::Below,
+                            };
+                            scene.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
+                        });
+                        if tagged && !excluded && side {
+                            objects.push((o, cursor));
+                            cursor = up(cursor + std::mem::size_of::<ObjectUniforms>() as u64);
+                        }
+                    }
+                }
+            }
+            slots.push(PassSlots { frame, params, objects });
+        }
+        let arena = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("tidegraph uniforms"),
+            size: cursor.max(align),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let mut arena_cpu = vec![0u8; cursor.max(align) as usize];
+        for (k, &p) in compiled.plan.order.iter().enumerate() {
+            if let Some((at, len)) = slots[k].params {
+                write_params(&compiled, p, &mut arena_cpu[at as usize..(at + len) as usize]);
+            }
+        }
+
+        let mut materials = MaterialImages::new(device, queue);
+        for p in &g.pipelines {
+            let PipelineDesc::Render(p) = p else { continue };
+            for m in &p.material {
+                let MaterialBinding::Texture { slot, srgb, .. } = m else { continue };
+                for mat in &scene.materials {
+                    if let Some(path) = mat.textures.get(slot) {
+                        materials.load(device, queue, path, *srgb)?;
+                    }
+                }
+            }
+        }
+        let mut r = Renderer {
+            materials,
+            compiled,
+            size,
+            clip_distances,
+            textures: Vec::new(),
+            images,
+            samplers,
+            meshes,
+            pipelines,
+            passes: Vec::new(),
+            transforms,
+            slots,
+            arena,
+            arena_cpu,
+        };
+        r.build_sized(device)?;
+        Ok(r)
+    }
+
+    /// Creates the size-dependent textures and every bind group.
+    fn build_sized(&mut self, device: &wgpu::Device) -> Result<(), GpuError> {
+        let compiled = &self.compiled;
+        let g = &compiled.graph.desc;
+        let mut storage = vec![false; g.textures.len()];
+        for pass in &g.passes {
+            for i in pass.inputs() {
+                if let Input::Storage { texture, .. } = i {
+                    storage[compiled.graph.textures[texture]] = true;
+                }
+            }
+        }
+        let usage = usages(&g.textures, &compiled.graph.pass_nodes, &storage);
+        let mut textures = Vec::with_capacity(g.textures.len());
+        for (t, desc) in g.textures.iter().enumerate() {
+            let used = compiled.plan.lifetimes[t].is_some() || t == compiled.graph.output;
+            textures.push(match desc.kind {
+                TextureKind::Image(_) => None,
+                _ if used => Some(create_texture(device, desc, texture_size(&desc.size, self.size), usage[t])?),
+                _ => None,
+            });
+        }
+        self.textures = textures;
+
+        let mut passes = Vec::with_capacity(self.pipelines.len());
+        for (k, &p) in compiled.plan.order.iter().enumerate() {
+            let pass = &g.passes[p];
+            let slots = &self.slots[k];
+            let view = |name: &str| -> &wgpu::TextureView {
+                let t = compiled.graph.textures[name];
+                match (&self.textures[t], &self.images[t]) {
+                    (Some(x), _) | (None, Some(x)) => &x.view,
+                    (None, None) => &self.materials.white.view,
+                }
+            };
+            let frame_binding = wgpu::BufferBinding {
+                buffer: &self.arena,
+                offset: slots.frame,
+                size: NonZeroU64::new(std::mem::size_of::<FrameUniforms>() as u64),
+            };
+            let pi = compiled.graph.pipelines[pass.pipeline()];
+            let mut entries = Vec::new();
+            if compiled.graph.desc.pipelines[pi].uniforms().contains(&Uniform::Frame) {
+                entries.push(wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::Buffer(frame_binding) });
+            }
+            for input in pass.inputs() {
+                let resource = match input {
+                    Input::Texture { texture, .. } | Input::Storage { texture, .. } => wgpu::BindingResource::TextureView(view(texture)),
+                    Input::Sampler { sampler, .. } => wgpu::BindingResource::Sampler(&self.samplers[compiled.graph.samplers[sampler]]),
+                    Input::Params { .. } => {
+                        let (offset, size) = slots.params.unwrap_or((0, 16));
+                        wgpu::BindingResource::Buffer(wgpu::BufferBinding { buffer: &self.arena, offset, size: NonZeroU64::new(size) })
+                    }
+                };
+                entries.push(wgpu::BindGroupEntry { binding: input.binding(), resource });
+            }
+            let (group0, group1) = match &self.pipelines[k] {
+                PassPipeline::Render { group0, group1, .. } => (group0, Some(group1)),
+                PassPipeline::Compute { group0, .. } => (group0, None),
+            };
+            let bind0 = device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some(pass.name()), layout: group0, entries: &entries });
+
+            let mut bind1 = Vec::new();
+            let mut draws = Vec::new();
+            let mut by_material: HashMap<usize, usize> = HashMap::new();
+            if let (Some(group1), PipelineDesc::Render(pdesc)) = (group1, &g.pipelines[pi]) {
+                let wants_object = pdesc.uniforms.contains(&Uniform::Object);
+                for &(o, offset) in &slots.objects {
+                    let obj = &compiled.scene.objects[o];
+                    let next = bind1.len();
+                    let index = *by_material.entry(obj.material).or_insert(next);
+                    if index == next {
+                        let material = &compiled.scene.materials[obj.material];
+                        let mut entries = Vec::new();
+                        if wants_object {
+                            entries.push(wgpu::BindGroupEntry {
+                                binding: 0,
+                                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                                    buffer: &self.arena,
+                                    offset: 0,
+                                    size: NonZeroU64::new(std::mem::size_of::<ObjectUniforms>() as u64),
+                                }),
+                            });
+                        }
+                        for m in &pdesc.material {
+                            if let MaterialBinding::Texture { binding, slot, srgb } = m {
+                                let v = self.materials.view(material.textures.get(slot).map(|p| p.as_path()), *srgb);
+                                entries.push(wgpu::BindGroupEntry { binding: *binding, resource: wgpu::BindingResource::TextureView(v) });
+                            }
+                        }
+                        for m in &pdesc.material {
+                            if let MaterialBinding::Sampler { binding, sampler } = m {
+                                entries.push(wgpu::BindGroupEntry {
+                                    binding: *binding,
+                                    resource: wgpu::BindingResource::Sampler(&self.samplers[compiled.graph.samplers[sampler]]),
+                                });
+                            }
+                        }
+                        bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some(&material.name), layout: group1, entries: &entries }));
+                    }
+                    draws.push(DrawItem { object: o, mesh: obj.mesh, bind1: index, offset: if wants_object { offset as u32 } else { 0 } });
+                }
+                if bind1.is_empty() {
+                    bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor { label: None, layout: group1, entries: &[] }));
+                }
+            }
+            let target = self.pass_target(p);
+            let dispatch = match pass {
+                PassDesc::Compute(c) => match &c.dispatch {
+                    Dispatch::Fixed(x, y, z) => [*x, *y, *z],
+                    Dispatch::Cover { texture, workgroup } => {
+                        let t = &g.textures[compiled.graph.textures[texture]];
+                        let (w, h) = texture_size(&t.size, self.size);
+                        [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
+                    }
+                },
+                PassDesc::Render(_) => [0; 3],
+            };
+            passes.push(GpuPass { bind0, bind1, draws, dispatch, target });
+        }
+        self.passes = passes;
+        Ok(())
+    }
+
+    /// The size of a pass's attachments (the output's for compute passes).
+    fn pass_target(&self, p: usize) -> (u32, u32) {
+        let g = &self.compiled.graph;
+        let first = match &g.desc.passes[p] {
+            PassDesc::Render(r) => r.color.first().map(|c| &c.texture).or(r.depth.as_ref().map(|d| &d.texture)),
+            PassDesc::Compute(_) => None,
+        };
+        match first {
+            Some(name) => texture_size(&g.desc.textures[g.textures[name]].size, self.size),
+            None => self.size,
+        }
+    }
+
+    /// Follows a new output size: recreates the size-dependent textures and bind groups.
+    pub fn resize(&mut self, device: &wgpu::Device, size: (u32, u32)) -> Result<(), GpuError> {
+        if size == self.size {
+            return Ok(());
+        }
+        check_size(device, size)?;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        self.size = size;
+        let result = self.build_sized(device);
+        let error = pollster::block_on(scope.pop());
+        result?;
+        match error {
+            Some(e) => Err(GpuError::Wgpu { what: "resizing the graph's textures".into(), message: e.to_string() }),
+            None => Ok(()),
+        }
+    }
+
+    /// Records one frame into `encoder`. The output goes to `target` if given (an application's
+    /// own view, of the output's format and size), else to the graph's output texture.
+    pub fn render(&mut self, queue: &wgpu::Queue, encoder: &mut wgpu::CommandEncoder, frame: &Frame, target: Option<&wgpu::TextureView>) {
+        let compiled = &self.compiled;
+        let scene = &compiled.scene;
+        for (k, slots) in self.slots.iter().enumerate() {
+            let tr = &self.transforms[k];
+            let f = tr.frame_uniforms(scene, frame, self.passes[k].target);
+            let at = slots.frame as usize;
+            self.arena_cpu[at..at + std::mem::size_of::<FrameUniforms>()].copy_from_slice(bytemuck::bytes_of(&f));
+            for &(o, offset) in &slots.objects {
+                let u = tr.object_uniforms(scene, o);
+                let at = offset as usize;
+                self.arena_cpu[at..at + std::mem::size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));
+            }
+        }
+        queue.write_buffer(&self.arena, 0, &self.arena_cpu);
+
+        let g = &compiled.graph;
+        let view = |name: &str| -> &wgpu::TextureView {
+            let t = g.textures[name];
+            match (t == g.output, target) {
+                (true, Some(v)) => v,
+                _ => match (&self.textures[t], &self.images[t]) {
+                    (Some(x), _) | (None, Some(x)) => &x.view,
+                    (None, None) => &self.materials.white.view,
+                },
+            }
+        };
+        for (k, &p) in compiled.plan.order.iter().enumerate() {
+            let gp = &self.passes[k];
+            match (&g.desc.passes[p], &self.pipelines[k]) {
+                (PassDesc::Render(r), PassPipeline::Render { pipeline, .. }) => {
+                    let colors: Vec<Option<wgpu::RenderPassColorAttachment>> = r
+                        .color
+                        .iter()
+                        .map(|c| {
+                            Some(wgpu::RenderPassColorAttachment {
+                                view: view(&c.texture),
+                                depth_slice: None,
+                                resolve_target: c.resolve.as_deref().map(view),
+                                ops: wgpu::Operations {
+                                    load: match c.load {
+                                        LoadColor::Clear(r, g, b, a) => wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                                        LoadColor::Load => wgpu::LoadOp::Load,
+                                    },
+                                    store: if c.store { wgpu::StoreOp::Store } else { wgpu::StoreOp::Discard },
+                                },
+                            })
+                        })
+                        .collect();
+                    let depth = r.depth.as_ref().map(|d| wgpu::RenderPassDepthStencilAttachment {
+                        view: view(&d.texture),
+                        depth_ops: Some(wgpu::Operations {
+                            load: match d.load {
+                                LoadDepth::Clear(v) => wgpu::LoadOp::Clear(v),
+                                LoadDepth::Load => wgpu::LoadOp::Load,
+                            },
+                            store: if d.store { wgpu::StoreOp::Store } else { wgpu::StoreOp::Discard },
+                        }),
+                        stencil_ops: None,
+                    });
+                    let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                        label: Some(&r.name),
+                        color_attachments: &colors,
+                        depth_stencil_attachment: depth,
+                        timestamp_writes: None,
+                        occlusion_query_set: None,
+                        multiview_mask: None,
+                    });
+                    rp.set_pipeline(pipeline);
+                    rp.set_bind_group(0, &gp.bind0, &[]);
+                    match &r.draw {
+                        Draw::FullScreen => {
+                            if let Some(b) = gp.bind1.first() {
+                                rp.set_bind_group(1, b, &[]);
+                            }
+                            rp.draw(0..3, 0..1);
+                        }
+                        Draw::Objects(_) => {
+                            let dynamic = g.desc.pipelines[g.pipelines[&r.pipeline]].uniforms().contains(&Uniform::Object);
+                            for d in &gp.draws {
+                                let offsets = [d.offset];
+                                rp.set_bind_group(1, &gp.bind1[d.bind1], if dynamic { &offsets[..] } else { &[] });
+                                let mesh = &self.meshes[d.mesh];
+                                rp.set_vertex_buffer(0, mesh.vertices.slice(..));
+                                rp.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+                                rp.draw_indexed(0..mesh.count, 0, 0..1);
+                                let _ = d.object;
+                            }
+                        }
+                    }
+                }
+                (PassDesc::Compute(c), PassPipeline::Compute { pipeline, .. }) => {
+                    let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(&c.name), timestamp_writes: None });
+                    cp.set_pipeline(pipeline);
+                    cp.set_bind_group(0, &gp.bind0, &[]);
+                    cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]);
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// The compiled graph this renders.
+    pub fn compiled(&self) -> &Compiled {
+        &self.compiled
+    }
+
+    /// The output size.
+    pub fn size(&self) -> (u32, u32) {
+        self.size
+    }
+
+    /// Whether shaders were built with hardware clip distances (else the discard fallback).
+    pub fn uses_clip_distances(&self) -> bool {
+        self.clip_distances
+    }
+
+    /// A graph texture by name, if it is allocated.
+    pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
+        let t = *self.compiled.graph.textures.get(name)?;
+        self.textures[t].as_ref().or(self.images[t].as_ref()).map(|x| &x.texture)
+    }
+}
+
+fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), GpuError> {
+    let limit = device.limits().max_texture_dimension_2d;
+    if size.0 == 0 || size.1 == 0 || size.0 > limit || size.1 > limit {
+        return Err(GpuError::BadSize(size.0, size.1, limit));
+    }
+    Ok(())
+}
+
+/// The size of a pass's parameter block, from its shader's declaration.
+fn params_size(c: &Compiled, pass: usize) -> Option<u64> {
+    let desc = &c.graph.desc.passes[pass];
+    let binding = desc.inputs().iter().find_map(|i| match i {
+        Input::Params { binding } => Some(*binding),
+        _ => None,
+    })?;
+    let shader = &c.shaders[&c.graph.shader_paths[c.graph.pipelines[desc.pipeline()]]];
+    match &shader.bindings.get(&(0, binding))?.kind {
+        BindingKind::Uniform { size, .. } => Some(u64::from(*size)),
+        _ => None,
+    }
+}
+
+/// Writes a pass's named parameters at their members' offsets.
+fn write_params(c: &Compiled, pass: usize, out: &mut [u8]) {
+    use crate::desc::ParamValue;
+    let desc = &c.graph.desc.passes[pass];
+    let Some(binding) = desc.inputs().iter().find_map(|i| match i {
+        Input::Params { binding } => Some(*binding),
+        _ => None,
+    }) else {
+        return;
+    };
+    let shader = &c.shaders[&c.graph.shader_paths[c.graph.pipelines[desc.pipeline()]]];
+    let Some(BindingKind::Uniform { members, .. }) = shader.bindings.get(&(0, binding)).map(|b| &b.kind) else { return };
+    for m in members {
+        let (Some(value), Some((kind, _))) = (desc.params().get(&m.name), m.shape) else { continue };
+        let words: Vec<[u8; 4]> = match (value, kind) {
+            (ParamValue::Bool(b), _) => vec![u32::from(*b).to_le_bytes()],
+            (ParamValue::Number(n), naga::ScalarKind::Uint) => vec![(*n as u32).to_le_bytes()],
+            (ParamValue::Number(n), naga::ScalarKind::Sint) => vec![(*n as i32).to_le_bytes()],
+            (ParamValue::Number(n), _) => vec![(*n as f32).to_le_bytes()],
+            (ParamValue::Vector(v), _) => v.iter().map(|x| (*x as f32).to_le_bytes()).collect(),
+        };
+        for (i, w) in words.iter().enumerate() {
+            let at = m.offset as usize + i * 4;
+            if let Some(dst) = out.get_mut(at..at + 4) {
+                dst.copy_from_slice(w);
+            }
+        }
+    }
+}

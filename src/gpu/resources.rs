@@ -1,0 +1,218 @@
+//! Textures, samplers, meshes and material images on the device.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use wgpu::util::DeviceExt;
+
+use super::GpuError;
+use crate::desc::{Address, Compare, Filter, SamplerDesc, SizeDesc, TextureDesc, TextureKind};
+use crate::plan::PassNode;
+use crate::scene::MeshData;
+
+/// A texture and its default view.
+pub struct GpuTexture {
+    /// The texture.
+    pub texture: wgpu::Texture,
+    /// A view of all of it.
+    pub view: wgpu::TextureView,
+}
+
+/// The size in texels of a graph texture for an output of `output` texels.
+pub fn texture_size(desc: &SizeDesc, output: (u32, u32)) -> (u32, u32) {
+    match *desc {
+        SizeDesc::Output => output,
+        SizeDesc::Scale(s) => (
+            ((output.0 as f32 * s).ceil() as u32).max(1),
+            ((output.1 as f32 * s).ceil() as u32).max(1),
+        ),
+        SizeDesc::Fixed(w, h) => (w, h),
+    }
+}
+
+/// Bytes a texture takes at an output size (all samples).
+pub fn texture_bytes(desc: &TextureDesc, output: (u32, u32)) -> u64 {
+    let (w, h) = texture_size(&desc.size, output);
+    u64::from(w) * u64::from(h) * desc.format.bytes_per_texel() * u64::from(desc.samples)
+}
+
+/// Usage flags from how the passes use each texture: attachments render, inputs sample,
+/// storage inputs store; every single-sampled texture can be copied out (for dumps).
+pub fn usages(textures: &[TextureDesc], passes: &[PassNode], storage: &[bool]) -> Vec<wgpu::TextureUsages> {
+    use wgpu::TextureUsages as U;
+    let mut out: Vec<U> = textures
+        .iter()
+        .map(|t| match t.kind {
+            TextureKind::Image(_) => U::TEXTURE_BINDING | U::COPY_DST | U::COPY_SRC,
+            _ if t.samples == 1 => U::COPY_SRC,
+            _ => U::empty(),
+        })
+        .collect();
+    for p in passes {
+        for &r in &p.reads {
+            out[r] |= U::TEXTURE_BINDING;
+        }
+        for &(w, _) in &p.writes {
+            out[w] |= if storage[w] { U::STORAGE_BINDING } else { U::RENDER_ATTACHMENT };
+        }
+    }
+    out
+}
+
+/// Creates a graph texture, checking the device's size limit first.
+pub fn create_texture(
+    device: &wgpu::Device,
+    desc: &TextureDesc,
+    size: (u32, u32),
+    usage: wgpu::TextureUsages,
+) -> Result<GpuTexture, GpuError> {
+    let limit = device.limits().max_texture_dimension_2d;
+    if size.0 > limit || size.1 > limit {
+        return Err(GpuError::TooLarge { texture: desc.name.clone(), width: size.0, height: size.1, limit });
+    }
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(&desc.name),
+        size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: desc.samples,
+        dimension: wgpu::TextureDimension::D2,
+        format: desc.format.to_wgpu(),
+        usage,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&Default::default());
+    Ok(GpuTexture { texture, view })
+}
+
+/// Decodes an image file to RGBA8.
+pub fn decode_image(path: &Path) -> Result<image::RgbaImage, GpuError> {
+    image::open(path)
+        .map(|i| i.to_rgba8())
+        .map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })
+}
+
+/// Uploads an RGBA8 image as a texture of `format` (an 8-bit RGBA format).
+pub fn upload_image(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    label: &str,
+    img: &image::RgbaImage,
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> GpuTexture {
+    let texture = device.create_texture_with_data(
+        queue,
+        &wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d { width: img.width(), height: img.height(), depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        img.as_raw(),
+    );
+    let view = texture.create_view(&Default::default());
+    GpuTexture { texture, view }
+}
+
+/// Material images by file, uploaded once, plus a white fallback for missing slots.
+pub struct MaterialImages {
+    by_path: HashMap<(PathBuf, bool), GpuTexture>,
+    /// A 1x1 white texture.
+    pub white: GpuTexture,
+}
+
+impl MaterialImages {
+    /// An empty cache.
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
+        let img = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
+        let white = upload_image(device, queue, "white", &img, wgpu::TextureFormat::Rgba8Unorm, wgpu::TextureUsages::TEXTURE_BINDING);
+        MaterialImages { by_path: HashMap::new(), white }
+    }
+
+    /// Loads an image file once.
+    pub fn load(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, path: &Path, srgb: bool) -> Result<(), GpuError> {
+        let key = (path.to_path_buf(), srgb);
+        if !self.by_path.contains_key(&key) {
+            let img = decode_image(path)?;
+            let format = if srgb { wgpu::TextureFormat::Rgba8UnormSrgb } else { wgpu::TextureFormat::Rgba8Unorm };
+            let t = upload_image(device, queue, &path.display().to_string(), &img, format, wgpu::TextureUsages::TEXTURE_BINDING);
+            self.by_path.insert(key, t);
+        }
+        Ok(())
+    }
+
+    /// The view of a loaded image; white for a missing slot.
+    pub fn view(&self, path: Option<&Path>, srgb: bool) -> &wgpu::TextureView {
+        path.and_then(|p| self.by_path.get(&(p.to_path_buf(), srgb))).map_or(&self.white.view, |t| &t.view)
+    }
+}
+
+/// A sampler from its description.
+pub fn create_sampler(device: &wgpu::Device, s: &SamplerDesc) -> wgpu::Sampler {
+    let filter = match s.filter {
+        Filter::Linear => wgpu::FilterMode::Linear,
+        Filter::Nearest => wgpu::FilterMode::Nearest,
+    };
+    let address = match s.address {
+        Address::ClampToEdge => wgpu::AddressMode::ClampToEdge,
+        Address::Repeat => wgpu::AddressMode::Repeat,
+        Address::MirrorRepeat => wgpu::AddressMode::MirrorRepeat,
+    };
+    device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some(&s.name),
+        address_mode_u: address,
+        address_mode_v: address,
+        address_mode_w: address,
+        mag_filter: filter,
+        min_filter: filter,
+        compare: s.compare.map(compare),
+        ..Default::default()
+    })
+}
+
+/// The wgpu comparison.
+pub fn compare(c: Compare) -> wgpu::CompareFunction {
+    use wgpu::CompareFunction as F;
+    match c {
+        Compare::Never => F::Never,
+        Compare::Less => F::Less,
+        Compare::LessEqual => F::LessEqual,
+        Compare::Equal => F::Equal,
+        Compare::Greater => F::Greater,
+        Compare::GreaterEqual => F::GreaterEqual,
+        Compare::NotEqual => F::NotEqual,
+        Compare::Always => F::Always,
+    }
+}
+
+/// A mesh's vertex and index buffers.
+pub struct GpuMesh {
+    /// Vertices.
+    pub vertices: wgpu::Buffer,
+    /// Indices (u32).
+    pub indices: wgpu::Buffer,
+    /// Index count.
+    pub count: u32,
+}
+
+impl GpuMesh {
+    /// Uploads a mesh.
+    pub fn new(device: &wgpu::Device, m: &MeshData) -> GpuMesh {
+        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&m.name),
+            contents: bytemuck::cast_slice(&m.vertices),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some(&m.name),
+            contents: bytemuck::cast_slice(&m.indices),
+            usage: wgpu::BufferUsages::INDEX,
+        });
+        GpuMesh { vertices, indices, count: m.indices.len() as u32 }
+    }
+}

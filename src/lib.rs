@@ -1,0 +1,40 @@
+//! # tidegraph
+//!
+//! A data-driven render graph on wgpu. A frame is declared as data: textures, samplers,
+//! pipeline states and passes in a RON graph file, shaders in WGSL, objects in a RON scene.
+//! tidegraph loads and validates them without a GPU, orders the passes from what they read
+//! and write, and runs them as wgpu passes.
+//!
+//! The data's way through, one module each:
+//!
+//! 1. [`load`]: files to [`desc`] types, keeping where every value stands;
+//! 2. [`shader`]: WGSL parsed and validated by naga, bindings reflected;
+//! 3. [`validate`]: every check, all errors collected as located [`diag`]nostics;
+//! 4. [`plan`]: the schedule (petgraph), culling, texture lifetimes;
+//! 5. [`gpu`]: the plan realized on a device and executed into one command encoder.
+//!
+//! [`compile`] runs steps 1 to 4; [`check`] is the one call for your own tests:
+//!
+//! ```no_run
+//! tidegraph::check("graphs/water.ron").unwrap_or_else(|errors| panic!("{errors}"));
+//! ```
+#![warn(missing_docs)]
+
+pub mod compile;
+pub mod desc;
+pub mod diag;
+pub mod dot;
+pub mod gpu;
+pub mod headless;
+pub mod load;
+pub mod names;
+pub mod plan;
+pub mod scene;
+pub mod shader;
+pub mod uniforms;
+pub mod validate;
+
+pub use compile::{check, check_file, compile, Compiled};
+pub use diag::{Code, Diagnostic, Diagnostics};
+
+pub use gpu::{Frame, GpuContext, GpuError, Renderer};

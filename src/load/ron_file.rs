@@ -1,0 +1,165 @@
+//! RON text to description types, with every parser error located and coded.
+
+use std::path::Path;
+
+use serde::de::DeserializeOwned;
+
+use super::SpanMap;
+use crate::diag::{Code, Diagnostic, Diagnostics, Location, Source};
+use crate::names::did_you_mean;
+
+/// Nesting deeper than this is refused (and never overflows the stack).
+const RECURSION_LIMIT: usize = 64;
+
+/// A parsed file: the value, its text, and where each value stands in the text.
+#[derive(Debug)]
+pub struct Parsed<T> {
+    /// The description.
+    pub value: T,
+    /// The text, for messages.
+    pub source: Source,
+    /// Where each value stands.
+    pub spans: SpanMap,
+}
+
+/// Reads and parses a RON file. `what` names the expected top-level value in messages.
+pub fn parse_file<T: DeserializeOwned>(path: &Path, what: &str) -> Result<Parsed<T>, Diagnostics> {
+    let bytes = match std::fs::read(path) {
+        Ok(b) => b,
+        Err(e) => {
+            let msg = if path.is_dir() {
+                format!("`{}` is a directory, expected a {what} file", path.display())
+            } else {
+                format!("cannot read {what} file `{}`: {e}", path.display())
+            };
+            return Err(Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, msg)]));
+        }
+    };
+    let text = match String::from_utf8(bytes) {
+        Ok(t) => t,
+        Err(e) => {
+            let offset = e.utf8_error().valid_up_to();
+            let text = String::from_utf8_lossy(e.as_bytes()).into_owned();
+            let source = Source::new(path, text);
+            let loc = source.locate(offset, 1);
+            return Err(Diagnostics(vec![Diagnostic::at(
+                Code::BadFile,
+                &source,
+                loc,
+                format!("the file is not UTF-8 text (bad byte at offset {offset}); expected a {what}"),
+            )]));
+        }
+    };
+    parse_str(Source::new(path, text), what)
+}
+
+/// Parses RON text already read.
+pub fn parse_str<T: DeserializeOwned>(source: Source, what: &str) -> Result<Parsed<T>, Diagnostics> {
+    if source.text.trim().is_empty() {
+        return Err(Diagnostics(vec![Diagnostic::file(
+            Code::BadFile,
+            &source.path,
+            format!("the file is empty; expected a {what}"),
+        )]));
+    }
+    let options = ron::Options::default()
+        .with_default_extension(
+            ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES
+                | ron::extensions::Extensions::IMPLICIT_SOME,
+        )
+        .with_recursion_limit(RECURSION_LIMIT);
+    match options.from_str::<T>(&source.text) {
+        Ok(value) => {
+            let spans = SpanMap::scan(&source.text);
+            Ok(Parsed { value, source, spans })
+        }
+        Err(err) => Err(Diagnostics(vec![ron_diagnostic(&source, &err, what)])),
+    }
+}
+
+fn ron_diagnostic(source: &Source, err: &ron::error::SpannedError, what: &str) -> Diagnostic {
+    use ron::Error as E;
+    let start = err.span.start;
+    let end = err.span.end;
+    let len = if end.line == start.line && end.col > start.col { end.col - start.col } else { 1 };
+    let location = Location { line: start.line.max(1), col: start.col.max(1), len };
+    let (code, message, help) = match &err.code {
+        E::NoSuchStructField { expected, found, outer } => (
+            Code::UnknownField,
+            format!("unknown field `{found}`{}", outer_text(outer)),
+            Some(suggest(found, expected)),
+        ),
+        E::MissingStructField { field, outer } => (
+            Code::MissingField,
+            format!("missing field `{field}`{}", outer_text(outer)),
+            None,
+        ),
+        E::DuplicateStructField { field, outer } => (
+            Code::DuplicateField,
+            format!("field `{field}` appears twice{}", outer_text(outer)),
+            None,
+        ),
+        E::NoSuchEnumVariant { expected, found, outer } => (
+            Code::UnknownVariant,
+            format!("unknown variant `{found}`{}", outer_text(outer)),
+            Some(suggest(found, expected)),
+        ),
+        E::ExceededRecursionLimit => (
+            Code::TooDeep,
+            format!("nesting deeper than {RECURSION_LIMIT} levels"),
+            None,
+        ),
+        E::Eof => (Code::Syntax, format!("unexpected end of file in this {what}"), None),
+        E::InvalidValueForType { .. }
+        | E::ExpectedDifferentLength { .. }
+        | E::Message(_)
+        | E::ExpectedBoolean
+        | E::ExpectedFloat
+        | E::ExpectedInteger
+        | E::ExpectedString
+        | E::IntegerOutOfBounds
+        | E::ExpectedArray
+        | E::ExpectedMap
+        | E::ExpectedOption
+        | E::ExpectedUnit
+        | E::ExpectedStructLike
+        | E::ExpectedNamedStructLike(_)
+        | E::ExpectedDifferentStructName { .. } => {
+            (Code::WrongType, lower_first(&err.code.to_string()), None)
+        }
+        other => (Code::Syntax, lower_first(&other.to_string()), None),
+    };
+    let mut d = Diagnostic::at(code, source, location, message);
+    d.help = help;
+    d
+}
+
+fn outer_text(outer: &Option<String>) -> String {
+    outer.as_ref().map(|o| format!(" in `{o}`")).unwrap_or_default()
+}
+
+fn suggest(found: &str, expected: &[&str]) -> String {
+    match did_you_mean(found, expected.iter().copied()) {
+        Some(best) => format!("did you mean `{best}`?"),
+        None => format!("expected one of: {}", expected.join(", ")),
+    }
+}
+
+fn lower_first(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(f) => f.to_lowercase().chain(c).collect(),
+        None => String::new(),
+    }
+}
+
+impl<T> Parsed<T> {
+    /// A diagnostic at the value stored under `path` (or its nearest recorded ancestor).
+    pub fn error(&self, code: Code, path: &str, message: impl Into<String>) -> Diagnostic {
+        let location = match self.spans.find(path) {
+            Some(span) => self.source.locate(span.offset, span.len),
+            None => Location { line: 1, col: 1, len: 1 },
+        };
+        Diagnostic::at(code, &self.source, location, message)
+    }
+}

@@ -1,0 +1,126 @@
+//! The plan: pure data, no GPU. Which passes run in which order, which are culled and why,
+//! and when each texture is first and last used.
+//!
+//! It works on [`PassNode`]s that only say what each pass reads and writes, so that it can be
+//! tested and measured without shaders, scenes or devices.
+
+mod lifetimes;
+mod schedule;
+
+pub use lifetimes::Lifetime;
+pub use schedule::schedule;
+
+/// How long a texture's contents live, as far as ordering is concerned.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Residency {
+    /// Contents live within one frame.
+    Transient,
+    /// Contents carry over to the next frame.
+    Persistent,
+    /// Loaded from a file; never written.
+    Image,
+}
+
+/// A texture as the scheduler sees it.
+#[derive(Clone, Debug)]
+pub struct TextureNode {
+    /// Its name, for messages.
+    pub name: String,
+    /// Its residency.
+    pub residency: Residency,
+}
+
+/// How a pass writes a texture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WriteMode {
+    /// Defines the whole contents (a cleared attachment, a storage write).
+    Clear,
+    /// Adds to the contents an earlier pass wrote (a loaded attachment).
+    Load,
+}
+
+/// A pass as the scheduler sees it. Ids are indices into the texture and pass lists.
+#[derive(Clone, Debug, Default)]
+pub struct PassNode {
+    /// Its name: the tie-breaker that makes the order independent of the file order.
+    pub name: String,
+    /// Textures it samples.
+    pub reads: Vec<usize>,
+    /// Textures it writes, and how.
+    pub writes: Vec<(usize, WriteMode)>,
+    /// Passes it must follow.
+    pub after: Vec<usize>,
+}
+
+/// Why a pass does not run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Culled {
+    /// The pass.
+    pub pass: usize,
+    /// Why, in words.
+    pub reason: String,
+}
+
+/// The result of scheduling.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plan {
+    /// Passes that run, in order.
+    pub order: Vec<usize>,
+    /// Passes that do not, with the reason.
+    pub culled: Vec<Culled>,
+    /// Per texture: first and last position in `order` that uses it, if any.
+    pub lifetimes: Vec<Option<Lifetime>>,
+    /// Textures written and never read (warnings).
+    pub unread: Vec<usize>,
+}
+
+/// A scheduling error. Ids are indices into the lists given to [`schedule`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum PlanError {
+    /// Passes that depend on each other in a cycle; the first is repeated at the end.
+    Cycle(Vec<usize>),
+    /// A pass reads a texture no pass writes.
+    ReadBeforeWrite {
+        /// The texture.
+        texture: usize,
+        /// The reader.
+        pass: usize,
+    },
+    /// A pass loads a transient texture no pass clears.
+    LoadWithoutClear {
+        /// The texture.
+        texture: usize,
+        /// The loader.
+        pass: usize,
+    },
+    /// Two passes clear the same texture.
+    TwoClears {
+        /// The texture.
+        texture: usize,
+        /// The two passes.
+        passes: (usize, usize),
+    },
+    /// Two passes load the same texture and nothing orders them.
+    AmbiguousLoads {
+        /// The texture.
+        texture: usize,
+        /// The two passes.
+        passes: (usize, usize),
+    },
+    /// A pass writes an image texture.
+    WritesImage {
+        /// The texture.
+        texture: usize,
+        /// The writer.
+        pass: usize,
+    },
+    /// A pass reads and writes the same texture.
+    ReadsOwnWrite {
+        /// The texture.
+        texture: usize,
+        /// The pass.
+        pass: usize,
+    },
+    /// No pass writes the output.
+    OutputNotWritten,
+}

@@ -1,0 +1,223 @@
+//! Scene file to [`Scene`], with every mistake located.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
+
+use glam::{EulerRot, Mat4, Quat, Vec3};
+
+use super::{Camera, Light, Material, MeshData, Object, Plane, Scene};
+use crate::desc::{LightDesc, SceneDesc, Shape};
+use crate::diag::{Code, Diagnostics};
+use crate::load::{parse_file, resolve, Parsed};
+use crate::names::did_you_mean;
+use crate::uniforms::MAX_LIGHTS;
+
+/// Largest grid resolution or sphere segment count accepted (keeps meshes reasonable).
+const MAX_RESOLUTION: u32 = 1024;
+
+/// Loads and checks a scene file.
+pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
+    let parsed: Parsed<SceneDesc> = parse_file(path, "Scene")?;
+    let mut diags = Diagnostics::default();
+    let desc = &parsed.value;
+
+    let meshes = unique(&parsed, &mut diags, "meshes", desc.meshes.iter().map(|m| m.name.as_str()));
+    let materials = unique(&parsed, &mut diags, "materials", desc.materials.iter().map(|m| m.name.as_str()));
+    unique(&parsed, &mut diags, "objects", desc.objects.iter().map(|m| m.name.as_str()));
+    unique(&parsed, &mut diags, "cameras", desc.cameras.iter().map(|m| m.name.as_str()));
+    unique(&parsed, &mut diags, "planes", desc.planes.iter().map(|m| m.name.as_str()));
+
+    for (i, m) in desc.meshes.iter().enumerate() {
+        let at = format!("meshes[{i}].shape");
+        let bad = match m.shape {
+            Shape::Plane { size, subdivisions } => !(size > 0.0) || subdivisions == 0 || subdivisions > MAX_RESOLUTION,
+            Shape::Cube { size } => !(size > 0.0),
+            Shape::Sphere { radius, segments, rings } => {
+                !(radius > 0.0) || segments < 3 || rings < 2 || segments > MAX_RESOLUTION || rings > MAX_RESOLUTION
+            }
+            Shape::Heightfield { size, resolution, depth, flat_radius, .. } => {
+                !(size > 0.0)
+                    || resolution == 0
+                    || resolution > MAX_RESOLUTION
+                    || !depth.is_finite()
+                    || !(0.0..1.0).contains(&flat_radius)
+            }
+        };
+        if bad {
+            diags.push(parsed.error(
+                Code::BadValue,
+                &at,
+                format!("mesh `{}` has an impossible shape: sizes must be > 0, counts between 1 (3 for sphere segments) and {MAX_RESOLUTION}, flat_radius in 0..1", m.name),
+            ));
+        }
+    }
+    for (i, m) in desc.materials.iter().enumerate() {
+        for (slot, file) in &m.textures {
+            let p = resolve(path, file);
+            if !p.is_file() {
+                diags.push(parsed.error(
+                    Code::MissingFile,
+                    &format!("materials[{i}].textures.{slot}"),
+                    format!("texture `{}` of material `{}` does not exist", p.display(), m.name),
+                ));
+            }
+        }
+    }
+    for (i, o) in desc.objects.iter().enumerate() {
+        if !meshes.contains_key(o.mesh.as_str()) {
+            diags.push(unknown(&parsed, &format!("objects[{i}].mesh"), "mesh", &o.mesh, meshes.keys().copied()));
+        }
+        if !materials.contains_key(o.material.as_str()) {
+            diags.push(unknown(&parsed, &format!("objects[{i}].material"), "material", &o.material, materials.keys().copied()));
+        }
+        if o.scale.iter().any(|s| *s == 0.0 || !s.is_finite()) {
+            diags.push(parsed.error(Code::BadValue, &format!("objects[{i}].scale"), "a scale of zero (or not finite) flattens the object"));
+        }
+    }
+    if desc.lights.len() > MAX_LIGHTS {
+        diags.push(parsed.error(
+            Code::BadValue,
+            &format!("lights[{MAX_LIGHTS}]"),
+            format!("at most {MAX_LIGHTS} lights; this scene has {}", desc.lights.len()),
+        ));
+    }
+    if desc.cameras.is_empty() {
+        diags.push(parsed.error(Code::BadValue, "cameras", "a scene needs at least one camera"));
+    }
+    for (i, c) in desc.cameras.iter().enumerate() {
+        if !(c.near > 0.0 && c.far > c.near && c.fov_y > 0.0 && c.fov_y < 180.0) || c.eye == c.target {
+            diags.push(parsed.error(
+                Code::BadValue,
+                &format!("cameras[{i}]"),
+                format!("camera `{}` needs 0 < near < far, 0 < fov_y < 180, and eye != target", c.name),
+            ));
+        }
+    }
+    for (i, p) in desc.planes.iter().enumerate() {
+        if Vec3::from(p.normal).length() < 1e-6 {
+            diags.push(parsed.error(Code::BadValue, &format!("planes[{i}].normal"), format!("plane `{}` has a zero normal", p.name)));
+        }
+    }
+    if diags.has_errors() {
+        return Err(diags);
+    }
+
+    let meshes_data: Vec<MeshData> = desc.meshes.iter().map(|m| MeshData::generate(&m.name, &m.shape)).collect();
+    let objects = desc
+        .objects
+        .iter()
+        .map(|o| {
+            let mesh = meshes[o.mesh.as_str()];
+            let r = o.rotation.map(f32::to_radians);
+            let world = Mat4::from_scale_rotation_translation(
+                Vec3::from(o.scale),
+                Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]),
+                Vec3::from(o.translation),
+            );
+            Object {
+                name: o.name.clone(),
+                mesh,
+                material: materials[o.material.as_str()],
+                world,
+                tags: o.tags.clone(),
+                bounds: world_bounds(&world, meshes_data[mesh].bounds()),
+            }
+        })
+        .collect();
+    Ok(Scene {
+        path: path.to_path_buf(),
+        meshes: meshes_data,
+        materials: desc
+            .materials
+            .iter()
+            .map(|m| Material {
+                name: m.name.clone(),
+                textures: m.textures.iter().map(|(k, v)| (k.clone(), resolve(path, v))).collect(),
+                color: m.color,
+                shininess: m.shininess,
+                specular: m.specular,
+                uv_scale: m.uv_scale,
+            })
+            .collect(),
+        objects,
+        lights: desc.lights.iter().map(light).collect(),
+        cameras: desc
+            .cameras
+            .iter()
+            .map(|c| Camera {
+                name: c.name.clone(),
+                eye: c.eye.into(),
+                target: c.target.into(),
+                up: c.up.into(),
+                fov_y: c.fov_y,
+                near: c.near,
+                far: c.far,
+            })
+            .collect(),
+        planes: desc
+            .planes
+            .iter()
+            .map(|p| (p.name.clone(), Plane::from_point_normal(p.point.into(), p.normal.into())))
+            .collect::<BTreeMap<_, _>>(),
+    })
+}
+
+fn light(l: &LightDesc) -> Light {
+    match l {
+        LightDesc::Directional { direction, color, intensity } => Light::Directional {
+            direction: Vec3::from(*direction).normalize_or_zero(),
+            color: Vec3::from(*color) * *intensity,
+        },
+        LightDesc::Point { position, color, intensity, range } => Light::Point {
+            position: (*position).into(),
+            color: Vec3::from(*color) * *intensity,
+            range: *range,
+        },
+    }
+}
+
+fn world_bounds(m: &Mat4, (lo, hi): (Vec3, Vec3)) -> (Vec3, Vec3) {
+    let mut wlo = Vec3::splat(f32::INFINITY);
+    let mut whi = Vec3::splat(f32::NEG_INFINITY);
+    for i in 0..8 {
+        let c = Vec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        );
+        let w = m.transform_point3(c);
+        wlo = wlo.min(w);
+        whi = whi.max(w);
+    }
+    (wlo, whi)
+}
+
+/// Indices by name; reports duplicates at the second occurrence.
+fn unique<'a, T>(
+    parsed: &Parsed<T>,
+    diags: &mut Diagnostics,
+    list: &str,
+    names: impl Iterator<Item = &'a str>,
+) -> HashMap<&'a str, usize> {
+    let mut map = HashMap::new();
+    for (i, name) in names.enumerate() {
+        if map.insert(name, i).is_some() {
+            diags.push(parsed.error(Code::DuplicateName, &format!("{list}[{i}].name"), format!("`{name}` is defined twice in `{list}`")));
+        }
+    }
+    map
+}
+
+fn unknown<'a, T>(
+    parsed: &Parsed<T>,
+    at: &str,
+    what: &str,
+    name: &str,
+    candidates: impl Iterator<Item = &'a str>,
+) -> crate::diag::Diagnostic {
+    let d = parsed.error(Code::UnknownName, at, format!("unknown {what} `{name}`"));
+    match did_you_mean(name, candidates) {
+        Some(best) => d.with_help(format!("did you mean `{best}`?")),
+        None => d,
+    }
+}

@@ -1,0 +1,176 @@
+//! Meshes generated in code: plane, cube, sphere and heightfield. Triangles wind
+//! counter-clockwise seen from the side their normals face.
+
+use bytemuck::{Pod, Zeroable};
+use glam::{Vec2, Vec3};
+
+use crate::desc::Shape;
+
+/// One vertex: position (location 0), normal (1), uv (2).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct Vertex {
+    /// Object-space position.
+    pub position: [f32; 3],
+    /// Object-space unit normal.
+    pub normal: [f32; 3],
+    /// Texture coordinate.
+    pub uv: [f32; 2],
+}
+
+/// A triangle mesh on the CPU.
+#[derive(Clone, Debug, Default)]
+pub struct MeshData {
+    /// Its name.
+    pub name: String,
+    /// Vertices.
+    pub vertices: Vec<Vertex>,
+    /// Triangle list indices.
+    pub indices: Vec<u32>,
+}
+
+impl MeshData {
+    /// Generates a shape.
+    pub fn generate(name: &str, shape: &Shape) -> MeshData {
+        let mut m = MeshData { name: name.to_owned(), ..Default::default() };
+        match *shape {
+            Shape::Plane { size, subdivisions } => {
+                m.grid(subdivisions.max(1), size, |_, _| 0.0);
+            }
+            Shape::Cube { size } => m.cube(size),
+            Shape::Sphere { radius, segments, rings } => m.sphere(radius, segments.max(3), rings.max(2)),
+            Shape::Heightfield { size, resolution, depth, flat_radius, roughness } => {
+                m.grid(resolution.max(1), size, |x, z| bowl(x, z, size, depth, flat_radius, roughness));
+            }
+        }
+        m
+    }
+
+    /// Object-space bounds.
+    pub fn bounds(&self) -> (Vec3, Vec3) {
+        let mut lo = Vec3::splat(f32::INFINITY);
+        let mut hi = Vec3::splat(f32::NEG_INFINITY);
+        for v in &self.vertices {
+            lo = lo.min(Vec3::from(v.position));
+            hi = hi.max(Vec3::from(v.position));
+        }
+        if self.vertices.is_empty() {
+            (Vec3::ZERO, Vec3::ZERO)
+        } else {
+            (lo, hi)
+        }
+    }
+
+    /// An `n` x `n` grid in xz of edge `size`, heights from `h`, normals from its slopes.
+    fn grid(&mut self, n: u32, size: f32, h: impl Fn(f32, f32) -> f32) {
+        let step = size / n as f32;
+        let e = step * 0.5;
+        for j in 0..=n {
+            for i in 0..=n {
+                let x = -size * 0.5 + i as f32 * step;
+                let z = -size * 0.5 + j as f32 * step;
+                let normal = Vec3::new(h(x - e, z) - h(x + e, z), 2.0 * e, h(x, z - e) - h(x, z + e)).normalize();
+                self.vertices.push(Vertex {
+                    position: [x, h(x, z), z],
+                    normal: normal.into(),
+                    uv: [i as f32 / n as f32, j as f32 / n as f32],
+                });
+            }
+        }
+        let row = n + 1;
+        for j in 0..n {
+            for i in 0..n {
+                let a = j * row + i;
+                let (b, c, d) = (a + 1, a + row, a + row + 1);
+                self.indices.extend_from_slice(&[a, c, b, b, c, d]);
+            }
+        }
+    }
+
+    fn cube(&mut self, size: f32) {
+        let h = size * 0.5;
+        // Each face: normal, and two axes spanning it with u x v = normal.
+        let faces = [
+            (Vec3::X, Vec3::NEG_Z, Vec3::Y),
+            (Vec3::NEG_X, Vec3::Z, Vec3::Y),
+            (Vec3::Y, Vec3::X, Vec3::NEG_Z),
+            (Vec3::NEG_Y, Vec3::X, Vec3::Z),
+            (Vec3::Z, Vec3::X, Vec3::Y),
+            (Vec3::NEG_Z, Vec3::NEG_X, Vec3::Y),
+        ];
+        for (n, u, v) in faces {
+            let base = self.vertices.len() as u32;
+            for (su, sv) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                let p = (n + u * su + v * sv) * h;
+                self.vertices.push(Vertex {
+                    position: p.into(),
+                    normal: n.into(),
+                    uv: [(su + 1.0) * 0.5, 1.0 - (sv + 1.0) * 0.5],
+                });
+            }
+            self.indices.extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
+        }
+    }
+
+    fn sphere(&mut self, radius: f32, segments: u32, rings: u32) {
+        for r in 0..=rings {
+            let theta = std::f32::consts::PI * r as f32 / rings as f32;
+            for s in 0..=segments {
+                let phi = std::f32::consts::TAU * s as f32 / segments as f32;
+                let n = Vec3::new(theta.sin() * phi.cos(), theta.cos(), -theta.sin() * phi.sin());
+                self.vertices.push(Vertex {
+                    position: (n * radius).into(),
+                    normal: n.into(),
+                    uv: Vec2::new(s as f32 / segments as f32, r as f32 / rings as f32).into(),
+                });
+            }
+        }
+        let row = segments + 1;
+        for r in 0..rings {
+            for s in 0..segments {
+                let a = r * row + s;
+                let (b, c, d) = (a + 1, a + row, a + row + 1);
+                self.indices.extend_from_slice(&[a, c, b, b, c, d]);
+            }
+        }
+    }
+}
+
+/// A bowl: flat at `-depth` inside `flat_radius`, rising smoothly to 0 at the edge, with a
+/// little deterministic noise.
+fn bowl(x: f32, z: f32, size: f32, depth: f32, flat_radius: f32, roughness: f32) -> f32 {
+    let r = (x * x + z * z).sqrt() / (size * 0.5);
+    let t = ((r - flat_radius) / (1.0 - flat_radius).max(1e-3)).clamp(0.0, 1.0);
+    let rise = t * t * (3.0 - 2.0 * t);
+    let noise = (x * 1.7).sin() * (z * 1.3).cos() + 0.5 * (x * 3.1 + z * 2.3).sin() * (z * 2.9 - x).cos();
+    -depth * (1.0 - rise) + roughness * noise
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check_winding(m: &MeshData) {
+        for t in m.indices.chunks(3) {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|i| m.vertices[i as usize]);
+            let (pa, pb, pc) = (Vec3::from(a.position), Vec3::from(b.position), Vec3::from(c.position));
+            let face = (pb - pa).cross(pc - pa);
+            if face.length() < 1e-6 {
+                continue; // degenerate triangles at the sphere's poles
+            }
+            let n = Vec3::from(a.normal) + Vec3::from(b.normal) + Vec3::from(c.normal);
+            assert!(face.dot(n) > 0.0, "{}: triangle winds clockwise", m.name);
+        }
+    }
+
+    #[test]
+    fn all_shapes_wind_counter_clockwise() {
+        check_winding(&MeshData::generate("plane", &Shape::Plane { size: 2.0, subdivisions: 3 }));
+        check_winding(&MeshData::generate("cube", &Shape::Cube { size: 1.0 }));
+        check_winding(&MeshData::generate("sphere", &Shape::Sphere { radius: 1.0, segments: 12, rings: 6 }));
+        check_winding(&MeshData::generate(
+            "terrain",
+            &Shape::Heightfield { size: 10.0, resolution: 16, depth: 2.0, flat_radius: 0.3, roughness: 0.1 },
+        ));
+    }
+}

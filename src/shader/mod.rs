@@ -1,0 +1,164 @@
+//! WGSL files: preprocessing, the framework prelude, naga parsing and validation with the
+//! shader's own locations, and reflection of bindings and entry points.
+
+mod preprocess;
+mod reflect;
+
+pub use preprocess::{preprocess, PreprocessError};
+pub use reflect::{BindingKind, EntryPoint, Member, SampleKind, ShaderBinding};
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use crate::diag::{Code, Diagnostic, Diagnostics, Location, Source};
+
+/// The WGSL the framework appends to every shader: `TgFrame`, `TgObject`, `TgLight` and helpers.
+pub const PRELUDE: &str = include_str!("prelude.wgsl");
+
+/// The name a shader tests with `#ifdef` to use hardware clip distances.
+pub const CLIP_DISTANCES: &str = "CLIP_DISTANCES";
+
+/// A loaded, validated shader.
+#[derive(Clone, Debug)]
+pub struct ShaderInfo {
+    /// The file's text, as written.
+    pub source: Source,
+    /// Bindings by (group, binding).
+    pub bindings: BTreeMap<(u32, u32), ShaderBinding>,
+    /// Its entry points.
+    pub entry_points: Vec<EntryPoint>,
+}
+
+impl ShaderInfo {
+    /// Reads, preprocesses, parses and validates a WGSL file, both with and without
+    /// `CLIP_DISTANCES` defined, so that either variant is known to compile.
+    pub fn load(path: &Path) -> Result<ShaderInfo, Diagnostics> {
+        let text = match std::fs::read(path) {
+            Ok(bytes) => match String::from_utf8(bytes) {
+                Ok(t) => t,
+                Err(_) => {
+                    return Err(Diagnostics(vec![Diagnostic::file(
+                        Code::BadFile,
+                        path,
+                        "the shader is not UTF-8 text; expected WGSL",
+                    )]))
+                }
+            },
+            Err(e) => {
+                return Err(Diagnostics(vec![Diagnostic::file(
+                    Code::MissingFile,
+                    path,
+                    format!("cannot read shader `{}`: {e}", path.display()),
+                )]))
+            }
+        };
+        let source = Source::new(path, text);
+        let plain = compile(&source, &[])?;
+        let uses_clip = source.text.contains(CLIP_DISTANCES);
+        if uses_clip {
+            compile(&source, &[CLIP_DISTANCES])?;
+        }
+        let (bindings, entry_points) = reflect::reflect(&plain);
+        Ok(ShaderInfo { source, bindings, entry_points })
+    }
+
+    /// The full WGSL handed to the device: preprocessed for `defines`, with the prelude.
+    pub fn gpu_source(&self, defines: &[&str]) -> String {
+        let body = preprocess(&self.source.text, defines).unwrap_or_default();
+        format!("{body}\n{PRELUDE}")
+    }
+
+    /// The location of a byte offset in the shader's own text.
+    pub fn locate(&self, offset: usize) -> Location {
+        let loc = self.source.locate(offset, 1);
+        let len = self.source.line(loc.line).map_or(1, |l| l.chars().count().saturating_sub(loc.col - 1));
+        Location { len: len.max(1), ..loc }
+    }
+}
+
+/// Preprocesses, parses and validates one variant.
+fn compile(source: &Source, defines: &[&str]) -> Result<naga::Module, Diagnostics> {
+    let body = preprocess(&source.text, defines).map_err(|e| {
+        let loc = Location { line: e.line, col: 1, len: source.line(e.line).map_or(1, str::len) };
+        Diagnostics(vec![Diagnostic::at(Code::WgslParse, source, loc, e.message)])
+    })?;
+    let full = format!("{body}\n{PRELUDE}");
+    let variant = if defines.is_empty() { String::new() } else { format!(" (in the variant with {} defined)", defines.join(", ")) };
+    let module = naga::front::wgsl::parse_str(&full).map_err(|e| {
+        let loc = e.location(&full);
+        Diagnostics(vec![naga_diagnostic(
+            Code::WgslParse,
+            source,
+            &body,
+            loc,
+            format!("{}{variant}", e.message()),
+            e.labels().filter_map(|(_, l)| (!l.is_empty()).then(|| l.to_string())).collect(),
+        )])
+    })?;
+    let mut caps = naga::valid::Capabilities::default();
+    if defines.contains(&CLIP_DISTANCES) {
+        caps |= naga::valid::Capabilities::CLIP_DISTANCES;
+    }
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module).map_err(|e| {
+        let loc = e.location(&full);
+        let mut message = e.as_inner().to_string();
+        let mut cause = std::error::Error::source(e.as_inner());
+        while let Some(c) = cause {
+            message.push_str(": ");
+            message.push_str(&c.to_string());
+            cause = c.source();
+        }
+        let labels = e.spans().filter_map(|(_, l)| (!l.is_empty()).then(|| l.clone())).collect();
+        Diagnostics(vec![naga_diagnostic(
+            Code::WgslValidation,
+            source,
+            &body,
+            loc,
+            format!("{message}{variant}"),
+            labels,
+        )])
+    })?;
+    Ok(module)
+}
+
+/// Turns a naga location in the full text into one in the user's file.
+fn naga_diagnostic(
+    code: Code,
+    source: &Source,
+    body: &str,
+    loc: Option<naga::SourceLocation>,
+    message: String,
+    labels: Vec<String>,
+) -> Diagnostic {
+    let body_lines = body.split('\n').count();
+    let mut d = match loc {
+        Some(l) if (l.line_number as usize) <= body_lines => {
+            let line = l.line_number as usize;
+            let text = body.split('\n').nth(line - 1).unwrap_or("");
+            let byte_col = (l.line_position as usize).saturating_sub(1).min(text.len());
+            let col = text.get(..byte_col).map_or(byte_col, |s| s.chars().count()) + 1;
+            let len = text.get(byte_col..byte_col + l.length as usize).map_or(1, |s| s.chars().count());
+            Diagnostic::at(code, source, Location { line, col, len: len.max(1) }, message)
+        }
+        Some(_) => Diagnostic::file(code, &source.path, message)
+            .with_note("the error is in the tidegraph prelude appended to this shader: a name of yours may clash with `TgFrame`, `TgObject`, `TgLight` or a `tg_` function"),
+        None => Diagnostic::file(code, &source.path, message),
+    };
+    if let Some(first) = labels.into_iter().find(|l| !l.starts_with("naga::")) {
+        d.help = Some(first);
+    }
+    d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prelude_validates_alone() {
+        let module = naga::front::wgsl::parse_str(PRELUDE).expect("prelude parses");
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), Default::default())
+            .validate(&module)
+            .expect("prelude validates");
+    }
+}

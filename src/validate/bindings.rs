@@ -1,0 +1,372 @@
+//! The graph against its WGSL, both ways: every binding the graph provides must be declared by
+//! the shader with the same kind, and every binding the shader declares must be provided.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::PathBuf;
+
+use naga::ScalarKind;
+
+use crate::desc::{Dispatch, GraphDesc, Input, MaterialBinding, ParamValue, PassDesc, PipelineDesc, Uniform};
+use crate::diag::{Code, Diagnostic, Diagnostics};
+use crate::load::Parsed;
+use crate::names::did_you_mean;
+use crate::shader::{BindingKind, Member, SampleKind, ShaderInfo};
+
+use super::Graph;
+
+/// What the graph puts at one binding.
+#[derive(Clone, Debug)]
+enum Provided {
+    Frame,
+    Object,
+    Texture(usize),
+    Storage(usize),
+    Sampler(usize),
+    Params,
+    MaterialTexture(String),
+    MaterialSampler(usize),
+}
+
+pub(super) fn check(
+    parsed: &Parsed<GraphDesc>,
+    graph: &Graph,
+    shaders: &BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>>,
+    diags: &mut Diagnostics,
+) {
+    let g = &parsed.value;
+    let shader_of = |pi: usize| shaders.get(&graph.shader_paths[pi]).and_then(|r| r.as_ref().ok());
+    for (pi, p) in g.pipelines.iter().enumerate() {
+        let Some(shader) = shader_of(pi) else { continue };
+        let entries: Vec<(&str, naga::ShaderStage, String)> = match p {
+            PipelineDesc::Render(r) => {
+                let mut v = vec![(r.vertex.as_str(), naga::ShaderStage::Vertex, format!("pipelines[{pi}].vertex"))];
+                if let Some(f) = &r.fragment {
+                    v.push((f.as_str(), naga::ShaderStage::Fragment, format!("pipelines[{pi}].fragment")));
+                }
+                v
+            }
+            PipelineDesc::Compute(c) => vec![(c.entry.as_str(), naga::ShaderStage::Compute, format!("pipelines[{pi}].entry"))],
+        };
+        for (name, stage, at) in entries {
+            if !shader.entry_points.iter().any(|e| e.name == name && e.stage == stage) {
+                let same_stage = shader.entry_points.iter().filter(|e| e.stage == stage).map(|e| e.name.as_str());
+                let d = parsed.error(
+                    Code::MissingEntryPoint,
+                    &at,
+                    format!("`{}` has no {stage:?} entry point `{name}`", graph.shader_paths[pi].display()),
+                );
+                diags.push(match did_you_mean(name, same_stage) {
+                    Some(best) => d.with_help(format!("did you mean `{best}`?")),
+                    None => d,
+                });
+            }
+        }
+    }
+
+    for (i, pass) in g.passes.iter().enumerate() {
+        let Some(&pi) = graph.pipelines.get(pass.pipeline()) else { continue };
+        let Some(shader) = shader_of(pi) else { continue };
+        let pipeline = &g.pipelines[pi];
+        let mut provided: Vec<((u32, u32), Provided, String)> = Vec::new();
+        for (j, u) in pipeline.uniforms().iter().enumerate() {
+            let at = format!("pipelines[{pi}].uniforms[{j}]");
+            match (u, pass) {
+                (Uniform::Frame, _) => provided.push(((0, 0), Provided::Frame, at)),
+                (Uniform::Object, PassDesc::Render(_)) => provided.push(((1, 0), Provided::Object, at)),
+                (Uniform::Object, PassDesc::Compute(_)) => {
+                    diags.push(parsed.error(Code::WrongUse, &at, "compute pipelines draw no objects; `Object` uniforms are for render pipelines"));
+                }
+            }
+        }
+        if let PipelineDesc::Render(r) = pipeline {
+            for (j, m) in r.material.iter().enumerate() {
+                let at = format!("pipelines[{pi}].material[{j}]");
+                match m {
+                    MaterialBinding::Texture { binding, slot, .. } => {
+                        provided.push(((1, *binding), Provided::MaterialTexture(slot.clone()), at))
+                    }
+                    MaterialBinding::Sampler { binding, sampler } => {
+                        if let Some(&s) = graph.samplers.get(sampler) {
+                            provided.push(((1, *binding), Provided::MaterialSampler(s), at));
+                        }
+                    }
+                }
+            }
+        }
+        let mut has_params = false;
+        for (j, input) in pass.inputs().iter().enumerate() {
+            let at = format!("passes[{i}].inputs[{j}]");
+            let what = match input {
+                Input::Texture { texture, .. } => graph.textures.get(texture).map(|&t| Provided::Texture(t)),
+                Input::Storage { texture, .. } => graph.textures.get(texture).map(|&t| Provided::Storage(t)),
+                Input::Sampler { sampler, .. } => graph.samplers.get(sampler).map(|&s| Provided::Sampler(s)),
+                Input::Params { .. } => {
+                    has_params = true;
+                    Some(Provided::Params)
+                }
+            };
+            if let Some(what) = what {
+                provided.push(((0, input.binding()), what, at));
+            }
+        }
+        if !has_params && !pass.params().is_empty() {
+            diags.push(parsed.error(
+                Code::WrongUse,
+                &format!("passes[{i}].params"),
+                format!("pass `{}` has params but binds no `Params(binding: N)` block for them", pass.name()),
+            ));
+        }
+
+        let mut seen: HashMap<(u32, u32), String> = HashMap::new();
+        for (slot, what, at) in &provided {
+            if let Some(first) = seen.insert(*slot, at.clone()) {
+                diags.push(
+                    parsed
+                        .error(Code::DuplicateName, at, format!("group {} binding {} is bound twice in pass `{}`", slot.0, slot.1, pass.name()))
+                        .with_note(format!("it is also bound by {first}")),
+                );
+                continue;
+            }
+            let Some(decl) = shader.bindings.get(slot) else {
+                let declared: Vec<String> = shader
+                    .bindings
+                    .iter()
+                    .filter(|((gr, _), _)| *gr == slot.0)
+                    .map(|((_, b), d)| format!("{b} (`{}`)", d.name))
+                    .collect();
+                let d = parsed.error(
+                    Code::BindingNotInShader,
+                    at,
+                    format!(
+                        "pass `{}` binds {} at group {} binding {}, but `{}` declares nothing there",
+                        pass.name(),
+                        describe(what, g),
+                        slot.0,
+                        slot.1,
+                        shader.source.path.display()
+                    ),
+                );
+                diags.push(if declared.is_empty() {
+                    d.with_note(format!("the shader declares no bindings in group {}", slot.0))
+                } else {
+                    d.with_note(format!("group {} of the shader declares bindings {}", slot.0, declared.join(", ")))
+                });
+                continue;
+            };
+            if let Some(problem) = kind_problem(what, &decl.kind, g) {
+                diags.push(
+                    parsed
+                        .error(
+                            Code::BindingKindMismatch,
+                            at,
+                            format!(
+                                "pass `{}` binds {} at group {} binding {}, but `{}` declares `{}` there as {}",
+                                pass.name(),
+                                describe(what, g),
+                                slot.0,
+                                slot.1,
+                                shader.source.path.display(),
+                                decl.name,
+                                decl.kind.describe()
+                            ),
+                        )
+                        .with_help(problem),
+                );
+            }
+            if let (Provided::Params, BindingKind::Uniform { members, type_name, .. }) = (what, &decl.kind) {
+                check_params(parsed, i, pass, members, type_name.as_deref().unwrap_or("?"), diags);
+            }
+        }
+        for (slot, decl) in &shader.bindings {
+            if !seen.contains_key(slot) {
+                let hint = match slot {
+                    (0, 0) => "add `Frame` to the pipeline's `uniforms`".to_string(),
+                    (1, 0) => "add `Object` to the pipeline's `uniforms`".to_string(),
+                    (1, b) => format!("add a `Texture(binding: {b}, slot: ...)` or `Sampler(binding: {b}, sampler: ...)` to the pipeline's `material`"),
+                    (0, b) => format!("add an input with `binding: {b}` to the pass"),
+                    (g, _) => format!("tidegraph binds groups 0 (pass) and 1 (object) only, not group {g}"),
+                };
+                diags.push(
+                    Diagnostic::at(
+                        Code::BindingNotProvided,
+                        &shader.source,
+                        shader.locate(decl.offset),
+                        format!(
+                            "`{}` (group {}, binding {}) is declared here as {}, but pass `{}` in `{}` provides nothing there",
+                            decl.name,
+                            slot.0,
+                            slot.1,
+                            decl.kind.describe(),
+                            pass.name(),
+                            graph.path.display()
+                        ),
+                    )
+                    .with_note(hint),
+                );
+            }
+        }
+        if let (PassDesc::Compute(c), PipelineDesc::Compute(cp)) = (pass, pipeline) {
+            if let Dispatch::Cover { workgroup, .. } = &c.dispatch {
+                if let Some(e) = shader.entry_points.iter().find(|e| e.name == cp.entry) {
+                    if e.workgroup_size[0] != workgroup.0 || e.workgroup_size[1] != workgroup.1 {
+                        diags.push(parsed.error(
+                            Code::BadValue,
+                            &format!("passes[{i}].dispatch.workgroup"),
+                            format!(
+                                "the dispatch assumes workgroups of {}x{}, but `{}` declares @workgroup_size({}, {}, {})",
+                                workgroup.0, workgroup.1, cp.entry, e.workgroup_size[0], e.workgroup_size[1], e.workgroup_size[2]
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn describe(what: &Provided, g: &GraphDesc) -> String {
+    match what {
+        Provided::Frame => "the frame uniforms (TgFrame)".into(),
+        Provided::Object => "the object uniforms (TgObject)".into(),
+        Provided::Texture(t) => format!("texture `{}` ({:?})", g.textures[*t].name, g.textures[*t].format),
+        Provided::Storage(t) => format!("storage texture `{}` ({:?})", g.textures[*t].name, g.textures[*t].format),
+        Provided::Sampler(s) | Provided::MaterialSampler(s) => format!("sampler `{}`", g.samplers[*s].name),
+        Provided::Params => "its parameter block".into(),
+        Provided::MaterialTexture(slot) => format!("the material's `{slot}` texture"),
+    }
+}
+
+/// Why a provided resource does not fit the declaration, if it does not.
+fn kind_problem(what: &Provided, kind: &BindingKind, g: &GraphDesc) -> Option<String> {
+    use BindingKind as K;
+    match (what, kind) {
+        (Provided::Frame, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgFrame") => None,
+        (Provided::Frame, _) => Some("declare it `var<uniform> frame: TgFrame`".into()),
+        (Provided::Object, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgObject") => None,
+        (Provided::Object, _) => Some("declare it `var<uniform> object: TgObject`".into()),
+        (Provided::Texture(t), K::Texture { sample, multisampled, dim, arrayed }) => {
+            let tex = &g.textures[*t];
+            let want = if tex.format.is_depth() { SampleKind::Depth } else { SampleKind::Float };
+            let ms = tex.samples > 1;
+            if *dim != naga::ImageDimension::D2 || *arrayed {
+                Some("tidegraph textures are 2D: declare a `texture_2d` or `texture_depth_2d`".into())
+            } else if *sample != want || *multisampled != ms {
+                let decl = match (want, ms) {
+                    (SampleKind::Depth, false) => "texture_depth_2d",
+                    (SampleKind::Depth, true) => "texture_depth_multisampled_2d",
+                    (_, false) => "texture_2d<f32>",
+                    (_, true) => "texture_multisampled_2d<f32>",
+                };
+                Some(format!("declare it `{decl}`"))
+            } else if !tex.format.is_filterable() && !tex.format.is_depth() {
+                Some(format!("{:?} cannot be filtered; sample a filterable format", tex.format))
+            } else {
+                None
+            }
+        }
+        (Provided::Texture(_), _) => Some("declare a texture there".into()),
+        (Provided::Storage(t), K::StorageTexture { format, .. }) => {
+            let tex = &g.textures[*t];
+            match tex.format.storage_format() {
+                Some(f) if f == *format => None,
+                Some(f) => Some(format!("declare it `texture_storage_2d<{}, write>`", storage_name(f))),
+                None => Some(format!("{:?} cannot be a storage texture", tex.format)),
+            }
+        }
+        (Provided::Storage(_), _) => Some("declare a `texture_storage_2d` there".into()),
+        (Provided::Sampler(s) | Provided::MaterialSampler(s), K::Sampler { comparison }) => {
+            let cmp = g.samplers[*s].compare.is_some();
+            if cmp == *comparison {
+                None
+            } else if cmp {
+                Some("the graph's sampler compares: declare it `sampler_comparison`".into())
+            } else {
+                Some("the graph's sampler does not compare: declare it `sampler`".into())
+            }
+        }
+        (Provided::Sampler(_) | Provided::MaterialSampler(_), _) => Some("declare a `sampler` there".into()),
+        (Provided::Params, K::Uniform { type_name, .. })
+            if !matches!(type_name.as_deref(), Some("TgFrame") | Some("TgObject")) =>
+        {
+            None
+        }
+        (Provided::Params, _) => Some("declare a `var<uniform>` of your own parameter struct".into()),
+        (Provided::MaterialTexture(_), K::Texture { sample: SampleKind::Float, multisampled: false, .. }) => None,
+        (Provided::MaterialTexture(_), _) => Some("declare it `texture_2d<f32>`".into()),
+    }
+}
+
+fn storage_name(f: naga::StorageFormat) -> &'static str {
+    match f {
+        naga::StorageFormat::Rgba8Unorm => "rgba8unorm",
+        naga::StorageFormat::Rgba16Float => "rgba16float",
+        naga::StorageFormat::R32Float => "r32float",
+        naga::StorageFormat::Rgba32Float => "rgba32float",
+        _ => "?",
+    }
+}
+
+fn check_params(
+    parsed: &Parsed<GraphDesc>,
+    i: usize,
+    pass: &PassDesc,
+    members: &[Member],
+    type_name: &str,
+    diags: &mut Diagnostics,
+) {
+    let params = pass.params();
+    for m in members {
+        let Some(value) = params.get(&m.name) else {
+            let d = parsed.error(
+                Code::ParamMismatch,
+                &format!("passes[{i}].params"),
+                format!("`{type_name}` has a member `{}` but pass `{}` gives it no value", m.name, pass.name()),
+            );
+            diags.push(match did_you_mean(&m.name, params.keys().map(String::as_str)) {
+                Some(best) => d.with_help(format!("did you mean to name `{best}` `{}`?", m.name)),
+                None => d,
+            });
+            continue;
+        };
+        let at = format!("passes[{i}].params.{}", m.name);
+        let problem = match (m.shape, value) {
+            (None, _) => Some("only scalars and vectors can be parameters".to_string()),
+            (Some((ScalarKind::Uint | ScalarKind::Sint, 1)), ParamValue::Bool(_)) => None,
+            (Some((ScalarKind::Float, 1)), ParamValue::Number(_)) => None,
+            (Some((ScalarKind::Uint, 1)), ParamValue::Number(n)) if n.fract() == 0.0 && *n >= 0.0 && *n <= u32::MAX as f64 => None,
+            (Some((ScalarKind::Sint, 1)), ParamValue::Number(n)) if n.fract() == 0.0 && n.abs() <= i32::MAX as f64 => None,
+            (Some((ScalarKind::Float, n)), ParamValue::Vector(v)) if v.len() == n as usize => None,
+            (Some((kind, n)), _) => Some(format!("the shader expects {}", shape_name(kind, n))),
+        };
+        if let Some(p) = problem {
+            diags.push(parsed.error(Code::ParamMismatch, &at, format!("parameter `{}` does not fit `{type_name}.{}`: {p}", m.name, m.name)));
+        }
+    }
+    for name in params.keys() {
+        if !members.iter().any(|m| &m.name == name) {
+            let d = parsed.error(
+                Code::ParamMismatch,
+                &format!("passes[{i}].params.{name}@"),
+                format!("parameter `{name}` is not a member of the shader's `{type_name}`"),
+            );
+            diags.push(match did_you_mean(name, members.iter().map(|m| m.name.as_str())) {
+                Some(best) => d.with_help(format!("did you mean `{best}`?")),
+                None => d,
+            });
+        }
+    }
+}
+
+fn shape_name(kind: ScalarKind, n: u8) -> String {
+    let s = match kind {
+        ScalarKind::Float => "f32",
+        ScalarKind::Uint => "u32",
+        ScalarKind::Sint => "i32",
+        _ => "a scalar",
+    };
+    if n == 1 {
+        format!("a {s} (a number{})", if kind == ScalarKind::Float { "" } else { " or true/false" })
+    } else {
+        format!("a vec{n}<{s}> (a tuple of {n} numbers)")
+    }
+}

@@ -1,0 +1,67 @@
+//! Every check of a graph against itself, its scene and its shaders. All errors are collected,
+//! each located in the file it concerns. Nothing here needs a GPU.
+
+mod bindings;
+mod names;
+mod passes;
+mod schedule;
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::PathBuf;
+
+use crate::desc::GraphDesc;
+use crate::diag::Diagnostics;
+use crate::load::Parsed;
+use crate::plan::{PassNode, Plan, TextureNode};
+use crate::scene::Scene;
+use crate::shader::ShaderInfo;
+
+/// A graph whose names all resolve: descriptions plus look-up tables and the scheduler's view.
+#[derive(Clone, Debug)]
+pub struct Graph {
+    /// The graph file.
+    pub path: PathBuf,
+    /// What the file says.
+    pub desc: GraphDesc,
+    /// Texture index by name.
+    pub textures: HashMap<String, usize>,
+    /// Sampler index by name.
+    pub samplers: HashMap<String, usize>,
+    /// Pipeline index by name.
+    pub pipelines: HashMap<String, usize>,
+    /// Pass index by name.
+    pub passes: HashMap<String, usize>,
+    /// Per pipeline: its shader file, resolved.
+    pub shader_paths: Vec<PathBuf>,
+    /// Per texture: its image file, resolved, for `Image` textures.
+    pub image_paths: Vec<Option<PathBuf>>,
+    /// The output texture.
+    pub output: usize,
+    /// Textures as the scheduler sees them.
+    pub texture_nodes: Vec<TextureNode>,
+    /// Passes as the scheduler sees them.
+    pub pass_nodes: Vec<PassNode>,
+}
+
+/// Runs every check. Returns the resolved graph and plan when there is no error; warnings
+/// come back either way.
+pub fn validate(
+    parsed: &Parsed<GraphDesc>,
+    scene: Option<&Scene>,
+    shaders: &BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>>,
+) -> (Option<(Graph, Plan)>, Diagnostics) {
+    let mut diags = Diagnostics::default();
+    let graph = names::resolve(parsed, &mut diags);
+    if let Some(scene) = scene {
+        names::check_scene_names(parsed, scene, &mut diags);
+    }
+    passes::check(parsed, &graph, &mut diags);
+    bindings::check(parsed, &graph, shaders, &mut diags);
+    if diags.has_errors() {
+        return (None, diags);
+    }
+    match schedule::plan(parsed, &graph, &mut diags) {
+        Some(plan) => (Some((graph, plan)), diags),
+        None => (None, diags),
+    }
+}

@@ -1,0 +1,200 @@
+//! Names: duplicates, references that resolve to nothing, and the scheduler's view of passes.
+
+use std::collections::HashMap;
+
+use crate::desc::{Draw, GraphDesc, Input, LoadColor, LoadDepth, PassDesc, PipelineDesc, TextureKind};
+use crate::diag::{Code, Diagnostics};
+use crate::load::{resolve as resolve_path, Parsed};
+use crate::names::did_you_mean;
+use crate::plan::{PassNode, Residency, TextureNode, WriteMode};
+use crate::scene::Scene;
+
+use super::Graph;
+
+/// Builds the look-up tables, reporting duplicates and unknown names.
+pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Graph {
+    let g = &parsed.value;
+    let textures = table(parsed, diags, "textures", g.textures.iter().map(|t| t.name.as_str()));
+    let samplers = table(parsed, diags, "samplers", g.samplers.iter().map(|t| t.name.as_str()));
+    let pipelines = table(parsed, diags, "pipelines", g.pipelines.iter().map(|t| t.name()));
+    let passes = table(parsed, diags, "passes", g.passes.iter().map(|t| t.name()));
+    for key in &parsed.spans.duplicate_keys {
+        diags.push(parsed.error(Code::DuplicateName, &format!("{key}@"), format!("`{}` is given twice", key.rsplit('.').next().unwrap_or(key))));
+    }
+
+    let lookup = |diags: &mut Diagnostics, map: &HashMap<String, usize>, what: &str, name: &str, at: String| {
+        let found = map.get(name).copied();
+        if found.is_none() {
+            let d = parsed.error(Code::UnknownName, &at, format!("unknown {what} `{name}`"));
+            let d = match did_you_mean(name, map.keys().map(String::as_str)) {
+                Some(best) => d.with_help(format!("did you mean `{best}`?")),
+                None if map.is_empty() => d.with_help(format!("the graph declares no {what}s")),
+                None => d,
+            };
+            diags.push(d);
+        }
+        found
+    };
+
+    let output = lookup(diags, &textures, "texture", &g.output, "output".into()).unwrap_or(0);
+    for (i, p) in g.pipelines.iter().enumerate() {
+        if let PipelineDesc::Render(r) = p {
+            for (j, m) in r.material.iter().enumerate() {
+                if let crate::desc::MaterialBinding::Sampler { sampler, .. } = m {
+                    lookup(diags, &samplers, "sampler", sampler, format!("pipelines[{i}].material[{j}].sampler"));
+                }
+            }
+        }
+    }
+
+    let mut pass_nodes = Vec::with_capacity(g.passes.len());
+    for (i, pass) in g.passes.iter().enumerate() {
+        let at = |f: &str| format!("passes[{i}].{f}");
+        let mut node = PassNode { name: pass.name().to_owned(), ..Default::default() };
+        lookup(diags, &pipelines, "pipeline", pass.pipeline(), at("pipeline"));
+        for (j, a) in pass.after().iter().enumerate() {
+            if let Some(p) = lookup(diags, &passes, "pass", a, format!("passes[{i}].after[{j}]")) {
+                node.after.push(p);
+            }
+        }
+        for (j, input) in pass.inputs().iter().enumerate() {
+            let at = format!("passes[{i}].inputs[{j}]");
+            match input {
+                Input::Texture { texture, .. } => {
+                    if let Some(t) = lookup(diags, &textures, "texture", texture, format!("{at}.texture")) {
+                        node.reads.push(t);
+                    }
+                }
+                Input::Storage { texture, .. } => {
+                    if let Some(t) = lookup(diags, &textures, "texture", texture, format!("{at}.texture")) {
+                        node.writes.push((t, WriteMode::Clear));
+                    }
+                }
+                Input::Sampler { sampler, .. } => {
+                    lookup(diags, &samplers, "sampler", sampler, format!("{at}.sampler"));
+                }
+                Input::Params { .. } => {}
+            }
+        }
+        match pass {
+            PassDesc::Render(r) => {
+                for (j, c) in r.color.iter().enumerate() {
+                    let mode = if c.load == LoadColor::Load { WriteMode::Load } else { WriteMode::Clear };
+                    if let Some(t) = lookup(diags, &textures, "texture", &c.texture, format!("passes[{i}].color[{j}].texture")) {
+                        node.writes.push((t, mode));
+                    }
+                    if let Some(res) = &c.resolve {
+                        if let Some(t) = lookup(diags, &textures, "texture", res, format!("passes[{i}].color[{j}].resolve")) {
+                            node.writes.push((t, WriteMode::Clear));
+                        }
+                    }
+                }
+                if let Some(d) = &r.depth {
+                    let mode = if d.load == LoadDepth::Load { WriteMode::Load } else { WriteMode::Clear };
+                    if let Some(t) = lookup(diags, &textures, "texture", &d.texture, at("depth.texture")) {
+                        node.writes.push((t, mode));
+                    }
+                }
+            }
+            PassDesc::Compute(c) => {
+                if let crate::desc::Dispatch::Cover { texture, .. } = &c.dispatch {
+                    lookup(diags, &textures, "texture", texture, at("dispatch.texture"));
+                }
+            }
+        }
+        pass_nodes.push(node);
+    }
+
+    let texture_nodes = g
+        .textures
+        .iter()
+        .map(|t| TextureNode {
+            name: t.name.clone(),
+            residency: match t.kind {
+                TextureKind::Transient => Residency::Transient,
+                TextureKind::Persistent => Residency::Persistent,
+                TextureKind::Image(_) => Residency::Image,
+            },
+        })
+        .collect();
+    let path = &parsed.source.path;
+    Graph {
+        path: path.clone(),
+        desc: g.clone(),
+        shader_paths: g.pipelines.iter().map(|p| resolve_path(path, p.shader())).collect(),
+        image_paths: g
+            .textures
+            .iter()
+            .map(|t| match &t.kind {
+                TextureKind::Image(file) => Some(resolve_path(path, file)),
+                _ => None,
+            })
+            .collect(),
+        textures,
+        samplers,
+        pipelines,
+        passes,
+        output,
+        texture_nodes,
+        pass_nodes,
+    }
+}
+
+/// Cameras and planes that passes name must exist in the scene.
+pub(super) fn check_scene_names(parsed: &Parsed<GraphDesc>, scene: &Scene, diags: &mut Diagnostics) {
+    let cameras: Vec<&str> = scene.cameras.iter().map(|c| c.name.as_str()).collect();
+    let planes: Vec<&str> = scene.planes.keys().map(String::as_str).collect();
+    let check = |diags: &mut Diagnostics, what: &str, list: &[&str], name: &str, at: String| {
+        if !list.contains(&name) {
+            let d = parsed.error(
+                Code::UnknownName,
+                &at,
+                format!("unknown {what} `{name}` (the scene `{}` has no such {what})", scene.path.display()),
+            );
+            diags.push(match did_you_mean(name, list.iter().copied()) {
+                Some(best) => d.with_help(format!("did you mean `{best}`?")),
+                None => d,
+            });
+        }
+    };
+    for (i, pass) in parsed.value.passes.iter().enumerate() {
+        if let Some(c) = pass.camera() {
+            check(diags, "camera", &cameras, c, format!("passes[{i}].camera"));
+        }
+        let PassDesc::Render(r) = pass else { continue };
+        for (field, plane) in [("mirror_world", &r.mirror_world), ("mirror_camera", &r.mirror_camera), ("mirror_lights", &r.mirror_lights)] {
+            if let Some(p) = plane {
+                check(diags, "plane", &planes, p, format!("passes[{i}].{field}"));
+            }
+        }
+        if let Some(clip) = &r.clip {
+            check(diags, "plane", &planes, &clip.plane, format!("passes[{i}].clip.plane"));
+        }
+        if let Draw::Objects(sel) = &r.draw {
+            if let Some(side) = &sel.touches {
+                check(diags, "plane", &planes, side.plane(), format!("passes[{i}].draw.touches"));
+            }
+        }
+    }
+}
+
+/// Name to index, reporting duplicates at the later one.
+fn table<'a>(
+    parsed: &Parsed<GraphDesc>,
+    diags: &mut Diagnostics,
+    list: &str,
+    names: impl Iterator<Item = &'a str>,
+) -> HashMap<String, usize> {
+    let mut map = HashMap::new();
+    for (i, name) in names.enumerate() {
+        if let Some(first) = map.insert(name.to_owned(), i) {
+            diags.push(
+                parsed
+                    .error(Code::DuplicateName, &format!("{list}[{i}].name"), format!("`{name}` is defined twice in `{list}`"))
+                    .with_note(format!("the first definition is {list}[{first}]")),
+            );
+            map.insert(name.to_owned(), first);
+        }
+    }
+    map
+}

@@ -1,0 +1,103 @@
+//! Scheduling errors, located: each points at the pass or attachment concerned.
+
+use crate::desc::{GraphDesc, Input, PassDesc};
+use crate::diag::{Code, Diagnostics};
+use crate::load::Parsed;
+use crate::plan::{schedule, Plan, PlanError};
+
+use super::Graph;
+
+pub(super) fn plan(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagnostics) -> Option<Plan> {
+    let g = &parsed.value;
+    let pname = |p: usize| g.passes[p].name();
+    let tname = |t: usize| g.textures[t].name.as_str();
+    match schedule(&graph.texture_nodes, &graph.pass_nodes, graph.output) {
+        Ok(plan) => {
+            // A depth buffer that only serves its own pass's depth test is not worth a warning.
+            for &t in plan.unread.iter().filter(|&&t| !g.textures[t].format.is_depth()) {
+                diags.push(parsed.error(
+                    Code::UnreadTexture,
+                    &format!("textures[{t}].name"),
+                    format!("texture `{}` is written but never read", tname(t)),
+                ));
+            }
+            Some(plan)
+        }
+        Err(errors) => {
+            for e in errors {
+                diags.push(match e {
+                    PlanError::Cycle(path) => {
+                        let names: Vec<&str> = path.iter().map(|&p| pname(p)).collect();
+                        parsed
+                            .error(Code::Cycle, &format!("passes[{}].name", path[0]), format!("the passes depend on each other in a cycle: {}", names.join(" -> ")))
+                            .with_note("a pass runs after every pass that writes what it reads; break the cycle by reading another texture")
+                    }
+                    PlanError::ReadBeforeWrite { texture, pass } => parsed.error(
+                        Code::ReadBeforeWrite,
+                        &use_path(g, pass, texture),
+                        format!("pass `{}` reads texture `{}`, but no pass writes it", pname(pass), tname(texture)),
+                    ),
+                    PlanError::LoadWithoutClear { texture, pass } => parsed
+                        .error(
+                            Code::ReadBeforeWrite,
+                            &use_path(g, pass, texture),
+                            format!("pass `{}` loads transient texture `{}`, but no pass clears it first", pname(pass), tname(texture)),
+                        )
+                        .with_help("clear it here, or make it `Persistent` to keep last frame's contents"),
+                    PlanError::TwoClears { texture, passes: (a, b) } => parsed
+                        .error(
+                            Code::AmbiguousWriteOrder,
+                            &use_path(g, b, texture),
+                            format!("passes `{}` and `{}` both clear texture `{}`; which one comes first is ambiguous", pname(a), pname(b), tname(texture)),
+                        )
+                        .with_help("one pass clears a texture; later passes `Load` it"),
+                    PlanError::AmbiguousLoads { texture, passes: (a, b) } => parsed
+                        .error(
+                            Code::AmbiguousWriteOrder,
+                            &use_path(g, b, texture),
+                            format!("passes `{}` and `{}` both load texture `{}` and nothing orders them", pname(a), pname(b), tname(texture)),
+                        )
+                        .with_help(format!("add `after: [\"{}\"]` to pass `{}`", pname(a), pname(b))),
+                    PlanError::WritesImage { texture, pass } => parsed.error(
+                        Code::WrongUse,
+                        &use_path(g, pass, texture),
+                        format!("pass `{}` writes `{}`, an image loaded from a file; images are read-only", pname(pass), tname(texture)),
+                    ),
+                    PlanError::ReadsOwnWrite { texture, pass } => parsed.error(
+                        Code::WrongUse,
+                        &use_path(g, pass, texture),
+                        format!("pass `{}` both reads and writes texture `{}`", pname(pass), tname(texture)),
+                    ),
+                    PlanError::OutputNotWritten => parsed.error(
+                        Code::OutputNotWritten,
+                        "output",
+                        format!("no pass writes the output texture `{}`", tname(graph.output)),
+                    ),
+                });
+            }
+            None
+        }
+    }
+}
+
+/// The path of the place where a pass uses a texture.
+fn use_path(g: &GraphDesc, pass: usize, texture: usize) -> String {
+    let name = &g.textures[texture].name;
+    let p = &g.passes[pass];
+    if let PassDesc::Render(r) = p {
+        if let Some(j) = r.color.iter().position(|c| &c.texture == name || c.resolve.as_ref() == Some(name)) {
+            return format!("passes[{pass}].color[{j}].texture");
+        }
+        if r.depth.as_ref().is_some_and(|d| &d.texture == name) {
+            return format!("passes[{pass}].depth.texture");
+        }
+    }
+    let found = p.inputs().iter().position(|i| match i {
+        Input::Texture { texture, .. } | Input::Storage { texture, .. } => texture == name,
+        _ => false,
+    });
+    match found {
+        Some(j) => format!("passes[{pass}].inputs[{j}].texture"),
+        None => format!("passes[{pass}].name"),
+    }
+}
