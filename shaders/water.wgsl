@@ -35,6 +35,10 @@ struct WaterParams {
     depth_check: u32,
     // How strongly the normal map bends the normal for lighting and Fresnel.
     normal_strength: f32,
+    // Deep water fades the refraction toward `deep_color`, by 63% every `clarity` units of
+    // depth below the surface; a clarity of 0 turns it off.
+    deep_color: vec3f,
+    clarity: f32,
 }
 
 struct VsIn {
@@ -87,6 +91,10 @@ fn fs_main(in: VsOut) -> @location(0) vec4f {
     let reflection = textureSample(reflection_tex, screen_sampler, distorted).rgb;
     var refraction = select(refraction_distorted, refraction_plain, all(refraction_uv == screen) && params.depth_check != 0u);
     refraction += params.tint;
+    if params.clarity > 0.0 {
+        let below = max(tg_linear_depth(frame, scene_depth(refraction_uv)) - surface, 0.0);
+        refraction = mix(refraction, params.deep_color, 1.0 - exp(-below / params.clarity));
+    }
 
     let n = normalize(vec3f(n_map.x * params.normal_strength, 1.0, n_map.y * params.normal_strength));
     let v = normalize(frame.camera_pos.xyz - in.world);

@@ -104,7 +104,7 @@ pub fn compile(graph_path: &Path, scene: Option<&Path>) -> Result<Compiled, Diag
 /// warnings. Use it in your own tests:
 ///
 /// ```no_run
-/// let warnings = tidegraph::check("graphs/water.ron").unwrap_or_else(|e| panic!("{e}"));
+/// let warnings = tidegraph::check("graphs/mirror_floor.ron").unwrap_or_else(|e| panic!("{e}"));
 /// assert!(warnings.is_empty(), "{warnings}");
 /// ```
 pub fn check(path: impl AsRef<Path>) -> Result<Diagnostics, Diagnostics> {

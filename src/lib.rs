@@ -16,7 +16,7 @@
 //! [`compile`] runs steps 1 to 4; [`check`] is the one call for your own tests:
 //!
 //! ```no_run
-//! tidegraph::check("graphs/water.ron").unwrap_or_else(|errors| panic!("{errors}"));
+//! tidegraph::check("graphs/mirror_floor.ron").unwrap_or_else(|errors| panic!("{errors}"));
 //! ```
 #![warn(missing_docs)]
 

@@ -23,10 +23,23 @@ impl GpuContext {
     /// `WGPU_POWER_PREF` choose another), with the optional features tidegraph uses when the
     /// adapter has them: clip distances and timestamp queries.
     pub fn headless() -> Result<GpuContext, GpuError> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
-        let adapter = pollster::block_on(wgpu::util::initialize_adapter_from_env_or_default(&instance, None))
-            .map_err(|e| GpuError::NoAdapter(e.to_string()))?;
-        Self::from_adapter(adapter)
+        // Vulkan, Metal or DX12 first; GL (Mesa's llvmpipe where nothing else is installed)
+        // only when none of them has an adapter. WGPU_BACKEND overrides both.
+        let chosen = wgpu::Backends::from_env();
+        let mut last = String::from("no backend tried");
+        for backends in [chosen.unwrap_or(wgpu::Backends::PRIMARY), wgpu::Backends::GL] {
+            let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+            desc.backends = backends;
+            let instance = wgpu::Instance::new(desc);
+            match pollster::block_on(wgpu::util::initialize_adapter_from_env_or_default(&instance, None)) {
+                Ok(adapter) => return Self::from_adapter(adapter),
+                Err(e) => last = e.to_string(),
+            }
+            if chosen.is_some() {
+                break;
+            }
+        }
+        Err(GpuError::NoAdapter(last))
     }
 
     /// Opens a device on a given adapter.

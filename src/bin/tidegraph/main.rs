@@ -2,6 +2,7 @@
 
 mod dot;
 mod plan;
+mod project;
 mod render;
 mod validate;
 
@@ -16,9 +17,6 @@ pub const EXIT_INVALID: u8 = 1;
 pub const EXIT_USAGE: u8 = 2;
 /// Exit status for GPU failures (no adapter, device errors).
 pub const EXIT_GPU: u8 = 3;
-
-/// The graph rendered when none is named.
-pub const DEFAULT_GRAPH: &str = "graphs/water.ron";
 
 #[derive(Parser)]
 #[command(name = "tidegraph", version, about = "A data-driven render graph on wgpu")]

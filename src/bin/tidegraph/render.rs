@@ -9,9 +9,9 @@ use crate::{EXIT_GPU, EXIT_USAGE};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The graph file.
-    #[arg(long, default_value = crate::DEFAULT_GRAPH)]
-    graph: PathBuf,
+    /// The graph file (default: the one `tidegraph.ron` names).
+    #[arg(long)]
+    graph: Option<PathBuf>,
     /// The scene file (default: the one the graph names).
     #[arg(long)]
     scene: Option<PathBuf>,
@@ -30,7 +30,14 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> u8 {
-    let compiled = match crate::compile_or_report(&args.graph, args.scene.as_deref()) {
+    let graph = match crate::project::graph_or_default(args.graph) {
+        Ok(g) => g,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return EXIT_USAGE;
+        }
+    };
+    let compiled = match crate::compile_or_report(&graph, args.scene.as_deref()) {
         Ok(c) => c,
         Err(code) => return code,
     };

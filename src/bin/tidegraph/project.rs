@@ -1,0 +1,27 @@
+//! `tidegraph.ron`, the project file in the current directory: what `render` draws by default.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+/// The project file's name.
+pub const PROJECT_FILE: &str = "tidegraph.ron";
+
+#[derive(Deserialize)]
+#[serde(rename = "Project", deny_unknown_fields)]
+struct Project {
+    default_graph: String,
+}
+
+/// The graph to use: the one given, else the project's default. `Err` holds the message.
+pub fn graph_or_default(given: Option<PathBuf>) -> Result<PathBuf, String> {
+    if let Some(g) = given {
+        return Ok(g);
+    }
+    let path = Path::new(PROJECT_FILE);
+    if !path.is_file() {
+        return Err(format!("no --graph given, and no {PROJECT_FILE} in the current directory names a default graph"));
+    }
+    let parsed = tidegraph::load::parse_file::<Project>(path, "Project").map_err(|d| d.to_string())?;
+    Ok(tidegraph::load::resolve(path, &parsed.value.default_graph))
+}
