@@ -3,11 +3,17 @@
 use std::path::{Path, PathBuf};
 
 use crate::compile::Compiled;
-use crate::gpu::{read_texture, Frame, GpuContext, GpuError, Image, Renderer};
+use crate::gpu::{read_texture, Frame, GpuContext, GpuError, Image, RenderOptions, Renderer};
 
 /// Realizes `compiled` at `size`, renders one frame and reads the output back.
-pub fn render_image(ctx: &GpuContext, compiled: Compiled, size: (u32, u32), frame: &Frame) -> Result<(Renderer, Image), GpuError> {
-    let mut renderer = Renderer::new(&ctx.device, &ctx.queue, compiled, size)?;
+pub fn render_image(
+    ctx: &GpuContext,
+    compiled: Compiled,
+    size: (u32, u32),
+    frame: &Frame,
+    options: RenderOptions,
+) -> Result<(Renderer, Image), GpuError> {
+    let mut renderer = Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options)?;
     let image = render_frame(ctx, &mut renderer, frame)?;
     Ok((renderer, image))
 }

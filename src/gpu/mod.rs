@@ -16,5 +16,5 @@ pub use context::GpuContext;
 pub use error::GpuError;
 pub use frame::Frame;
 pub use readback::{read_texture, Image};
-pub use renderer::{Renderer, NO_CLIP_DISTANCES_ENV};
+pub use renderer::{RenderOptions, Renderer};
 pub use resources::{texture_bytes, texture_size};

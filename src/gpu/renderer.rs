@@ -13,8 +13,19 @@ use crate::desc::{Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, 
 use crate::shader::{BindingKind, CLIP_DISTANCES};
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
-/// Set to force the discard fallback even where the adapter has hardware clip distances.
-pub const NO_CLIP_DISTANCES_ENV: &str = "TIDEGRAPH_NO_CLIP_DISTANCES";
+/// Choices made when realizing a graph.
+#[derive(Clone, Copy, Debug)]
+pub struct RenderOptions {
+    /// Use hardware clip distances where the device has them; `false` forces the shaders'
+    /// discard fallback (for comparing the two).
+    pub hardware_clip_distances: bool,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions { hardware_clip_distances: true }
+    }
+}
 
 /// A graph realized on a device.
 pub struct Renderer {
@@ -64,10 +75,20 @@ struct DrawItem {
 impl Renderer {
     /// Realizes a compiled graph at an output size. wgpu errors are caught and returned.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, compiled: Compiled, size: (u32, u32)) -> Result<Renderer, GpuError> {
+        Self::with_options(device, queue, compiled, size, RenderOptions::default())
+    }
+
+    /// [`Renderer::new`] with options.
+    pub fn with_options(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        compiled: Compiled,
+        size: (u32, u32),
+        options: RenderOptions,
+    ) -> Result<Renderer, GpuError> {
         check_size(device, size)?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let clip_distances =
-            device.features().contains(wgpu::Features::CLIP_DISTANCES) && std::env::var_os(NO_CLIP_DISTANCES_ENV).is_none();
+        let clip_distances = device.features().contains(wgpu::Features::CLIP_DISTANCES) && options.hardware_clip_distances;
         let result = Self::build(device, queue, compiled, size, clip_distances);
         let error = pollster::block_on(scope.pop());
         match (result, error) {

@@ -82,7 +82,14 @@ fn ron_diagnostic(source: &Source, err: &ron::error::SpannedError, what: &str) -
     let start = err.span.start;
     let end = err.span.end;
     let len = if end.line == start.line && end.col > start.col { end.col - start.col } else { 1 };
-    let location = Location { line: start.line.max(1), col: start.col.max(1), len };
+    let mut location = Location { line: start.line.max(1), col: start.col.max(1), len };
+    // RON sometimes reports the position just before a value: step over the blanks.
+    if let Some(text) = source.line(location.line) {
+        let skip = text.chars().skip(location.col - 1).take_while(|c| c.is_whitespace()).count();
+        if location.col - 1 + skip < text.chars().count() {
+            location.col += skip;
+        }
+    }
     let (code, message, help) = match &err.code {
         E::NoSuchStructField { expected, found, outer } => (
             Code::UnknownField,

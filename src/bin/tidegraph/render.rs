@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use tidegraph::headless::{dump_textures, render_image, write_png};
+use tidegraph::gpu::RenderOptions;
 use tidegraph::{Frame, GpuContext};
 
 use crate::{EXIT_GPU, EXIT_USAGE};
@@ -27,6 +28,9 @@ pub struct Args {
     /// Also write every texture of the graph as DIR/<name>.png.
     #[arg(long)]
     dump: Option<PathBuf>,
+    /// Use the shaders' discard fallback even where the adapter has hardware clip distances.
+    #[arg(long)]
+    no_clip_distances: bool,
 }
 
 pub fn run(args: Args) -> u8 {
@@ -50,7 +54,8 @@ pub fn run(args: Args) -> u8 {
     };
     println!("adapter: {}", ctx.describe());
     let frame = Frame { time: args.time, camera: None };
-    let (renderer, image) = match render_image(&ctx, compiled, args.size, &frame) {
+    let options = RenderOptions { hardware_clip_distances: !args.no_clip_distances };
+    let (renderer, image) = match render_image(&ctx, compiled, args.size, &frame, options) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {e}");

@@ -1,0 +1,116 @@
+//! Shared by the integration tests: the GPU (which never passes silently when missing), temp
+//! graphs, and image helpers.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use tidegraph::gpu::{GpuContext, Image, RenderOptions, Renderer};
+use tidegraph::headless::{read_named, render_frame};
+use tidegraph::Frame;
+
+/// Set to `1` to report GPU tests as skipped where no adapter exists, instead of failing.
+pub const SKIP_ENV: &str = "TIDEGRAPH_SKIP_GPU_TESTS";
+
+pub fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The shared device. Without an adapter this panics, unless `TIDEGRAPH_SKIP_GPU_TESTS=1`
+/// asks to skip, which is printed.
+pub fn gpu() -> Option<&'static GpuContext> {
+    static CTX: OnceLock<Result<GpuContext, String>> = OnceLock::new();
+    match CTX.get_or_init(|| GpuContext::headless().map_err(|e| e.to_string())) {
+        Ok(ctx) => Some(ctx),
+        Err(e) if std::env::var(SKIP_ENV).as_deref() == Ok("1") => {
+            eprintln!("SKIPPED (no GPU adapter, {SKIP_ENV}=1): {e}");
+            None
+        }
+        Err(e) => panic!("no GPU adapter for a rendering test: {e}\n(set {SKIP_ENV}=1 to report these tests as skipped)"),
+    }
+}
+
+#[macro_export]
+macro_rules! gpu_or_skip {
+    () => {
+        match common::gpu() {
+            Some(g) => g,
+            None => return,
+        }
+    };
+}
+
+/// Compiles a graph, panicking with its diagnostics if it is invalid.
+pub fn compile(graph: &Path, scene: Option<&Path>) -> tidegraph::Compiled {
+    tidegraph::compile(graph, scene).unwrap_or_else(|e| panic!("{}: {e}", graph.display()))
+}
+
+/// Renders one frame; returns the renderer (to read other textures) and the output.
+pub fn render(ctx: &GpuContext, graph: &Path, scene: Option<&Path>, size: (u32, u32), time: f32) -> (Renderer, Image) {
+    render_with(ctx, compile(graph, scene), size, time, RenderOptions::default())
+}
+
+pub fn render_with(ctx: &GpuContext, compiled: tidegraph::Compiled, size: (u32, u32), time: f32, options: RenderOptions) -> (Renderer, Image) {
+    let mut r = Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options).unwrap_or_else(|e| panic!("{e}"));
+    let img = render_frame(ctx, &mut r, &Frame { time, camera: None }).unwrap_or_else(|e| panic!("{e}"));
+    (r, img)
+}
+
+pub fn texture(ctx: &GpuContext, r: &Renderer, name: &str) -> Image {
+    read_named(ctx, r, name).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A graph written into a temporary directory, with `{repo}` replaced by this repository's
+/// path (so it can reach the shipped shaders and assets).
+pub struct TempGraph {
+    pub dir: tempfile::TempDir,
+    pub path: PathBuf,
+}
+
+pub fn temp_files(files: &[(&str, &str)]) -> TempGraph {
+    let dir = tempfile::tempdir().unwrap();
+    let root = repo().display().to_string();
+    for (name, text) in files {
+        std::fs::write(dir.path().join(name), text.replace("{repo}", &root)).unwrap();
+    }
+    let path = dir.path().join(files[0].0);
+    TempGraph { dir, path }
+}
+
+/// A shipped graph with some text replaced, its relative paths made absolute.
+pub fn shipped_variant(graph: &str, edits: &[(&str, &str)]) -> TempGraph {
+    let mut text = std::fs::read_to_string(repo().join("graphs").join(graph)).unwrap();
+    for (from, to) in edits {
+        assert!(text.contains(from), "`{from}` is not in {graph}");
+        text = text.replace(from, to);
+    }
+    let text = text.replace("\"../", "\"{repo}/");
+    temp_files(&[(graph, &text)])
+}
+
+/// Pixels that are clearly red.
+pub fn red_pixels(img: &Image) -> Vec<(u32, u32)> {
+    img.enumerate_pixels()
+        .filter(|(_, _, p)| p[0] > 90 && u32::from(p[0]) > 2 * u32::from(p[1]) + 20 && u32::from(p[0]) > 2 * u32::from(p[2]) + 20)
+        .map(|(x, y, _)| (x, y))
+        .collect()
+}
+
+pub fn centroid(pixels: &[(u32, u32)]) -> (f32, f32) {
+    let n = pixels.len().max(1) as f32;
+    let (sx, sy) = pixels.iter().fold((0.0, 0.0), |(a, b), &(x, y)| (a + x as f32, b + y as f32));
+    (sx / n, sy / n)
+}
+
+pub fn luminance(p: &image::Rgba<u8>) -> f32 {
+    0.2126 * f32::from(p[0]) + 0.7152 * f32::from(p[1]) + 0.0722 * f32::from(p[2])
+}
+
+/// Number of distinct colours (to tell a picture from a flat fill).
+pub fn distinct_colors(img: &Image) -> usize {
+    let mut set = std::collections::HashSet::new();
+    for p in img.pixels() {
+        set.insert(p.0);
+    }
+    set.len()
+}
