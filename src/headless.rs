@@ -25,7 +25,7 @@ pub fn render_frame(ctx: &GpuContext, renderer: &mut Renderer, frame: &Frame) ->
     renderer.render(&ctx.queue, &mut encoder, frame, None);
     ctx.queue.submit([encoder.finish()]);
     if let Some(e) = pollster::block_on(scope.pop()) {
-        return Err(GpuError::Wgpu { what: "rendering a frame".into(), message: e.to_string() });
+        return Err(GpuError::Wgpu { what: "rendering a frame".into(), message: crate::gpu::describe_error(&e) });
     }
     let output = &renderer.compiled().graph.desc.output;
     let texture = renderer

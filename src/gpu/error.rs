@@ -50,3 +50,20 @@ pub enum GpuError {
     #[error("texture `{0}` cannot be read back ({1})")]
     Readback(String, String),
 }
+
+/// A wgpu error's full text: its description and every cause, not only "Validation Error".
+pub fn describe(e: &wgpu::Error) -> String {
+    match e {
+        wgpu::Error::Validation { description, .. } | wgpu::Error::Internal { description, .. } => description.clone(),
+        other => {
+            let mut text = other.to_string();
+            let mut cause = std::error::Error::source(other);
+            while let Some(c) = cause {
+                text.push_str(": ");
+                text.push_str(&c.to_string());
+                cause = c.source();
+            }
+            text
+        }
+    }
+}

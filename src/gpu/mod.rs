@@ -13,8 +13,8 @@ mod renderer;
 mod resources;
 
 pub use context::GpuContext;
-pub use error::GpuError;
+pub use error::{describe as describe_error, GpuError};
 pub use frame::Frame;
-pub use readback::{read_texture, Image};
+pub use readback::{read_depth, read_texture, Image};
 pub use renderer::{RenderOptions, Renderer};
 pub use resources::{texture_bytes, texture_size};

@@ -10,6 +10,54 @@ pub type Image = image::RgbaImage;
 /// sRGB-encoded, depth becomes greyscale stretched over the depths present (near is dark).
 pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Image, GpuError> {
     use wgpu::TextureFormat as F;
+    let raw = read_raw(device, queue, texture)?;
+    let (w, h, format) = (raw.width, raw.height, raw.format);
+    let name = format!("{format:?}");
+    let texels: Vec<&[u8]> = raw.bytes.chunks_exact(raw.bpp).collect();
+    let f32_at = |t: &[u8], i: usize| f32::from_le_bytes([t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]]);
+    let f16_at = |t: &[u8], i: usize| half_to_f32(u16::from_le_bytes([t[2 * i], t[2 * i + 1]]));
+    let mut out = Vec::with_capacity((w * h * 4) as usize);
+    match format {
+        F::Depth32Float => {
+            let depths: Vec<f32> = texels.iter().map(|t| f32_at(t, 0)).collect();
+            let (lo, hi) = depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
+            for d in depths {
+                let v = if d >= 1.0 || hi <= lo { if d >= 1.0 { 255 } else { 0 } } else { ((d - lo) / (hi - lo) * 254.0) as u8 };
+                out.extend_from_slice(&[v, v, v, 255]);
+            }
+        }
+        _ => {
+            for t in texels {
+                let px: [u8; 4] = match format {
+                    F::R8Unorm => [t[0], t[0], t[0], 255],
+                    F::Rg8Unorm => [t[0], t[1], 0, 255],
+                    F::Rgba8Unorm | F::Rgba8UnormSrgb => [t[0], t[1], t[2], t[3]],
+                    F::Bgra8Unorm | F::Bgra8UnormSrgb => [t[2], t[1], t[0], t[3]],
+                    F::R32Float => grey(f32_at(t, 0)),
+                    F::R16Float => grey(f16_at(t, 0)),
+                    F::Rg16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), 0, 255],
+                    F::Rgba16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), srgb(f16_at(t, 2)), unorm(f16_at(t, 3))],
+                    _ => [srgb(f32_at(t, 0)), srgb(f32_at(t, 1)), srgb(f32_at(t, 2)), unorm(f32_at(t, 3))],
+                };
+                out.extend_from_slice(&px);
+            }
+        }
+    }
+    Image::from_raw(w, h, out).ok_or_else(|| GpuError::Readback(name, "size mismatch".into()))
+}
+
+
+/// The depth values of a `Depth32Float` texture, row by row.
+pub fn read_depth(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
+    if texture.format() != wgpu::TextureFormat::Depth32Float {
+        return Err(GpuError::Readback(format!("{:?}", texture.format()), "only Depth32Float depth can be read".into()));
+    }
+    let raw = read_raw(device, queue, texture)?;
+    Ok(raw.bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect())
+}
+
+fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Raw, GpuError> {
+    use wgpu::TextureFormat as F;
     let (w, h) = (texture.width(), texture.height());
     let format = texture.format();
     let name = format!("{format:?}");
@@ -55,46 +103,23 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
         .slice(..)
         .get_mapped_range()
         .map_err(|e| GpuError::Wgpu { what: "reading the readback buffer".into(), message: e.to_string() })?;
-    let mut texels: Vec<&[u8]> = Vec::with_capacity((w * h) as usize);
+    let mut packed = Vec::with_capacity((w * h * bpp) as usize);
     for y in 0..h {
         let start = (y * row) as usize;
-        for x in 0..w {
-            let at = start + (x * bpp) as usize;
-            texels.push(&data[at..at + bpp as usize]);
-        }
-    }
-    let f32_at = |t: &[u8], i: usize| f32::from_le_bytes([t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]]);
-    let f16_at = |t: &[u8], i: usize| half_to_f32(u16::from_le_bytes([t[2 * i], t[2 * i + 1]]));
-    let mut out = Vec::with_capacity((w * h * 4) as usize);
-    match format {
-        F::Depth32Float => {
-            let depths: Vec<f32> = texels.iter().map(|t| f32_at(t, 0)).collect();
-            let (lo, hi) = depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
-            for d in depths {
-                let v = if d >= 1.0 || hi <= lo { if d >= 1.0 { 255 } else { 0 } } else { ((d - lo) / (hi - lo) * 254.0) as u8 };
-                out.extend_from_slice(&[v, v, v, 255]);
-            }
-        }
-        _ => {
-            for t in texels {
-                let px: [u8; 4] = match format {
-                    F::R8Unorm => [t[0], t[0], t[0], 255],
-                    F::Rg8Unorm => [t[0], t[1], 0, 255],
-                    F::Rgba8Unorm | F::Rgba8UnormSrgb => [t[0], t[1], t[2], t[3]],
-                    F::Bgra8Unorm | F::Bgra8UnormSrgb => [t[2], t[1], t[0], t[3]],
-                    F::R32Float => grey(f32_at(t, 0)),
-                    F::R16Float => grey(f16_at(t, 0)),
-                    F::Rg16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), 0, 255],
-                    F::Rgba16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), srgb(f16_at(t, 2)), unorm(f16_at(t, 3))],
-                    _ => [srgb(f32_at(t, 0)), srgb(f32_at(t, 1)), srgb(f32_at(t, 2)), unorm(f32_at(t, 3))],
-                };
-                out.extend_from_slice(&px);
-            }
-        }
+        packed.extend_from_slice(&data[start..start + (w * bpp) as usize]);
     }
     drop(data);
     buffer.unmap();
-    Image::from_raw(w, h, out).ok_or_else(|| GpuError::Readback(name, "size mismatch".into()))
+    Ok(Raw { width: w, height: h, format, bpp: bpp as usize, bytes: packed })
+}
+
+/// Texel bytes of a texture, rows packed.
+struct Raw {
+    width: u32,
+    height: u32,
+    format: wgpu::TextureFormat,
+    bpp: usize,
+    bytes: Vec<u8>,
 }
 
 fn grey(v: f32) -> [u8; 4] {

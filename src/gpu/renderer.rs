@@ -94,7 +94,7 @@ impl Renderer {
         match (result, error) {
             (Ok(r), None) => Ok(r),
             (Err(e), _) => Err(e),
-            (Ok(_), Some(e)) => Err(GpuError::Wgpu { what: "creating the graph's pipelines and resources".into(), message: e.to_string() }),
+            (Ok(_), Some(e)) => Err(GpuError::Wgpu { what: "creating the graph's pipelines and resources".into(), message: super::error::describe(&e) }),
         }
     }
 
@@ -362,7 +362,8 @@ impl Renderer {
                     }
                     draws.push(DrawItem { object: o, mesh: obj.mesh, bind1: index, offset: if wants_object { offset as u32 } else { 0 } });
                 }
-                if bind1.is_empty() {
+                // A full-screen draw still sets group 1, empty; an empty selection draws nothing.
+                if bind1.is_empty() && matches!(pass, PassDesc::Render(r) if matches!(r.draw, Draw::FullScreen)) {
                     bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor { label: None, layout: group1, entries: &[] }));
                 }
             }
@@ -409,7 +410,7 @@ impl Renderer {
         let error = pollster::block_on(scope.pop());
         result?;
         match error {
-            Some(e) => Err(GpuError::Wgpu { what: "resizing the graph's textures".into(), message: e.to_string() }),
+            Some(e) => Err(GpuError::Wgpu { what: "resizing the graph's textures".into(), message: super::error::describe(&e) }),
             None => Ok(()),
         }
     }
