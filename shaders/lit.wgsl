@@ -63,7 +63,7 @@ fn fs_main(in: FsIn) -> @location(0) vec4f {
 #endif
     let n = normalize(in.normal);
     let v = normalize(frame.camera_pos.xyz - in.world);
-    var color = albedo.rgb * vec3f(0.16, 0.18, 0.22);
+    var color = albedo.rgb * (vec3f(0.16, 0.18, 0.22) + object.material.w);
     for (var i = 0u; i < frame.light_count.x; i++) {
         let light = frame.lights[i];
         let l = tg_light_dir(light, in.world);

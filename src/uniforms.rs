@@ -52,7 +52,7 @@ pub struct ObjectUniforms {
     pub normal_world: [[f32; 4]; 4],
     /// Base colour.
     pub color: [f32; 4],
-    /// x: shininess; y: specular strength; z: uv scale.
+    /// x: shininess; y: specular strength; z: uv scale; w: emissive.
     pub material: [f32; 4],
 }
 

@@ -116,6 +116,9 @@ pub struct MaterialDesc {
     /// Texture coordinate scale.
     #[serde(default = "unit")]
     pub uv_scale: f32,
+    /// Light the surface gives off by itself, as a multiple of its colour.
+    #[serde(default)]
+    pub emissive: f32,
 }
 
 fn white() -> [f32; 4] {

@@ -88,7 +88,7 @@ impl PassTransforms {
             world: world.to_cols_array_2d(),
             normal_world: world.inverse().transpose().to_cols_array_2d(),
             color: m.map_or([1.0; 4], |m| m.color),
-            material: m.map_or([32.0, 0.5, 1.0, 0.0], |m| [m.shininess, m.specular, m.uv_scale, 0.0]),
+            material: m.map_or([32.0, 0.5, 1.0, 0.0], |m| [m.shininess, m.specular, m.uv_scale, m.emissive]),
         }
     }
 }

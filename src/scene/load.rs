@@ -137,6 +137,7 @@ pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
                 shininess: m.shininess,
                 specular: m.specular,
                 uv_scale: m.uv_scale,
+                emissive: m.emissive,
             })
             .collect(),
         objects,

@@ -51,6 +51,8 @@ pub struct Material {
     pub specular: f32,
     /// Texture coordinate scale.
     pub uv_scale: f32,
+    /// Self-illumination, as a multiple of the colour.
+    pub emissive: f32,
 }
 
 /// An instance of a mesh.

@@ -37,7 +37,7 @@ struct TgObject {
     normal_world: mat4x4f,
     // The material's base colour.
     color: vec4f,
-    // x: shininess; y: specular strength; z: texture coordinate scale.
+    // x: shininess; y: specular strength; z: texture coordinate scale; w: emissive.
     material: vec4f,
 }
 

@@ -1,0 +1,99 @@
+//! The command line, as a user runs it: exit codes, messages, files written.
+
+mod common;
+
+use std::process::{Command, Output};
+
+fn tidegraph(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tidegraph"))
+        .args(args)
+        .current_dir(common::repo())
+        .output()
+        .expect("run tidegraph")
+}
+
+fn text(o: &Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
+}
+
+#[test]
+fn validate_accepts_every_shipped_graph_and_scene() {
+    let mut args = vec!["validate"];
+    let files: Vec<String> = ["graphs", "assets/scenes"]
+        .iter()
+        .flat_map(|d| std::fs::read_dir(common::repo().join(d)).unwrap())
+        .map(|e| e.unwrap().path().strip_prefix(common::repo()).unwrap().display().to_string())
+        .filter(|p| p.ends_with(".ron"))
+        .collect();
+    args.extend(files.iter().map(String::as_str));
+    let o = tidegraph(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+}
+
+#[test]
+fn validate_garbage_exits_1_with_a_located_error_and_missing_exits_2() {
+    let t = common::temp_files(&[("garbage.ron", "Graph(output: \"x\", passes: [ @@@ ])")]);
+    let o = tidegraph(&["validate", t.path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(text(&o).contains("garbage.ron:1:30: error[E0100]"), "{}", text(&o));
+    let o = tidegraph(&["validate", "no/such/file.ron"]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+}
+
+#[test]
+fn plan_and_dot_work_on_every_shipped_graph() {
+    for g in ["graphs/water.ron", "graphs/postprocess.ron", "graphs/mirror_floor.ron"] {
+        let o = tidegraph(&["plan", g]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+        assert!(text(&o).contains("passes, in order"), "{}", text(&o));
+        let o = tidegraph(&["plan", g, "--size", "3840x2160", "--json"]);
+        let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap_or_else(|e| panic!("{e}: {}", text(&o)));
+        assert!(json["passes"].as_array().unwrap().len() >= 3);
+        assert!(json["naive_bytes"].as_u64().unwrap() > 0);
+        let o = tidegraph(&["dot", g]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+        assert!(String::from_utf8_lossy(&o.stdout).starts_with("digraph"));
+    }
+}
+
+#[test]
+fn render_with_no_arguments_writes_the_showcase_and_dumps_its_textures() {
+    gpu_or_skip!();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("f.png");
+    let dump = dir.path().join("dump");
+    let o = tidegraph(&["render", "--out", out.to_str().unwrap(), "--dump", dump.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+    assert!(text(&o).contains("adapter: "), "{}", text(&o));
+    let img = image::open(&out).unwrap().to_rgba8();
+    assert_eq!(img.dimensions(), (1280, 720));
+    assert!(common::distinct_colors(&img) > 1000);
+    let names: Vec<String> = std::fs::read_dir(&dump).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    assert!(names.iter().any(|n| n.contains("reflection")), "{names:?}");
+    assert!(names.iter().any(|n| n.contains("refraction")), "{names:?}");
+}
+
+#[test]
+fn render_time_is_periodic_in_the_default_data() {
+    gpu_or_skip!();
+    let dir = tempfile::tempdir().unwrap();
+    let at = |t: &str| {
+        let out = dir.path().join(format!("t{t}.png"));
+        let o = tidegraph(&["render", "--size", "320x180", "--time", t, "--out", out.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+        std::fs::read(out).unwrap()
+    };
+    let (t0, t10, t40) = (at("0"), at("10"), at("40"));
+    assert!(t0 == t40, "--time 0 and --time 40 differ");
+    assert!(t0 != t10, "--time 0 and --time 10 are the same");
+}
+
+#[test]
+fn render_of_an_invalid_graph_exits_1_and_of_a_missing_one_2() {
+    let t = common::temp_files(&[("bad.ron", "Graph(output: \"frame\", passes: [])")]);
+    let o = tidegraph(&["render", "--graph", t.path.to_str().unwrap(), "--out", "/dev/null"]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(text(&o).contains("error[E0200]"), "{}", text(&o));
+    let o = tidegraph(&["render", "--graph", "missing.ron"]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+}
