@@ -62,31 +62,46 @@ fn main() {
     };
 
     // Sand: warm, speckled.
-    save("sand.png", image(|u, v| {
-        let n = fbm(u, v, 1);
-        let speck = noise(u, v, 128, 2);
-        let t = 0.75 + 0.3 * n + 0.1 * speck;
-        [0.78 * t, 0.66 * t, 0.46 * t]
-    }));
+    save(
+        "sand.png",
+        image(|u, v| {
+            let n = fbm(u, v, 1);
+            let speck = noise(u, v, 128, 2);
+            let t = 0.75 + 0.3 * n + 0.1 * speck;
+            [0.78 * t, 0.66 * t, 0.46 * t]
+        }),
+    );
     save("sand_specular.png", grey(|u, v| 0.2 + 0.6 * (noise(u, v, 128, 3) > 0.8) as u8 as f32));
 
     // Crate: planks with a frame, wood grain.
-    save("crate.png", image(|u, v| {
-        let edge = u.min(v).min(1.0 - u).min(1.0 - v);
-        let frame = edge < 0.09;
-        let plank = ((v * 4.0).fract() - 0.5).abs() > 0.47;
-        let grain = 0.85 + 0.15 * (u * 60.0 + 8.0 * fbm(u, v, 4)).sin();
-        let t = if frame { 0.55 } else if plank { 0.35 } else { grain };
-        [0.62 * t, 0.40 * t, 0.20 * t]
-    }));
+    save(
+        "crate.png",
+        image(|u, v| {
+            let edge = u.min(v).min(1.0 - u).min(1.0 - v);
+            let frame = edge < 0.09;
+            let plank = ((v * 4.0).fract() - 0.5).abs() > 0.47;
+            let grain = 0.85 + 0.15 * (u * 60.0 + 8.0 * fbm(u, v, 4)).sin();
+            let t = if frame {
+                0.55
+            } else if plank {
+                0.35
+            } else {
+                grain
+            };
+            [0.62 * t, 0.40 * t, 0.20 * t]
+        }),
+    );
     save("crate_specular.png", grey(|u, v| if u.min(v).min(1.0 - u).min(1.0 - v) < 0.09 { 0.8 } else { 0.25 }));
 
     // Stone: grey, mottled.
-    save("stone.png", image(|u, v| {
-        let n = fbm(u, v, 7);
-        let t = 0.55 + 0.45 * n;
-        [0.62 * t, 0.63 * t, 0.66 * t]
-    }));
+    save(
+        "stone.png",
+        image(|u, v| {
+            let n = fbm(u, v, 7);
+            let t = 0.55 + 0.45 * n;
+            [0.62 * t, 0.63 * t, 0.66 * t]
+        }),
+    );
     save("stone_specular.png", grey(|u, v| 0.3 + 0.7 * fbm(u, v, 8)));
 
     // Water normal map: a height field of sines with whole frequencies (so it tiles), its
@@ -99,14 +114,17 @@ fn main() {
         (-8.0, 5.0, 0.06, 0.7),
         (11.0, 9.0, 0.04, 5.2),
     ];
-    save("water_normal.png", image(|u, v| {
-        let (mut du, mut dv) = (0.0, 0.0);
-        for (a, b, amp, phase) in waves {
-            let c = (TAU * (a * u + b * v) + phase).cos() * amp * TAU;
-            du += a * c;
-            dv += b * c;
-        }
-        let n = glam::Vec3::new(-du * 0.08, -dv * 0.08, 1.0).normalize();
-        [n.x * 0.5 + 0.5, n.y * 0.5 + 0.5, n.z * 0.5 + 0.5]
-    }));
+    save(
+        "water_normal.png",
+        image(|u, v| {
+            let (mut du, mut dv) = (0.0, 0.0);
+            for (a, b, amp, phase) in waves {
+                let c = (TAU * (a * u + b * v) + phase).cos() * amp * TAU;
+                du += a * c;
+                dv += b * c;
+            }
+            let n = glam::Vec3::new(-du * 0.08, -dv * 0.08, 1.0).normalize();
+            [n.x * 0.5 + 0.5, n.y * 0.5 + 0.5, n.z * 0.5 + 0.5]
+        }),
+    );
 }

@@ -195,25 +195,14 @@ impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let kind = if self.is_warning() { "warning" } else { "error" };
         let Location { line, col, len } = self.location;
-        writeln!(
-            f,
-            "{}:{}:{}: {kind}[{}]: {}",
-            self.file.display(),
-            line.max(1),
-            col.max(1),
-            self.code,
-            self.message
-        )?;
+        writeln!(f, "{}:{}:{}: {kind}[{}]: {}", self.file.display(), line.max(1), col.max(1), self.code, self.message)?;
         if let Some(text) = &self.source_line {
             let num = line.to_string();
             let pad = " ".repeat(num.len());
             writeln!(f, "{pad} |")?;
             writeln!(f, "{num} | {}", text.trim_end())?;
-            let lead: String = text
-                .chars()
-                .take(col.saturating_sub(1))
-                .map(|c| if c == '\t' { '\t' } else { ' ' })
-                .collect();
+            let lead: String =
+                text.chars().take(col.saturating_sub(1)).map(|c| if c == '\t' { '\t' } else { ' ' }).collect();
             let carets = "^".repeat(len.max(1));
             match &self.help {
                 Some(help) => writeln!(f, "{pad} | {lead}{carets} {help}")?,

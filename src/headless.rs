@@ -80,9 +80,7 @@ pub enum DumpError {
 /// on disk is always a whole image.
 pub fn write_png(path: &Path, image: &Image) -> std::io::Result<()> {
     let mut bytes = Vec::new();
-    image
-        .write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)
-        .map_err(std::io::Error::other)?;
+    image.write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png).map_err(std::io::Error::other)?;
     write_atomic(path, &bytes)
 }
 

@@ -68,7 +68,8 @@ fn render_with_no_arguments_writes_the_showcase_and_dumps_its_textures() {
     let img = image::open(&out).unwrap().to_rgba8();
     assert_eq!(img.dimensions(), (1280, 720));
     assert!(common::distinct_colors(&img) > 1000);
-    let names: Vec<String> = std::fs::read_dir(&dump).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    let names: Vec<String> =
+        std::fs::read_dir(&dump).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
     assert!(names.iter().any(|n| n.contains("reflection")), "{names:?}");
     assert!(names.iter().any(|n| n.contains("refraction")), "{names:?}");
 }

@@ -64,9 +64,10 @@ fn pos(text: &str, needle: &str, skip: usize) -> (usize, usize) {
 }
 
 fn expect(diags: &[Diagnostic], code: Code, file: &str, at: (usize, usize)) -> Diagnostic {
-    let found = diags.iter().find(|d| d.code == code).unwrap_or_else(|| {
-        panic!("no {code} among:\n{}", diags.iter().map(|d| d.to_string()).collect::<String>())
-    });
+    let found = diags
+        .iter()
+        .find(|d| d.code == code)
+        .unwrap_or_else(|| panic!("no {code} among:\n{}", diags.iter().map(|d| d.to_string()).collect::<String>()));
     assert_eq!(found.file.file_name().unwrap(), Path::new(file).as_os_str(), "{found}");
     assert_eq!((found.location.line, found.location.col), at, "{found}");
     // The rendered form starts with path:line:col: and shows the source line.
@@ -93,7 +94,12 @@ fn e0100_syntax() {
 
 #[test]
 fn e0101_unknown_field_suggests() {
-    let d = graph_case(&[("(name: \"tmp\", format", "(name: \"tmp\", formt: Rgba8UnormSrgb, format")], Code::UnknownField, "formt", 0);
+    let d = graph_case(
+        &[("(name: \"tmp\", format", "(name: \"tmp\", formt: Rgba8UnormSrgb, format")],
+        Code::UnknownField,
+        "formt",
+        0,
+    );
     assert!(d.help.unwrap().contains("`format`"));
 }
 
@@ -107,7 +113,12 @@ fn e0102_missing_field() {
 
 #[test]
 fn e0103_unknown_variant_suggests() {
-    let d = graph_case(&[("format: Rgba8UnormSrgb),\n        (name: \"tmp\"", "format: Rgba8UnormSrbg),\n        (name: \"tmp\"")], Code::UnknownVariant, "Rgba8UnormSrbg", 0);
+    let d = graph_case(
+        &[("format: Rgba8UnormSrgb),\n        (name: \"tmp\"", "format: Rgba8UnormSrbg),\n        (name: \"tmp\"")],
+        Code::UnknownVariant,
+        "Rgba8UnormSrbg",
+        0,
+    );
     assert!(d.help.unwrap().contains("Rgba8UnormSrgb"));
 }
 
@@ -118,7 +129,12 @@ fn e0104_duplicate_field() {
 
 #[test]
 fn e0105_wrong_type() {
-    graph_case(&[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, samples: \"four\")")], Code::WrongType, "\"four\"", 0);
+    graph_case(
+        &[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, samples: \"four\")")],
+        Code::WrongType,
+        "\"four\"",
+        0,
+    );
 }
 
 #[test]
@@ -152,26 +168,56 @@ fn e0200_unknown_texture_suggests() {
 fn e0200_unknown_pipeline_sampler_and_pass() {
     graph_case(&[("pipeline: \"copy\"", "pipeline: \"cpy\"")], Code::UnknownName, "\"cpy\"", 0);
     graph_case(&[("sampler: \"lin\"", "sampler: \"linear\"")], Code::UnknownName, "\"linear\"", 0);
-    graph_case(&[("pipeline: \"fs\", color", "pipeline: \"fs\", after: [\"nobody\"], color")], Code::UnknownName, "\"nobody\"", 0);
+    graph_case(
+        &[("pipeline: \"fs\", color", "pipeline: \"fs\", after: [\"nobody\"], color")],
+        Code::UnknownName,
+        "\"nobody\"",
+        0,
+    );
 }
 
 #[test]
 fn e0200_unknown_plane_and_camera() {
     // Without a scene the graph has the empty scene: no planes, one default camera.
-    graph_case(&[("pipeline: \"fs\", color", "pipeline: \"fs\", clip: (plane: \"watr\", keep: Below), color")], Code::UnknownName, "\"watr\"", 0);
-    graph_case(&[("pipeline: \"fs\", color", "pipeline: \"fs\", camera: \"side\", color")], Code::UnknownName, "\"side\"", 0);
+    graph_case(
+        &[("pipeline: \"fs\", color", "pipeline: \"fs\", clip: (plane: \"watr\", keep: Below), color")],
+        Code::UnknownName,
+        "\"watr\"",
+        0,
+    );
+    graph_case(
+        &[("pipeline: \"fs\", color", "pipeline: \"fs\", camera: \"side\", color")],
+        Code::UnknownName,
+        "\"side\"",
+        0,
+    );
 }
 
 #[test]
 fn e0201_duplicate_name() {
-    let d = graph_case(&[("(name: \"tmp\", format", "(name: \"out\", format")], Code::DuplicateName, "\"out\", format: Rgba8UnormSrgb),\n    ]", 0);
+    let d = graph_case(
+        &[("(name: \"tmp\", format", "(name: \"out\", format")],
+        Code::DuplicateName,
+        "\"out\", format: Rgba8UnormSrgb),\n    ]",
+        0,
+    );
     assert!(d.message.contains("`out`"));
 }
 
 #[test]
 fn e0202_bad_value() {
-    graph_case(&[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, size: Fixed(0, 16))")], Code::BadValue, "Fixed", 0);
-    graph_case(&[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, samples: 3)")], Code::BadValue, "3)", 0);
+    graph_case(
+        &[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, size: Fixed(0, 16))")],
+        Code::BadValue,
+        "Fixed",
+        0,
+    );
+    graph_case(
+        &[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, samples: 3)")],
+        Code::BadValue,
+        "3)",
+        0,
+    );
 }
 
 #[test]
@@ -192,7 +238,13 @@ fn e0300_cycle_names_its_path() {
 #[test]
 fn e0301_read_before_write() {
     graph_case(
-        &[("(name: \"tmp\", format: Rgba8UnormSrgb),", "(name: \"tmp\", format: Rgba8UnormSrgb),\n        (name: \"never\", format: Rgba8UnormSrgb),"), ("Texture(binding: 0, texture: \"tmp\")", "Texture(binding: 0, texture: \"never\")")],
+        &[
+            (
+                "(name: \"tmp\", format: Rgba8UnormSrgb),",
+                "(name: \"tmp\", format: Rgba8UnormSrgb),\n        (name: \"never\", format: Rgba8UnormSrgb),",
+            ),
+            ("Texture(binding: 0, texture: \"tmp\")", "Texture(binding: 0, texture: \"never\")"),
+        ],
         Code::ReadBeforeWrite,
         "\"never\")",
         0,
@@ -212,29 +264,60 @@ fn e0302_ambiguous_write_order() {
 
 #[test]
 fn e0303_output_not_written() {
-    let (graph, diags) = diagnose(&[("output: \"out\"", "output: \"tmp2\""), ("(name: \"tmp\", format: Rgba8UnormSrgb),", "(name: \"tmp\", format: Rgba8UnormSrgb),\n        (name: \"tmp2\", format: Rgba8UnormSrgb),")], FS, COPY);
+    let (graph, diags) = diagnose(
+        &[
+            ("output: \"out\"", "output: \"tmp2\""),
+            (
+                "(name: \"tmp\", format: Rgba8UnormSrgb),",
+                "(name: \"tmp\", format: Rgba8UnormSrgb),\n        (name: \"tmp2\", format: Rgba8UnormSrgb),",
+            ),
+        ],
+        FS,
+        COPY,
+    );
     expect(&diags, Code::OutputNotWritten, "graph.ron", pos(&graph, "\"tmp2\"", 0));
 }
 
 #[test]
 fn e0304_wrong_use() {
-    graph_case(&[("Render(name: \"first\", pipeline: \"fs\", color: [(texture: \"tmp\")])", "Render(name: \"first\", pipeline: \"fs\", color: [(texture: \"tmp\")], draw: Objects())")], Code::WrongUse, "Objects", 0);
+    graph_case(
+        &[(
+            "Render(name: \"first\", pipeline: \"fs\", color: [(texture: \"tmp\")])",
+            "Render(name: \"first\", pipeline: \"fs\", color: [(texture: \"tmp\")], draw: Objects())",
+        )],
+        Code::WrongUse,
+        "Objects",
+        0,
+    );
 }
 
 #[test]
 fn e0400_format_mismatch() {
-    graph_case(&[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba16Float)")], Code::FormatMismatch, "\"tmp\")]", 0);
+    graph_case(
+        &[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba16Float)")],
+        Code::FormatMismatch,
+        "\"tmp\")]",
+        0,
+    );
 }
 
 #[test]
 fn e0401_sample_count_mismatch() {
-    graph_case(&[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, samples: 4)")], Code::SampleCountMismatch, "\"tmp\")]", 0);
+    graph_case(
+        &[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, samples: 4)")],
+        Code::SampleCountMismatch,
+        "\"tmp\")]",
+        0,
+    );
 }
 
 #[test]
 fn e0402_depth_mismatch() {
     graph_case(
-        &[("Render(name: \"fs\", shader: \"fs.wgsl\", vertex_layout: None,", "Render(name: \"fs\", shader: \"fs.wgsl\", vertex_layout: None, depth: (format: Depth32Float),")],
+        &[(
+            "Render(name: \"fs\", shader: \"fs.wgsl\", vertex_layout: None,",
+            "Render(name: \"fs\", shader: \"fs.wgsl\", vertex_layout: None, depth: (format: Depth32Float),",
+        )],
         Code::DepthMismatch,
         "Render(name: \"first\"",
         0,
@@ -277,18 +360,42 @@ fn e0502_wgsl_validation_error() {
 
 #[test]
 fn e0503_missing_entry_point() {
-    let d = graph_case(&[("Render(name: \"fs\", shader: \"fs.wgsl\",", "Render(name: \"fs\", shader: \"fs.wgsl\", fragment: \"fs_mian\",")], Code::MissingEntryPoint, "\"fs_mian\"", 0);
+    let d = graph_case(
+        &[(
+            "Render(name: \"fs\", shader: \"fs.wgsl\",",
+            "Render(name: \"fs\", shader: \"fs.wgsl\", fragment: \"fs_mian\",",
+        )],
+        Code::MissingEntryPoint,
+        "\"fs_mian\"",
+        0,
+    );
     assert_eq!(d.help.as_deref(), Some("did you mean `fs_main`?"));
 }
 
 #[test]
 fn e0504_binding_not_in_shader() {
-    graph_case(&[("Sampler(binding: 1, sampler: \"lin\")", "Sampler(binding: 1, sampler: \"lin\"), Texture(binding: 5, texture: \"tmp\")")], Code::BindingNotInShader, "Texture(binding: 5", 0);
+    graph_case(
+        &[(
+            "Sampler(binding: 1, sampler: \"lin\")",
+            "Sampler(binding: 1, sampler: \"lin\"), Texture(binding: 5, texture: \"tmp\")",
+        )],
+        Code::BindingNotInShader,
+        "Texture(binding: 5",
+        0,
+    );
 }
 
 #[test]
 fn e0505_binding_kind_mismatch() {
-    graph_case(&[("Texture(binding: 0, texture: \"tmp\"), Sampler(binding: 1, sampler: \"lin\")", "Sampler(binding: 0, sampler: \"lin\"), Texture(binding: 1, texture: \"tmp\")")], Code::BindingKindMismatch, "Sampler(binding: 0", 0);
+    graph_case(
+        &[(
+            "Texture(binding: 0, texture: \"tmp\"), Sampler(binding: 1, sampler: \"lin\")",
+            "Sampler(binding: 0, sampler: \"lin\"), Texture(binding: 1, texture: \"tmp\")",
+        )],
+        Code::BindingKindMismatch,
+        "Sampler(binding: 0",
+        0,
+    );
 }
 
 #[test]
@@ -301,7 +408,10 @@ fn e0506_binding_not_provided_points_into_the_shader() {
 fn e0507_param_mismatch() {
     let shader = format!("{COPY}\n@group(0) @binding(2) var<uniform> params: P;\nstruct P {{ gain: f32 }}\n");
     let (graph, diags) = {
-        let mut g = BASE.replace("Sampler(binding: 1, sampler: \"lin\")]", "Sampler(binding: 1, sampler: \"lin\"), Params(binding: 2)], params: {\"gian\": 2.0}");
+        let mut g = BASE.replace(
+            "Sampler(binding: 1, sampler: \"lin\")]",
+            "Sampler(binding: 1, sampler: \"lin\"), Params(binding: 2)], params: {\"gian\": 2.0}",
+        );
         g = g.replace("{repo}", "");
         let t = common::temp_files(&[("graph.ron", &g), ("fs.wgsl", FS), ("copy.wgsl", &shader)]);
         (g, tidegraph::compile(&t.path, None).unwrap_err().0)
@@ -313,7 +423,15 @@ fn e0507_param_mismatch() {
 
 #[test]
 fn e0600_texture_over_limit() {
-    let d = graph_case(&[("(name: \"tmp\", format: Rgba8UnormSrgb)", "(name: \"tmp\", format: Rgba8UnormSrgb, size: Fixed(100000, 100000))")], Code::OverLimit, "Fixed", 0);
+    let d = graph_case(
+        &[(
+            "(name: \"tmp\", format: Rgba8UnormSrgb)",
+            "(name: \"tmp\", format: Rgba8UnormSrgb, size: Fixed(100000, 100000))",
+        )],
+        Code::OverLimit,
+        "Fixed",
+        0,
+    );
     assert!(d.message.contains("32768"), "{d}");
 }
 
@@ -330,7 +448,11 @@ fn w0001_unread_texture_is_a_warning() {
 
 #[test]
 fn all_errors_of_a_file_are_collected() {
-    let (_, diags) = diagnose(&[("texture: \"tmp\")]", "texture: \"tpm\")]"), ("pipeline: \"copy\"", "pipeline: \"cpy\"")], FS, COPY);
+    let (_, diags) = diagnose(
+        &[("texture: \"tmp\")]", "texture: \"tpm\")]"), ("pipeline: \"copy\"", "pipeline: \"cpy\"")],
+        FS,
+        COPY,
+    );
     assert!(diags.iter().filter(|d| d.code == Code::UnknownName).count() >= 2, "{diags:?}");
 }
 

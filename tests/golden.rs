@@ -23,7 +23,9 @@ fn check(name: &str, actual: &image::RgbaImage) {
     }
     let expected = match image::open(&golden) {
         Ok(i) => i.to_rgb8(),
-        Err(e) => panic!("golden `{}` is missing or unreadable ({e}); run with {BLESS_ENV}=1 to write it", golden.display()),
+        Err(e) => {
+            panic!("golden `{}` is missing or unreadable ({e}); run with {BLESS_ENV}=1 to write it", golden.display())
+        }
     };
     let actual_rgb = image::DynamicImage::ImageRgba8(actual.clone()).to_rgb8();
     assert_eq!(expected.dimensions(), actual_rgb.dimensions(), "{name}: size differs from the golden");

@@ -51,7 +51,9 @@ fn pass_order_in_the_file_changes_neither_schedule_nor_image() {
         let reversed = common::temp_files(&[(g, &reversed_text)]);
         let a = common::compile(&original.path, None);
         let b = common::compile(&reversed.path, None);
-        let names = |c: &tidegraph::Compiled| c.plan.order.iter().map(|&p| c.graph.desc.passes[p].name().to_owned()).collect::<Vec<_>>();
+        let names = |c: &tidegraph::Compiled| {
+            c.plan.order.iter().map(|&p| c.graph.desc.passes[p].name().to_owned()).collect::<Vec<_>>()
+        };
         assert_eq!(names(&a), names(&b), "{g}");
         assert_ne!(a.graph.desc.passes[0].name(), b.graph.desc.passes[0].name(), "{g}: reversal did nothing");
         let (_, ia) = common::render_with(ctx, a, SIZE, 1.0, RenderOptions::default());
@@ -68,7 +70,13 @@ fn clip_distance_fallback_matches_hardware_clipping() {
     }
     let path = common::repo().join("graphs/water.ron");
     let hw = common::render_with(ctx, common::compile(&path, None), SIZE, 0.0, RenderOptions::default());
-    let sw = common::render_with(ctx, common::compile(&path, None), SIZE, 0.0, RenderOptions { hardware_clip_distances: false });
+    let sw = common::render_with(
+        ctx,
+        common::compile(&path, None),
+        SIZE,
+        0.0,
+        RenderOptions { hardware_clip_distances: false },
+    );
     assert!(!sw.0.uses_clip_distances());
     for name in ["refraction", "reflection", "frame"] {
         let a = common::texture(ctx, &hw.0, name);

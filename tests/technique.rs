@@ -32,7 +32,15 @@ fn scene(objects: &str, light: &str, eye: (f32, f32, f32), target: (f32, f32, f3
 }
 
 fn camera(eye: (f32, f32, f32), target: (f32, f32, f32)) -> Camera {
-    Camera { name: "main".into(), eye: eye.into(), target: target.into(), up: Vec3::Y, fov_y: 50.0, near: 0.1, far: 60.0 }
+    Camera {
+        name: "main".into(),
+        eye: eye.into(),
+        target: target.into(),
+        up: Vec3::Y,
+        fov_y: 50.0,
+        near: 0.1,
+        far: 60.0,
+    }
 }
 
 /// Pixel position of a world point for a camera at an image size.
@@ -65,7 +73,10 @@ fn an_object_above_the_water_appears_mirrored_in_the_reflection() {
     assert!(in_reflection.len() > 20, "no red in the reflection");
     let (rx, ry) = common::centroid(&in_reflection);
     let (ex, ey) = project(&cam, Vec3::new(0.0, -1.5, 0.0), (w, h));
-    assert!((rx - ex).abs() < w as f32 * 0.05 && (ry - ey).abs() < h as f32 * 0.06, "reflection at ({rx}, {ry}), mirror image projects to ({ex}, {ey})");
+    assert!(
+        (rx - ex).abs() < w as f32 * 0.05 && (ry - ey).abs() < h as f32 * 0.06,
+        "reflection at ({rx}, {ry}), mirror image projects to ({ex}, {ey})"
+    );
     // In the frame the box itself stands above the waterline, its image below.
     let (_, fy) = common::centroid(&common::red_pixels(&frame));
     let (_, wy) = project(&cam, Vec3::ZERO, SIZE);
@@ -87,7 +98,10 @@ fn nothing_above_the_water_reaches_the_refraction() {
     let (_, line) = project(&cam, Vec3::new(0.0, 0.3, 0.5), SIZE);
     let top = red.iter().map(|p| p.1).min().unwrap();
     assert!(top as f32 > line, "refraction has red up to row {top}, above the waterline row {line}");
-    assert!(!red.iter().any(|p| p.0 as f32 > project(&cam, Vec3::new(1.8, 0.0, 0.0), SIZE).0), "the floating ball reached the refraction");
+    assert!(
+        !red.iter().any(|p| p.0 as f32 > project(&cam, Vec3::new(1.8, 0.0, 0.0), SIZE).0),
+        "the floating ball reached the refraction"
+    );
     let frame_top = common::red_pixels(&frame).iter().map(|p| p.1).min().unwrap();
     assert!((frame_top as f32) < line - 10.0, "the frame should show the post well above the water");
 }

@@ -345,6 +345,8 @@ pub enum Blend {
 
 /// A pass.
 #[derive(Clone, Debug, Deserialize)]
+// Parsed once per file; boxing the large variant would buy nothing.
+#[allow(clippy::large_enum_variant)]
 pub enum PassDesc {
     /// Draws into attachments.
     Render(RenderPassDesc),

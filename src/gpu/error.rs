@@ -24,7 +24,9 @@ pub enum GpuError {
         message: String,
     },
     /// A texture is larger than the device allows.
-    #[error("texture `{texture}` would be {width}x{height}, over the device's max_texture_dimension_2d limit of {limit}")]
+    #[error(
+        "texture `{texture}` would be {width}x{height}, over the device's max_texture_dimension_2d limit of {limit}"
+    )]
     TooLarge {
         /// The texture.
         texture: String,

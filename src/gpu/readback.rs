@@ -20,9 +20,18 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
     match format {
         F::Depth32Float => {
             let depths: Vec<f32> = texels.iter().map(|t| f32_at(t, 0)).collect();
-            let (lo, hi) = depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
+            let (lo, hi) =
+                depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
             for d in depths {
-                let v = if d >= 1.0 || hi <= lo { if d >= 1.0 { 255 } else { 0 } } else { ((d - lo) / (hi - lo) * 254.0) as u8 };
+                let v = if d >= 1.0 || hi <= lo {
+                    if d >= 1.0 {
+                        255
+                    } else {
+                        0
+                    }
+                } else {
+                    ((d - lo) / (hi - lo) * 254.0) as u8
+                };
                 out.extend_from_slice(&[v, v, v, 255]);
             }
         }
@@ -46,11 +55,13 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
     Image::from_raw(w, h, out).ok_or_else(|| GpuError::Readback(name, "size mismatch".into()))
 }
 
-
 /// The depth values of a `Depth32Float` texture, row by row.
 pub fn read_depth(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
     if texture.format() != wgpu::TextureFormat::Depth32Float {
-        return Err(GpuError::Readback(format!("{:?}", texture.format()), "only Depth32Float depth can be read".into()));
+        return Err(GpuError::Readback(
+            format!("{:?}", texture.format()),
+            "only Depth32Float depth can be read".into(),
+        ));
     }
     let raw = read_raw(device, queue, texture)?;
     Ok(raw.bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect())
@@ -67,7 +78,13 @@ fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture)
     let bpp = match format {
         F::R8Unorm => 1,
         F::Rg8Unorm | F::R16Float => 2,
-        F::Rgba8Unorm | F::Rgba8UnormSrgb | F::Bgra8Unorm | F::Bgra8UnormSrgb | F::R32Float | F::Rg16Float | F::Depth32Float => 4,
+        F::Rgba8Unorm
+        | F::Rgba8UnormSrgb
+        | F::Bgra8Unorm
+        | F::Bgra8UnormSrgb
+        | F::R32Float
+        | F::Rg16Float
+        | F::Depth32Float => 4,
         F::Rgba16Float => 8,
         F::Rgba32Float => 16,
         other => return Err(GpuError::Readback(name, format!("{other:?} cannot be copied out"))),
@@ -81,7 +98,12 @@ fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture)
     });
     let mut encoder = device.create_command_encoder(&Default::default());
     encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,
             layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(h) },

@@ -6,10 +6,16 @@ use std::num::NonZeroU64;
 
 use super::frame::PassTransforms;
 use super::pipelines::{group_layout, render_pipeline};
-use super::resources::{create_sampler, create_texture, decode_image, texture_size, upload_image, usages, GpuMesh, GpuTexture, MaterialImages};
+use super::resources::{
+    create_sampler, create_texture, decode_image, texture_size, upload_image, usages, GpuMesh, GpuTexture,
+    MaterialImages,
+};
 use super::{Frame, GpuError};
 use crate::compile::Compiled;
-use crate::desc::{Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc, StateOverrides, TextureKind, Uniform};
+use crate::desc::{
+    Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc, StateOverrides, TextureKind,
+    Uniform,
+};
 use crate::shader::{BindingKind, CLIP_DISTANCES};
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
@@ -74,7 +80,12 @@ struct DrawItem {
 
 impl Renderer {
     /// Realizes a compiled graph at an output size. wgpu errors are caught and returned.
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, compiled: Compiled, size: (u32, u32)) -> Result<Renderer, GpuError> {
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        compiled: Compiled,
+        size: (u32, u32),
+    ) -> Result<Renderer, GpuError> {
         Self::with_options(device, queue, compiled, size, RenderOptions::default())
     }
 
@@ -88,17 +99,27 @@ impl Renderer {
     ) -> Result<Renderer, GpuError> {
         check_size(device, size)?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let clip_distances = device.features().contains(wgpu::Features::CLIP_DISTANCES) && options.hardware_clip_distances;
+        let clip_distances =
+            device.features().contains(wgpu::Features::CLIP_DISTANCES) && options.hardware_clip_distances;
         let result = Self::build(device, queue, compiled, size, clip_distances);
         let error = pollster::block_on(scope.pop());
         match (result, error) {
             (Ok(r), None) => Ok(r),
             (Err(e), _) => Err(e),
-            (Ok(_), Some(e)) => Err(GpuError::Wgpu { what: "creating the graph's pipelines and resources".into(), message: super::error::describe(&e) }),
+            (Ok(_), Some(e)) => Err(GpuError::Wgpu {
+                what: "creating the graph's pipelines and resources".into(),
+                message: super::error::describe(&e),
+            }),
         }
     }
 
-    fn build(device: &wgpu::Device, queue: &wgpu::Queue, compiled: Compiled, size: (u32, u32), clip_distances: bool) -> Result<Renderer, GpuError> {
+    fn build(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        compiled: Compiled,
+        size: (u32, u32),
+        clip_distances: bool,
+    ) -> Result<Renderer, GpuError> {
         let g = &compiled.graph.desc;
         let defines: &[&str] = if clip_distances { &[CLIP_DISTANCES] } else { &[] };
         let mut modules: HashMap<usize, wgpu::ShaderModule> = HashMap::new();
@@ -171,7 +192,9 @@ impl Renderer {
                     &t.name,
                     &decode_image(p)?,
                     t.format.to_wgpu(),
-                    wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST | wgpu::TextureUsages::COPY_SRC,
+                    wgpu::TextureUsages::TEXTURE_BINDING
+                        | wgpu::TextureUsages::COPY_DST
+                        | wgpu::TextureUsages::COPY_SRC,
                 )),
                 None => None,
             });
@@ -303,15 +326,24 @@ impl Renderer {
             let pi = compiled.graph.pipelines[pass.pipeline()];
             let mut entries = Vec::new();
             if compiled.graph.desc.pipelines[pi].uniforms().contains(&Uniform::Frame) {
-                entries.push(wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::Buffer(frame_binding) });
+                entries
+                    .push(wgpu::BindGroupEntry { binding: 0, resource: wgpu::BindingResource::Buffer(frame_binding) });
             }
             for input in pass.inputs() {
                 let resource = match input {
-                    Input::Texture { texture, .. } | Input::Storage { texture, .. } => wgpu::BindingResource::TextureView(view(texture)),
-                    Input::Sampler { sampler, .. } => wgpu::BindingResource::Sampler(&self.samplers[compiled.graph.samplers[sampler]]),
+                    Input::Texture { texture, .. } | Input::Storage { texture, .. } => {
+                        wgpu::BindingResource::TextureView(view(texture))
+                    }
+                    Input::Sampler { sampler, .. } => {
+                        wgpu::BindingResource::Sampler(&self.samplers[compiled.graph.samplers[sampler]])
+                    }
                     Input::Params { .. } => {
                         let (offset, size) = slots.params.unwrap_or((0, 16));
-                        wgpu::BindingResource::Buffer(wgpu::BufferBinding { buffer: &self.arena, offset, size: NonZeroU64::new(size) })
+                        wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                            buffer: &self.arena,
+                            offset,
+                            size: NonZeroU64::new(size),
+                        })
                     }
                 };
                 entries.push(wgpu::BindGroupEntry { binding: input.binding(), resource });
@@ -320,7 +352,11 @@ impl Renderer {
                 PassPipeline::Render { group0, group1, .. } => (group0, Some(group1)),
                 PassPipeline::Compute { group0, .. } => (group0, None),
             };
-            let bind0 = device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some(pass.name()), layout: group0, entries: &entries });
+            let bind0 = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(pass.name()),
+                layout: group0,
+                entries: &entries,
+            });
 
             let mut bind1 = Vec::new();
             let mut draws = Vec::new();
@@ -347,24 +383,42 @@ impl Renderer {
                         for m in &pdesc.material {
                             if let MaterialBinding::Texture { binding, slot, srgb } = m {
                                 let v = self.materials.view(material.textures.get(slot).map(|p| p.as_path()), *srgb);
-                                entries.push(wgpu::BindGroupEntry { binding: *binding, resource: wgpu::BindingResource::TextureView(v) });
+                                entries.push(wgpu::BindGroupEntry {
+                                    binding: *binding,
+                                    resource: wgpu::BindingResource::TextureView(v),
+                                });
                             }
                         }
                         for m in &pdesc.material {
                             if let MaterialBinding::Sampler { binding, sampler } = m {
                                 entries.push(wgpu::BindGroupEntry {
                                     binding: *binding,
-                                    resource: wgpu::BindingResource::Sampler(&self.samplers[compiled.graph.samplers[sampler]]),
+                                    resource: wgpu::BindingResource::Sampler(
+                                        &self.samplers[compiled.graph.samplers[sampler]],
+                                    ),
                                 });
                             }
                         }
-                        bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some(&material.name), layout: group1, entries: &entries }));
+                        bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                            label: Some(&material.name),
+                            layout: group1,
+                            entries: &entries,
+                        }));
                     }
-                    draws.push(DrawItem { object: o, mesh: obj.mesh, bind1: index, offset: if wants_object { offset as u32 } else { 0 } });
+                    draws.push(DrawItem {
+                        object: o,
+                        mesh: obj.mesh,
+                        bind1: index,
+                        offset: if wants_object { offset as u32 } else { 0 },
+                    });
                 }
                 // A full-screen draw still sets group 1, empty; an empty selection draws nothing.
                 if bind1.is_empty() && matches!(pass, PassDesc::Render(r) if matches!(r.draw, Draw::FullScreen)) {
-                    bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor { label: None, layout: group1, entries: &[] }));
+                    bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: None,
+                        layout: group1,
+                        entries: &[],
+                    }));
                 }
             }
             let target = self.pass_target(p);
@@ -410,14 +464,23 @@ impl Renderer {
         let error = pollster::block_on(scope.pop());
         result?;
         match error {
-            Some(e) => Err(GpuError::Wgpu { what: "resizing the graph's textures".into(), message: super::error::describe(&e) }),
+            Some(e) => Err(GpuError::Wgpu {
+                what: "resizing the graph's textures".into(),
+                message: super::error::describe(&e),
+            }),
             None => Ok(()),
         }
     }
 
     /// Records one frame into `encoder`. The output goes to `target` if given (an application's
     /// own view, of the output's format and size), else to the graph's output texture.
-    pub fn render(&mut self, queue: &wgpu::Queue, encoder: &mut wgpu::CommandEncoder, frame: &Frame, target: Option<&wgpu::TextureView>) {
+    pub fn render(
+        &mut self,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        frame: &Frame,
+        target: Option<&wgpu::TextureView>,
+    ) {
         let compiled = &self.compiled;
         let scene = &compiled.scene;
         for (k, slots) in self.slots.iter().enumerate() {
@@ -495,7 +558,8 @@ impl Renderer {
                             rp.draw(0..3, 0..1);
                         }
                         Draw::Objects(_) => {
-                            let dynamic = g.desc.pipelines[g.pipelines[&r.pipeline]].uniforms().contains(&Uniform::Object);
+                            let dynamic =
+                                g.desc.pipelines[g.pipelines[&r.pipeline]].uniforms().contains(&Uniform::Object);
                             for d in &gp.draws {
                                 let offsets = [d.offset];
                                 rp.set_bind_group(1, &gp.bind1[d.bind1], if dynamic { &offsets[..] } else { &[] });
@@ -509,7 +573,10 @@ impl Renderer {
                     }
                 }
                 (PassDesc::Compute(c), PassPipeline::Compute { pipeline, .. }) => {
-                    let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(&c.name), timestamp_writes: None });
+                    let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                        label: Some(&c.name),
+                        timestamp_writes: None,
+                    });
                     cp.set_pipeline(pipeline);
                     cp.set_bind_group(0, &gp.bind0, &[]);
                     cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]);
@@ -574,7 +641,9 @@ fn write_params(c: &Compiled, pass: usize, out: &mut [u8]) {
         return;
     };
     let shader = &c.shaders[&c.graph.shader_paths[c.graph.pipelines[desc.pipeline()]]];
-    let Some(BindingKind::Uniform { members, .. }) = shader.bindings.get(&(0, binding)).map(|b| &b.kind) else { return };
+    let Some(BindingKind::Uniform { members, .. }) = shader.bindings.get(&(0, binding)).map(|b| &b.kind) else {
+        return;
+    };
     for m in members {
         let (Some(value), Some((kind, _))) = (desc.params().get(&m.name), m.shape) else { continue };
         let words: Vec<[u8; 4]> = match (value, kind) {

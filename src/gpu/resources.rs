@@ -22,10 +22,9 @@ pub struct GpuTexture {
 pub fn texture_size(desc: &SizeDesc, output: (u32, u32)) -> (u32, u32) {
     match *desc {
         SizeDesc::Output => output,
-        SizeDesc::Scale(s) => (
-            ((output.0 as f32 * s).ceil() as u32).max(1),
-            ((output.1 as f32 * s).ceil() as u32).max(1),
-        ),
+        SizeDesc::Scale(s) => {
+            (((output.0 as f32 * s).ceil() as u32).max(1), ((output.1 as f32 * s).ceil() as u32).max(1))
+        }
         SizeDesc::Fixed(w, h) => (w, h),
     }
 }
@@ -130,18 +129,37 @@ impl MaterialImages {
     /// An empty cache.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
         let img = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
-        let white = upload_image(device, queue, "white", &img, wgpu::TextureFormat::Rgba8Unorm, wgpu::TextureUsages::TEXTURE_BINDING);
+        let white = upload_image(
+            device,
+            queue,
+            "white",
+            &img,
+            wgpu::TextureFormat::Rgba8Unorm,
+            wgpu::TextureUsages::TEXTURE_BINDING,
+        );
         MaterialImages { by_path: HashMap::new(), white }
     }
 
     /// Loads an image file once.
-    pub fn load(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, path: &Path, srgb: bool) -> Result<(), GpuError> {
-        let key = (path.to_path_buf(), srgb);
-        if !self.by_path.contains_key(&key) {
+    pub fn load(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        path: &Path,
+        srgb: bool,
+    ) -> Result<(), GpuError> {
+        if let std::collections::hash_map::Entry::Vacant(slot) = self.by_path.entry((path.to_path_buf(), srgb)) {
             let img = decode_image(path)?;
             let format = if srgb { wgpu::TextureFormat::Rgba8UnormSrgb } else { wgpu::TextureFormat::Rgba8Unorm };
-            let t = upload_image(device, queue, &path.display().to_string(), &img, format, wgpu::TextureUsages::TEXTURE_BINDING);
-            self.by_path.insert(key, t);
+            let t = upload_image(
+                device,
+                queue,
+                &path.display().to_string(),
+                &img,
+                format,
+                wgpu::TextureUsages::TEXTURE_BINDING,
+            );
+            slot.insert(t);
         }
         Ok(())
     }

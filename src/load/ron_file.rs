@@ -64,8 +64,7 @@ pub fn parse_str<T: DeserializeOwned>(source: Source, what: &str) -> Result<Pars
     }
     let options = ron::Options::default()
         .with_default_extension(
-            ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES
-                | ron::extensions::Extensions::IMPLICIT_SOME,
+            ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES | ron::extensions::Extensions::IMPLICIT_SOME,
         )
         .with_recursion_limit(RECURSION_LIMIT);
     match options.from_str::<T>(&source.text) {
@@ -96,26 +95,18 @@ fn ron_diagnostic(source: &Source, err: &ron::error::SpannedError, what: &str) -
             format!("unknown field `{found}`{}", outer_text(outer)),
             Some(suggest(found, expected)),
         ),
-        E::MissingStructField { field, outer } => (
-            Code::MissingField,
-            format!("missing field `{field}`{}", outer_text(outer)),
-            None,
-        ),
-        E::DuplicateStructField { field, outer } => (
-            Code::DuplicateField,
-            format!("field `{field}` appears twice{}", outer_text(outer)),
-            None,
-        ),
+        E::MissingStructField { field, outer } => {
+            (Code::MissingField, format!("missing field `{field}`{}", outer_text(outer)), None)
+        }
+        E::DuplicateStructField { field, outer } => {
+            (Code::DuplicateField, format!("field `{field}` appears twice{}", outer_text(outer)), None)
+        }
         E::NoSuchEnumVariant { expected, found, outer } => (
             Code::UnknownVariant,
             format!("unknown variant `{found}`{}", outer_text(outer)),
             Some(suggest(found, expected)),
         ),
-        E::ExceededRecursionLimit => (
-            Code::TooDeep,
-            format!("nesting deeper than {RECURSION_LIMIT} levels"),
-            None,
-        ),
+        E::ExceededRecursionLimit => (Code::TooDeep, format!("nesting deeper than {RECURSION_LIMIT} levels"), None),
         E::Eof => (Code::Syntax, format!("unexpected end of file in this {what}"), None),
         E::InvalidValueForType { .. }
         | E::ExpectedDifferentLength { .. }
@@ -131,9 +122,7 @@ fn ron_diagnostic(source: &Source, err: &ron::error::SpannedError, what: &str) -
         | E::ExpectedUnit
         | E::ExpectedStructLike
         | E::ExpectedNamedStructLike(_)
-        | E::ExpectedDifferentStructName { .. } => {
-            (Code::WrongType, lower_first(&err.code.to_string()), None)
-        }
+        | E::ExpectedDifferentStructName { .. } => (Code::WrongType, lower_first(&err.code.to_string()), None),
         other => (Code::Syntax, lower_first(&other.to_string()), None),
     };
     let mut d = Diagnostic::at(code, source, location, message);

@@ -119,10 +119,7 @@ impl Scanner<'_> {
     }
 
     fn ident_len(&self, at: usize) -> usize {
-        self.src[at.min(self.src.len())..]
-            .iter()
-            .take_while(|c| c.is_ascii_alphanumeric() || **c == b'_')
-            .count()
+        self.src[at.min(self.src.len())..].iter().take_while(|c| c.is_ascii_alphanumeric() || **c == b'_').count()
     }
 
     /// Scans one value and records it at `path`.

@@ -135,8 +135,7 @@ fn topological_order(graph: &DiGraph<(), (), u32>, passes: &[PassNode]) -> Resul
     for e in graph.raw_edges() {
         indegree[e.target().index()] += 1;
     }
-    let mut ready: BinaryHeap<Reverse<u32>> =
-        (0..n).filter(|&p| indegree[p] == 0).map(|p| Reverse(rank[p])).collect();
+    let mut ready: BinaryHeap<Reverse<u32>> = (0..n).filter(|&p| indegree[p] == 0).map(|p| Reverse(rank[p])).collect();
     let mut order = Vec::with_capacity(n);
     while let Some(Reverse(r)) = ready.pop() {
         let p = by_name[r as usize];
@@ -199,7 +198,8 @@ mod tests {
     #[test]
     fn chain_is_ordered_and_independent_of_input_order() {
         let t = tex(&["a", "b", "out"]);
-        let passes = vec![pass("z", &[1], &[(2, Clear)]), pass("y", &[0], &[(1, Clear)]), pass("x", &[], &[(0, Clear)])];
+        let passes =
+            vec![pass("z", &[1], &[(2, Clear)]), pass("y", &[0], &[(1, Clear)]), pass("x", &[], &[(0, Clear)])];
         let plan = schedule(&t, &passes, 2).unwrap();
         assert_eq!(plan.order, vec![2, 1, 0]);
         let mut rev = passes.clone();
@@ -224,7 +224,8 @@ mod tests {
     #[test]
     fn culls_passes_that_do_not_reach_the_output() {
         let t = tex(&["a", "unused", "out"]);
-        let passes = vec![pass("a", &[], &[(0, Clear)]), pass("dead", &[], &[(1, Clear)]), pass("final", &[0], &[(2, Clear)])];
+        let passes =
+            vec![pass("a", &[], &[(0, Clear)]), pass("dead", &[], &[(1, Clear)]), pass("final", &[0], &[(2, Clear)])];
         let plan = schedule(&t, &passes, 2).unwrap();
         assert_eq!(plan.order, vec![0, 2]);
         assert_eq!(plan.culled.len(), 1);

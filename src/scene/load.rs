@@ -30,13 +30,15 @@ pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
     for (i, m) in desc.meshes.iter().enumerate() {
         let at = format!("meshes[{i}].shape");
         let bad = match m.shape {
-            Shape::Plane { size, subdivisions } => !(size > 0.0) || subdivisions == 0 || subdivisions > MAX_RESOLUTION,
-            Shape::Cube { size } => !(size > 0.0),
+            Shape::Plane { size, subdivisions } => {
+                !positive(size) || subdivisions == 0 || subdivisions > MAX_RESOLUTION
+            }
+            Shape::Cube { size } => !positive(size),
             Shape::Sphere { radius, segments, rings } => {
-                !(radius > 0.0) || segments < 3 || rings < 2 || segments > MAX_RESOLUTION || rings > MAX_RESOLUTION
+                !positive(radius) || segments < 3 || rings < 2 || segments > MAX_RESOLUTION || rings > MAX_RESOLUTION
             }
             Shape::Heightfield { size, resolution, depth, flat_radius, .. } => {
-                !(size > 0.0)
+                !positive(size)
                     || resolution == 0
                     || resolution > MAX_RESOLUTION
                     || !depth.is_finite()
@@ -68,10 +70,20 @@ pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
             diags.push(unknown(&parsed, &format!("objects[{i}].mesh"), "mesh", &o.mesh, meshes.keys().copied()));
         }
         if !materials.contains_key(o.material.as_str()) {
-            diags.push(unknown(&parsed, &format!("objects[{i}].material"), "material", &o.material, materials.keys().copied()));
+            diags.push(unknown(
+                &parsed,
+                &format!("objects[{i}].material"),
+                "material",
+                &o.material,
+                materials.keys().copied(),
+            ));
         }
         if o.scale.iter().any(|s| *s == 0.0 || !s.is_finite()) {
-            diags.push(parsed.error(Code::BadValue, &format!("objects[{i}].scale"), "a scale of zero (or not finite) flattens the object"));
+            diags.push(parsed.error(
+                Code::BadValue,
+                &format!("objects[{i}].scale"),
+                "a scale of zero (or not finite) flattens the object",
+            ));
         }
     }
     if desc.lights.len() > MAX_LIGHTS {
@@ -95,7 +107,11 @@ pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
     }
     for (i, p) in desc.planes.iter().enumerate() {
         if Vec3::from(p.normal).length() < 1e-6 {
-            diags.push(parsed.error(Code::BadValue, &format!("planes[{i}].normal"), format!("plane `{}` has a zero normal", p.name)));
+            diags.push(parsed.error(
+                Code::BadValue,
+                &format!("planes[{i}].normal"),
+                format!("plane `{}` has a zero normal", p.name),
+            ));
         }
     }
     if diags.has_errors() {
@@ -163,17 +179,20 @@ pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
     })
 }
 
+/// `x > 0`, false for NaN.
+fn positive(x: f32) -> bool {
+    x > 0.0
+}
+
 fn light(l: &LightDesc) -> Light {
     match l {
         LightDesc::Directional { direction, color, intensity } => Light::Directional {
             direction: Vec3::from(*direction).normalize_or_zero(),
             color: Vec3::from(*color) * *intensity,
         },
-        LightDesc::Point { position, color, intensity, range } => Light::Point {
-            position: (*position).into(),
-            color: Vec3::from(*color) * *intensity,
-            range: *range,
-        },
+        LightDesc::Point { position, color, intensity, range } => {
+            Light::Point { position: (*position).into(), color: Vec3::from(*color) * *intensity, range: *range }
+        }
     }
 }
 
@@ -203,7 +222,11 @@ fn unique<'a, T>(
     let mut map = HashMap::new();
     for (i, name) in names.enumerate() {
         if map.insert(name, i).is_some() {
-            diags.push(parsed.error(Code::DuplicateName, &format!("{list}[{i}].name"), format!("`{name}` is defined twice in `{list}`")));
+            diags.push(parsed.error(
+                Code::DuplicateName,
+                &format!("{list}[{i}].name"),
+                format!("`{name}` is defined twice in `{list}`"),
+            ));
         }
     }
     map

@@ -83,7 +83,11 @@ fn compile(source: &Source, defines: &[&str]) -> Result<naga::Module, Diagnostic
         Diagnostics(vec![Diagnostic::at(Code::WgslParse, source, loc, e.message)])
     })?;
     let full = format!("{body}\n{PRELUDE}");
-    let variant = if defines.is_empty() { String::new() } else { format!(" (in the variant with {} defined)", defines.join(", ")) };
+    let variant = if defines.is_empty() {
+        String::new()
+    } else {
+        format!(" (in the variant with {} defined)", defines.join(", "))
+    };
     let module = naga::front::wgsl::parse_str(&full).map_err(|e| {
         let loc = e.location(&full);
         Diagnostics(vec![naga_diagnostic(
@@ -92,7 +96,7 @@ fn compile(source: &Source, defines: &[&str]) -> Result<naga::Module, Diagnostic
             &body,
             loc,
             format!("{}{variant}", e.message()),
-            e.labels().filter_map(|(_, l)| (!l.is_empty()).then(|| l.to_string())).collect(),
+            e.labels().filter(|(_, l)| !l.is_empty()).map(|(_, l)| l.to_string()).collect(),
         )])
     })?;
     let mut caps = naga::valid::Capabilities::default();
@@ -108,7 +112,7 @@ fn compile(source: &Source, defines: &[&str]) -> Result<naga::Module, Diagnostic
             message.push_str(&c.to_string());
             cause = c.source();
         }
-        let labels = e.spans().filter_map(|(_, l)| (!l.is_empty()).then(|| l.clone())).collect();
+        let labels = e.spans().filter(|(_, l)| !l.is_empty()).map(|(_, l)| l.clone()).collect();
         Diagnostics(vec![naga_diagnostic(
             Code::WgslValidation,
             source,

@@ -36,15 +36,11 @@ pub fn preprocess(text: &str, defines: &[&str]) -> Result<String, PreprocessErro
                     top.1 = !top.1;
                     top.2 = true;
                 }
-                Some(_) => {
-                    return Err(PreprocessError { line: n, message: "a second `#else` in one block".into() })
-                }
+                Some(_) => return Err(PreprocessError { line: n, message: "a second `#else` in one block".into() }),
                 None => return Err(PreprocessError { line: n, message: "`#else` without `#ifdef`".into() }),
             },
             Some("#endif") => {
-                if stack.pop().is_none() {
-                    return Err(PreprocessError { line: n, message: "`#endif` without `#ifdef`".into() });
-                }
+                stack.pop().ok_or_else(|| PreprocessError { line: n, message: "`#endif` without `#ifdef`".into() })?;
             }
             _ if active => out.push_str(line),
             _ => {}

@@ -162,10 +162,8 @@ pub fn reflect(module: &Module) -> (BTreeMap<(u32, u32), ShaderBinding>, Vec<Ent
             },
         };
         let offset = module.global_variables.get_span(handle).to_range().map_or(0, |r| r.start);
-        bindings.insert(
-            (rb.group, rb.binding),
-            ShaderBinding { name: var.name.clone().unwrap_or_default(), kind, offset },
-        );
+        bindings
+            .insert((rb.group, rb.binding), ShaderBinding { name: var.name.clone().unwrap_or_default(), kind, offset });
     }
     let entries = module
         .entry_points

@@ -45,7 +45,9 @@ pub(super) fn check(
                 }
                 v
             }
-            PipelineDesc::Compute(c) => vec![(c.entry.as_str(), naga::ShaderStage::Compute, format!("pipelines[{pi}].entry"))],
+            PipelineDesc::Compute(c) => {
+                vec![(c.entry.as_str(), naga::ShaderStage::Compute, format!("pipelines[{pi}].entry"))]
+            }
         };
         for (name, stage, at) in entries {
             if !shader.entry_points.iter().any(|e| e.name == name && e.stage == stage) {
@@ -74,7 +76,11 @@ pub(super) fn check(
                 (Uniform::Frame, _) => provided.push(((0, 0), Provided::Frame, at)),
                 (Uniform::Object, PassDesc::Render(_)) => provided.push(((1, 0), Provided::Object, at)),
                 (Uniform::Object, PassDesc::Compute(_)) => {
-                    diags.push(parsed.error(Code::WrongUse, &at, "compute pipelines draw no objects; `Object` uniforms are for render pipelines"));
+                    diags.push(parsed.error(
+                        Code::WrongUse,
+                        &at,
+                        "compute pipelines draw no objects; `Object` uniforms are for render pipelines",
+                    ));
                 }
             }
         }
@@ -122,7 +128,11 @@ pub(super) fn check(
             if let Some(first) = seen.insert(*slot, at.clone()) {
                 diags.push(
                     parsed
-                        .error(Code::DuplicateName, at, format!("group {} binding {} is bound twice in pass `{}`", slot.0, slot.1, pass.name()))
+                        .error(
+                            Code::DuplicateName,
+                            at,
+                            format!("group {} binding {} is bound twice in pass `{}`", slot.0, slot.1, pass.name()),
+                        )
                         .with_note(format!("it is also bound by {first}")),
                 );
                 continue;
@@ -333,13 +343,23 @@ fn check_params(
             (None, _) => Some("only scalars and vectors can be parameters".to_string()),
             (Some((ScalarKind::Uint | ScalarKind::Sint, 1)), ParamValue::Bool(_)) => None,
             (Some((ScalarKind::Float, 1)), ParamValue::Number(_)) => None,
-            (Some((ScalarKind::Uint, 1)), ParamValue::Number(n)) if n.fract() == 0.0 && *n >= 0.0 && *n <= u32::MAX as f64 => None,
-            (Some((ScalarKind::Sint, 1)), ParamValue::Number(n)) if n.fract() == 0.0 && n.abs() <= i32::MAX as f64 => None,
+            (Some((ScalarKind::Uint, 1)), ParamValue::Number(n))
+                if n.fract() == 0.0 && *n >= 0.0 && *n <= u32::MAX as f64 =>
+            {
+                None
+            }
+            (Some((ScalarKind::Sint, 1)), ParamValue::Number(n)) if n.fract() == 0.0 && n.abs() <= i32::MAX as f64 => {
+                None
+            }
             (Some((ScalarKind::Float, n)), ParamValue::Vector(v)) if v.len() == n as usize => None,
             (Some((kind, n)), _) => Some(format!("the shader expects {}", shape_name(kind, n))),
         };
         if let Some(p) = problem {
-            diags.push(parsed.error(Code::ParamMismatch, &at, format!("parameter `{}` does not fit `{type_name}.{}`: {p}", m.name, m.name)));
+            diags.push(parsed.error(
+                Code::ParamMismatch,
+                &at,
+                format!("parameter `{}` does not fit `{type_name}.{}`: {p}", m.name, m.name),
+            ));
         }
     }
     for name in params.keys() {

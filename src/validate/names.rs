@@ -19,7 +19,11 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
     let pipelines = table(parsed, diags, "pipelines", g.pipelines.iter().map(|t| t.name()));
     let passes = table(parsed, diags, "passes", g.passes.iter().map(|t| t.name()));
     for key in &parsed.spans.duplicate_keys {
-        diags.push(parsed.error(Code::DuplicateName, &format!("{key}@"), format!("`{}` is given twice", key.rsplit('.').next().unwrap_or(key))));
+        diags.push(parsed.error(
+            Code::DuplicateName,
+            &format!("{key}@"),
+            format!("`{}` is given twice", key.rsplit('.').next().unwrap_or(key)),
+        ));
     }
 
     let lookup = |diags: &mut Diagnostics, map: &HashMap<String, usize>, what: &str, name: &str, at: String| {
@@ -80,11 +84,15 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
             PassDesc::Render(r) => {
                 for (j, c) in r.color.iter().enumerate() {
                     let mode = if c.load == LoadColor::Load { WriteMode::Load } else { WriteMode::Clear };
-                    if let Some(t) = lookup(diags, &textures, "texture", &c.texture, format!("passes[{i}].color[{j}].texture")) {
+                    if let Some(t) =
+                        lookup(diags, &textures, "texture", &c.texture, format!("passes[{i}].color[{j}].texture"))
+                    {
                         node.writes.push((t, mode));
                     }
                     if let Some(res) = &c.resolve {
-                        if let Some(t) = lookup(diags, &textures, "texture", res, format!("passes[{i}].color[{j}].resolve")) {
+                        if let Some(t) =
+                            lookup(diags, &textures, "texture", res, format!("passes[{i}].color[{j}].resolve"))
+                        {
                             node.writes.push((t, WriteMode::Clear));
                         }
                     }
@@ -162,7 +170,11 @@ pub(super) fn check_scene_names(parsed: &Parsed<GraphDesc>, scene: &Scene, diags
             check(diags, "camera", &cameras, c, format!("passes[{i}].camera"));
         }
         let PassDesc::Render(r) = pass else { continue };
-        for (field, plane) in [("mirror_world", &r.mirror_world), ("mirror_camera", &r.mirror_camera), ("mirror_lights", &r.mirror_lights)] {
+        for (field, plane) in [
+            ("mirror_world", &r.mirror_world),
+            ("mirror_camera", &r.mirror_camera),
+            ("mirror_lights", &r.mirror_lights),
+        ] {
             if let Some(p) = plane {
                 check(diags, "plane", &planes, p, format!("passes[{i}].{field}"));
             }
@@ -190,7 +202,11 @@ fn table<'a>(
         if let Some(first) = map.insert(name.to_owned(), i) {
             diags.push(
                 parsed
-                    .error(Code::DuplicateName, &format!("{list}[{i}].name"), format!("`{name}` is defined twice in `{list}`"))
+                    .error(
+                        Code::DuplicateName,
+                        &format!("{list}[{i}].name"),
+                        format!("`{name}` is defined twice in `{list}`"),
+                    )
                     .with_note(format!("the first definition is {list}[{first}]")),
             );
             map.insert(name.to_owned(), first);

@@ -40,7 +40,11 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                 }
                 Dispatch::Cover { workgroup, .. } => {
                     if workgroup.0 == 0 || workgroup.1 == 0 {
-                        diags.push(parsed.error(Code::BadValue, &at("dispatch.workgroup"), "workgroup size must be at least 1"));
+                        diags.push(parsed.error(
+                            Code::BadValue,
+                            &at("dispatch.workgroup"),
+                            "workgroup size must be at least 1",
+                        ));
                     }
                 }
             },
@@ -85,35 +89,62 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
 
 fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &mut Diagnostics) {
     if ![1, 2, 4, 8].contains(&t.samples) {
-        diags.push(parsed.error(Code::BadValue, &format!("textures[{i}].samples"), format!("texture `{}` has {} samples; expected 1, 2, 4 or 8", t.name, t.samples)));
+        diags.push(parsed.error(
+            Code::BadValue,
+            &format!("textures[{i}].samples"),
+            format!("texture `{}` has {} samples; expected 1, 2, 4 or 8", t.name, t.samples),
+        ));
     }
     match t.size {
         SizeDesc::Fixed(w, h) if w == 0 || h == 0 => {
-            diags.push(parsed.error(Code::BadValue, &format!("textures[{i}].size"), format!("texture `{}` has a zero size ({w}x{h})", t.name)));
+            diags.push(parsed.error(
+                Code::BadValue,
+                &format!("textures[{i}].size"),
+                format!("texture `{}` has a zero size ({w}x{h})", t.name),
+            ));
         }
         SizeDesc::Fixed(w, h) if w > MAX_EDGE || h > MAX_EDGE => {
             diags.push(parsed.error(
                 Code::OverLimit,
                 &format!("textures[{i}].size"),
-                format!("texture `{}` is {w}x{h}, larger than the maximum texture dimension {MAX_EDGE} of any adapter", t.name),
+                format!(
+                    "texture `{}` is {w}x{h}, larger than the maximum texture dimension {MAX_EDGE} of any adapter",
+                    t.name
+                ),
             ));
         }
         SizeDesc::Scale(s) if !(s > 0.0 && s <= 16.0) => {
-            diags.push(parsed.error(Code::BadValue, &format!("textures[{i}].size"), format!("texture `{}` has scale {s}; expected more than 0 and at most 16", t.name)));
+            diags.push(parsed.error(
+                Code::BadValue,
+                &format!("textures[{i}].size"),
+                format!("texture `{}` has scale {s}; expected more than 0 and at most 16", t.name),
+            ));
         }
         _ => {}
     }
     if let TextureKind::Image(file) = &t.kind {
         let p = crate::load::resolve(&parsed.source.path, file);
         if !p.is_file() {
-            diags.push(parsed.error(Code::MissingFile, &format!("textures[{i}].kind"), format!("image `{}` does not exist", p.display())));
+            diags.push(parsed.error(
+                Code::MissingFile,
+                &format!("textures[{i}].kind"),
+                format!("image `{}` does not exist", p.display()),
+            ));
         }
         if t.samples != 1 || t.format.is_depth() {
-            diags.push(parsed.error(Code::WrongUse, &format!("textures[{i}]"), format!("image texture `{}` must be a colour format with 1 sample", t.name)));
+            diags.push(parsed.error(
+                Code::WrongUse,
+                &format!("textures[{i}]"),
+                format!("image texture `{}` must be a colour format with 1 sample", t.name),
+            ));
         }
     }
     if t.samples > 1 && t.format == crate::desc::Format::Rgba32Float {
-        diags.push(parsed.error(Code::BadValue, &format!("textures[{i}].samples"), format!("format {:?} does not support multisampling", t.format)));
+        diags.push(parsed.error(
+            Code::BadValue,
+            &format!("textures[{i}].samples"),
+            format!("format {:?} does not support multisampling", t.format),
+        ));
     }
 }
 
@@ -132,7 +163,13 @@ fn check_render(
         diags.push(parsed.error(
             Code::FormatMismatch,
             &at("color"),
-            format!("pass `{}` has {} colour attachment(s) but pipeline `{}` declares {} target(s)", r.name, r.color.len(), p.name, p.targets.len()),
+            format!(
+                "pass `{}` has {} colour attachment(s) but pipeline `{}` declares {} target(s)",
+                r.name,
+                r.color.len(),
+                p.name,
+                p.targets.len()
+            ),
         ));
     }
     let mut sizes: Vec<(SizeDesc, String)> = Vec::new();
@@ -143,14 +180,20 @@ fn check_render(
             diags.push(parsed.error(
                 Code::FormatMismatch,
                 &format!("passes[{i}].color[{j}].texture"),
-                format!("`{}` is {:?} but pipeline `{}` writes {:?} to target {j}", t.name, t.format, p.name, target.format),
+                format!(
+                    "`{}` is {:?} but pipeline `{}` writes {:?} to target {j}",
+                    t.name, t.format, p.name, target.format
+                ),
             ));
         }
         if t.samples != p.samples {
             diags.push(parsed.error(
                 Code::SampleCountMismatch,
                 &format!("passes[{i}].color[{j}].texture"),
-                format!("`{}` has {} sample(s) but pipeline `{}` renders with {}", t.name, t.samples, p.name, p.samples),
+                format!(
+                    "`{}` has {} sample(s) but pipeline `{}` renders with {}",
+                    t.name, t.samples, p.name, p.samples
+                ),
             ));
         }
         if let Some(res) = c.resolve.as_deref().and_then(tex) {
@@ -163,7 +206,11 @@ fn check_render(
             }
         }
         if t.format.is_depth() {
-            diags.push(parsed.error(Code::FormatMismatch, &format!("passes[{i}].color[{j}].texture"), format!("`{}` is a depth format; put it in `depth`", t.name)));
+            diags.push(parsed.error(
+                Code::FormatMismatch,
+                &format!("passes[{i}].color[{j}].texture"),
+                format!("`{}` is a depth format; put it in `depth`", t.name),
+            ));
         }
     }
     match (&r.depth, &p.depth) {
@@ -174,14 +221,20 @@ fn check_render(
                     diags.push(parsed.error(
                         Code::FormatMismatch,
                         &at("depth.texture"),
-                        format!("`{}` is {:?} but pipeline `{}` tests depth as {:?}", t.name, t.format, p.name, state.format),
+                        format!(
+                            "`{}` is {:?} but pipeline `{}` tests depth as {:?}",
+                            t.name, t.format, p.name, state.format
+                        ),
                     ));
                 }
                 if t.samples != p.samples {
                     diags.push(parsed.error(
                         Code::SampleCountMismatch,
                         &at("depth.texture"),
-                        format!("`{}` has {} sample(s) but pipeline `{}` renders with {}", t.name, t.samples, p.name, p.samples),
+                        format!(
+                            "`{}` has {} sample(s) but pipeline `{}` renders with {}",
+                            t.name, t.samples, p.name, p.samples
+                        ),
                     ));
                 }
             }
@@ -201,7 +254,11 @@ fn check_render(
     if let Some((first, _)) = sizes.first() {
         for (s, path) in &sizes[1..] {
             if s != first {
-                diags.push(parsed.error(Code::WrongUse, path, format!("the attachments of pass `{}` differ in size ({first:?} and {s:?})", r.name)));
+                diags.push(parsed.error(
+                    Code::WrongUse,
+                    path,
+                    format!("the attachments of pass `{}` differ in size ({first:?} and {s:?})", r.name),
+                ));
             }
         }
     }
@@ -219,6 +276,10 @@ fn check_render(
         _ => {}
     }
     if r.mirror_world.is_some() && r.mirror_camera.is_some() {
-        diags.push(parsed.error(Code::WrongUse, &at("mirror_camera"), "mirror the world or the camera, not both (they would cancel out)"));
+        diags.push(parsed.error(
+            Code::WrongUse,
+            &at("mirror_camera"),
+            "mirror the world or the camera, not both (they would cancel out)",
+        ));
     }
 }

@@ -26,7 +26,9 @@ pub fn gpu() -> Option<&'static GpuContext> {
             eprintln!("SKIPPED (no GPU adapter, {SKIP_ENV}=1): {e}");
             None
         }
-        Err(e) => panic!("no GPU adapter for a rendering test: {e}\n(set {SKIP_ENV}=1 to report these tests as skipped)"),
+        Err(e) => {
+            panic!("no GPU adapter for a rendering test: {e}\n(set {SKIP_ENV}=1 to report these tests as skipped)")
+        }
     }
 }
 
@@ -50,8 +52,15 @@ pub fn render(ctx: &GpuContext, graph: &Path, scene: Option<&Path>, size: (u32, 
     render_with(ctx, compile(graph, scene), size, time, RenderOptions::default())
 }
 
-pub fn render_with(ctx: &GpuContext, compiled: tidegraph::Compiled, size: (u32, u32), time: f32, options: RenderOptions) -> (Renderer, Image) {
-    let mut r = Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options).unwrap_or_else(|e| panic!("{e}"));
+pub fn render_with(
+    ctx: &GpuContext,
+    compiled: tidegraph::Compiled,
+    size: (u32, u32),
+    time: f32,
+    options: RenderOptions,
+) -> (Renderer, Image) {
+    let mut r =
+        Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options).unwrap_or_else(|e| panic!("{e}"));
     let img = render_frame(ctx, &mut r, &Frame { time, camera: None }).unwrap_or_else(|e| panic!("{e}"));
     (r, img)
 }
@@ -91,7 +100,9 @@ pub fn shipped_variant(graph: &str, edits: &[(&str, &str)]) -> TempGraph {
 /// Pixels that are clearly red.
 pub fn red_pixels(img: &Image) -> Vec<(u32, u32)> {
     img.enumerate_pixels()
-        .filter(|(_, _, p)| p[0] > 90 && u32::from(p[0]) > 2 * u32::from(p[1]) + 20 && u32::from(p[0]) > 2 * u32::from(p[2]) + 20)
+        .filter(|(_, _, p)| {
+            p[0] > 90 && u32::from(p[0]) > 2 * u32::from(p[1]) + 20 && u32::from(p[0]) > 2 * u32::from(p[2]) + 20
+        })
         .map(|(x, y, _)| (x, y))
         .collect()
 }

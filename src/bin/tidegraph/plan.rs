@@ -90,12 +90,7 @@ pub fn run(args: Args) -> u8 {
             })
             .collect();
         let (w, h) = tidegraph::gpu::texture_size(&desc.size, args.size);
-        println!(
-            "  {:<width$} {row}  {:?} {w}x{h} {}",
-            desc.name,
-            desc.format,
-            human(texture_bytes(desc, args.size))
-        );
+        println!("  {:<width$} {row}  {:?} {w}x{h} {}", desc.name, desc.format, human(texture_bytes(desc, args.size)));
     }
     println!("\ntotal: {}", human(naive));
     0

@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 
-use tidegraph::headless::{dump_textures, render_image, write_png};
 use tidegraph::gpu::RenderOptions;
+use tidegraph::headless::{dump_textures, render_image, write_png};
 use tidegraph::{Frame, GpuContext};
 
 use crate::{EXIT_GPU, EXIT_USAGE};
