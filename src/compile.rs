@@ -3,10 +3,10 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use crate::desc::GraphDesc;
+use crate::desc::{GraphDesc, TextureKind};
 use crate::diag::{Code, Diagnostic, Diagnostics};
 use crate::load::{parse_file, resolve};
-use crate::plan::Plan;
+use crate::plan::{plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan, Plan};
 use crate::scene::{load_scene, Scene};
 use crate::shader::ShaderInfo;
 use crate::validate::{validate, Graph};
@@ -41,6 +41,49 @@ impl Compiled {
         files.sort();
         files.dedup();
         files
+    }
+}
+
+impl Compiled {
+    /// A texture's size at an output size: an image's own size, else its size description's.
+    pub fn texture_extent(&self, t: usize, output: (u32, u32)) -> (u32, u32) {
+        match &self.graph.image_paths[t] {
+            Some(p) => image::image_dimensions(p).unwrap_or((1, 1)),
+            None => self.graph.desc.textures[t].size.resolve(output),
+        }
+    }
+
+    /// Bytes a texture takes at an output size (all samples).
+    pub fn texture_bytes(&self, t: usize, output: (u32, u32)) -> u64 {
+        let desc = &self.graph.desc.textures[t];
+        let (w, h) = self.texture_extent(t, output);
+        u64::from(w) * u64::from(h) * desc.format.bytes_per_texel() * u64::from(desc.samples)
+    }
+
+    /// Which textures share memory at an output size. Transient textures other than the
+    /// output may share; persistent, image and output textures never do.
+    pub fn memory_plan(&self, output: (u32, u32), reuse: bool) -> MemoryPlan {
+        let nodes: Vec<MemoryNode> = self
+            .graph
+            .desc
+            .textures
+            .iter()
+            .enumerate()
+            .map(|(t, desc)| {
+                let shareable = desc.kind == TextureKind::Transient && t != self.graph.output;
+                MemoryNode {
+                    key: shareable.then(|| CompatKey {
+                        size: self.texture_extent(t, output),
+                        samples: desc.samples,
+                        format: FormatClass::of(desc.format),
+                    }),
+                    bytes: self.texture_bytes(t, output),
+                    lifetime: self.plan.lifetimes[t],
+                    always: t == self.graph.output || self.graph.image_paths[t].is_some(),
+                }
+            })
+            .collect();
+        plan_memory(&nodes, reuse)
     }
 }
 

@@ -98,3 +98,29 @@ fn render_of_an_invalid_graph_exits_1_and_of_a_missing_one_2() {
     let o = tidegraph(&["render", "--graph", "missing.ron"]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
 }
+
+#[test]
+fn plan_json_at_4k_meets_the_optimum_and_reuse_keeps_pngs_identical() {
+    gpu_or_skip!();
+    let dir = tempfile::tempdir().unwrap();
+    let mut saved = false;
+    for g in ["graphs/water.ron", "graphs/postprocess.ron", "graphs/mirror_floor.ron"] {
+        let o = tidegraph(&["plan", g, "--size", "3840x2160", "--json"]);
+        let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(json["planned_bytes"], json["optimal_bytes"], "{g}");
+        saved |= json["planned_bytes"].as_u64() < json["naive_bytes"].as_u64();
+        for t in json["textures"].as_array().unwrap() {
+            assert!(t.get("lifetime").is_some() && t.get("bytes").is_some() && t.get("slot").is_some(), "{t}");
+        }
+        let on = dir.path().join("on.png");
+        let off = dir.path().join("off.png");
+        for (out, extra) in [(&on, None), (&off, Some("--no-reuse"))] {
+            let mut args = vec!["render", "--graph", g, "--size", "200x120", "--out", out.to_str().unwrap()];
+            args.extend(extra);
+            let o = tidegraph(&args);
+            assert_eq!(o.status.code(), Some(0), "{}", text(&o));
+        }
+        assert!(std::fs::read(&on).unwrap() == std::fs::read(&off).unwrap(), "{g}: --no-reuse changed the PNG");
+    }
+    assert!(saved);
+}

@@ -64,6 +64,19 @@ pub enum SizeDesc {
     Fixed(u32, u32),
 }
 
+impl SizeDesc {
+    /// The size in texels for an output of `output` texels.
+    pub fn resolve(&self, output: (u32, u32)) -> (u32, u32) {
+        match *self {
+            SizeDesc::Output => output,
+            SizeDesc::Scale(s) => {
+                (((output.0 as f32 * s).ceil() as u32).max(1), ((output.1 as f32 * s).ceil() as u32).max(1))
+            }
+            SizeDesc::Fixed(w, h) => (w, h),
+        }
+    }
+}
+
 /// How long a texture's contents live.
 #[derive(Clone, Debug, Default, PartialEq, Deserialize)]
 pub enum TextureKind {

@@ -25,11 +25,24 @@ pub struct RenderOptions {
     /// Use hardware clip distances where the device has them; `false` forces the shaders'
     /// discard fallback (for comparing the two).
     pub hardware_clip_distances: bool,
+    /// Let transient textures with disjoint lifetimes share memory. Off, every texture keeps
+    /// its own contents to the end of the frame (for dumps and debugging).
+    pub reuse: bool,
+    /// Mark attachments used by one pass only as `TRANSIENT_ATTACHMENT`; set it where
+    /// `AdapterInfo::transient_saves_memory` says so (tile-based GPUs).
+    pub transient_attachments: bool,
 }
 
 impl Default for RenderOptions {
     fn default() -> Self {
-        RenderOptions { hardware_clip_distances: true }
+        RenderOptions { hardware_clip_distances: true, reuse: true, transient_attachments: false }
+    }
+}
+
+impl RenderOptions {
+    /// The defaults, with transient attachments where the adapter says they save memory.
+    pub fn for_adapter(info: &wgpu::AdapterInfo) -> RenderOptions {
+        RenderOptions { transient_attachments: info.transient_saves_memory == Some(true), ..Default::default() }
     }
 }
 
@@ -38,7 +51,12 @@ pub struct Renderer {
     compiled: Compiled,
     size: (u32, u32),
     clip_distances: bool,
+    options: RenderOptions,
     textures: Vec<Option<GpuTexture>>,
+    /// Per logical texture: whether it shares its memory with another.
+    shared: Vec<bool>,
+    /// Per logical texture: a transient attachment, whose store op must discard.
+    transient: Vec<bool>,
     images: Vec<Option<GpuTexture>>,
     samplers: Vec<wgpu::Sampler>,
     meshes: Vec<GpuMesh>,
@@ -101,7 +119,7 @@ impl Renderer {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let clip_distances =
             device.features().contains(wgpu::Features::CLIP_DISTANCES) && options.hardware_clip_distances;
-        let result = Self::build(device, queue, compiled, size, clip_distances);
+        let result = Self::build(device, queue, compiled, size, clip_distances, options);
         let error = pollster::block_on(scope.pop());
         match (result, error) {
             (Ok(r), None) => Ok(r),
@@ -119,6 +137,7 @@ impl Renderer {
         compiled: Compiled,
         size: (u32, u32),
         clip_distances: bool,
+        options: RenderOptions,
     ) -> Result<Renderer, GpuError> {
         let g = &compiled.graph.desc;
         let defines: &[&str] = if clip_distances { &[CLIP_DISTANCES] } else { &[] };
@@ -268,7 +287,10 @@ impl Renderer {
             compiled,
             size,
             clip_distances,
+            options,
             textures: Vec::new(),
+            shared: Vec::new(),
+            transient: Vec::new(),
             images,
             samplers,
             meshes,
@@ -295,17 +317,52 @@ impl Renderer {
                 }
             }
         }
-        let usage = usages(&g.textures, &compiled.graph.pass_nodes, &storage);
-        let mut textures = Vec::with_capacity(g.textures.len());
-        for (t, desc) in g.textures.iter().enumerate() {
-            let used = compiled.plan.lifetimes[t].is_some() || t == compiled.graph.output;
-            textures.push(match desc.kind {
-                TextureKind::Image(_) => None,
-                _ if used => Some(create_texture(device, desc, texture_size(&desc.size, self.size), usage[t])?),
-                _ => None,
-            });
+        let mut usage = usages(&g.textures, &compiled.graph.pass_nodes, &storage);
+        let memory = compiled.memory_plan(self.size, self.options.reuse);
+        let mut transient = vec![false; g.textures.len()];
+        if self.options.transient_attachments {
+            for (t, lifetime) in compiled.plan.lifetimes.iter().enumerate() {
+                let single = lifetime.is_some_and(|l| l.first == l.last)
+                    && memory.slots[memory.slot_of[t].unwrap_or(0)].len() == 1;
+                let attachment_only =
+                    usage[t] & !wgpu::TextureUsages::COPY_SRC == wgpu::TextureUsages::RENDER_ATTACHMENT;
+                if single
+                    && attachment_only
+                    && t != compiled.graph.output
+                    && g.textures[t].kind == TextureKind::Transient
+                {
+                    transient[t] = true;
+                    usage[t] = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TRANSIENT_ATTACHMENT;
+                }
+            }
+        }
+        let mut textures: Vec<Option<GpuTexture>> = (0..g.textures.len()).map(|_| None).collect();
+        let mut shared = vec![false; g.textures.len()];
+        for members in &memory.slots {
+            let first = members[0];
+            if g.textures[first].kind != TextureKind::Transient && g.textures[first].kind != TextureKind::Persistent {
+                continue; // images are loaded once, in `images`
+            }
+            let slot_usage = members.iter().fold(wgpu::TextureUsages::empty(), |u, &t| u | usage[t]);
+            let mut view_formats: Vec<wgpu::TextureFormat> =
+                members.iter().map(|&t| g.textures[t].format.to_wgpu()).collect();
+            view_formats.retain(|f| *f != g.textures[first].format.to_wgpu());
+            view_formats.dedup();
+            let size = texture_size(&g.textures[first].size, self.size);
+            let physical = create_texture(device, &g.textures[first], size, slot_usage, &view_formats)?;
+            for &t in members {
+                shared[t] = members.len() > 1;
+                let view = physical.texture.create_view(&wgpu::TextureViewDescriptor {
+                    label: Some(&g.textures[t].name),
+                    format: Some(g.textures[t].format.to_wgpu()),
+                    ..Default::default()
+                });
+                textures[t] = Some(GpuTexture { texture: physical.texture.clone(), view });
+            }
         }
         self.textures = textures;
+        self.shared = shared;
+        self.transient = transient;
 
         let mut passes = Vec::with_capacity(self.pipelines.len());
         for (k, &p) in compiled.plan.order.iter().enumerate() {
@@ -524,7 +581,11 @@ impl Renderer {
                                         LoadColor::Clear(r, g, b, a) => wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
                                         LoadColor::Load => wgpu::LoadOp::Load,
                                     },
-                                    store: if c.store { wgpu::StoreOp::Store } else { wgpu::StoreOp::Discard },
+                                    store: if c.store && !self.transient[g.textures[&c.texture]] {
+                                        wgpu::StoreOp::Store
+                                    } else {
+                                        wgpu::StoreOp::Discard
+                                    },
                                 },
                             })
                         })
@@ -536,7 +597,11 @@ impl Renderer {
                                 LoadDepth::Clear(v) => wgpu::LoadOp::Clear(v),
                                 LoadDepth::Load => wgpu::LoadOp::Load,
                             },
-                            store: if d.store { wgpu::StoreOp::Store } else { wgpu::StoreOp::Discard },
+                            store: if d.store && !self.transient[g.textures[&d.texture]] {
+                                wgpu::StoreOp::Store
+                            } else {
+                                wgpu::StoreOp::Discard
+                            },
                         }),
                         stencil_ops: None,
                     });
@@ -601,10 +666,19 @@ impl Renderer {
         self.clip_distances
     }
 
-    /// A graph texture by name, if it is allocated.
+    /// A graph texture by name, if it is allocated and holds its own contents at the end of
+    /// a frame (not when it shares memory with another texture; see [`RenderOptions::reuse`]).
     pub fn texture(&self, name: &str) -> Option<&wgpu::Texture> {
         let t = *self.compiled.graph.textures.get(name)?;
+        if self.shared.get(t).copied().unwrap_or(false) || self.transient.get(t).copied().unwrap_or(false) {
+            return None;
+        }
         self.textures[t].as_ref().or(self.images[t].as_ref()).map(|x| &x.texture)
+    }
+
+    /// The memory plan in use.
+    pub fn memory_plan(&self) -> crate::plan::MemoryPlan {
+        self.compiled.memory_plan(self.size, self.options.reuse)
     }
 }
 

@@ -20,13 +20,7 @@ pub struct GpuTexture {
 
 /// The size in texels of a graph texture for an output of `output` texels.
 pub fn texture_size(desc: &SizeDesc, output: (u32, u32)) -> (u32, u32) {
-    match *desc {
-        SizeDesc::Output => output,
-        SizeDesc::Scale(s) => {
-            (((output.0 as f32 * s).ceil() as u32).max(1), ((output.1 as f32 * s).ceil() as u32).max(1))
-        }
-        SizeDesc::Fixed(w, h) => (w, h),
-    }
+    desc.resolve(output)
 }
 
 /// Bytes a texture takes at an output size (all samples).
@@ -64,6 +58,7 @@ pub fn create_texture(
     desc: &TextureDesc,
     size: (u32, u32),
     usage: wgpu::TextureUsages,
+    view_formats: &[wgpu::TextureFormat],
 ) -> Result<GpuTexture, GpuError> {
     let limit = device.limits().max_texture_dimension_2d;
     if size.0 > limit || size.1 > limit {
@@ -77,7 +72,7 @@ pub fn create_texture(
         dimension: wgpu::TextureDimension::D2,
         format: desc.format.to_wgpu(),
         usage,
-        view_formats: &[],
+        view_formats,
     });
     let view = texture.create_view(&Default::default());
     Ok(GpuTexture { texture, view })

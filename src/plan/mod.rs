@@ -5,9 +5,11 @@
 //! tested and measured without shaders, scenes or devices.
 
 mod lifetimes;
+mod memory;
 mod schedule;
 
 pub use lifetimes::Lifetime;
+pub use memory::{peak, plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan};
 pub use schedule::schedule;
 
 /// How long a texture's contents live, as far as ordering is concerned.

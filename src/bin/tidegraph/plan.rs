@@ -1,8 +1,6 @@
-//! `tidegraph plan FILE [--size WxH] [--json]`
+//! `tidegraph plan FILE [--size WxH] [--json] [--no-reuse]`
 
 use std::path::PathBuf;
-
-use tidegraph::gpu::texture_bytes;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -14,6 +12,9 @@ pub struct Args {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+    /// Plan without sharing memory between textures.
+    #[arg(long)]
+    no_reuse: bool,
 }
 
 pub fn run(args: Args) -> u8 {
@@ -23,42 +24,40 @@ pub fn run(args: Args) -> u8 {
     };
     let g = &c.graph;
     let plan = &c.plan;
+    let memory = c.memory_plan(args.size, !args.no_reuse);
     let pass_name = |p: usize| g.desc.passes[p].name().to_owned();
-    let textures: Vec<serde_json::Value> = g
-        .desc
-        .textures
-        .iter()
-        .enumerate()
-        .map(|(t, desc)| {
-            let (w, h) = tidegraph::gpu::texture_size(&desc.size, args.size);
-            serde_json::json!({
-                "name": desc.name,
-                "format": format!("{:?}", desc.format),
-                "width": w,
-                "height": h,
-                "samples": desc.samples,
-                "kind": format!("{:?}", desc.kind),
-                "bytes": texture_bytes(desc, args.size),
-                "lifetime": plan.lifetimes[t].map(|l| serde_json::json!({"first": l.first, "last": l.last})),
-            })
-        })
-        .collect();
-    let naive: u64 = g
-        .desc
-        .textures
-        .iter()
-        .enumerate()
-        .filter(|(t, _)| plan.lifetimes[*t].is_some())
-        .map(|(_, d)| texture_bytes(d, args.size))
-        .sum();
     if args.json {
+        let textures: Vec<serde_json::Value> = g
+            .desc
+            .textures
+            .iter()
+            .enumerate()
+            .map(|(t, desc)| {
+                let (w, h) = c.texture_extent(t, args.size);
+                serde_json::json!({
+                    "name": desc.name,
+                    "format": format!("{:?}", desc.format),
+                    "width": w,
+                    "height": h,
+                    "samples": desc.samples,
+                    "kind": format!("{:?}", desc.kind),
+                    "bytes": c.texture_bytes(t, args.size),
+                    "lifetime": plan.lifetimes[t].map(|l| serde_json::json!({"first": l.first, "last": l.last})),
+                    "slot": memory.slot_of[t],
+                })
+            })
+            .collect();
         let out = serde_json::json!({
             "graph": g.path.display().to_string(),
             "size": [args.size.0, args.size.1],
+            "reuse": !args.no_reuse,
             "passes": plan.order.iter().map(|&p| pass_name(p)).collect::<Vec<_>>(),
             "culled": plan.culled.iter().map(|c| serde_json::json!({"pass": pass_name(c.pass), "reason": c.reason})).collect::<Vec<_>>(),
             "textures": textures,
-            "naive_bytes": naive,
+            "slots": memory.slots.iter().map(|m| m.iter().map(|&t| g.desc.textures[t].name.clone()).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            "naive_bytes": memory.naive_bytes,
+            "planned_bytes": memory.planned_bytes,
+            "optimal_bytes": memory.optimal_bytes,
         });
         println!("{}", serde_json::to_string_pretty(&out).unwrap_or_default());
         return 0;
@@ -75,12 +74,11 @@ pub fn run(args: Args) -> u8 {
         }
     }
     let width = g.desc.textures.iter().map(|t| t.name.len()).max().unwrap_or(4).max(7);
-    println!("\ntextures (columns are passes in order; # used, - alive between uses):");
+    println!("\ntextures (a column per pass in order: # used, - alive between uses):");
     for (t, desc) in g.desc.textures.iter().enumerate() {
         let row: String = (0..plan.order.len())
             .map(|pos| {
-                let p = plan.order[pos];
-                let node = &g.pass_nodes[p];
+                let node = &g.pass_nodes[plan.order[pos]];
                 let used = node.reads.contains(&t) || node.writes.iter().any(|w| w.0 == t);
                 match plan.lifetimes[t] {
                     _ if used => '#',
@@ -89,10 +87,33 @@ pub fn run(args: Args) -> u8 {
                 }
             })
             .collect();
-        let (w, h) = tidegraph::gpu::texture_size(&desc.size, args.size);
-        println!("  {:<width$} {row}  {:?} {w}x{h} {}", desc.name, desc.format, human(texture_bytes(desc, args.size)));
+        let (w, h) = c.texture_extent(t, args.size);
+        let slot = memory.slot_of[t].map_or("-".to_string(), |s| format!("slot {s}"));
+        println!(
+            "  {:<width$} {row}  {slot:<7} {:?} {w}x{h} {}",
+            desc.name,
+            desc.format,
+            human(c.texture_bytes(t, args.size))
+        );
     }
-    println!("\ntotal: {}", human(naive));
+    let shared: Vec<String> = memory
+        .slots
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.len() > 1)
+        .map(|(s, m)| {
+            format!(
+                "  slot {s}: {}",
+                m.iter().map(|&t| g.desc.textures[t].name.as_str()).collect::<Vec<_>>().join(", ")
+            )
+        })
+        .collect();
+    if !shared.is_empty() {
+        println!("\nshared memory:\n{}", shared.join("\n"));
+    }
+    println!("\nwithout reuse: {}", human(memory.naive_bytes));
+    println!("planned:       {}", human(memory.planned_bytes));
+    println!("optimum:       {} (peak of compatible textures alive at once)", human(memory.optimal_bytes));
     0
 }
 

@@ -31,6 +31,9 @@ pub struct Args {
     /// Use the shaders' discard fallback even where the adapter has hardware clip distances.
     #[arg(long)]
     no_clip_distances: bool,
+    /// Give every texture its own memory (no sharing between transient textures).
+    #[arg(long)]
+    no_reuse: bool,
 }
 
 pub fn run(args: Args) -> u8 {
@@ -54,7 +57,13 @@ pub fn run(args: Args) -> u8 {
     };
     println!("adapter: {}", ctx.describe());
     let frame = Frame { time: args.time, camera: None };
-    let options = RenderOptions { hardware_clip_distances: !args.no_clip_distances };
+    // A dump reads every texture after the frame, so each needs memory of its own.
+    let reuse = !args.no_reuse && args.dump.is_none();
+    let options = RenderOptions {
+        hardware_clip_distances: !args.no_clip_distances,
+        reuse,
+        ..RenderOptions::for_adapter(&ctx.info)
+    };
     let (renderer, image) = match render_image(&ctx, compiled, args.size, &frame, options) {
         Ok(r) => r,
         Err(e) => {
