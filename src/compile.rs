@@ -4,10 +4,10 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use crate::desc::{GraphDesc, TextureKind};
-use crate::diag::{Code, Diagnostic, Diagnostics};
-use crate::load::{parse_file, resolve};
+use crate::diag::{Code, Diagnostic, Diagnostics, Source};
+use crate::load::{parse_str, read_source, resolve};
 use crate::plan::{plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan, Plan};
-use crate::scene::{load_scene, Scene};
+use crate::scene::{load_scene, load_scene_source, Scene};
 use crate::shader::ShaderInfo;
 use crate::validate::{validate, Graph};
 
@@ -90,7 +90,15 @@ impl Compiled {
 /// Loads, validates and plans `graph_path`, drawing `scene` (or the scene the graph names).
 /// Returns every error found, each located in its file.
 pub fn compile(graph_path: &Path, scene: Option<&Path>) -> Result<Compiled, Diagnostics> {
-    let parsed = parse_file::<GraphDesc>(graph_path, "Graph")?;
+    compile_source(read_source(graph_path, "Graph")?, scene)
+}
+
+/// [`compile`] for graph text already in memory; `source.path` still resolves the files it
+/// names and is printed in messages.
+pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, Diagnostics> {
+    let graph_path = source.path.clone();
+    let graph_path = graph_path.as_path();
+    let parsed = parse_str::<GraphDesc>(source, "Graph")?;
     let mut diags = Diagnostics::default();
 
     let scene_path = match scene {
@@ -117,10 +125,11 @@ pub fn compile(graph_path: &Path, scene: Option<&Path>) -> Result<Compiled, Diag
         let result = if path.is_file() {
             ShaderInfo::load(&path)
         } else {
+            let why = if path.is_dir() { "is a directory, expected a WGSL file" } else { "does not exist" };
             Err(Diagnostics(vec![parsed.error(
                 Code::MissingFile,
                 &format!("pipelines[{i}].shader"),
-                format!("shader `{}` does not exist", path.display()),
+                format!("shader `{}` {why}", path.display()),
             )]))
         };
         if let Err(e) = &result {
@@ -171,6 +180,14 @@ pub fn check_file(path: &Path) -> Result<Diagnostics, Diagnostics> {
     match sniff(&String::from_utf8_lossy(&text)) {
         FileKind::Scene => load_scene(path).map(|_| Diagnostics::default()),
         FileKind::Graph => check(path),
+    }
+}
+
+/// [`check_file`] for text in memory, as if it were the file at `source.path`.
+pub fn check_source(source: Source) -> Result<Diagnostics, Diagnostics> {
+    match sniff(&source.text) {
+        FileKind::Scene => load_scene_source(source).map(|_| Diagnostics::default()),
+        FileKind::Graph => compile_source(source, None).map(|c| c.warnings),
     }
 }
 

@@ -34,7 +34,7 @@ pub mod shader;
 pub mod uniforms;
 pub mod validate;
 
-pub use compile::{check, check_file, compile, Compiled};
+pub use compile::{check, check_file, check_source, compile, compile_source, Compiled};
 pub use diag::{Code, Diagnostic, Diagnostics};
 
 pub use gpu::{Frame, GpuContext, GpuError, Renderer};

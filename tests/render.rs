@@ -75,7 +75,7 @@ fn clip_distance_fallback_matches_hardware_clipping() {
         common::compile(&path, None),
         SIZE,
         0.0,
-        RenderOptions { hardware_clip_distances: false },
+        RenderOptions { hardware_clip_distances: false, ..Default::default() },
     );
     assert!(!sw.0.uses_clip_distances());
     for name in ["refraction", "reflection", "frame"] {

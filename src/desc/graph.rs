@@ -32,6 +32,7 @@ pub struct GraphDesc {
 /// A texture.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Texture")]
 pub struct TextureDesc {
     /// Its name, unique among textures.
     pub name: String,
@@ -92,6 +93,7 @@ pub enum TextureKind {
 /// A sampler.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Sampler")]
 pub struct SamplerDesc {
     /// Its name, unique among samplers.
     pub name: String,
@@ -141,6 +143,7 @@ pub enum Compare {
 
 /// A pipeline state.
 #[derive(Clone, Debug, Deserialize)]
+#[serde(rename = "Pipeline")]
 pub enum PipelineDesc {
     /// A render pipeline.
     Render(RenderPipelineDesc),
@@ -175,6 +178,7 @@ impl PipelineDesc {
 /// A render pipeline: shader, vertex input and fixed-function state.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "RenderPipeline")]
 pub struct RenderPipelineDesc {
     /// Its name, unique among pipelines.
     pub name: String,
@@ -228,6 +232,7 @@ fn cs_main() -> String {
 /// A compute pipeline.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "ComputePipeline")]
 pub struct ComputePipelineDesc {
     /// Its name, unique among pipelines.
     pub name: String,
@@ -336,6 +341,7 @@ fn less() -> Compare {
 /// One colour target of a render pipeline.
 #[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Target")]
 pub struct TargetDesc {
     /// The attachment's format.
     pub format: Format,
@@ -360,6 +366,7 @@ pub enum Blend {
 #[derive(Clone, Debug, Deserialize)]
 // Parsed once per file; boxing the large variant would buy nothing.
 #[allow(clippy::large_enum_variant)]
+#[serde(rename = "Pass")]
 pub enum PassDesc {
     /// Draws into attachments.
     Render(RenderPassDesc),
@@ -415,6 +422,7 @@ impl PassDesc {
 /// A render pass.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "RenderPass")]
 pub struct RenderPassDesc {
     /// Its name, unique among passes.
     pub name: String,
@@ -461,6 +469,7 @@ pub struct RenderPassDesc {
 /// A compute pass.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "ComputePass")]
 pub struct ComputePassDesc {
     /// Its name, unique among passes.
     pub name: String,
@@ -640,6 +649,7 @@ pub enum Side {
 /// A clip plane for a pass.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Clip")]
 pub struct ClipDesc {
     /// The scene plane.
     pub plane: String,
@@ -653,6 +663,7 @@ pub struct ClipDesc {
 /// Pipeline state changed for one pass.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Overrides")]
 pub struct StateOverrides {
     /// Replaces the pipeline's cull mode.
     #[serde(default)]

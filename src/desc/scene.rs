@@ -31,6 +31,7 @@ pub struct SceneDesc {
 /// A named mesh.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Mesh")]
 pub struct MeshDesc {
     /// Its name.
     pub name: String,
@@ -98,6 +99,7 @@ fn half() -> f32 {
 /// A material.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Material")]
 pub struct MaterialDesc {
     /// Its name.
     pub name: String,
@@ -134,6 +136,7 @@ fn unit() -> f32 {
 /// An instance of a mesh.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Object")]
 pub struct ObjectDesc {
     /// Its name.
     pub name: String,
@@ -161,6 +164,7 @@ fn ones() -> [f32; 3] {
 
 /// A light.
 #[derive(Clone, Debug, Deserialize)]
+#[serde(rename = "Light")]
 pub enum LightDesc {
     /// Light from a direction, like the sun.
     Directional {
@@ -199,6 +203,7 @@ fn range() -> f32 {
 /// A camera.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Camera")]
 pub struct CameraDesc {
     /// Its name.
     pub name: String,
@@ -236,6 +241,7 @@ fn far() -> f32 {
 /// A named plane through `point` with `normal` pointing to its "above" side.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(rename = "Plane")]
 pub struct PlaneDesc {
     /// Its name.
     pub name: String,

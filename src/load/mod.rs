@@ -4,7 +4,7 @@
 mod ron_file;
 mod spans;
 
-pub use ron_file::{parse_file, parse_str, Parsed};
+pub use ron_file::{parse_file, parse_str, read_source, Parsed};
 pub use spans::SpanMap;
 
 use std::path::{Path, PathBuf};

@@ -24,6 +24,12 @@ pub struct Parsed<T> {
 
 /// Reads and parses a RON file. `what` names the expected top-level value in messages.
 pub fn parse_file<T: DeserializeOwned>(path: &Path, what: &str) -> Result<Parsed<T>, Diagnostics> {
+    parse_str(read_source(path, what)?, what)
+}
+
+/// Reads a text file into a [`Source`], with located errors for missing, directory and
+/// non-UTF-8 files.
+pub fn read_source(path: &Path, what: &str) -> Result<Source, Diagnostics> {
     let bytes = match std::fs::read(path) {
         Ok(b) => b,
         Err(e) => {
@@ -50,16 +56,17 @@ pub fn parse_file<T: DeserializeOwned>(path: &Path, what: &str) -> Result<Parsed
             )]));
         }
     };
-    parse_str(Source::new(path, text), what)
+    Ok(Source::new(path, text))
 }
 
 /// Parses RON text already read.
 pub fn parse_str<T: DeserializeOwned>(source: Source, what: &str) -> Result<Parsed<T>, Diagnostics> {
-    if source.text.trim().is_empty() {
+    if SpanMap::is_blank(&source.text) {
+        let empty = if source.text.trim().is_empty() { "empty" } else { "only comments" };
         return Err(Diagnostics(vec![Diagnostic::file(
             Code::BadFile,
             &source.path,
-            format!("the file is empty; expected a {what}"),
+            format!("the file is {empty}; expected a {what}"),
         )]));
     }
     let options = ron::Options::default()

@@ -37,6 +37,13 @@ impl SpanMap {
         s.map
     }
 
+    /// Whether the text holds nothing but blanks and comments.
+    pub fn is_blank(text: &str) -> bool {
+        let mut s = Scanner { src: text.as_bytes(), pos: 0, map: SpanMap::default(), depth: 0 };
+        s.skip_ws();
+        s.pos >= s.src.len()
+    }
+
     /// The span of a path, or of its nearest recorded ancestor.
     pub fn find(&self, path: &str) -> Option<Span> {
         let mut p = path;

@@ -7,8 +7,8 @@ use glam::{EulerRot, Mat4, Quat, Vec3};
 
 use super::{Camera, Light, Material, MeshData, Object, Plane, Scene};
 use crate::desc::{LightDesc, SceneDesc, Shape};
-use crate::diag::{Code, Diagnostics};
-use crate::load::{parse_file, resolve, Parsed};
+use crate::diag::{Code, Diagnostics, Source};
+use crate::load::{parse_str, read_source, resolve, Parsed};
 use crate::names::did_you_mean;
 use crate::uniforms::MAX_LIGHTS;
 
@@ -17,7 +17,14 @@ const MAX_RESOLUTION: u32 = 1024;
 
 /// Loads and checks a scene file.
 pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
-    let parsed: Parsed<SceneDesc> = parse_file(path, "Scene")?;
+    load_scene_source(read_source(path, "Scene")?)
+}
+
+/// [`load_scene`] for text in memory; `source.path` resolves the files it names.
+pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
+    let path = source.path.clone();
+    let path = path.as_path();
+    let parsed: Parsed<SceneDesc> = parse_str(source, "Scene")?;
     let mut diags = Diagnostics::default();
     let desc = &parsed.value;
 

@@ -6,7 +6,7 @@ mod mesh;
 mod plane;
 
 pub use camera::Camera;
-pub use load::load_scene;
+pub use load::{load_scene, load_scene_source};
 pub use mesh::{MeshData, Vertex};
 pub use plane::Plane;
 

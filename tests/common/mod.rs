@@ -47,9 +47,11 @@ pub fn compile(graph: &Path, scene: Option<&Path>) -> tidegraph::Compiled {
     tidegraph::compile(graph, scene).unwrap_or_else(|e| panic!("{}: {e}", graph.display()))
 }
 
-/// Renders one frame; returns the renderer (to read other textures) and the output.
+/// Renders one frame; returns the renderer (to read other textures) and the output. Memory
+/// reuse is off so that every intermediate texture can be read; `memory.rs` checks that reuse
+/// changes no pixel.
 pub fn render(ctx: &GpuContext, graph: &Path, scene: Option<&Path>, size: (u32, u32), time: f32) -> (Renderer, Image) {
-    render_with(ctx, compile(graph, scene), size, time, RenderOptions::default())
+    render_with(ctx, compile(graph, scene), size, time, RenderOptions { reuse: false, ..Default::default() })
 }
 
 pub fn render_with(
