@@ -29,6 +29,7 @@ pub mod headless;
 pub mod load;
 pub mod names;
 pub mod plan;
+pub mod reload;
 pub mod scene;
 pub mod shader;
 pub mod uniforms;

@@ -14,7 +14,8 @@ pub struct GpuContext {
     pub queue: wgpu::Queue,
     /// The adapter's name, type and backend.
     pub info: wgpu::AdapterInfo,
-    /// Errors that wgpu reported outside any error scope, kept instead of panicking.
+    /// Errors that wgpu reported outside any error scope, and device loss, kept instead of
+    /// panicking.
     pub uncaptured: Arc<Mutex<Vec<String>>>,
 }
 
@@ -58,9 +59,15 @@ impl GpuContext {
         let sink = uncaptured.clone();
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
             if let Ok(mut v) = sink.lock() {
-                v.push(e.to_string());
+                v.push(super::error::describe(&e));
             }
         }));
+        let lost = uncaptured.clone();
+        device.set_device_lost_callback(move |reason, message| {
+            if let Ok(mut v) = lost.lock() {
+                v.push(format!("device lost ({reason:?}): {message}"));
+            }
+        });
         Ok(GpuContext { adapter, device, queue, info, uncaptured })
     }
 

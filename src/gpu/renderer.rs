@@ -67,8 +67,13 @@ pub struct Renderer {
     slots: Vec<PassSlots>,
     arena: wgpu::Buffer,
     arena_cpu: Vec<u8>,
+    /// Pipelines by a hash of everything they are built from, kept for the next rebuild.
+    pipeline_cache: HashMap<u64, PassPipeline>,
+    /// How many pipelines this renderer compiled (the rest came from its predecessor).
+    pipelines_built: usize,
 }
 
+#[derive(Clone)]
 enum PassPipeline {
     Render { pipeline: wgpu::RenderPipeline, group0: wgpu::BindGroupLayout, group1: wgpu::BindGroupLayout },
     Compute { pipeline: wgpu::ComputePipeline, group0: wgpu::BindGroupLayout },
@@ -119,7 +124,7 @@ impl Renderer {
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let clip_distances =
             device.features().contains(wgpu::Features::CLIP_DISTANCES) && options.hardware_clip_distances;
-        let result = Self::build(device, queue, compiled, size, clip_distances, options);
+        let result = Self::build(device, queue, compiled, size, clip_distances, options, None);
         let error = pollster::block_on(scope.pop());
         match (result, error) {
             (Ok(r), None) => Ok(r),
@@ -138,11 +143,13 @@ impl Renderer {
         size: (u32, u32),
         clip_distances: bool,
         options: RenderOptions,
+        previous: Option<&Renderer>,
     ) -> Result<Renderer, GpuError> {
         let g = &compiled.graph.desc;
         let defines: &[&str] = if clip_distances { &[CLIP_DISTANCES] } else { &[] };
         let mut modules: HashMap<usize, wgpu::ShaderModule> = HashMap::new();
-        let mut cache: HashMap<(usize, StateOverrides), PassPipeline> = HashMap::new();
+        let mut cache: HashMap<u64, PassPipeline> = HashMap::new();
+        let mut pipelines_built = 0;
         let mut pipelines = Vec::new();
         for &p in &compiled.plan.order {
             let pass = &g.passes[p];
@@ -152,41 +159,51 @@ impl Renderer {
                 PassDesc::Compute(_) => StateOverrides::default(),
             };
             let shader = &compiled.shaders[&compiled.graph.shader_paths[pi]];
-            let module = modules.entry(pi).or_insert_with(|| {
-                device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                    label: Some(&compiled.graph.shader_paths[pi].display().to_string()),
-                    source: wgpu::ShaderSource::Wgsl(shader.gpu_source(defines).into()),
-                })
-            });
-            let built = cache.entry((pi, overrides)).or_insert_with(|| match &g.pipelines[pi] {
-                PipelineDesc::Render(desc) => {
-                    let vis = wgpu::ShaderStages::VERTEX_FRAGMENT;
-                    let group0 = group_layout(device, shader, 0, vis);
-                    let group1 = group_layout(device, shader, 1, vis);
-                    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                        label: Some(&desc.name),
-                        bind_group_layouts: &[Some(&group0), Some(&group1)],
-                        immediate_size: 0,
-                    });
-                    let pipeline = render_pipeline(device, module, &layout, desc, overrides);
-                    PassPipeline::Render { pipeline, group0, group1 }
-                }
-                PipelineDesc::Compute(desc) => {
-                    let group0 = group_layout(device, shader, 0, wgpu::ShaderStages::COMPUTE);
-                    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                        label: Some(&desc.name),
-                        bind_group_layouts: &[Some(&group0)],
-                        immediate_size: 0,
-                    });
-                    let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                        label: Some(&desc.name),
-                        layout: Some(&layout),
-                        module,
-                        entry_point: Some(&desc.entry),
-                        compilation_options: Default::default(),
-                        cache: None,
-                    });
-                    PassPipeline::Compute { pipeline, group0 }
+            let source = shader.gpu_source(defines);
+            let key = pipeline_key(&g.pipelines[pi], overrides, &source);
+            if let Some(old) = previous.and_then(|p| p.pipeline_cache.get(&key)) {
+                cache.entry(key).or_insert_with(|| old.clone());
+            }
+            if !cache.contains_key(&key) {
+                pipelines_built += 1;
+            }
+            let built = cache.entry(key).or_insert_with(|| {
+                let module = modules.entry(pi).or_insert_with(|| {
+                    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                        label: Some(&compiled.graph.shader_paths[pi].display().to_string()),
+                        source: wgpu::ShaderSource::Wgsl(source.into()),
+                    })
+                });
+                match &g.pipelines[pi] {
+                    PipelineDesc::Render(desc) => {
+                        let vis = wgpu::ShaderStages::VERTEX_FRAGMENT;
+                        let group0 = group_layout(device, shader, 0, vis);
+                        let group1 = group_layout(device, shader, 1, vis);
+                        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                            label: Some(&desc.name),
+                            bind_group_layouts: &[Some(&group0), Some(&group1)],
+                            immediate_size: 0,
+                        });
+                        let pipeline = render_pipeline(device, module, &layout, desc, overrides);
+                        PassPipeline::Render { pipeline, group0, group1 }
+                    }
+                    PipelineDesc::Compute(desc) => {
+                        let group0 = group_layout(device, shader, 0, wgpu::ShaderStages::COMPUTE);
+                        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                            label: Some(&desc.name),
+                            bind_group_layouts: &[Some(&group0)],
+                            immediate_size: 0,
+                        });
+                        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                            label: Some(&desc.name),
+                            layout: Some(&layout),
+                            module,
+                            entry_point: Some(&desc.entry),
+                            compilation_options: Default::default(),
+                            cache: None,
+                        });
+                        PassPipeline::Compute { pipeline, group0 }
+                    }
                 }
             });
             pipelines.push(match built {
@@ -300,13 +317,15 @@ impl Renderer {
             slots,
             arena,
             arena_cpu,
+            pipeline_cache: cache,
+            pipelines_built,
         };
-        r.build_sized(device)?;
+        r.build_sized(device, previous)?;
         Ok(r)
     }
 
     /// Creates the size-dependent textures and every bind group.
-    fn build_sized(&mut self, device: &wgpu::Device) -> Result<(), GpuError> {
+    fn build_sized(&mut self, device: &wgpu::Device, previous: Option<&Renderer>) -> Result<(), GpuError> {
         let compiled = &self.compiled;
         let g = &compiled.graph.desc;
         let mut storage = vec![false; g.textures.len()];
@@ -349,7 +368,14 @@ impl Renderer {
             view_formats.retain(|f| *f != g.textures[first].format.to_wgpu());
             view_formats.dedup();
             let size = texture_size(&g.textures[first].size, self.size);
-            let physical = create_texture(device, &g.textures[first], size, slot_usage, &view_formats)?;
+            // A persistent texture of the same description keeps its contents across a rebuild.
+            let kept = (g.textures[first].kind == TextureKind::Persistent)
+                .then(|| previous.and_then(|p| p.persistent_texture(&g.textures[first], size, slot_usage)))
+                .flatten();
+            let physical = match kept {
+                Some(texture) => GpuTexture { view: texture.create_view(&Default::default()), texture },
+                None => create_texture(device, &g.textures[first], size, slot_usage, &view_formats)?,
+            };
             for &t in members {
                 shared[t] = members.len() > 1;
                 let view = physical.texture.create_view(&wgpu::TextureViewDescriptor {
@@ -517,7 +543,7 @@ impl Renderer {
         check_size(device, size)?;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         self.size = size;
-        let result = self.build_sized(device);
+        let result = self.build_sized(device, None);
         let error = pollster::block_on(scope.pop());
         result?;
         match error {
@@ -676,10 +702,66 @@ impl Renderer {
         self.textures[t].as_ref().or(self.images[t].as_ref()).map(|x| &x.texture)
     }
 
+    /// A persistent texture of this renderer matching a description, for a successor to keep.
+    fn persistent_texture(
+        &self,
+        desc: &crate::desc::TextureDesc,
+        size: (u32, u32),
+        usage: wgpu::TextureUsages,
+    ) -> Option<wgpu::Texture> {
+        let g = &self.compiled.graph.desc;
+        let t = *self.compiled.graph.textures.get(&desc.name)?;
+        let old = &g.textures[t];
+        let texture = self.textures[t].as_ref()?.texture.clone();
+        let same = old.kind == TextureKind::Persistent
+            && old.format == desc.format
+            && old.samples == desc.samples
+            && (texture.width(), texture.height()) == size
+            && texture.usage() == usage;
+        same.then_some(texture)
+    }
+
+    /// Builds a renderer for a new compiled graph at the same size and options, reusing this
+    /// one's pipelines whose shader and state did not change, and its persistent textures.
+    /// This renderer is left untouched: on error the caller keeps using it.
+    pub fn rebuild(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        compiled: Compiled,
+    ) -> Result<Renderer, GpuError> {
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let result = Self::build(device, queue, compiled, self.size, self.clip_distances, self.options, Some(self));
+        let error = pollster::block_on(scope.pop());
+        match (result, error) {
+            (Ok(r), None) => Ok(r),
+            (Err(e), _) => Err(e),
+            (Ok(_), Some(e)) => {
+                Err(GpuError::Wgpu { what: "rebuilding the graph".into(), message: super::error::describe(&e) })
+            }
+        }
+    }
+
+    /// How many pipelines building this renderer compiled; the others were reused.
+    pub fn pipelines_built(&self) -> usize {
+        self.pipelines_built
+    }
+
     /// The memory plan in use.
     pub fn memory_plan(&self) -> crate::plan::MemoryPlan {
         self.compiled.memory_plan(self.size, self.options.reuse)
     }
+}
+
+/// A hash of everything a pipeline is built from: its description, the pass's overrides and
+/// the full shader text handed to the device.
+fn pipeline_key(desc: &PipelineDesc, overrides: StateOverrides, source: &str) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    format!("{desc:?}").hash(&mut h);
+    overrides.hash(&mut h);
+    source.hash(&mut h);
+    h.finish()
 }
 
 fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), GpuError> {

@@ -52,7 +52,11 @@ impl ShaderInfo {
                 )]))
             }
         };
-        let source = Source::new(path, text);
+        Self::from_source(Source::new(path, text))
+    }
+
+    /// [`ShaderInfo::load`] for WGSL text in memory.
+    pub fn from_source(source: Source) -> Result<ShaderInfo, Diagnostics> {
         let plain = compile(&source, &[])?;
         let uses_clip = source.text.contains(CLIP_DISTANCES);
         if uses_clip {

@@ -5,6 +5,7 @@ mod plan;
 mod project;
 mod render;
 mod validate;
+mod watch;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

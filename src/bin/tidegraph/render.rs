@@ -34,6 +34,12 @@ pub struct Args {
     /// Give every texture its own memory (no sharing between transient textures).
     #[arg(long)]
     no_reuse: bool,
+    /// Refuse graphs whose textures would need more than this many bytes at this size.
+    #[arg(long)]
+    max_memory: Option<u64>,
+    /// Keep running: re-render the PNG after every successful reload of the graph's files.
+    #[arg(long)]
+    watch: bool,
 }
 
 pub fn run(args: Args) -> u8 {
@@ -48,6 +54,18 @@ pub fn run(args: Args) -> u8 {
         Ok(c) => c,
         Err(code) => return code,
     };
+    let planned = compiled.memory_plan(args.size, !args.no_reuse && args.dump.is_none()).planned_bytes;
+    if let Some(max) = args.max_memory {
+        if planned > max {
+            eprintln!(
+                "error: `{}` at {}x{} needs {planned} bytes of textures (see `tidegraph plan`), over --max-memory {max}",
+                graph.display(),
+                args.size.0,
+                args.size.1
+            );
+            return crate::EXIT_INVALID;
+        }
+    }
     let ctx = match GpuContext::headless() {
         Ok(c) => c,
         Err(e) => {
@@ -56,6 +74,14 @@ pub fn run(args: Args) -> u8 {
         }
     };
     println!("adapter: {}", ctx.describe());
+    if args.watch {
+        let options = RenderOptions {
+            hardware_clip_distances: !args.no_clip_distances,
+            reuse: !args.no_reuse,
+            ..RenderOptions::for_adapter(&ctx.info)
+        };
+        return crate::watch::run(&ctx, &graph, args.scene.as_deref(), args.size, args.time, &args.out, options);
+    }
     let frame = Frame { time: args.time, camera: None };
     // A dump reads every texture after the frame, so each needs memory of its own.
     let reuse = !args.no_reuse && args.dump.is_none();

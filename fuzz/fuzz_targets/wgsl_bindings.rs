@@ -1,0 +1,44 @@
+//! WGSL text in place of the showcase's composite shader: preprocessing, naga, reflection, and
+//! the graph-against-shader binding checks.
+#![no_main]
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+use libfuzzer_sys::fuzz_target;
+use tidegraph::desc::GraphDesc;
+use tidegraph::diag::Source;
+use tidegraph::load::{parse_file, resolve, Parsed};
+use tidegraph::shader::ShaderInfo;
+
+struct Fixture {
+    graph: Parsed<GraphDesc>,
+    scene: tidegraph::scene::Scene,
+    lit: (PathBuf, ShaderInfo),
+    target: PathBuf,
+}
+
+fn fixture() -> &'static Fixture {
+    static F: OnceLock<Fixture> = OnceLock::new();
+    F.get_or_init(|| {
+        let root = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
+        let path = root.join("graphs/water.ron");
+        let graph = parse_file::<GraphDesc>(&path, "Graph").expect("the showcase parses");
+        let scene = tidegraph::scene::load_scene(&root.join("assets/scenes/pool.ron")).expect("the scene loads");
+        let lit_path = resolve(&path, "../shaders/lit.wgsl");
+        let lit = ShaderInfo::load(&lit_path).expect("lit.wgsl loads");
+        Fixture { graph, scene, lit: (lit_path, lit), target: resolve(&path, "../shaders/water.wgsl") }
+    })
+}
+
+fuzz_target!(|data: &[u8]| {
+    if let Ok(text) = std::str::from_utf8(data) {
+        let f = fixture();
+        let fuzzed = ShaderInfo::from_source(Source::new(&f.target, text.to_owned()));
+        let mut shaders = BTreeMap::new();
+        shaders.insert(f.lit.0.clone(), Ok(f.lit.1.clone()));
+        shaders.insert(f.target.clone(), fuzzed);
+        let _ = tidegraph::validate::validate(&f.graph, Some(&f.scene), &shaders);
+    }
+});

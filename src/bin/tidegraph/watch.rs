@@ -1,0 +1,87 @@
+//! `tidegraph render --watch`: re-render after every successful reload, one line per event.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use tidegraph::gpu::{GpuContext, RenderOptions};
+use tidegraph::headless::{render_frame, write_png};
+use tidegraph::reload::{LiveGraph, ReloadOutcome, Watcher, DEFAULT_DEBOUNCE};
+use tidegraph::Frame;
+
+use crate::{EXIT_GPU, EXIT_INVALID, EXIT_USAGE};
+
+pub fn run(
+    ctx: &GpuContext,
+    graph: &Path,
+    scene: Option<&Path>,
+    size: (u32, u32),
+    time: f32,
+    out: &Path,
+    options: RenderOptions,
+) -> u8 {
+    let mut live = match LiveGraph::new(ctx, graph, scene, size, options) {
+        Ok(l) => l,
+        Err(e) => {
+            eprint!("{e}");
+            return EXIT_INVALID;
+        }
+    };
+    let frame = Frame { time, camera: None };
+    let write = |live: &mut LiveGraph| -> Result<(), String> {
+        let image = render_frame(ctx, live.renderer_mut(), &frame).map_err(|e| e.to_string())?;
+        write_png(out, &image).map_err(|e| format!("cannot write `{}`: {e}", out.display()))
+    };
+    if let Err(e) = write(&mut live) {
+        eprintln!("error: {e}");
+        return EXIT_GPU;
+    }
+    let mut watcher = match Watcher::new(DEFAULT_DEBOUNCE) {
+        Ok(w) => w,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return EXIT_USAGE;
+        }
+    };
+    watcher.ignore(out);
+    if let Err(e) = watcher.watch_files(live.files()) {
+        eprintln!("warning: {e}");
+    }
+    // Only now: an edit made after this line is seen.
+    println!("wrote {}; watching {} files", out.display(), live.files().len());
+    loop {
+        if let Err(e) = watcher.watch_files(live.files()) {
+            eprintln!("warning: {e}");
+        }
+        let Some(changes) = watcher.wait(Duration::from_secs(3600)) else { continue };
+        let debounce = changes.first.elapsed().as_secs_f64() * 1e3;
+        let names: Vec<String> = changes.paths.iter().map(|p| short(p)).collect();
+        match live.reload(ctx) {
+            ReloadOutcome::Reloaded { ms, pipelines_built } => {
+                let start = Instant::now();
+                match write(&mut live) {
+                    Ok(()) => println!(
+                        "reloaded {} in {:.1} ms (debounce {debounce:.1} ms, rebuild {ms:.1} ms, render {:.1} ms, {pipelines_built} pipeline(s) compiled)",
+                        names.join(", "),
+                        debounce + ms + start.elapsed().as_secs_f64() * 1e3,
+                        start.elapsed().as_secs_f64() * 1e3,
+                    ),
+                    Err(e) => eprintln!("error: {e}"),
+                }
+            }
+            ReloadOutcome::Failed { message, repeated } => {
+                if !repeated {
+                    eprintln!("reload of {} failed; still showing the last good frame:\n{message}", names.join(", "));
+                }
+            }
+        }
+        for e in ctx.take_uncaptured() {
+            eprintln!("warning: wgpu reported: {e}");
+        }
+    }
+}
+
+/// A path relative to the current directory where possible.
+fn short(p: &Path) -> String {
+    let here = std::env::current_dir().unwrap_or_default();
+    p.strip_prefix(&here).unwrap_or(p).display().to_string()
+}

@@ -1,0 +1,105 @@
+//! A graph that follows its files: compiled and built beside the running state, swapped in
+//! only when every step succeeded.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use crate::compile::compile;
+use crate::gpu::{GpuContext, RenderOptions, Renderer};
+
+/// What a reload did.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ReloadOutcome {
+    /// The new state is running.
+    Reloaded {
+        /// Milliseconds to compile, validate and build the new state.
+        ms: f64,
+        /// Pipelines compiled; the others were reused.
+        pipelines_built: usize,
+    },
+    /// The old state keeps running; `message` holds the located diagnostics.
+    Failed {
+        /// What went wrong, as printed.
+        message: String,
+        /// Whether it is the same message as the last failure (print it once).
+        repeated: bool,
+    },
+}
+
+/// A graph, its scene and shaders, realized, following edits to its files.
+pub struct LiveGraph {
+    graph: PathBuf,
+    scene: Option<PathBuf>,
+    renderer: Renderer,
+    files: Vec<PathBuf>,
+    last_error: Option<String>,
+}
+
+impl LiveGraph {
+    /// Compiles and builds the first state; errors are returned as printed text.
+    pub fn new(
+        ctx: &GpuContext,
+        graph: &Path,
+        scene: Option<&Path>,
+        size: (u32, u32),
+        options: RenderOptions,
+    ) -> Result<LiveGraph, String> {
+        let compiled = compile(graph, scene).map_err(|d| d.to_string())?;
+        let files = compiled.files();
+        let renderer =
+            Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options).map_err(|e| e.to_string())?;
+        Ok(LiveGraph {
+            graph: graph.to_path_buf(),
+            scene: scene.map(Path::to_path_buf),
+            renderer,
+            files,
+            last_error: None,
+        })
+    }
+
+    /// Compiles and builds the files' current state beside the running one, and swaps it in
+    /// if everything succeeded. On failure the running state is untouched.
+    pub fn reload(&mut self, ctx: &GpuContext) -> ReloadOutcome {
+        let start = Instant::now();
+        let result = compile(&self.graph, self.scene.as_deref()).map_err(|d| d.to_string()).and_then(|c| {
+            let files = c.files();
+            self.renderer.rebuild(&ctx.device, &ctx.queue, c).map(|r| (r, files)).map_err(|e| e.to_string())
+        });
+        match result {
+            Ok((renderer, files)) => {
+                self.renderer = renderer;
+                self.files = files;
+                self.last_error = None;
+                ReloadOutcome::Reloaded {
+                    ms: start.elapsed().as_secs_f64() * 1e3,
+                    pipelines_built: self.renderer.pipelines_built(),
+                }
+            }
+            Err(message) => {
+                let repeated = self.last_error.as_ref() == Some(&message);
+                self.last_error = Some(message.clone());
+                ReloadOutcome::Failed { message, repeated }
+            }
+        }
+    }
+
+    /// The running renderer.
+    pub fn renderer(&self) -> &Renderer {
+        &self.renderer
+    }
+
+    /// The running renderer, to render or resize.
+    pub fn renderer_mut(&mut self) -> &mut Renderer {
+        &mut self.renderer
+    }
+
+    /// Every file the running state was built from.
+    pub fn files(&self) -> &[PathBuf] {
+        &self.files
+    }
+
+    /// The last failure's message, while the files are still broken.
+    pub fn error(&self) -> Option<&str> {
+        self.last_error.as_deref()
+    }
+}
