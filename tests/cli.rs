@@ -124,3 +124,17 @@ fn plan_json_at_4k_meets_the_optimum_and_reuse_keeps_pngs_identical() {
     }
     assert!(saved);
 }
+
+#[test]
+fn view_without_a_display_exits_with_a_message_pointing_to_render() {
+    let o = Command::new(env!("CARGO_BIN_EXE_tidegraph"))
+        .arg("view")
+        .current_dir(common::repo())
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("tidegraph render"), "{}", text(&o));
+}

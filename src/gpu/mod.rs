@@ -4,6 +4,7 @@
 //! textures, pipelines, bind groups and uniform buffer once, then records frames into one
 //! command encoder with nothing allocated per frame.
 
+mod blit;
 mod context;
 mod error;
 mod frame;
@@ -12,6 +13,7 @@ mod readback;
 mod renderer;
 mod resources;
 
+pub use blit::Blitter;
 pub use context::GpuContext;
 pub use error::{describe as describe_error, GpuError};
 pub use frame::Frame;

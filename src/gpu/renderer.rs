@@ -31,11 +31,13 @@ pub struct RenderOptions {
     /// Mark attachments used by one pass only as `TRANSIENT_ATTACHMENT`; set it where
     /// `AdapterInfo::transient_saves_memory` says so (tile-based GPUs).
     pub transient_attachments: bool,
+    /// Make every texture sampleable, so that a viewer can show any of them.
+    pub inspectable: bool,
 }
 
 impl Default for RenderOptions {
     fn default() -> Self {
-        RenderOptions { hardware_clip_distances: true, reuse: true, transient_attachments: false }
+        RenderOptions { hardware_clip_distances: true, reuse: true, transient_attachments: false, inspectable: false }
     }
 }
 
@@ -337,9 +339,16 @@ impl Renderer {
             }
         }
         let mut usage = usages(&g.textures, &compiled.graph.pass_nodes, &storage);
+        if self.options.inspectable {
+            for (u, t) in usage.iter_mut().zip(&g.textures) {
+                if t.samples == 1 {
+                    *u |= wgpu::TextureUsages::TEXTURE_BINDING;
+                }
+            }
+        }
         let memory = compiled.memory_plan(self.size, self.options.reuse);
         let mut transient = vec![false; g.textures.len()];
-        if self.options.transient_attachments {
+        if self.options.transient_attachments && !self.options.inspectable {
             for (t, lifetime) in compiled.plan.lifetimes.iter().enumerate() {
                 let single = lifetime.is_some_and(|l| l.first == l.last)
                     && memory.slots[memory.slot_of[t].unwrap_or(0)].len() == 1;

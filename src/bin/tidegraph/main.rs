@@ -5,6 +5,7 @@ mod plan;
 mod project;
 mod render;
 mod validate;
+mod view;
 mod watch;
 
 use std::path::PathBuf;
@@ -38,6 +39,8 @@ enum Command {
     },
     /// Show the schedule: pass order, culled passes and texture lifetimes.
     Plan(plan::Args),
+    /// Show the graph in a window, following edits to its files.
+    View(view::Args),
     /// Print the graph in Graphviz DOT.
     Dot {
         /// The graph file.
@@ -52,6 +55,7 @@ fn main() -> ExitCode {
         Command::Validate { files } => validate::run(&files),
         Command::Plan(args) => plan::run(args),
         Command::Dot { file } => dot::run(&file),
+        Command::View(args) => view::run(args),
     };
     ExitCode::from(code)
 }

@@ -48,6 +48,7 @@ pub fn run(
     }
     // Only now: an edit made after this line is seen.
     println!("wrote {}; watching {} files", out.display(), live.files().len());
+    let mut reported = std::collections::HashSet::new();
     loop {
         if let Err(e) = watcher.watch_files(live.files()) {
             eprintln!("warning: {e}");
@@ -75,7 +76,9 @@ pub fn run(
             }
         }
         for e in ctx.take_uncaptured() {
-            eprintln!("warning: wgpu reported: {e}");
+            if reported.insert(e.clone()) {
+                eprintln!("warning: wgpu reported: {e}");
+            }
         }
     }
 }

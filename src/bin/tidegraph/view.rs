@@ -1,0 +1,396 @@
+//! `tidegraph view`: the graph in a window, every frame, with hot reload.
+//!
+//! Mouse drag orbits, the wheel zooms, W A S D Q E fly, Space pauses time, `.` steps it,
+//! Tab cycles the texture shown (the output, then every texture of the graph), R resets the
+//! camera, Escape quits. The title shows the texture, time, frame rate and per-pass CPU time;
+//! a red border marks a failed reload while the last good frame keeps running.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use glam::Vec3;
+use tidegraph::gpu::{Blitter, GpuContext, RenderOptions};
+use tidegraph::reload::{LiveGraph, ReloadOutcome, Watcher, DEFAULT_DEBOUNCE};
+use tidegraph::scene::Camera;
+use tidegraph::Frame;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::keyboard::{KeyCode, PhysicalKey};
+use winit::window::{Window, WindowId};
+
+use crate::{EXIT_GPU, EXIT_USAGE};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The graph file (default: the one `tidegraph.ron` names).
+    #[arg(long)]
+    graph: Option<PathBuf>,
+    /// The scene file (default: the one the graph names).
+    #[arg(long)]
+    scene: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> u8 {
+    let graph = match crate::project::graph_or_default(args.graph) {
+        Ok(g) => g,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return EXIT_USAGE;
+        }
+    };
+    if let Err(code) = crate::compile_or_report(&graph, args.scene.as_deref()) {
+        return code;
+    }
+    let headless_hint = format!(
+        "without a display, render headless instead: tidegraph render --graph {} --out frame.png (add --watch to follow edits)",
+        graph.display()
+    );
+    let has_display = ["DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"]
+        .iter()
+        .any(|v| std::env::var_os(v).is_some_and(|x| !x.is_empty()));
+    if cfg!(target_os = "linux") && !has_display {
+        eprintln!(
+            "error: no display to open a window on (neither DISPLAY nor WAYLAND_DISPLAY is set);\n{headless_hint}"
+        );
+        return EXIT_USAGE;
+    }
+    let event_loop = match EventLoop::new() {
+        Ok(l) => l,
+        Err(e) => {
+            eprintln!("error: cannot open a window ({e});\n{headless_hint}");
+            return EXIT_USAGE;
+        }
+    };
+    let mut app = App { graph, scene: args.scene, state: None, failure: None };
+    if let Err(e) = event_loop.run_app(&mut app) {
+        eprintln!("error: the window's event loop failed: {e}");
+        return EXIT_GPU;
+    }
+    match app.failure {
+        Some(e) => {
+            eprintln!("error: {e}");
+            EXIT_GPU
+        }
+        None => 0,
+    }
+}
+
+struct App {
+    graph: PathBuf,
+    scene: Option<PathBuf>,
+    state: Option<State>,
+    failure: Option<String>,
+}
+
+struct State {
+    window: Arc<Window>,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    ctx: GpuContext,
+    live: LiveGraph,
+    watcher: Watcher,
+    blit: Blitter,
+    bind: Option<wgpu::BindGroup>,
+    shown: usize,
+    orbit: Orbit,
+    home: Orbit,
+    time: f32,
+    paused: bool,
+    last: Instant,
+    drag: Option<(f64, f64)>,
+    cursor: (f64, f64),
+    frames: u32,
+    title_at: Instant,
+    record_ms: f64,
+    reported: std::collections::HashSet<String>,
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.state.is_some() {
+            return;
+        }
+        match State::new(event_loop, &self.graph, self.scene.as_deref()) {
+            Ok(s) => self.state = Some(s),
+            Err(e) => {
+                self.failure = Some(e);
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
+        let Some(s) = self.state.as_mut() else { return };
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => s.resize(size.width, size.height),
+            WindowEvent::RedrawRequested => s.redraw(),
+            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+                if let PhysicalKey::Code(key) = event.physical_key {
+                    if key == KeyCode::Escape {
+                        event_loop.exit();
+                    }
+                    s.key(key);
+                }
+            }
+            WindowEvent::MouseInput { state, button: MouseButton::Left, .. } => {
+                s.drag = (state == ElementState::Pressed).then_some(s.cursor);
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                s.cursor = (position.x, position.y);
+                if let Some((x, y)) = s.drag {
+                    s.orbit.yaw -= ((position.x - x) * 0.008) as f32;
+                    s.orbit.pitch = (s.orbit.pitch + ((position.y - y) * 0.008) as f32).clamp(-1.5, 1.5);
+                    s.drag = Some((position.x, position.y));
+                }
+            }
+            WindowEvent::MouseWheel { delta, .. } => {
+                let d = match delta {
+                    MouseScrollDelta::LineDelta(_, y) => y,
+                    MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
+                };
+                s.orbit.distance = (s.orbit.distance * (1.0 - d * 0.1)).clamp(0.5, 500.0);
+            }
+            _ => {}
+        }
+    }
+
+    fn about_to_wait(&mut self, _: &ActiveEventLoop) {
+        if let Some(s) = &self.state {
+            s.window.request_redraw();
+        }
+    }
+}
+
+impl State {
+    fn new(
+        event_loop: &ActiveEventLoop,
+        graph: &std::path::Path,
+        scene: Option<&std::path::Path>,
+    ) -> Result<State, String> {
+        let attrs = Window::default_attributes()
+            .with_title("tidegraph")
+            .with_inner_size(winit::dpi::LogicalSize::new(1280, 720));
+        let window = Arc::new(event_loop.create_window(attrs).map_err(|e| format!("cannot create a window: {e}"))?);
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let surface = instance.create_surface(window.clone()).map_err(|e| format!("cannot create a surface: {e}"))?;
+        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+            compatible_surface: Some(&surface),
+            ..Default::default()
+        }))
+        .map_err(|e| format!("no adapter can present to this window: {e}"))?;
+        let ctx = GpuContext::from_adapter(adapter).map_err(|e| e.to_string())?;
+        let size = window.inner_size();
+        let (w, h) = (size.width.max(1), size.height.max(1));
+        let caps = surface.get_capabilities(&ctx.adapter);
+        let format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
+        let config = wgpu::SurfaceConfiguration {
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            format,
+            width: w,
+            height: h,
+            present_mode: wgpu::PresentMode::AutoVsync,
+            desired_maximum_frame_latency: 2,
+            alpha_mode: caps.alpha_modes[0],
+            view_formats: vec![],
+            color_space: Default::default(),
+        };
+        surface.configure(&ctx.device, &config);
+        // Every texture keeps its own memory, so that any of them can be shown.
+        let options = RenderOptions { reuse: false, inspectable: true, ..RenderOptions::for_adapter(&ctx.info) };
+        let live = LiveGraph::new(&ctx, graph, scene, (w, h), options)?;
+        let mut watcher = Watcher::new(DEFAULT_DEBOUNCE)?;
+        watcher.watch_files(live.files())?;
+        let home = Orbit::from(&live.renderer().compiled().scene.cameras[0]);
+        println!("adapter: {}", ctx.describe());
+        let blit = Blitter::new(&ctx.device, format);
+        let mut s = State {
+            window,
+            surface,
+            config,
+            ctx,
+            live,
+            watcher,
+            blit,
+            bind: None,
+            shown: 0,
+            orbit: home.clone(),
+            home,
+            time: 0.0,
+            paused: false,
+            last: Instant::now(),
+            drag: None,
+            cursor: (0.0, 0.0),
+            frames: 0,
+            title_at: Instant::now(),
+            record_ms: 0.0,
+            reported: Default::default(),
+        };
+        s.rebind();
+        Ok(s)
+    }
+
+    /// The textures that can be shown: the output first, then the others in file order.
+    fn names(&self) -> Vec<String> {
+        let g = &self.live.renderer().compiled().graph;
+        let output = g.desc.output.clone();
+        std::iter::once(output.clone())
+            .chain(g.desc.textures.iter().map(|t| t.name.clone()).filter(|n| *n != output))
+            .filter(|n| self.live.renderer().texture(n).is_some_and(|t| t.sample_count() == 1))
+            .collect()
+    }
+
+    fn rebind(&mut self) {
+        let names = self.names();
+        self.shown %= names.len().max(1);
+        let r = self.live.renderer();
+        self.bind = names
+            .get(self.shown)
+            .and_then(|n| r.texture(n))
+            .map(|t| self.blit.bind(&self.ctx.device, t, self.live.error().is_some()));
+    }
+
+    fn resize(&mut self, w: u32, h: u32) {
+        // Minimised: nothing to draw into until the window comes back.
+        if w == 0 || h == 0 {
+            return;
+        }
+        self.config.width = w;
+        self.config.height = h;
+        self.surface.configure(&self.ctx.device, &self.config);
+        if let Err(e) = self.live.renderer_mut().resize(&self.ctx.device, (w, h)) {
+            eprintln!("error: {e}");
+        }
+        self.rebind();
+    }
+
+    fn key(&mut self, key: KeyCode) {
+        let step = 0.1 * self.orbit.distance;
+        let (forward, right) = self.orbit.axes();
+        match key {
+            KeyCode::Tab => {
+                self.shown += 1;
+                self.rebind();
+            }
+            KeyCode::Space => self.paused = !self.paused,
+            KeyCode::Period if self.paused => self.time += 1.0 / 30.0,
+            KeyCode::KeyR => self.orbit = self.home.clone(),
+            KeyCode::KeyW => self.orbit.target += forward * step,
+            KeyCode::KeyS => self.orbit.target -= forward * step,
+            KeyCode::KeyD => self.orbit.target += right * step,
+            KeyCode::KeyA => self.orbit.target -= right * step,
+            KeyCode::KeyE => self.orbit.target += Vec3::Y * step,
+            KeyCode::KeyQ => self.orbit.target -= Vec3::Y * step,
+            _ => {}
+        }
+    }
+
+    fn redraw(&mut self) {
+        if let Some(changes) = self.watcher.wait(Duration::ZERO) {
+            match self.live.reload(&self.ctx) {
+                ReloadOutcome::Reloaded { ms, .. } => {
+                    let names: Vec<String> = changes.paths.iter().map(|p| p.display().to_string()).collect();
+                    println!("reloaded {} in {ms:.1} ms", names.join(", "));
+                    let _ = self.watcher.watch_files(self.live.files());
+                }
+                ReloadOutcome::Failed { message, repeated } => {
+                    if !repeated {
+                        eprintln!("reload failed; still showing the last good frame:\n{message}");
+                    }
+                }
+            }
+            self.rebind();
+        }
+        let now = Instant::now();
+        if !self.paused {
+            self.time += (now - self.last).as_secs_f32();
+        }
+        self.last = now;
+        if self.config.width == 0 || self.window.is_minimized() == Some(true) {
+            return;
+        }
+        let surface = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(&self.ctx.device, &self.config);
+                return;
+            }
+            _ => return,
+        };
+        let view = surface.texture.create_view(&Default::default());
+        let frame = Frame { time: self.time, camera: Some(self.orbit.camera(&self.home_camera())) };
+        let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
+        let start = Instant::now();
+        self.live.renderer_mut().render(&self.ctx.queue, &mut encoder, &frame, None);
+        self.record_ms += start.elapsed().as_secs_f64() * 1e3;
+        if let Some(bind) = &self.bind {
+            self.blit.draw(&mut encoder, &view, bind);
+        }
+        self.ctx.queue.submit([encoder.finish()]);
+        self.ctx.queue.present(surface);
+        for e in self.ctx.take_uncaptured() {
+            // Said once: a broken state would otherwise repeat it every frame.
+            if self.reported.insert(e.clone()) {
+                eprintln!("warning: wgpu reported: {e}");
+            }
+        }
+        self.frames += 1;
+        let elapsed = self.title_at.elapsed().as_secs_f64();
+        if elapsed > 0.5 {
+            let names = self.names();
+            let shown = names.get(self.shown).cloned().unwrap_or_default();
+            let passes = self.live.renderer().compiled().plan.order.len();
+            let status = if self.live.error().is_some() { " | RELOAD FAILED (see terminal)" } else { "" };
+            self.window.set_title(&format!(
+                "tidegraph | {} | showing {shown} (Tab) | t = {:.1} s{} | {:.0} fps | CPU record {:.3} ms for {passes} passes{status}",
+                self.live.renderer().compiled().graph.path.display(),
+                self.time,
+                if self.paused { " paused" } else { "" },
+                f64::from(self.frames) / elapsed,
+                self.record_ms / f64::from(self.frames),
+            ));
+            self.frames = 0;
+            self.record_ms = 0.0;
+            self.title_at = Instant::now();
+        }
+    }
+
+    fn home_camera(&self) -> Camera {
+        self.live.renderer().compiled().scene.cameras[0].clone()
+    }
+}
+
+/// An orbit camera: a target, and yaw, pitch and distance around it.
+#[derive(Clone, Debug)]
+struct Orbit {
+    target: Vec3,
+    yaw: f32,
+    pitch: f32,
+    distance: f32,
+}
+
+impl Orbit {
+    fn from(c: &Camera) -> Orbit {
+        let d = c.eye - c.target;
+        let distance = d.length().max(1e-3);
+        Orbit { target: c.target, yaw: d.x.atan2(d.z), pitch: (d.y / distance).asin(), distance }
+    }
+
+    fn eye(&self) -> Vec3 {
+        self.target
+            + self.distance
+                * Vec3::new(self.pitch.cos() * self.yaw.sin(), self.pitch.sin(), self.pitch.cos() * self.yaw.cos())
+    }
+
+    /// Forward and right on the ground plane, for flying.
+    fn axes(&self) -> (Vec3, Vec3) {
+        let forward = (self.target - self.eye()).with_y(0.0).normalize_or_zero();
+        (forward, forward.cross(Vec3::Y).normalize_or_zero())
+    }
+
+    fn camera(&self, base: &Camera) -> Camera {
+        Camera { eye: self.eye(), target: self.target, ..base.clone() }
+    }
+}
