@@ -20,6 +20,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod bench;
 pub mod compile;
 pub mod desc;
 pub mod diag;

@@ -12,11 +12,13 @@ mod pipelines;
 mod readback;
 mod renderer;
 mod resources;
+mod timing;
 
 pub use blit::Blitter;
 pub use context::GpuContext;
 pub use error::{describe as describe_error, GpuError};
 pub use frame::Frame;
 pub use readback::{read_depth, read_texture, Image};
+pub use renderer::PassTiming;
 pub use renderer::{RenderOptions, Renderer};
 pub use resources::{texture_bytes, texture_size};

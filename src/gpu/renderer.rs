@@ -73,6 +73,20 @@ pub struct Renderer {
     pipeline_cache: HashMap<u64, PassPipeline>,
     /// How many pipelines this renderer compiled (the rest came from its predecessor).
     pipelines_built: usize,
+    timer: Option<super::timing::GpuTimer>,
+    /// Microseconds spent recording each scheduled pass in the last frame.
+    cpu_us: Vec<f64>,
+}
+
+/// One pass's time in the last frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PassTiming {
+    /// The pass.
+    pub name: String,
+    /// GPU milliseconds, where the device has timestamp queries and timing is on.
+    pub gpu_ms: Option<f64>,
+    /// CPU microseconds to record it.
+    pub cpu_us: f64,
 }
 
 #[derive(Clone)]
@@ -289,6 +303,7 @@ impl Renderer {
             }
         }
 
+        let compiled_passes = compiled.plan.order.len();
         let mut materials = MaterialImages::new(device, queue);
         for p in &g.pipelines {
             let PipelineDesc::Render(p) = p else { continue };
@@ -321,6 +336,8 @@ impl Renderer {
             arena_cpu,
             pipeline_cache: cache,
             pipelines_built,
+            timer: None,
+            cpu_us: vec![0.0; compiled_passes],
         };
         r.build_sized(device, previous)?;
         Ok(r)
@@ -599,8 +616,10 @@ impl Renderer {
                 },
             }
         };
+        let timer = self.timer.as_ref();
         for (k, &p) in compiled.plan.order.iter().enumerate() {
             let gp = &self.passes[k];
+            let started = std::time::Instant::now();
             match (&g.desc.passes[p], &self.pipelines[k]) {
                 (PassDesc::Render(r), PassPipeline::Render { pipeline, .. }) => {
                     let colors: Vec<Option<wgpu::RenderPassColorAttachment>> = r
@@ -644,7 +663,7 @@ impl Renderer {
                         label: Some(&r.name),
                         color_attachments: &colors,
                         depth_stencil_attachment: depth,
-                        timestamp_writes: None,
+                        timestamp_writes: timer.map(|t| t.render_writes(k)),
                         occlusion_query_set: None,
                         multiview_mask: None,
                     });
@@ -675,7 +694,7 @@ impl Renderer {
                 (PassDesc::Compute(c), PassPipeline::Compute { pipeline, .. }) => {
                     let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
                         label: Some(&c.name),
-                        timestamp_writes: None,
+                        timestamp_writes: timer.map(|t| t.compute_writes(k)),
                     });
                     cp.set_pipeline(pipeline);
                     cp.set_bind_group(0, &gp.bind0, &[]);
@@ -683,7 +702,34 @@ impl Renderer {
                 }
                 _ => {}
             }
+            self.cpu_us[k] = started.elapsed().as_secs_f64() * 1e6;
         }
+        if let Some(t) = timer {
+            t.resolve(encoder);
+        }
+    }
+
+    /// Turns on per-pass GPU timing; `false` where the device has no timestamp queries.
+    pub fn enable_gpu_timing(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) -> bool {
+        self.timer = super::timing::GpuTimer::new(device, queue, self.compiled.plan.order.len());
+        self.timer.is_some()
+    }
+
+    /// The last frame's per-pass times, in schedule order. With GPU timing on, this waits for
+    /// the frame to finish on the GPU; call it after submitting the frame.
+    pub fn timings(&self, device: &wgpu::Device) -> Vec<PassTiming> {
+        let gpu = self.timer.as_ref().and_then(|t| t.read(device));
+        self.compiled
+            .plan
+            .order
+            .iter()
+            .enumerate()
+            .map(|(k, &p)| PassTiming {
+                name: self.compiled.graph.desc.passes[p].name().to_owned(),
+                gpu_ms: gpu.as_ref().and_then(|g| g.get(k).copied()),
+                cpu_us: self.cpu_us[k],
+            })
+            .collect()
     }
 
     /// The compiled graph this renders.

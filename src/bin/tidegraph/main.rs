@@ -1,5 +1,6 @@
 //! The `tidegraph` command line.
 
+mod bench;
 mod dot;
 mod plan;
 mod project;
@@ -41,6 +42,8 @@ enum Command {
     Plan(plan::Args),
     /// Show the graph in a window, following edits to its files.
     View(view::Args),
+    /// Measure per-pass GPU and CPU times over many frames.
+    Bench(bench::Args),
     /// Print the graph in Graphviz DOT.
     Dot {
         /// The graph file.
@@ -56,6 +59,7 @@ fn main() -> ExitCode {
         Command::Plan(args) => plan::run(args),
         Command::Dot { file } => dot::run(&file),
         Command::View(args) => view::run(args),
+        Command::Bench(args) => bench::run_cli(args),
     };
     ExitCode::from(code)
 }

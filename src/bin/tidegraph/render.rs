@@ -40,6 +40,9 @@ pub struct Args {
     /// Keep running: re-render the PNG after every successful reload of the graph's files.
     #[arg(long)]
     watch: bool,
+    /// Print each pass's GPU time (where the adapter has timestamp queries) and CPU time.
+    #[arg(long)]
+    timings: bool,
 }
 
 pub fn run(args: Args) -> u8 {
@@ -97,6 +100,10 @@ pub fn run(args: Args) -> u8 {
             return EXIT_GPU;
         }
     };
+    if args.timings {
+        print_timings(&ctx, renderer, &frame);
+        return 0;
+    }
     if !renderer.uses_clip_distances() {
         println!("clip planes: discard fallback (no hardware clip distances)");
     }
@@ -122,4 +129,31 @@ pub fn run(args: Args) -> u8 {
         eprintln!("warning: wgpu reported: {e}");
     }
     0
+}
+
+/// Renders the frame twice more with timing on (the first warms the pipelines up) and prints
+/// the second's per-pass times.
+fn print_timings(ctx: &GpuContext, mut renderer: tidegraph::Renderer, frame: &Frame) {
+    let gpu = renderer.enable_gpu_timing(&ctx.device, &ctx.queue);
+    let mut timings = Vec::new();
+    for _ in 0..2 {
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        renderer.render(&ctx.queue, &mut encoder, frame, None);
+        ctx.queue.submit([encoder.finish()]);
+        timings = renderer.timings(&ctx.device);
+    }
+    if !gpu {
+        println!("(this adapter has no timestamp queries: CPU times only)");
+    }
+    println!("{:<16} {:>10} {:>12}", "pass", "gpu ms", "cpu record us");
+    for t in &timings {
+        println!("{:<16} {:>10} {:>12.1}", t.name, t.gpu_ms.map_or("-".into(), |g| format!("{g:.3}")), t.cpu_us);
+    }
+    let gpu_total: Option<f64> = timings.iter().map(|t| t.gpu_ms).sum();
+    println!(
+        "{:<16} {:>10} {:>12.1}",
+        "frame",
+        gpu_total.map_or("-".into(), |g| format!("{g:.3}")),
+        timings.iter().map(|t| t.cpu_us).sum::<f64>()
+    );
 }

@@ -1,0 +1,166 @@
+//! Measuring a graph: per-pass GPU and CPU times over many frames, the bytes each pass
+//! touches, and the fill floor it is compared with.
+
+mod floor;
+mod stats;
+
+pub use floor::floor_times;
+pub use stats::{median, percentile};
+
+use serde::Serialize;
+
+use crate::compile::Compiled;
+use crate::desc::{Input, LoadColor, LoadDepth, PassDesc};
+use crate::gpu::{GpuContext, GpuError, RenderOptions, Renderer};
+use crate::Frame;
+
+/// One pass's figures.
+#[derive(Clone, Debug, Serialize)]
+pub struct PassStats {
+    /// The pass.
+    pub name: String,
+    /// GPU milliseconds, median over the frames (none without timestamp queries).
+    pub gpu_ms_median: Option<f64>,
+    /// GPU milliseconds, 95th percentile.
+    pub gpu_ms_p95: Option<f64>,
+    /// CPU microseconds to record the pass, median.
+    pub cpu_us_median: f64,
+    /// CPU microseconds to record the pass, 95th percentile.
+    pub cpu_us_p95: f64,
+    /// Bytes of the textures the pass samples or loads.
+    pub bytes_read: u64,
+    /// Bytes of the textures the pass writes.
+    pub bytes_written: u64,
+    /// GPU milliseconds of a bare full-screen pass writing the same attachments (render
+    /// passes only).
+    pub floor_ms: Option<f64>,
+}
+
+/// A whole benchmark.
+#[derive(Clone, Debug, Serialize)]
+pub struct BenchReport {
+    /// The adapter's name.
+    pub adapter: String,
+    /// Its backend.
+    pub backend: String,
+    /// Output size.
+    pub size: (u32, u32),
+    /// Frames measured (after the warm-up).
+    pub frames: usize,
+    /// Per pass, in schedule order.
+    pub passes: Vec<PassStats>,
+    /// The frame's GPU milliseconds (sum of its passes), median.
+    pub frame_gpu_ms_median: Option<f64>,
+    /// The frame's GPU milliseconds, 95th percentile.
+    pub frame_gpu_ms_p95: Option<f64>,
+    /// CPU microseconds to record the whole frame, median.
+    pub frame_cpu_us_median: f64,
+    /// CPU microseconds to record the whole frame, 95th percentile.
+    pub frame_cpu_us_p95: f64,
+    /// Sum of the render passes' fill floors.
+    pub floor_ms: Option<f64>,
+}
+
+/// Renders `warmup` then `frames` frames, waiting for each, and summarises the times.
+pub fn run(
+    ctx: &GpuContext,
+    compiled: Compiled,
+    size: (u32, u32),
+    frames: usize,
+    warmup: usize,
+    options: RenderOptions,
+) -> Result<BenchReport, GpuError> {
+    let bytes = pass_bytes(&compiled, size);
+    let floors = floor_times(ctx, &compiled, size, frames.clamp(5, 50))?;
+    let mut renderer = Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options)?;
+    renderer.enable_gpu_timing(&ctx.device, &ctx.queue);
+    let n = renderer.compiled().plan.order.len();
+    let mut gpu: Vec<Vec<f64>> = vec![Vec::new(); n];
+    let mut cpu: Vec<Vec<f64>> = vec![Vec::new(); n];
+    let (mut frame_gpu, mut frame_cpu) = (Vec::new(), Vec::new());
+    for i in 0..warmup + frames {
+        let frame = Frame { time: i as f32 / 60.0, camera: None };
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        renderer.render(&ctx.queue, &mut encoder, &frame, None);
+        ctx.queue.submit([encoder.finish()]);
+        let t = renderer.timings(&ctx.device);
+        if i < warmup {
+            continue;
+        }
+        for (k, p) in t.iter().enumerate() {
+            if let Some(g) = p.gpu_ms {
+                gpu[k].push(g);
+            }
+            cpu[k].push(p.cpu_us);
+        }
+        if t.iter().all(|p| p.gpu_ms.is_some()) {
+            frame_gpu.push(t.iter().filter_map(|p| p.gpu_ms).sum());
+        }
+        frame_cpu.push(t.iter().map(|p| p.cpu_us).sum());
+    }
+    let c = renderer.compiled();
+    let passes: Vec<PassStats> = c
+        .plan
+        .order
+        .iter()
+        .enumerate()
+        .map(|(k, &p)| PassStats {
+            name: c.graph.desc.passes[p].name().to_owned(),
+            gpu_ms_median: median(&gpu[k]),
+            gpu_ms_p95: percentile(&gpu[k], 95.0),
+            cpu_us_median: median(&cpu[k]).unwrap_or(0.0),
+            cpu_us_p95: percentile(&cpu[k], 95.0).unwrap_or(0.0),
+            bytes_read: bytes[p].0,
+            bytes_written: bytes[p].1,
+            floor_ms: floors[k],
+        })
+        .collect();
+    let floor_ms = floors.iter().flatten().copied().reduce(|a, b| a + b);
+    Ok(BenchReport {
+        adapter: ctx.info.name.clone(),
+        backend: format!("{:?}", ctx.info.backend),
+        size,
+        frames,
+        frame_gpu_ms_median: median(&frame_gpu),
+        frame_gpu_ms_p95: percentile(&frame_gpu, 95.0),
+        frame_cpu_us_median: median(&frame_cpu).unwrap_or(0.0),
+        frame_cpu_us_p95: percentile(&frame_cpu, 95.0).unwrap_or(0.0),
+        floor_ms,
+        passes,
+    })
+}
+
+/// Per pass (by pass index): bytes of the textures it reads (samples or loads) and writes.
+pub fn pass_bytes(c: &Compiled, size: (u32, u32)) -> Vec<(u64, u64)> {
+    let g = &c.graph;
+    let b = |name: &str| g.textures.get(name).map_or(0, |&t| c.texture_bytes(t, size));
+    g.desc
+        .passes
+        .iter()
+        .map(|pass| {
+            let (mut read, mut written) = (0, 0);
+            for input in pass.inputs() {
+                match input {
+                    Input::Texture { texture, .. } => read += b(texture),
+                    Input::Storage { texture, .. } => written += b(texture),
+                    _ => {}
+                }
+            }
+            if let PassDesc::Render(r) = pass {
+                for a in &r.color {
+                    written += b(&a.texture) + a.resolve.as_deref().map_or(0, b);
+                    if a.load == LoadColor::Load {
+                        read += b(&a.texture);
+                    }
+                }
+                if let Some(d) = &r.depth {
+                    written += b(&d.texture);
+                    if d.load == LoadDepth::Load {
+                        read += b(&d.texture);
+                    }
+                }
+            }
+            (read, written)
+        })
+        .collect()
+}
