@@ -53,9 +53,9 @@ pub struct BenchReport {
     pub frame_gpu_ms_median: Option<f64>,
     /// The frame's GPU milliseconds, 95th percentile.
     pub frame_gpu_ms_p95: Option<f64>,
-    /// CPU microseconds to record the whole frame, median.
+    /// CPU microseconds of the whole frame (uniforms, upload, recording), median.
     pub frame_cpu_us_median: f64,
-    /// CPU microseconds to record the whole frame, 95th percentile.
+    /// CPU microseconds of the whole frame, 95th percentile.
     pub frame_cpu_us_p95: f64,
     /// Sum of the render passes' fill floors.
     pub floor_ms: Option<f64>,
@@ -96,7 +96,7 @@ pub fn run(
         if t.iter().all(|p| p.gpu_ms.is_some()) {
             frame_gpu.push(t.iter().filter_map(|p| p.gpu_ms).sum());
         }
-        frame_cpu.push(t.iter().map(|p| p.cpu_us).sum());
+        frame_cpu.push(renderer.frame_cpu_us());
     }
     let c = renderer.compiled();
     let passes: Vec<PassStats> = c

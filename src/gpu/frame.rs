@@ -30,6 +30,9 @@ pub struct PassTransforms {
     pub lights: Mat4,
     /// The clip plane, (0, 0, 0, 1) for none.
     pub clip: Vec4,
+    /// The camera's position after the camera transform is applied: the inverse of
+    /// `camera_mirror`, kept rather than computed every frame.
+    camera_mirror_inverse: Mat4,
 }
 
 impl PassTransforms {
@@ -48,7 +51,7 @@ impl PassTransforms {
             ),
             PassDesc::Compute(_) => (Mat4::IDENTITY, Mat4::IDENTITY, Mat4::IDENTITY, Vec4::W),
         };
-        PassTransforms { camera, world, camera_mirror, lights, clip }
+        PassTransforms { camera, world, camera_mirror, lights, clip, camera_mirror_inverse: camera_mirror.inverse() }
     }
 
     /// The pass's frame uniforms.
@@ -60,7 +63,7 @@ impl PassTransforms {
         let view = cam.view() * self.camera_mirror;
         let proj = cam.projection(target.0 as f32 / target.1.max(1) as f32);
         let view_proj = proj * view;
-        let eye = self.camera_mirror.inverse().transform_point3(cam.eye);
+        let eye = self.camera_mirror_inverse.transform_point3(cam.eye);
         let mut lights = [LightUniform::default(); MAX_LIGHTS];
         for (slot, light) in lights.iter_mut().zip(&scene.lights) {
             *slot = light_uniform(&light.transformed(&self.lights));

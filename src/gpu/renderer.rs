@@ -10,7 +10,7 @@ use super::resources::{
     create_sampler, create_texture, decode_image, texture_size, upload_image, usages, GpuMesh, GpuTexture,
     MaterialImages,
 };
-use super::{Frame, GpuError};
+use super::GpuError;
 use crate::compile::Compiled;
 use crate::desc::{
     Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc, StateOverrides, TextureKind,
@@ -50,32 +50,34 @@ impl RenderOptions {
 
 /// A graph realized on a device.
 pub struct Renderer {
-    compiled: Compiled,
+    pub(super) compiled: Compiled,
     size: (u32, u32),
     clip_distances: bool,
     options: RenderOptions,
-    textures: Vec<Option<GpuTexture>>,
+    pub(super) textures: Vec<Option<GpuTexture>>,
     /// Per logical texture: whether it shares its memory with another.
     shared: Vec<bool>,
     /// Per logical texture: a transient attachment, whose store op must discard.
     transient: Vec<bool>,
-    images: Vec<Option<GpuTexture>>,
+    pub(super) images: Vec<Option<GpuTexture>>,
     samplers: Vec<wgpu::Sampler>,
-    meshes: Vec<GpuMesh>,
-    materials: MaterialImages,
-    pipelines: Vec<PassPipeline>,
-    passes: Vec<GpuPass>,
-    transforms: Vec<PassTransforms>,
-    slots: Vec<PassSlots>,
-    arena: wgpu::Buffer,
-    arena_cpu: Vec<u8>,
+    pub(super) meshes: Vec<GpuMesh>,
+    pub(super) materials: MaterialImages,
+    pub(super) pipelines: Vec<PassPipeline>,
+    pub(super) passes: Vec<GpuPass>,
+    pub(super) transforms: Vec<PassTransforms>,
+    pub(super) slots: Vec<PassSlots>,
+    pub(super) arena: wgpu::Buffer,
+    pub(super) arena_cpu: Vec<u8>,
     /// Pipelines by a hash of everything they are built from, kept for the next rebuild.
     pipeline_cache: HashMap<u64, PassPipeline>,
     /// How many pipelines this renderer compiled (the rest came from its predecessor).
     pipelines_built: usize,
-    timer: Option<super::timing::GpuTimer>,
+    pub(super) timer: Option<super::timing::GpuTimer>,
     /// Microseconds spent recording each scheduled pass in the last frame.
-    cpu_us: Vec<f64>,
+    pub(super) cpu_us: Vec<f64>,
+    /// Microseconds of the whole last `render` call: uniforms, upload and recording.
+    pub(super) frame_cpu_us: f64,
 }
 
 /// One pass's time in the last frame.
@@ -90,31 +92,38 @@ pub struct PassTiming {
 }
 
 #[derive(Clone)]
-enum PassPipeline {
+pub(super) enum PassPipeline {
     Render { pipeline: wgpu::RenderPipeline, group0: wgpu::BindGroupLayout, group1: wgpu::BindGroupLayout },
     Compute { pipeline: wgpu::ComputePipeline, group0: wgpu::BindGroupLayout },
 }
 
 /// Where a scheduled pass's uniforms live in the arena buffer.
-struct PassSlots {
-    frame: u64,
-    params: Option<(u64, u64)>,
-    objects: Vec<(usize, u64)>,
+pub(super) struct PassSlots {
+    pub(super) frame: u64,
+    pub(super) params: Option<(u64, u64)>,
+    pub(super) objects: Vec<(usize, u64)>,
 }
 
-struct GpuPass {
-    bind0: wgpu::BindGroup,
-    bind1: Vec<wgpu::BindGroup>,
-    draws: Vec<DrawItem>,
-    dispatch: [u32; 3],
-    target: (u32, u32),
+pub(super) struct GpuPass {
+    pub(super) bind0: wgpu::BindGroup,
+    pub(super) bind1: Vec<wgpu::BindGroup>,
+    pub(super) draws: Vec<DrawItem>,
+    pub(super) dispatch: [u32; 3],
+    pub(super) target: (u32, u32),
+    /// Colour attachments: texture, resolve texture, load and store ops.
+    pub(super) colors: Vec<(usize, Option<usize>, wgpu::LoadOp<wgpu::Color>, wgpu::StoreOp)>,
+    /// The depth attachment: texture, load and store ops.
+    pub(super) depth: Option<(usize, wgpu::LoadOp<f32>, wgpu::StoreOp)>,
+    /// Whether group 1 takes a dynamic offset (the pipeline binds `Object`).
+    pub(super) dynamic: bool,
+    /// Draws one full-screen triangle rather than objects.
+    pub(super) full_screen: bool,
 }
 
-struct DrawItem {
-    object: usize,
-    mesh: usize,
-    bind1: usize,
-    offset: u32,
+pub(super) struct DrawItem {
+    pub(super) mesh: usize,
+    pub(super) bind1: usize,
+    pub(super) offset: u32,
 }
 
 impl Renderer {
@@ -338,6 +347,7 @@ impl Renderer {
             pipelines_built,
             timer: None,
             cpu_us: vec![0.0; compiled_passes],
+            frame_cpu_us: 0.0,
         };
         r.build_sized(device, previous)?;
         Ok(r)
@@ -515,7 +525,6 @@ impl Renderer {
                         }));
                     }
                     draws.push(DrawItem {
-                        object: o,
                         mesh: obj.mesh,
                         bind1: index,
                         offset: if wants_object { offset as u32 } else { 0 },
@@ -542,7 +551,40 @@ impl Renderer {
                 },
                 PassDesc::Render(_) => [0; 3],
             };
-            passes.push(GpuPass { bind0, bind1, draws, dispatch, target });
+            let store = |keep: bool, t: usize| {
+                if keep && !self.transient[t] {
+                    wgpu::StoreOp::Store
+                } else {
+                    wgpu::StoreOp::Discard
+                }
+            };
+            let (colors, depth, full_screen) = match pass {
+                PassDesc::Render(r) => (
+                    r.color
+                        .iter()
+                        .map(|c| {
+                            let t = compiled.graph.textures[&c.texture];
+                            let load = match c.load {
+                                LoadColor::Clear(r, g, b, a) => wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                                LoadColor::Load => wgpu::LoadOp::Load,
+                            };
+                            (t, c.resolve.as_ref().map(|n| compiled.graph.textures[n]), load, store(c.store, t))
+                        })
+                        .collect(),
+                    r.depth.as_ref().map(|d| {
+                        let t = compiled.graph.textures[&d.texture];
+                        let load = match d.load {
+                            LoadDepth::Clear(v) => wgpu::LoadOp::Clear(v),
+                            LoadDepth::Load => wgpu::LoadOp::Load,
+                        };
+                        (t, load, store(d.store, t))
+                    }),
+                    matches!(r.draw, Draw::FullScreen),
+                ),
+                PassDesc::Compute(_) => (Vec::new(), None, false),
+            };
+            let dynamic = compiled.graph.desc.pipelines[pi].uniforms().contains(&Uniform::Object);
+            passes.push(GpuPass { bind0, bind1, draws, dispatch, target, colors, depth, dynamic, full_screen });
         }
         self.passes = passes;
         Ok(())
@@ -578,134 +620,6 @@ impl Renderer {
                 message: super::error::describe(&e),
             }),
             None => Ok(()),
-        }
-    }
-
-    /// Records one frame into `encoder`. The output goes to `target` if given (an application's
-    /// own view, of the output's format and size), else to the graph's output texture.
-    pub fn render(
-        &mut self,
-        queue: &wgpu::Queue,
-        encoder: &mut wgpu::CommandEncoder,
-        frame: &Frame,
-        target: Option<&wgpu::TextureView>,
-    ) {
-        let compiled = &self.compiled;
-        let scene = &compiled.scene;
-        for (k, slots) in self.slots.iter().enumerate() {
-            let tr = &self.transforms[k];
-            let f = tr.frame_uniforms(scene, frame, self.passes[k].target);
-            let at = slots.frame as usize;
-            self.arena_cpu[at..at + std::mem::size_of::<FrameUniforms>()].copy_from_slice(bytemuck::bytes_of(&f));
-            for &(o, offset) in &slots.objects {
-                let u = tr.object_uniforms(scene, o);
-                let at = offset as usize;
-                self.arena_cpu[at..at + std::mem::size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));
-            }
-        }
-        queue.write_buffer(&self.arena, 0, &self.arena_cpu);
-
-        let g = &compiled.graph;
-        let view = |name: &str| -> &wgpu::TextureView {
-            let t = g.textures[name];
-            match (t == g.output, target) {
-                (true, Some(v)) => v,
-                _ => match (&self.textures[t], &self.images[t]) {
-                    (Some(x), _) | (None, Some(x)) => &x.view,
-                    (None, None) => &self.materials.white.view,
-                },
-            }
-        };
-        let timer = self.timer.as_ref();
-        for (k, &p) in compiled.plan.order.iter().enumerate() {
-            let gp = &self.passes[k];
-            let started = std::time::Instant::now();
-            match (&g.desc.passes[p], &self.pipelines[k]) {
-                (PassDesc::Render(r), PassPipeline::Render { pipeline, .. }) => {
-                    let colors: Vec<Option<wgpu::RenderPassColorAttachment>> = r
-                        .color
-                        .iter()
-                        .map(|c| {
-                            Some(wgpu::RenderPassColorAttachment {
-                                view: view(&c.texture),
-                                depth_slice: None,
-                                resolve_target: c.resolve.as_deref().map(view),
-                                ops: wgpu::Operations {
-                                    load: match c.load {
-                                        LoadColor::Clear(r, g, b, a) => wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                                        LoadColor::Load => wgpu::LoadOp::Load,
-                                    },
-                                    store: if c.store && !self.transient[g.textures[&c.texture]] {
-                                        wgpu::StoreOp::Store
-                                    } else {
-                                        wgpu::StoreOp::Discard
-                                    },
-                                },
-                            })
-                        })
-                        .collect();
-                    let depth = r.depth.as_ref().map(|d| wgpu::RenderPassDepthStencilAttachment {
-                        view: view(&d.texture),
-                        depth_ops: Some(wgpu::Operations {
-                            load: match d.load {
-                                LoadDepth::Clear(v) => wgpu::LoadOp::Clear(v),
-                                LoadDepth::Load => wgpu::LoadOp::Load,
-                            },
-                            store: if d.store && !self.transient[g.textures[&d.texture]] {
-                                wgpu::StoreOp::Store
-                            } else {
-                                wgpu::StoreOp::Discard
-                            },
-                        }),
-                        stencil_ops: None,
-                    });
-                    let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                        label: Some(&r.name),
-                        color_attachments: &colors,
-                        depth_stencil_attachment: depth,
-                        timestamp_writes: timer.map(|t| t.render_writes(k)),
-                        occlusion_query_set: None,
-                        multiview_mask: None,
-                    });
-                    rp.set_pipeline(pipeline);
-                    rp.set_bind_group(0, &gp.bind0, &[]);
-                    match &r.draw {
-                        Draw::FullScreen => {
-                            if let Some(b) = gp.bind1.first() {
-                                rp.set_bind_group(1, b, &[]);
-                            }
-                            rp.draw(0..3, 0..1);
-                        }
-                        Draw::Objects(_) => {
-                            let dynamic =
-                                g.desc.pipelines[g.pipelines[&r.pipeline]].uniforms().contains(&Uniform::Object);
-                            for d in &gp.draws {
-                                let offsets = [d.offset];
-                                rp.set_bind_group(1, &gp.bind1[d.bind1], if dynamic { &offsets[..] } else { &[] });
-                                let mesh = &self.meshes[d.mesh];
-                                rp.set_vertex_buffer(0, mesh.vertices.slice(..));
-                                rp.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                                rp.draw_indexed(0..mesh.count, 0, 0..1);
-                                let _ = d.object;
-                            }
-                        }
-                    }
-                }
-                (PassDesc::Compute(c), PassPipeline::Compute { pipeline, .. }) => {
-                    let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                        label: Some(&c.name),
-                        timestamp_writes: timer.map(|t| t.compute_writes(k)),
-                    });
-                    cp.set_pipeline(pipeline);
-                    cp.set_bind_group(0, &gp.bind0, &[]);
-                    cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]);
-                }
-                _ => {}
-            }
-            self.cpu_us[k] = started.elapsed().as_secs_f64() * 1e6;
-        }
-        if let Some(t) = timer {
-            t.resolve(encoder);
         }
     }
 

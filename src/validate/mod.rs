@@ -43,6 +43,14 @@ pub struct Graph {
     pub pass_nodes: Vec<PassNode>,
 }
 
+/// Builds the graph from its description: names resolved to indices, the scheduler's view of
+/// every pass, duplicates and unknown names reported. The first step of [`validate`].
+pub fn build_graph(parsed: &Parsed<GraphDesc>) -> (Graph, Diagnostics) {
+    let mut diags = Diagnostics::default();
+    let graph = names::resolve(parsed, &mut diags);
+    (graph, diags)
+}
+
 /// Runs every check. Returns the resolved graph and plan when there is no error; warnings
 /// come back either way.
 pub fn validate(

@@ -30,6 +30,10 @@ pub struct Args {
     /// Give every texture its own memory.
     #[arg(long)]
     no_reuse: bool,
+    /// Alternate graph frames with frames of the hand-written baseline (the showcase only)
+    /// and report the ratios graph / hand-written.
+    #[arg(long)]
+    against_baseline: bool,
 }
 
 pub fn run_cli(args: Args) -> u8 {
@@ -52,6 +56,17 @@ pub fn run_cli(args: Args) -> u8 {
         }
     };
     let options = RenderOptions { reuse: !args.no_reuse, ..RenderOptions::for_adapter(&ctx.info) };
+    let baseline = if args.against_baseline {
+        match against_baseline(&ctx, compiled.clone(), args.size, args.frames.max(1), args.warmup, options) {
+            Ok(b) => Some(b),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return EXIT_USAGE;
+            }
+        }
+    } else {
+        None
+    };
     let report = match run(&ctx, compiled, args.size, args.frames.max(1), args.warmup, options) {
         Ok(r) => r,
         Err(e) => {
@@ -60,11 +75,99 @@ pub fn run_cli(args: Args) -> u8 {
         }
     };
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&report).unwrap_or_default());
+        let mut value = serde_json::to_value(&report).unwrap_or_default();
+        if let Some(b) = &baseline {
+            value["baseline"] = serde_json::to_value(b).unwrap_or_default();
+        }
+        println!("{}", serde_json::to_string_pretty(&value).unwrap_or_default());
     } else {
         print_table(&report);
+        if let Some(b) = &baseline {
+            println!(
+                "against the hand-written baseline ({} alternating frames): CPU per frame (uniforms, upload, recording) {:.1} / {:.1} us = {:.3}; GPU {} / {} ms = {}",
+                b.frames,
+                b.graph_cpu_us,
+                b.hand_cpu_us,
+                b.cpu_ratio,
+                ms(b.graph_gpu_ms),
+                ms(b.hand_gpu_ms),
+                b.gpu_ratio.map_or("-".into(), |r| format!("{r:.3}"))
+            );
+        }
     }
     0
+}
+
+/// Medians of graph and hand-written frames rendered alternately in one run.
+#[derive(serde::Serialize)]
+struct Baseline {
+    frames: usize,
+    graph_cpu_us: f64,
+    hand_cpu_us: f64,
+    cpu_ratio: f64,
+    graph_gpu_ms: Option<f64>,
+    hand_gpu_ms: Option<f64>,
+    gpu_ratio: Option<f64>,
+}
+
+fn against_baseline(
+    ctx: &GpuContext,
+    compiled: tidegraph::Compiled,
+    size: (u32, u32),
+    frames: usize,
+    warmup: usize,
+    options: RenderOptions,
+) -> Result<Baseline, String> {
+    use tidegraph::bench::median;
+    let names: std::collections::BTreeSet<&str> = compiled.graph.desc.passes.iter().map(|p| p.name()).collect();
+    if names != ["main", "reflection", "refraction", "water"].into_iter().collect()
+        || !compiled.scene.planes.contains_key("water")
+    {
+        return Err(
+            "the hand-written baseline renders the showcase's frame only: run it with the default graph and scene"
+                .into(),
+        );
+    }
+    let root = compiled.graph.path.parent().and_then(|p| p.parent()).map(|p| p.to_path_buf()).unwrap_or_default();
+    let scene = compiled.scene.clone();
+    let mut graph = tidegraph::Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options)
+        .map_err(|e| e.to_string())?;
+    let mut hand =
+        crate::handwritten::HandWritten::new(&ctx.device, &ctx.queue, &root, &scene, size, graph.uses_clip_distances());
+    graph.enable_gpu_timing(&ctx.device, &ctx.queue);
+    hand.enable_gpu_timing(&ctx.device, &ctx.queue);
+    let (mut gc, mut hc, mut gg, mut hg) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for i in 0..warmup + frames {
+        let time = i as f32 / 60.0;
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        graph.render(&ctx.queue, &mut encoder, &tidegraph::Frame { time, camera: None }, None);
+        ctx.queue.submit([encoder.finish()]);
+        let t = graph.timings(&ctx.device);
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        hand.render(&ctx.queue, &mut encoder, &scene, time);
+        ctx.queue.submit([encoder.finish()]);
+        let h = hand.gpu_ms(&ctx.device);
+        if i < warmup {
+            continue;
+        }
+        gc.push(graph.frame_cpu_us());
+        hc.push(hand.cpu_us);
+        if let (Some(g), Some(h)) = (t.iter().map(|p| p.gpu_ms).sum::<Option<f64>>(), h) {
+            gg.push(g);
+            hg.push(h);
+        }
+    }
+    let (graph_cpu_us, hand_cpu_us) = (median(&gc).unwrap_or(0.0), median(&hc).unwrap_or(0.0));
+    let (graph_gpu_ms, hand_gpu_ms) = (median(&gg), median(&hg));
+    Ok(Baseline {
+        frames,
+        graph_cpu_us,
+        hand_cpu_us,
+        cpu_ratio: graph_cpu_us / hand_cpu_us.max(1e-9),
+        graph_gpu_ms,
+        hand_gpu_ms,
+        gpu_ratio: graph_gpu_ms.zip(hand_gpu_ms).map(|(g, h)| g / h),
+    })
 }
 
 fn ms(v: Option<f64>) -> String {

@@ -1,7 +1,11 @@
 //! The `tidegraph` command line.
 
 mod bench;
+// The showcase written by hand, for `bench --against-baseline`; it lives with the benchmarks
+// because it knows about water, which the framework does not.
 mod dot;
+#[path = "../../../benches/baseline/handwritten.rs"]
+mod handwritten;
 mod plan;
 mod project;
 mod render;
