@@ -138,7 +138,7 @@ pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, 
         shaders.insert(path, result);
     }
 
-    let (result, found) = validate(&parsed, scene.as_ref(), &shaders);
+    let (result, found) = validate(parsed, scene.as_ref(), &shaders);
     diags.extend(found);
     match (result, scene) {
         (Some((graph, plan)), Some(scene)) if !diags.has_errors() => Ok(Compiled {

@@ -39,6 +39,7 @@ fuzz_target!(|data: &[u8]| {
         let mut shaders = BTreeMap::new();
         shaders.insert(f.lit.0.clone(), Ok(f.lit.1.clone()));
         shaders.insert(f.target.clone(), fuzzed);
-        let _ = tidegraph::validate::validate(&f.graph, Some(&f.scene), &shaders);
+        let graph = Parsed { value: f.graph.value.clone(), source: f.graph.source.clone(), spans: f.graph.spans.clone() };
+        let _ = tidegraph::validate::validate(graph, Some(&f.scene), &shaders);
     }
 });

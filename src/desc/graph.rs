@@ -7,7 +7,7 @@ use serde::Deserialize;
 use super::Format;
 
 /// A whole graph file.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[serde(rename = "Graph")]
 pub struct GraphDesc {

@@ -8,11 +8,13 @@ mod blit;
 mod context;
 mod error;
 mod frame;
+mod params;
 mod pipelines;
 mod readback;
 mod record;
 mod renderer;
 mod resources;
+mod sized;
 mod timing;
 
 pub use blit::Blitter;

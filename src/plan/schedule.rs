@@ -21,8 +21,9 @@ pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) ->
     let mut errors = Vec::new();
     let n = passes.len();
     let mut clearer: Vec<Option<usize>> = vec![None; textures.len()];
+    // Loads are rare: a list per texture. Reads are not: one flat array, indexed per texture.
     let mut loaders: Vec<Vec<usize>> = vec![Vec::new(); textures.len()];
-    let mut readers: Vec<Vec<usize>> = vec![Vec::new(); textures.len()];
+    let readers = Readers::new(textures.len(), passes);
     for (p, pass) in passes.iter().enumerate() {
         for &(t, mode) in &pass.writes {
             if textures[t].residency == Residency::Image {
@@ -38,9 +39,6 @@ pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) ->
                 },
                 WriteMode::Load => loaders[t].push(p),
             }
-        }
-        for &t in &pass.reads {
-            readers[t].push(p);
         }
     }
 
@@ -60,7 +58,8 @@ pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) ->
             }
         }
         let has_writer = clearer[t].is_some() || !loaders[t].is_empty();
-        for &r in &readers[t] {
+        for &r in readers.of(t) {
+            let r = r as usize;
             if !has_writer && textures[t].residency != Residency::Image {
                 errors.push(PlanError::ReadBeforeWrite { texture: t, pass: r });
             }
@@ -117,7 +116,7 @@ pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) ->
         .collect();
     let order: Vec<usize> = order.into_iter().filter(|&p| keep[p]).collect();
     let unread = (0..textures.len())
-        .filter(|&t| t != output && readers[t].is_empty() && loaders[t].is_empty() && clearer[t].is_some())
+        .filter(|&t| t != output && readers.of(t).is_empty() && loaders[t].is_empty() && clearer[t].is_some())
         .collect();
     Ok(Plan { lifetimes: lifetimes(passes, &order, textures.len()), order, culled, unread })
 }
@@ -125,8 +124,7 @@ pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) ->
 /// Kahn's algorithm, ties broken by name. On a cycle, returns one cycle's passes.
 fn topological_order(graph: &DiGraph<(), (), u32>, passes: &[PassNode]) -> Result<Vec<usize>, Vec<usize>> {
     let n = passes.len();
-    let mut by_name: Vec<usize> = (0..n).collect();
-    by_name.sort_unstable_by(|&a, &b| passes[a].name.cmp(&passes[b].name).then(a.cmp(&b)));
+    let by_name = by_name(passes);
     let mut rank = vec![0u32; n];
     for (r, &p) in by_name.iter().enumerate() {
         rank[p] = r as u32;
@@ -172,6 +170,55 @@ fn topological_order(graph: &DiGraph<(), (), u32>, passes: &[PassNode]) -> Resul
     }
     cycle.push(cycle[0]);
     Err(cycle)
+}
+
+/// Pass indices in the order of their names (bytewise, as `str` orders them). Names are
+/// compared by their first eight bytes as one integer, and in full only where those tie.
+fn by_name(passes: &[PassNode]) -> Vec<usize> {
+    let prefix = |s: &str| {
+        let mut k = [0u8; 8];
+        let b = s.as_bytes();
+        k[..b.len().min(8)].copy_from_slice(&b[..b.len().min(8)]);
+        u64::from_be_bytes(k)
+    };
+    let mut keyed: Vec<(u64, u32)> = passes.iter().enumerate().map(|(i, p)| (prefix(&p.name), i as u32)).collect();
+    keyed.sort_unstable_by(|a, b| {
+        a.0.cmp(&b.0).then_with(|| passes[a.1 as usize].name.cmp(&passes[b.1 as usize].name)).then(a.1.cmp(&b.1))
+    });
+    keyed.into_iter().map(|(_, i)| i as usize).collect()
+}
+
+/// Which passes read each texture, in one flat array.
+struct Readers {
+    start: Vec<u32>,
+    passes: Vec<u32>,
+}
+
+impl Readers {
+    fn new(textures: usize, passes: &[PassNode]) -> Readers {
+        let mut start = vec![0u32; textures + 1];
+        for p in passes {
+            for &t in &p.reads {
+                start[t + 1] += 1;
+            }
+        }
+        for i in 0..textures {
+            start[i + 1] += start[i];
+        }
+        let mut next = start.clone();
+        let mut list = vec![0u32; start[textures] as usize];
+        for (i, p) in passes.iter().enumerate() {
+            for &t in &p.reads {
+                list[next[t] as usize] = i as u32;
+                next[t] += 1;
+            }
+        }
+        Readers { start, passes: list }
+    }
+
+    fn of(&self, t: usize) -> &[u32] {
+        &self.passes[self.start[t] as usize..self.start[t + 1] as usize]
+    }
 }
 
 fn cull_reason(pass: &PassNode, textures: &[TextureNode], output: &str) -> String {

@@ -6,7 +6,7 @@ mod names;
 mod passes;
 mod schedule;
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use crate::desc::GraphDesc;
@@ -16,6 +16,9 @@ use crate::plan::{PassNode, Plan, TextureNode};
 use crate::scene::Scene;
 use crate::shader::ShaderInfo;
 
+/// Name to index, with a fast hash (names are short and trusted).
+pub type Names = rustc_hash::FxHashMap<String, usize>;
+
 /// A graph whose names all resolve: descriptions plus look-up tables and the scheduler's view.
 #[derive(Clone, Debug)]
 pub struct Graph {
@@ -24,13 +27,13 @@ pub struct Graph {
     /// What the file says.
     pub desc: GraphDesc,
     /// Texture index by name.
-    pub textures: HashMap<String, usize>,
+    pub textures: Names,
     /// Sampler index by name.
-    pub samplers: HashMap<String, usize>,
+    pub samplers: Names,
     /// Pipeline index by name.
-    pub pipelines: HashMap<String, usize>,
+    pub pipelines: Names,
     /// Pass index by name.
-    pub passes: HashMap<String, usize>,
+    pub passes: Names,
     /// Per pipeline: its shader file, resolved.
     pub shader_paths: Vec<PathBuf>,
     /// Per texture: its image file, resolved, for `Image` textures.
@@ -44,7 +47,8 @@ pub struct Graph {
 }
 
 /// Builds the graph from its description: names resolved to indices, the scheduler's view of
-/// every pass, duplicates and unknown names reported. The first step of [`validate`].
+/// every pass, duplicates and unknown names reported. The first step of [`validate`], which
+/// then moves the description itself into `Graph::desc` (left empty here).
 pub fn build_graph(parsed: &Parsed<GraphDesc>) -> (Graph, Diagnostics) {
     let mut diags = Diagnostics::default();
     let graph = names::resolve(parsed, &mut diags);
@@ -54,22 +58,25 @@ pub fn build_graph(parsed: &Parsed<GraphDesc>) -> (Graph, Diagnostics) {
 /// Runs every check. Returns the resolved graph and plan when there is no error; warnings
 /// come back either way.
 pub fn validate(
-    parsed: &Parsed<GraphDesc>,
+    parsed: Parsed<GraphDesc>,
     scene: Option<&Scene>,
     shaders: &BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>>,
 ) -> (Option<(Graph, Plan)>, Diagnostics) {
     let mut diags = Diagnostics::default();
-    let graph = names::resolve(parsed, &mut diags);
+    let mut graph = names::resolve(&parsed, &mut diags);
     if let Some(scene) = scene {
-        names::check_scene_names(parsed, scene, &mut diags);
+        names::check_scene_names(&parsed, scene, &mut diags);
     }
-    passes::check(parsed, &graph, &mut diags);
-    bindings::check(parsed, &graph, shaders, &mut diags);
+    passes::check(&parsed, &graph, &mut diags);
+    bindings::check(&parsed, &graph, shaders, &mut diags);
     if diags.has_errors() {
         return (None, diags);
     }
-    match schedule::plan(parsed, &graph, &mut diags) {
-        Some(plan) => (Some((graph, plan)), diags),
+    match schedule::plan(&parsed, &graph, &mut diags) {
+        Some(plan) => {
+            graph.desc = parsed.value;
+            (Some((graph, plan)), diags)
+        }
         None => (None, diags),
     }
 }

@@ -1,6 +1,6 @@
 //! Names: duplicates, references that resolve to nothing, and the scheduler's view of passes.
 
-use std::collections::HashMap;
+use super::Names;
 
 use crate::desc::{Draw, GraphDesc, Input, LoadColor, LoadDepth, PassDesc, PipelineDesc, TextureKind};
 use crate::diag::{Code, Diagnostics};
@@ -26,10 +26,10 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         ));
     }
 
-    let lookup = |diags: &mut Diagnostics, map: &HashMap<String, usize>, what: &str, name: &str, at: String| {
+    let lookup = |diags: &mut Diagnostics, map: &Names, what: &str, name: &str, at: &dyn Fn() -> String| {
         let found = map.get(name).copied();
         if found.is_none() {
-            let d = parsed.error(Code::UnknownName, &at, format!("unknown {what} `{name}`"));
+            let d = parsed.error(Code::UnknownName, &at(), format!("unknown {what} `{name}`"));
             let d = match did_you_mean(name, map.keys().map(String::as_str)) {
                 Some(best) => d.with_help(format!("did you mean `{best}`?")),
                 None if map.is_empty() => d.with_help(format!("the graph declares no {what}s")),
@@ -40,12 +40,12 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         found
     };
 
-    let output = lookup(diags, &textures, "texture", &g.output, "output".into()).unwrap_or(0);
+    let output = lookup(diags, &textures, "texture", &g.output, &|| "output".into()).unwrap_or(0);
     for (i, p) in g.pipelines.iter().enumerate() {
         if let PipelineDesc::Render(r) = p {
             for (j, m) in r.material.iter().enumerate() {
                 if let crate::desc::MaterialBinding::Sampler { sampler, .. } = m {
-                    lookup(diags, &samplers, "sampler", sampler, format!("pipelines[{i}].material[{j}].sampler"));
+                    lookup(diags, &samplers, "sampler", sampler, &|| format!("pipelines[{i}].material[{j}].sampler"));
                 }
             }
         }
@@ -53,29 +53,29 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
 
     let mut pass_nodes = Vec::with_capacity(g.passes.len());
     for (i, pass) in g.passes.iter().enumerate() {
-        let at = |f: &str| format!("passes[{i}].{f}");
+        let at = move |f: &str| format!("passes[{i}].{f}");
         let mut node = PassNode { name: pass.name().to_owned(), ..Default::default() };
-        lookup(diags, &pipelines, "pipeline", pass.pipeline(), at("pipeline"));
+        lookup(diags, &pipelines, "pipeline", pass.pipeline(), &|| at("pipeline"));
         for (j, a) in pass.after().iter().enumerate() {
-            if let Some(p) = lookup(diags, &passes, "pass", a, format!("passes[{i}].after[{j}]")) {
+            if let Some(p) = lookup(diags, &passes, "pass", a, &|| format!("passes[{i}].after[{j}]")) {
                 node.after.push(p);
             }
         }
         for (j, input) in pass.inputs().iter().enumerate() {
-            let at = format!("passes[{i}].inputs[{j}]");
+            let at = || format!("passes[{i}].inputs[{j}]");
             match input {
                 Input::Texture { texture, .. } => {
-                    if let Some(t) = lookup(diags, &textures, "texture", texture, format!("{at}.texture")) {
+                    if let Some(t) = lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at())) {
                         node.reads.push(t);
                     }
                 }
                 Input::Storage { texture, .. } => {
-                    if let Some(t) = lookup(diags, &textures, "texture", texture, format!("{at}.texture")) {
+                    if let Some(t) = lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at())) {
                         node.writes.push((t, WriteMode::Clear));
                     }
                 }
                 Input::Sampler { sampler, .. } => {
-                    lookup(diags, &samplers, "sampler", sampler, format!("{at}.sampler"));
+                    lookup(diags, &samplers, "sampler", sampler, &|| format!("{}.sampler", at()));
                 }
                 Input::Params { .. } => {}
             }
@@ -85,13 +85,13 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 for (j, c) in r.color.iter().enumerate() {
                     let mode = if c.load == LoadColor::Load { WriteMode::Load } else { WriteMode::Clear };
                     if let Some(t) =
-                        lookup(diags, &textures, "texture", &c.texture, format!("passes[{i}].color[{j}].texture"))
+                        lookup(diags, &textures, "texture", &c.texture, &|| format!("passes[{i}].color[{j}].texture"))
                     {
                         node.writes.push((t, mode));
                     }
                     if let Some(res) = &c.resolve {
                         if let Some(t) =
-                            lookup(diags, &textures, "texture", res, format!("passes[{i}].color[{j}].resolve"))
+                            lookup(diags, &textures, "texture", res, &|| format!("passes[{i}].color[{j}].resolve"))
                         {
                             node.writes.push((t, WriteMode::Clear));
                         }
@@ -99,14 +99,14 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 }
                 if let Some(d) = &r.depth {
                     let mode = if d.load == LoadDepth::Load { WriteMode::Load } else { WriteMode::Clear };
-                    if let Some(t) = lookup(diags, &textures, "texture", &d.texture, at("depth.texture")) {
+                    if let Some(t) = lookup(diags, &textures, "texture", &d.texture, &|| at("depth.texture")) {
                         node.writes.push((t, mode));
                     }
                 }
             }
             PassDesc::Compute(c) => {
                 if let crate::desc::Dispatch::Cover { texture, .. } = &c.dispatch {
-                    lookup(diags, &textures, "texture", texture, at("dispatch.texture"));
+                    lookup(diags, &textures, "texture", texture, &|| at("dispatch.texture"));
                 }
             }
         }
@@ -128,7 +128,8 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
     let path = &parsed.source.path;
     Graph {
         path: path.clone(),
-        desc: g.clone(),
+        // The description itself is moved in at the end of validation, not copied.
+        desc: GraphDesc::default(),
         shader_paths: g.pipelines.iter().map(|p| resolve_path(path, p.shader())).collect(),
         image_paths: g
             .textures
@@ -195,9 +196,9 @@ fn table<'a>(
     parsed: &Parsed<GraphDesc>,
     diags: &mut Diagnostics,
     list: &str,
-    names: impl Iterator<Item = &'a str>,
-) -> HashMap<String, usize> {
-    let mut map = HashMap::new();
+    names: impl ExactSizeIterator<Item = &'a str>,
+) -> Names {
+    let mut map = Names::with_capacity_and_hasher(names.len(), Default::default());
     for (i, name) in names.enumerate() {
         if let Some(first) = map.insert(name.to_owned(), i) {
             diags.push(
