@@ -94,7 +94,7 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
     }
     for members in groups.values_mut() {
         let life = |t: usize| nodes[t].lifetime.unwrap_or(Lifetime { first: 0, last: 0 });
-        members.sort_by_key(|&t| (life(t).first, t));
+        members.sort_unstable_by_key(|&t| (life(t).first, t));
         optimal += peak(members.iter().map(|&t| life(t))) as u64 * nodes[members[0]].bytes;
         // Slots of this group by the last position they are busy, earliest first.
         let mut busy: BinaryHeap<Reverse<(usize, usize)>> = BinaryHeap::new();
@@ -119,17 +119,19 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
     MemoryPlan { slot_of, slots, naive_bytes: naive, planned_bytes: slot_bytes.iter().sum(), optimal_bytes: optimal }
 }
 
-/// The largest number of lifetimes that share one position.
+/// The largest number of lifetimes that share one position: a sweep over a difference array
+/// of positions (they are pass positions, so bounded by the pass count), no sorting.
 pub fn peak(lifetimes: impl Iterator<Item = Lifetime>) -> usize {
-    let mut events: Vec<(usize, i32)> = Vec::new();
+    let mut delta: Vec<i32> = Vec::new();
     for l in lifetimes {
-        events.push((l.first, 1));
-        events.push((l.last + 1, -1));
+        if delta.len() < l.last + 2 {
+            delta.resize(l.last + 2, 0);
+        }
+        delta[l.first] += 1;
+        delta[l.last + 1] -= 1;
     }
-    // Ends sort before starts at the same position: [a, b] and [b + 1, c] do not overlap.
-    events.sort_by_key(|&(at, d)| (at, d));
     let (mut now, mut most) = (0i32, 0i32);
-    for (_, d) in events {
+    for d in delta {
         now += d;
         most = most.max(now);
     }
