@@ -2,10 +2,17 @@
 //!
 //! Every struct denies unknown fields; defaults are documented in `docs/graph-format.md`.
 
+mod defaults;
 mod format;
 mod graph;
+mod pass;
+mod pipeline;
 mod scene;
+mod texture;
 
 pub use format::Format;
 pub use graph::*;
+pub use pass::*;
+pub use pipeline::*;
 pub use scene::*;
+pub use texture::*;

@@ -1,0 +1,345 @@
+//! Passes: attachments, inputs, draws, per-pass transforms, parameters, dispatches.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+
+use super::defaults::*;
+use super::*;
+
+/// A pass.
+#[derive(Clone, Debug, Deserialize)]
+// Parsed once per file; boxing the large variant would buy nothing.
+#[allow(clippy::large_enum_variant)]
+#[serde(rename = "Pass")]
+pub enum PassDesc {
+    /// Draws into attachments.
+    Render(RenderPassDesc),
+    /// Dispatches a compute shader.
+    Compute(ComputePassDesc),
+}
+
+impl PassDesc {
+    /// Its name.
+    pub fn name(&self) -> &str {
+        match self {
+            PassDesc::Render(p) => &p.name,
+            PassDesc::Compute(p) => &p.name,
+        }
+    }
+    /// Its pipeline's name.
+    pub fn pipeline(&self) -> &str {
+        match self {
+            PassDesc::Render(p) => &p.pipeline,
+            PassDesc::Compute(p) => &p.pipeline,
+        }
+    }
+    /// The resources it binds.
+    pub fn inputs(&self) -> &[Input] {
+        match self {
+            PassDesc::Render(p) => &p.inputs,
+            PassDesc::Compute(p) => &p.inputs,
+        }
+    }
+    /// Passes it must follow.
+    pub fn after(&self) -> &[String] {
+        match self {
+            PassDesc::Render(p) => &p.after,
+            PassDesc::Compute(p) => &p.after,
+        }
+    }
+    /// Its named parameters.
+    pub fn params(&self) -> &BTreeMap<String, ParamValue> {
+        match self {
+            PassDesc::Render(p) => &p.params,
+            PassDesc::Compute(p) => &p.params,
+        }
+    }
+    /// The camera it renders from, if named.
+    pub fn camera(&self) -> Option<&str> {
+        match self {
+            PassDesc::Render(p) => p.camera.as_deref(),
+            PassDesc::Compute(p) => p.camera.as_deref(),
+        }
+    }
+}
+
+/// A render pass.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(rename = "RenderPass")]
+pub struct RenderPassDesc {
+    /// Its name, unique among passes.
+    pub name: String,
+    /// The render pipeline it draws with.
+    pub pipeline: String,
+    /// Colour attachments, in the pipeline's target order.
+    #[serde(default)]
+    pub color: Vec<ColorAttachment>,
+    /// The depth attachment.
+    #[serde(default)]
+    pub depth: Option<DepthAttachment>,
+    /// Textures, samplers and parameter blocks bound in group 0.
+    #[serde(default)]
+    pub inputs: Vec<Input>,
+    /// What it draws.
+    #[serde(default)]
+    pub draw: Draw,
+    /// The scene camera it renders from; the scene's first camera by default.
+    #[serde(default)]
+    pub camera: Option<String>,
+    /// Reflect every drawn object's world matrix across this scene plane.
+    #[serde(default)]
+    pub mirror_world: Option<String>,
+    /// Reflect the camera (its view matrix) across this scene plane.
+    #[serde(default)]
+    pub mirror_camera: Option<String>,
+    /// Reflect the lights across this scene plane, for this pass only.
+    #[serde(default)]
+    pub mirror_lights: Option<String>,
+    /// Keep only what lies on one side of a plane.
+    #[serde(default)]
+    pub clip: Option<ClipDesc>,
+    /// Pipeline state changed for this pass only.
+    #[serde(default)]
+    pub overrides: StateOverrides,
+    /// Named parameters, written into the shader's parameter block by member name.
+    #[serde(default)]
+    pub params: BTreeMap<String, ParamValue>,
+    /// Passes that must run before this one (to order several loads of one texture).
+    #[serde(default)]
+    pub after: Vec<String>,
+}
+
+/// A compute pass.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(rename = "ComputePass")]
+pub struct ComputePassDesc {
+    /// Its name, unique among passes.
+    pub name: String,
+    /// The compute pipeline it dispatches.
+    pub pipeline: String,
+    /// Resources bound in group 0; `Storage` inputs are what it writes.
+    #[serde(default)]
+    pub inputs: Vec<Input>,
+    /// How many workgroups.
+    pub dispatch: Dispatch,
+    /// The camera whose numbers fill the frame uniforms.
+    #[serde(default)]
+    pub camera: Option<String>,
+    /// Named parameters, as for render passes.
+    #[serde(default)]
+    pub params: BTreeMap<String, ParamValue>,
+    /// Passes that must run before this one.
+    #[serde(default)]
+    pub after: Vec<String>,
+}
+
+/// A colour attachment.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ColorAttachment {
+    /// The texture drawn into.
+    pub texture: String,
+    /// Clear it first, or keep what an earlier pass wrote.
+    #[serde(default)]
+    pub load: LoadColor,
+    /// Whether the result is kept.
+    #[serde(default = "yes")]
+    pub store: bool,
+    /// A single-sampled texture the multisampled attachment resolves into.
+    #[serde(default)]
+    pub resolve: Option<String>,
+}
+
+/// How a colour attachment starts.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+pub enum LoadColor {
+    /// Cleared to this linear RGBA colour.
+    Clear(f64, f64, f64, f64),
+    /// Keeps the contents an earlier pass wrote.
+    Load,
+}
+
+impl Default for LoadColor {
+    fn default() -> Self {
+        LoadColor::Clear(0.0, 0.0, 0.0, 1.0)
+    }
+}
+
+/// A depth attachment.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DepthAttachment {
+    /// The depth texture.
+    pub texture: String,
+    /// Clear it first, or keep what an earlier pass wrote.
+    #[serde(default)]
+    pub load: LoadDepth,
+    /// Whether the result is kept.
+    #[serde(default = "yes")]
+    pub store: bool,
+}
+
+/// How a depth attachment starts.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+pub enum LoadDepth {
+    /// Cleared to this depth.
+    Clear(f32),
+    /// Keeps the contents an earlier pass wrote.
+    Load,
+}
+
+impl Default for LoadDepth {
+    fn default() -> Self {
+        LoadDepth::Clear(1.0)
+    }
+}
+
+/// A resource bound in group 0 of a pass.
+#[derive(Clone, Debug, Deserialize)]
+pub enum Input {
+    /// A texture the pass samples or loads.
+    Texture {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The texture's name.
+        texture: String,
+    },
+    /// A sampler.
+    Sampler {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The sampler's name.
+        sampler: String,
+    },
+    /// A storage texture the (compute) pass writes.
+    Storage {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The texture's name.
+        texture: String,
+    },
+    /// The pass's named parameters, as a uniform struct.
+    Params {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
+}
+
+impl Input {
+    /// Its binding number.
+    pub fn binding(&self) -> u32 {
+        match self {
+            Input::Texture { binding, .. }
+            | Input::Sampler { binding, .. }
+            | Input::Storage { binding, .. }
+            | Input::Params { binding } => *binding,
+        }
+    }
+}
+
+/// What a render pass draws.
+#[derive(Clone, Debug, Default, Deserialize)]
+pub enum Draw {
+    /// Scene objects chosen by tag and by plane side.
+    Objects(Selection),
+    /// One triangle covering the target (vertex index 0..3, no vertex buffer).
+    #[default]
+    FullScreen,
+}
+
+/// A selection of scene objects.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Selection {
+    /// Objects with any of these tags; every object when empty.
+    #[serde(default)]
+    pub tags: Vec<String>,
+    /// Objects with any of these tags are left out.
+    #[serde(default)]
+    pub exclude: Vec<String>,
+    /// Only objects whose bounds reach at least partly to this side of a plane.
+    #[serde(default)]
+    pub touches: Option<PlaneSide>,
+}
+
+/// One side of a named scene plane.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+pub enum PlaneSide {
+    /// The side the normal points to.
+    Above(String),
+    /// The other side.
+    Below(String),
+}
+
+impl PlaneSide {
+    /// The plane's name.
+    pub fn plane(&self) -> &str {
+        match self {
+            PlaneSide::Above(p) | PlaneSide::Below(p) => p,
+        }
+    }
+}
+
+/// Which side of a plane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[allow(missing_docs)]
+pub enum Side {
+    Above,
+    Below,
+}
+
+/// A clip plane for a pass.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(rename = "Clip")]
+pub struct ClipDesc {
+    /// The scene plane.
+    pub plane: String,
+    /// Which side is kept.
+    pub keep: Side,
+    /// Moves the boundary this far (world units) into the clipped side, keeping a little more.
+    #[serde(default)]
+    pub bias: f32,
+}
+
+/// Pipeline state changed for one pass.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(rename = "Overrides")]
+pub struct StateOverrides {
+    /// Replaces the pipeline's cull mode.
+    #[serde(default)]
+    pub cull: Option<Cull>,
+    /// Replaces the pipeline's front face.
+    #[serde(default)]
+    pub front_face: Option<FrontFace>,
+}
+
+/// The value of a named parameter.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum ParamValue {
+    /// A switch; a `u32` 0 or 1 in the shader.
+    Bool(bool),
+    /// A number; `f32`, `u32` or `i32` in the shader.
+    Number(f64),
+    /// A vector of 2 to 4 numbers.
+    Vector(Vec<f64>),
+}
+
+/// How many workgroups a compute pass dispatches.
+#[derive(Clone, Debug, Deserialize)]
+pub enum Dispatch {
+    /// Exactly this many.
+    Fixed(u32, u32, u32),
+    /// Enough workgroups of this size to cover a texture.
+    Cover {
+        /// The texture.
+        texture: String,
+        /// The shader's workgroup size in x and y.
+        workgroup: (u32, u32),
+    },
+}
