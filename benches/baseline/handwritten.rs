@@ -156,6 +156,14 @@ const FLOAT: wgpu::TextureSampleType = wgpu::TextureSampleType::Float { filterab
 const SAMPLER: wgpu::BindingType = wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering);
 
 impl HandWritten {
+    /// Whether a compiled graph is the one this program writes out by hand.
+    #[allow(dead_code)] // used by the CLI's bench, not by the test
+    pub fn renders(c: &tidegraph::Compiled) -> bool {
+        let names: std::collections::BTreeSet<&str> = c.graph.desc.passes.iter().map(|p| p.name()).collect();
+        names == ["main", "reflection", "refraction", "water"].into_iter().collect()
+            && c.scene.planes.contains_key("water")
+    }
+
     /// Builds everything for the scene `pool.ron` at `size`; `root` is the repository.
     pub fn new(
         device: &wgpu::Device,

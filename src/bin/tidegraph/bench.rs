@@ -119,10 +119,7 @@ fn against_baseline(
     options: RenderOptions,
 ) -> Result<Baseline, String> {
     use tidegraph::bench::median;
-    let names: std::collections::BTreeSet<&str> = compiled.graph.desc.passes.iter().map(|p| p.name()).collect();
-    if names != ["main", "reflection", "refraction", "water"].into_iter().collect()
-        || !compiled.scene.planes.contains_key("water")
-    {
+    if !crate::handwritten::HandWritten::renders(&compiled) {
         return Err(
             "the hand-written baseline renders the showcase's frame only: run it with the default graph and scene"
                 .into(),

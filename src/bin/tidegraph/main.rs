@@ -1,9 +1,9 @@
 //! The `tidegraph` command line.
 
 mod bench;
-// The showcase written by hand, for `bench --against-baseline`; it lives with the benchmarks
-// because it knows about water, which the framework does not.
 mod dot;
+// The showcase written by hand, for `bench --against-baseline`; it lives with the benchmarks
+// because it knows that one frame's passes, which the framework does not.
 #[path = "../../../benches/baseline/handwritten.rs"]
 mod handwritten;
 mod plan;
