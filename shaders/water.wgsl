@@ -65,11 +65,21 @@ fn vs_main(v: VsIn) -> VsOut {
     return out;
 }
 
+// Reading the refraction's depth needs DEPTH_LOAD (not on GL); without it the soft shore,
+// the depth re-check and the absorption are off and the rest of the water stays.
+#ifdef DEPTH_LOAD
+const HAVE_DEPTH: bool = true;
 fn scene_depth(uv: vec2f) -> f32 {
     let size = vec2f(textureDimensions(refraction_depth));
     let texel = clamp(vec2i(uv * size), vec2i(0), vec2i(size) - 1);
     return textureLoad(refraction_depth, texel, 0);
 }
+#else
+const HAVE_DEPTH: bool = false;
+fn scene_depth(uv: vec2f) -> f32 {
+    return 1.0;
+}
+#endif
 
 @fragment
 fn fs_main(in: VsOut) -> @location(0) vec4f {
@@ -80,7 +90,7 @@ fn fs_main(in: VsOut) -> @location(0) vec4f {
 
     let surface = tg_linear_depth(frame, in.position.z);
     var refraction_uv = distorted;
-    if params.depth_check != 0u {
+    if HAVE_DEPTH && params.depth_check != 0u {
         let raw = scene_depth(distorted);
         if raw >= 1.0 || tg_linear_depth(frame, raw) < surface {
             refraction_uv = screen;
@@ -89,9 +99,9 @@ fn fs_main(in: VsOut) -> @location(0) vec4f {
     let refraction_plain = textureSample(refraction_tex, screen_sampler, screen).rgb;
     let refraction_distorted = textureSample(refraction_tex, screen_sampler, distorted).rgb;
     let reflection = textureSample(reflection_tex, screen_sampler, distorted).rgb;
-    var refraction = select(refraction_distorted, refraction_plain, all(refraction_uv == screen) && params.depth_check != 0u);
+    var refraction = select(refraction_distorted, refraction_plain, all(refraction_uv == screen) && HAVE_DEPTH && params.depth_check != 0u);
     refraction += params.tint;
-    if params.clarity > 0.0 {
+    if HAVE_DEPTH && params.clarity > 0.0 {
         let below = max(tg_linear_depth(frame, scene_depth(refraction_uv)) - surface, 0.0);
         refraction = mix(refraction, params.deep_color, 1.0 - exp(-below / params.clarity));
     }
@@ -112,7 +122,7 @@ fn fs_main(in: VsOut) -> @location(0) vec4f {
         color += sun.color.rgb * l.w * pow(max(dot(n, h), 0.0), params.sun_shininess);
     }
 
-    if params.shore_softness > 0.0 {
+    if HAVE_DEPTH && params.shore_softness > 0.0 {
         let below = tg_linear_depth(frame, scene_depth(screen)) - surface;
         let alpha = clamp(below / params.shore_softness, 0.0, 1.0);
         color = mix(refraction_plain, color, alpha);

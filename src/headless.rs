@@ -20,13 +20,12 @@ pub fn render_image(
 
 /// Renders one frame with an existing renderer and reads the output back.
 pub fn render_frame(ctx: &GpuContext, renderer: &mut Renderer, frame: &Frame) -> Result<Image, GpuError> {
-    let scope = ctx.device.push_error_scope(wgpu::ErrorFilter::Validation);
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    renderer.render(&ctx.queue, &mut encoder, frame, None);
-    ctx.queue.submit([encoder.finish()]);
-    if let Some(e) = pollster::block_on(scope.pop()) {
-        return Err(GpuError::Wgpu { what: "rendering a frame".into(), message: crate::gpu::describe_error(&e) });
-    }
+    crate::gpu::scoped(&ctx.device, "rendering a frame", || {
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        renderer.render(&ctx.queue, &mut encoder, frame, None);
+        ctx.queue.submit([encoder.finish()]);
+        Ok(())
+    })?;
     let output = &renderer.compiled().graph.desc.output;
     let texture = renderer
         .texture(output)

@@ -138,3 +138,21 @@ fn view_without_a_display_exits_with_a_message_pointing_to_render() {
     assert_eq!(o.status.code(), Some(2), "{}", text(&o));
     assert!(text(&o).contains("tidegraph render"), "{}", text(&o));
 }
+
+#[test]
+fn every_graph_renders_on_the_gl_fallback_too() {
+    gpu_or_skip!();
+    let dir = tempfile::tempdir().unwrap();
+    for g in ["graphs/water.ron", "graphs/postprocess.ron", "graphs/mirror_floor.ron"] {
+        let out = dir.path().join("gl.png");
+        let o = Command::new(env!("CARGO_BIN_EXE_tidegraph"))
+            .args(["render", "--graph", g, "--size", "160x90", "--out", out.to_str().unwrap()])
+            .env("WGPU_BACKEND", "gl")
+            .current_dir(common::repo())
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0), "{g}: {}", text(&o));
+        assert!(text(&o).contains("Gl)"), "{g} did not run on GL: {}", text(&o));
+        assert!(common::distinct_colors(&image::open(&out).unwrap().to_rgba8()) > 100, "{g}");
+    }
+}

@@ -12,7 +12,7 @@ use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec4};
 use tidegraph::gpu::{GpuMesh, GpuTimer};
 use tidegraph::scene::{Light, Scene};
-use tidegraph::shader::{ShaderInfo, CLIP_DISTANCES};
+use tidegraph::shader::{ShaderInfo, CLIP_DISTANCES, DEPTH_LOAD};
 use tidegraph::uniforms::{FrameUniforms, LightUniform, ObjectUniforms, MAX_LIGHTS};
 
 /// `WaterParams` of `shaders/water.wgsl`, laid out by hand.
@@ -176,7 +176,9 @@ impl HandWritten {
         let half = (size.0.div_ceil(2), size.1.div_ceil(2));
         let srgb = wgpu::TextureFormat::Rgba8UnormSrgb;
         let d32 = wgpu::TextureFormat::Depth32Float;
-        let defines: &[&str] = if clip_distances { &[CLIP_DISTANCES] } else { &[] };
+        // As the graph on every backend this baseline runs on: depth reads, clip distances where
+        // the device has them.
+        let defines: &[&str] = if clip_distances { &[CLIP_DISTANCES, DEPTH_LOAD] } else { &[DEPTH_LOAD] };
         let module = |name: &str| {
             let info = ShaderInfo::load(&root.join("shaders").join(name)).expect("baseline shader");
             device.create_shader_module(wgpu::ShaderModuleDescriptor {

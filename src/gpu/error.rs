@@ -69,3 +69,20 @@ pub fn describe(e: &wgpu::Error) -> String {
         }
     }
 }
+
+/// Runs `f` inside error scopes for validation, internal (a backend's shader compiler, such as
+/// GL's) and out-of-memory errors; any error caught becomes a `GpuError` naming `what`.
+pub fn scoped<T>(device: &wgpu::Device, what: &str, f: impl FnOnce() -> Result<T, GpuError>) -> Result<T, GpuError> {
+    let validation = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let internal = device.push_error_scope(wgpu::ErrorFilter::Internal);
+    let memory = device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+    let result = f();
+    // Scopes pop innermost first.
+    let caught =
+        [pollster::block_on(memory.pop()), pollster::block_on(internal.pop()), pollster::block_on(validation.pop())];
+    let result = result?;
+    match caught.into_iter().flatten().next() {
+        Some(e) => Err(GpuError::Wgpu { what: what.into(), message: describe(&e) }),
+        None => Ok(result),
+    }
+}

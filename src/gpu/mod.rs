@@ -19,7 +19,7 @@ mod timing;
 
 pub use blit::Blitter;
 pub use context::GpuContext;
-pub use error::{describe as describe_error, GpuError};
+pub use error::{describe as describe_error, scoped, GpuError};
 pub use frame::Frame;
 pub use readback::{read_depth, read_texture, Image};
 pub use renderer::PassTiming;

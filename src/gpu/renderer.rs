@@ -10,7 +10,7 @@ use super::resources::{create_sampler, decode_image, upload_image, GpuMesh, GpuT
 use super::GpuError;
 use crate::compile::Compiled;
 use crate::desc::{Draw, MaterialBinding, PassDesc, PipelineDesc, StateOverrides, TextureKind};
-use crate::shader::CLIP_DISTANCES;
+use crate::shader::{CLIP_DISTANCES, DEPTH_LOAD};
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
 /// Choices made when realizing a graph.
@@ -27,18 +27,30 @@ pub struct RenderOptions {
     pub transient_attachments: bool,
     /// Make every texture sampleable, so that a viewer can show any of them.
     pub inspectable: bool,
+    /// Define `DEPTH_LOAD` for shaders: the backend can read depth textures (not GL).
+    pub depth_load: bool,
 }
 
 impl Default for RenderOptions {
     fn default() -> Self {
-        RenderOptions { hardware_clip_distances: true, reuse: true, transient_attachments: false, inspectable: false }
+        RenderOptions {
+            hardware_clip_distances: true,
+            reuse: true,
+            transient_attachments: false,
+            inspectable: false,
+            depth_load: true,
+        }
     }
 }
 
 impl RenderOptions {
     /// The defaults, with transient attachments where the adapter says they save memory.
     pub fn for_adapter(info: &wgpu::AdapterInfo) -> RenderOptions {
-        RenderOptions { transient_attachments: info.transient_saves_memory == Some(true), ..Default::default() }
+        RenderOptions {
+            transient_attachments: info.transient_saves_memory == Some(true),
+            depth_load: info.backend != wgpu::Backend::Gl,
+            ..Default::default()
+        }
     }
 }
 
@@ -140,19 +152,11 @@ impl Renderer {
         options: RenderOptions,
     ) -> Result<Renderer, GpuError> {
         check_size(device, size)?;
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let clip_distances =
             device.features().contains(wgpu::Features::CLIP_DISTANCES) && options.hardware_clip_distances;
-        let result = Self::build(device, queue, compiled, size, clip_distances, options, None);
-        let error = pollster::block_on(scope.pop());
-        match (result, error) {
-            (Ok(r), None) => Ok(r),
-            (Err(e), _) => Err(e),
-            (Ok(_), Some(e)) => Err(GpuError::Wgpu {
-                what: "creating the graph's pipelines and resources".into(),
-                message: super::error::describe(&e),
-            }),
-        }
+        super::error::scoped(device, "creating the graph's pipelines and resources", || {
+            Self::build(device, queue, compiled, size, clip_distances, options, None)
+        })
     }
 
     fn build(
@@ -165,7 +169,14 @@ impl Renderer {
         previous: Option<&Renderer>,
     ) -> Result<Renderer, GpuError> {
         let g = &compiled.graph.desc;
-        let defines: &[&str] = if clip_distances { &[CLIP_DISTANCES] } else { &[] };
+        let mut defines: Vec<&str> = Vec::new();
+        if clip_distances {
+            defines.push(CLIP_DISTANCES);
+        }
+        if options.depth_load {
+            defines.push(DEPTH_LOAD);
+        }
+        let defines = defines.as_slice();
         let mut modules: HashMap<usize, wgpu::ShaderModule> = HashMap::new();
         let mut cache: HashMap<u64, PassPipeline> = HashMap::new();
         let mut pipelines_built = 0;
@@ -353,18 +364,8 @@ impl Renderer {
             return Ok(());
         }
         check_size(device, size)?;
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         self.size = size;
-        let result = self.build_sized(device, None);
-        let error = pollster::block_on(scope.pop());
-        result?;
-        match error {
-            Some(e) => Err(GpuError::Wgpu {
-                what: "resizing the graph's textures".into(),
-                message: super::error::describe(&e),
-            }),
-            None => Ok(()),
-        }
+        super::error::scoped(device, "resizing the graph's textures", || self.build_sized(device, None))
     }
 
     /// Turns on per-pass GPU timing; `false` where the device has no timestamp queries.
@@ -443,16 +444,9 @@ impl Renderer {
         queue: &wgpu::Queue,
         compiled: Compiled,
     ) -> Result<Renderer, GpuError> {
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let result = Self::build(device, queue, compiled, self.size, self.clip_distances, self.options, Some(self));
-        let error = pollster::block_on(scope.pop());
-        match (result, error) {
-            (Ok(r), None) => Ok(r),
-            (Err(e), _) => Err(e),
-            (Ok(_), Some(e)) => {
-                Err(GpuError::Wgpu { what: "rebuilding the graph".into(), message: super::error::describe(&e) })
-            }
-        }
+        super::error::scoped(device, "rebuilding the graph", || {
+            Self::build(device, queue, compiled, self.size, self.clip_distances, self.options, Some(self))
+        })
     }
 
     /// How many pipelines building this renderer compiled; the others were reused.

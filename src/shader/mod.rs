@@ -18,6 +18,10 @@ pub const PRELUDE: &str = include_str!("prelude.wgsl");
 /// The name a shader tests with `#ifdef` to use hardware clip distances.
 pub const CLIP_DISTANCES: &str = "CLIP_DISTANCES";
 
+/// Defined where shaders may read depth textures (`textureLoad` from `texture_depth_2d`):
+/// every backend but GL.
+pub const DEPTH_LOAD: &str = "DEPTH_LOAD";
+
 /// A loaded, validated shader.
 #[derive(Clone, Debug)]
 pub struct ShaderInfo {
@@ -30,8 +34,9 @@ pub struct ShaderInfo {
 }
 
 impl ShaderInfo {
-    /// Reads, preprocesses, parses and validates a WGSL file, both with and without
-    /// `CLIP_DISTANCES` defined, so that either variant is known to compile.
+    /// Reads, preprocesses, parses and validates a WGSL file, with every combination of the
+    /// capability names it tests (`CLIP_DISTANCES`, `DEPTH_LOAD`), so that every variant is
+    /// known to compile.
     pub fn load(path: &Path) -> Result<ShaderInfo, Diagnostics> {
         let text = match std::fs::read(path) {
             Ok(bytes) => match String::from_utf8(bytes) {
@@ -57,10 +62,13 @@ impl ShaderInfo {
 
     /// [`ShaderInfo::load`] for WGSL text in memory.
     pub fn from_source(source: Source) -> Result<ShaderInfo, Diagnostics> {
+        // Every combination of the capability names the shader tests must compile.
+        let used: Vec<&str> = [CLIP_DISTANCES, DEPTH_LOAD].into_iter().filter(|d| source.text.contains(d)).collect();
         let plain = compile(&source, &[])?;
-        let uses_clip = source.text.contains(CLIP_DISTANCES);
-        if uses_clip {
-            compile(&source, &[CLIP_DISTANCES])?;
+        for mask in 1..(1u32 << used.len()) {
+            let defines: Vec<&str> =
+                used.iter().enumerate().filter(|(i, _)| mask & (1 << i) != 0).map(|(_, d)| *d).collect();
+            compile(&source, &defines)?;
         }
         let (bindings, entry_points) = reflect::reflect(&plain);
         Ok(ShaderInfo { source, bindings, entry_points })

@@ -107,6 +107,9 @@ pub fn run(args: Args) -> u8 {
     if !renderer.uses_clip_distances() {
         println!("clip planes: discard fallback (no hardware clip distances)");
     }
+    if !options.depth_load {
+        println!("shaders: no depth-texture reads on this backend (DEPTH_LOAD undefined)");
+    }
     if let Err(e) = write_png(&args.out, &image) {
         eprintln!("error: cannot write `{}`: {e}", args.out.display());
         return EXIT_USAGE;
