@@ -114,7 +114,8 @@ fn compile_costs(c: &mut Criterion) {
             plan.throughput(Throughput::Elements(n as u64));
             plan.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
                 b.iter(|| {
-                    let p = tidegraph::plan::schedule(&g.texture_nodes, &g.pass_nodes, g.output).unwrap();
+                    let p =
+                        tidegraph::plan::schedule_by(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
                     let nodes: Vec<tidegraph::plan::MemoryNode> = (0..g.texture_nodes.len())
                         .map(|t| tidegraph::plan::MemoryNode {
                             key: (t != g.output).then_some(tidegraph::plan::CompatKey {
@@ -204,7 +205,7 @@ fn summary(_: &mut Criterion) {
             let compiled = tidegraph::compile(&path, None).unwrap();
             let g = &compiled.graph;
             let plan = median(&mut || {
-                let p = tidegraph::plan::schedule(&g.texture_nodes, &g.pass_nodes, g.output).unwrap();
+                let p = tidegraph::plan::schedule_by(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
                 std::hint::black_box(compiled.memory_plan((64, 64), true));
                 std::hint::black_box(p);
             });

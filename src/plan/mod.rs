@@ -10,7 +10,7 @@ mod schedule;
 
 pub use lifetimes::Lifetime;
 pub use memory::{peak, plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan};
-pub use schedule::schedule;
+pub use schedule::{schedule, schedule_by, NameOrder};
 
 /// How long a texture's contents live, as far as ordering is concerned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

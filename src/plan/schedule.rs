@@ -18,6 +18,17 @@ use super::{Culled, PassNode, Plan, PlanError, Residency, TextureNode, WriteMode
 
 /// Orders, culls and measures lifetimes. All errors are collected.
 pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) -> Result<Plan, Vec<PlanError>> {
+    schedule_by(textures, passes, output, &NameOrder::new(passes))
+}
+
+/// [`schedule`] with the passes' name order computed beforehand (it depends on the names
+/// only, so a graph computes it once when it is built).
+pub fn schedule_by(
+    textures: &[TextureNode],
+    passes: &[PassNode],
+    output: usize,
+    names: &NameOrder,
+) -> Result<Plan, Vec<PlanError>> {
     let mut errors = Vec::new();
     let n = passes.len();
     let mut clearer: Vec<Option<usize>> = vec![None; textures.len()];
@@ -74,7 +85,7 @@ pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) ->
         }
     }
 
-    let order = match topological_order(&graph, passes) {
+    let order = match topological_order(&graph, passes, names) {
         Ok(order) => order,
         Err(cycle) => {
             errors.push(PlanError::Cycle(cycle));
@@ -122,13 +133,13 @@ pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) ->
 }
 
 /// Kahn's algorithm, ties broken by name. On a cycle, returns one cycle's passes.
-fn topological_order(graph: &DiGraph<(), (), u32>, passes: &[PassNode]) -> Result<Vec<usize>, Vec<usize>> {
+fn topological_order(
+    graph: &DiGraph<(), (), u32>,
+    passes: &[PassNode],
+    names: &NameOrder,
+) -> Result<Vec<usize>, Vec<usize>> {
     let n = passes.len();
-    let by_name = by_name(passes);
-    let mut rank = vec![0u32; n];
-    for (r, &p) in by_name.iter().enumerate() {
-        rank[p] = r as u32;
-    }
+    let (by_name, rank) = (&names.by_name, &names.rank);
     let mut indegree: Vec<u32> = vec![0; n];
     for e in graph.raw_edges() {
         indegree[e.target().index()] += 1;
@@ -170,6 +181,27 @@ fn topological_order(graph: &DiGraph<(), (), u32>, passes: &[PassNode]) -> Resul
     }
     cycle.push(cycle[0]);
     Err(cycle)
+}
+
+/// The passes in the order of their names: the scheduler's tie-break.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct NameOrder {
+    /// Pass indices, by name.
+    by_name: Vec<usize>,
+    /// Each pass's position in `by_name`.
+    rank: Vec<u32>,
+}
+
+impl NameOrder {
+    /// The order of `passes` by name.
+    pub fn new(passes: &[PassNode]) -> NameOrder {
+        let by_name = by_name(passes);
+        let mut rank = vec![0u32; passes.len()];
+        for (r, &p) in by_name.iter().enumerate() {
+            rank[p] = r as u32;
+        }
+        NameOrder { by_name, rank }
+    }
 }
 
 /// Pass indices in the order of their names (bytewise, as `str` orders them). Names are

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 use crate::desc::GraphDesc;
 use crate::diag::Diagnostics;
 use crate::load::Parsed;
-use crate::plan::{PassNode, Plan, TextureNode};
+use crate::plan::{NameOrder, PassNode, Plan, TextureNode};
 use crate::scene::Scene;
 use crate::shader::ShaderInfo;
 
@@ -44,6 +44,8 @@ pub struct Graph {
     pub texture_nodes: Vec<TextureNode>,
     /// Passes as the scheduler sees them.
     pub pass_nodes: Vec<PassNode>,
+    /// The passes' order by name, the scheduler's tie-break.
+    pub name_order: NameOrder,
 }
 
 /// Builds the graph from its description: names resolved to indices, the scheduler's view of

@@ -6,7 +6,7 @@ use crate::desc::{Draw, GraphDesc, Input, LoadColor, LoadDepth, PassDesc, Pipeli
 use crate::diag::{Code, Diagnostics};
 use crate::load::{resolve as resolve_path, Parsed};
 use crate::names::did_you_mean;
-use crate::plan::{PassNode, Residency, TextureNode, WriteMode};
+use crate::plan::{NameOrder, PassNode, Residency, TextureNode, WriteMode};
 use crate::scene::Scene;
 
 use super::Graph;
@@ -145,6 +145,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         passes,
         output,
         texture_nodes,
+        name_order: NameOrder::new(&pass_nodes),
         pass_nodes,
     }
 }
