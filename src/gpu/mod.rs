@@ -24,5 +24,5 @@ pub use frame::Frame;
 pub use readback::{read_depth, read_texture, Image};
 pub use renderer::PassTiming;
 pub use renderer::{RenderOptions, Renderer};
-pub use resources::{texture_bytes, texture_size, GpuMesh};
+pub use resources::GpuMesh;
 pub use timing::GpuTimer;

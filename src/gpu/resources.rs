@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use wgpu::util::DeviceExt;
 
 use super::GpuError;
-use crate::desc::{Address, Compare, Filter, SamplerDesc, SizeDesc, TextureDesc, TextureKind};
+use crate::desc::{Address, Compare, Filter, SamplerDesc, TextureDesc, TextureKind};
 use crate::plan::PassNode;
 use crate::scene::MeshData;
 
@@ -16,17 +16,6 @@ pub struct GpuTexture {
     pub texture: wgpu::Texture,
     /// A view of all of it.
     pub view: wgpu::TextureView,
-}
-
-/// The size in texels of a graph texture for an output of `output` texels.
-pub fn texture_size(desc: &SizeDesc, output: (u32, u32)) -> (u32, u32) {
-    desc.resolve(output)
-}
-
-/// Bytes a texture takes at an output size (all samples).
-pub fn texture_bytes(desc: &TextureDesc, output: (u32, u32)) -> u64 {
-    let (w, h) = texture_size(&desc.size, output);
-    u64::from(w) * u64::from(h) * desc.format.bytes_per_texel() * u64::from(desc.samples)
 }
 
 /// Usage flags from how the passes use each texture: attachments render, inputs sample,

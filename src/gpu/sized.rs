@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use std::num::NonZeroU64;
 
 use super::renderer::{DrawItem, GpuPass, PassPipeline, Renderer};
-use super::resources::{create_texture, texture_size, usages, GpuTexture};
+use super::resources::{create_texture, usages, GpuTexture};
 use super::GpuError;
 use crate::desc::{
     Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc, TextureKind, Uniform,
@@ -63,7 +63,7 @@ impl Renderer {
                 members.iter().map(|&t| g.textures[t].format.to_wgpu()).collect();
             view_formats.retain(|f| *f != g.textures[first].format.to_wgpu());
             view_formats.dedup();
-            let size = texture_size(&g.textures[first].size, self.size);
+            let size = g.textures[first].size.resolve(self.size);
             // A persistent texture of the same description keeps its contents across a rebuild.
             let kept = (g.textures[first].kind == TextureKind::Persistent)
                 .then(|| previous.and_then(|p| p.persistent_texture(&g.textures[first], size, slot_usage)))
@@ -205,7 +205,7 @@ impl Renderer {
                     Dispatch::Fixed(x, y, z) => [*x, *y, *z],
                     Dispatch::Cover { texture, workgroup } => {
                         let t = &g.textures[compiled.graph.textures[texture]];
-                        let (w, h) = texture_size(&t.size, self.size);
+                        let (w, h) = t.size.resolve(self.size);
                         [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
                     }
                 },
@@ -258,7 +258,7 @@ impl Renderer {
             PassDesc::Compute(_) => None,
         };
         match first {
-            Some(name) => texture_size(&g.desc.textures[g.textures[name]].size, self.size),
+            Some(name) => g.desc.textures[g.textures[name]].size.resolve(self.size),
             None => self.size,
         }
     }

@@ -37,23 +37,13 @@ pub struct Args {
 }
 
 pub fn run_cli(args: Args) -> u8 {
-    let graph = match crate::project::graph_or_default(args.graph) {
+    let (_, compiled) = match crate::open_graph(args.graph, args.scene.as_deref()) {
         Ok(g) => g,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return EXIT_USAGE;
-        }
-    };
-    let compiled = match crate::compile_or_report(&graph, args.scene.as_deref()) {
-        Ok(c) => c,
         Err(code) => return code,
     };
-    let ctx = match GpuContext::headless() {
+    let ctx = match crate::open_gpu() {
         Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return EXIT_GPU;
-        }
+        Err(code) => return code,
     };
     let options = RenderOptions { reuse: !args.no_reuse, ..RenderOptions::for_adapter(&ctx.info) };
     let baseline = if args.against_baseline {

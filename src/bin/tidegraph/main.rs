@@ -79,6 +79,28 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
+/// The graph given or the project's default, compiled, with diagnostics printed; `Err` is the
+/// exit status.
+pub fn open_graph(
+    graph: Option<std::path::PathBuf>,
+    scene: Option<&std::path::Path>,
+) -> Result<(std::path::PathBuf, tidegraph::Compiled), u8> {
+    let graph = project::graph_or_default(graph).map_err(|e| {
+        eprintln!("error: {e}");
+        EXIT_USAGE
+    })?;
+    let compiled = compile_or_report(&graph, scene)?;
+    Ok((graph, compiled))
+}
+
+/// The default adapter's device, or the exit status after printing why there is none.
+pub fn open_gpu() -> Result<tidegraph::GpuContext, u8> {
+    tidegraph::GpuContext::headless().map_err(|e| {
+        eprintln!("error: {e}");
+        EXIT_GPU
+    })
+}
+
 /// Compiles a graph, printing its diagnostics; `Err` is the exit status.
 pub fn compile_or_report(graph: &std::path::Path, scene: Option<&std::path::Path>) -> Result<tidegraph::Compiled, u8> {
     if !graph.is_file() {

@@ -46,15 +46,8 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> u8 {
-    let graph = match crate::project::graph_or_default(args.graph) {
+    let (graph, compiled) = match crate::open_graph(args.graph, args.scene.as_deref()) {
         Ok(g) => g,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return EXIT_USAGE;
-        }
-    };
-    let compiled = match crate::compile_or_report(&graph, args.scene.as_deref()) {
-        Ok(c) => c,
         Err(code) => return code,
     };
     let planned = compiled.memory_plan(args.size, !args.no_reuse && args.dump.is_none()).planned_bytes;
@@ -69,12 +62,9 @@ pub fn run(args: Args) -> u8 {
             return crate::EXIT_INVALID;
         }
     }
-    let ctx = match GpuContext::headless() {
+    let ctx = match crate::open_gpu() {
         Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return EXIT_GPU;
-        }
+        Err(code) => return code,
     };
     println!("adapter: {}", ctx.describe());
     if args.watch {

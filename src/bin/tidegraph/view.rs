@@ -33,16 +33,11 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> u8 {
-    let graph = match crate::project::graph_or_default(args.graph) {
-        Ok(g) => g,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return EXIT_USAGE;
-        }
+    // Checked before a window opens, so a broken graph is reported in the terminal.
+    let graph = match crate::open_graph(args.graph, args.scene.as_deref()) {
+        Ok((g, _)) => g,
+        Err(code) => return code,
     };
-    if let Err(code) = crate::compile_or_report(&graph, args.scene.as_deref()) {
-        return code;
-    }
     let headless_hint = format!(
         "without a display, render headless instead: tidegraph render --graph {} --out frame.png (add --watch to follow edits)",
         graph.display()
