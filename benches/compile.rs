@@ -15,79 +15,10 @@ use tidegraph::load::parse_str;
 
 const SIZES: [usize; 4] = [10, 100, 1_000, 10_000];
 
-const SHADER: &str = r#"
-@group(0) @binding(0) var src: texture_2d<f32>;
-struct VsOut { @builtin(position) p: vec4f }
-@vertex fn vs_main(@builtin(vertex_index) i: u32) -> VsOut { return VsOut(tg_fullscreen(i)); }
-@fragment fn fs_main(v: VsOut) -> @location(0) vec4f { return textureLoad(src, vec2i(v.p.xy), 0); }
-"#;
-const FIRST: &str = r#"
-struct VsOut { @builtin(position) p: vec4f }
-@vertex fn vs_main(@builtin(vertex_index) i: u32) -> VsOut { return VsOut(tg_fullscreen(i)); }
-@fragment fn fs_main() -> @location(0) vec4f { return vec4f(0.5); }
-"#;
+#[path = "support/graphs.rs"]
+mod graphs;
 
-/// The graph's RON text. Wide graphs bind every texture in the final pass, through one
-/// binding per input of a generated shader, so the wide shader is generated too.
-fn graph_text(shape: &str, n: usize) -> (String, String) {
-    let mut t = String::from("Graph(\n    output: \"out\",\n    textures: [\n        (name: \"out\", format: Rgba8Unorm, size: Fixed(64, 64)),\n");
-    for i in 0..n - 1 {
-        t.push_str(&format!("        (name: \"t{i}\", format: Rgba8Unorm, size: Fixed(64, 64)),\n"));
-    }
-    t.push_str("    ],\n    pipelines: [\n");
-    t.push_str("        Render(name: \"first\", shader: \"first.wgsl\", vertex_layout: None, targets: [(format: Rgba8Unorm)]),\n");
-    t.push_str("        Render(name: \"copy\", shader: \"copy.wgsl\", vertex_layout: None, targets: [(format: Rgba8Unorm)]),\n");
-    t.push_str("        Render(name: \"gather\", shader: \"gather.wgsl\", vertex_layout: None, targets: [(format: Rgba8Unorm)]),\n");
-    t.push_str("    ],\n    passes: [\n");
-    let mut gather = String::new();
-    match shape {
-        "chain" => {
-            for i in 0..n {
-                let out = if i == n - 1 { "out".to_string() } else { format!("t{i}") };
-                if i == 0 {
-                    t.push_str(&format!(
-                        "        Render(name: \"p{i}\", pipeline: \"first\", color: [(texture: \"{out}\")]),\n"
-                    ));
-                } else {
-                    t.push_str(&format!(
-                        "        Render(name: \"p{i}\", pipeline: \"copy\", color: [(texture: \"{out}\")], inputs: [Texture(binding: 0, texture: \"t{}\")]),\n",
-                        i - 1
-                    ));
-                }
-            }
-            gather.push_str(FIRST);
-        }
-        _ => {
-            for i in 0..n - 1 {
-                t.push_str(&format!(
-                    "        Render(name: \"p{i}\", pipeline: \"first\", color: [(texture: \"t{i}\")]),\n"
-                ));
-            }
-            let inputs: Vec<String> = (0..n - 1).map(|i| format!("Texture(binding: {i}, texture: \"t{i}\")")).collect();
-            t.push_str(&format!(
-                "        Render(name: \"final\", pipeline: \"gather\", color: [(texture: \"out\")], inputs: [{}]),\n",
-                inputs.join(", ")
-            ));
-            for i in 0..n - 1 {
-                gather.push_str(&format!("@group(0) @binding({i}) var t{i}: texture_2d<f32>;\n"));
-            }
-            gather.push_str(FIRST);
-        }
-    }
-    t.push_str("    ],\n)\n");
-    (t, gather)
-}
-
-fn project(shape: &str, n: usize) -> (tempfile::TempDir, std::path::PathBuf, String) {
-    let dir = tempfile::tempdir().unwrap();
-    let (text, gather) = graph_text(shape, n);
-    std::fs::write(dir.path().join("first.wgsl"), FIRST).unwrap();
-    std::fs::write(dir.path().join("copy.wgsl"), SHADER).unwrap();
-    std::fs::write(dir.path().join("gather.wgsl"), gather).unwrap();
-    let path = dir.path().join("graph.ron");
-    std::fs::write(&path, &text).unwrap();
-    (dir, path, text)
-}
+use graphs::project;
 
 fn parse(path: &Path, text: &str) -> tidegraph::load::Parsed<GraphDesc> {
     parse_str(Source::new(path, text.to_owned()), "Graph").unwrap()
@@ -115,7 +46,7 @@ fn compile_costs(c: &mut Criterion) {
             plan.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
                 b.iter(|| {
                     let p =
-                        tidegraph::plan::schedule_by(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
+                        tidegraph::plan::schedule(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
                     let nodes: Vec<tidegraph::plan::MemoryNode> = (0..g.texture_nodes.len())
                         .map(|t| tidegraph::plan::MemoryNode {
                             key: (t != g.output).then_some(tidegraph::plan::CompatKey {
@@ -177,22 +108,30 @@ fn record_costs(c: &mut Criterion) {
     group.finish();
 }
 
-/// The table the issue asks for: nanoseconds per pass, median of several runs, every size and
-/// shape (criterion's own output above gives the confidence intervals).
+/// The table the issue asks for: nanoseconds per pass, every size and shape (criterion's own
+/// output above gives the confidence intervals). Each figure is the median and the best of 11
+/// batches, a batch repeating the work until it takes 2 ms, so that small graphs are not
+/// timer-bound. On a shared machine noise only adds time: the best is the steadier figure.
 fn summary(_: &mut Criterion) {
-    let median = |f: &mut dyn FnMut()| {
-        let mut v: Vec<f64> = (0..7)
+    let median = |f: &mut dyn FnMut()| -> (f64, f64) {
+        let t = std::time::Instant::now();
+        f();
+        let once = t.elapsed().as_secs_f64();
+        let reps = ((2e-3 / once.max(1e-9)) as usize).clamp(1, 100_000);
+        let mut v: Vec<f64> = (0..11)
             .map(|_| {
                 let t = std::time::Instant::now();
-                f();
-                t.elapsed().as_secs_f64() * 1e9
+                for _ in 0..reps {
+                    f();
+                }
+                t.elapsed().as_secs_f64() * 1e9 / reps as f64
             })
             .collect();
         v.sort_by(f64::total_cmp);
-        v[3]
+        (v[5], v[0])
     };
     println!(
-        "\nns per pass (median of 7)\n{:<6} {:>7} {:>10} {:>26} {:>16}",
+        "\nns per pass, median / best of 11 batches\n{:<6} {:>7} {:>15} {:>26} {:>18}",
         "shape", "passes", "build", "schedule+lifetimes+memory", "parse+validate"
     );
     for shape in ["chain", "wide"] {
@@ -205,15 +144,15 @@ fn summary(_: &mut Criterion) {
             let compiled = tidegraph::compile(&path, None).unwrap();
             let g = &compiled.graph;
             let plan = median(&mut || {
-                let p = tidegraph::plan::schedule_by(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
+                let p = tidegraph::plan::schedule(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
                 std::hint::black_box(compiled.memory_plan((64, 64), true));
                 std::hint::black_box(p);
             });
             let pv = median(&mut || {
                 std::hint::black_box(tidegraph::compile_source(Source::new(&path, text.clone()), None).unwrap());
             });
-            let per = |x: f64| x / n as f64;
-            println!("{shape:<6} {n:>7} {:>10.1} {:>26.1} {:>16.1}", per(build), per(plan), per(pv));
+            let per = |(m, b): (f64, f64)| format!("{:.1} / {:.1}", m / n as f64, b / n as f64);
+            println!("{shape:<6} {n:>7} {:>15} {:>26} {:>18}", per(build), per(plan), per(pv));
         }
     }
 }

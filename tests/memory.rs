@@ -6,21 +6,22 @@ mod common;
 
 use tidegraph::desc::Format;
 use tidegraph::plan::{
-    peak, plan_memory, schedule, CompatKey, FormatClass, MemoryNode, MemoryPlan, PassNode, Residency, TextureNode,
-    WriteMode,
+    peak, plan_memory, schedule, CompatKey, FormatClass, MemoryNode, MemoryPlan, NameOrder, PassNode, Residency,
+    TextureNode, WriteMode,
 };
 
 /// A synthetic graph: textures with a size class and residency, passes over them.
 struct Synthetic {
     textures: Vec<(u32, Format, Residency)>,
-    passes: Vec<PassNode>,
+    passes: Vec<(String, PassNode)>,
     output: usize,
 }
 
 fn plan(s: &Synthetic) -> (tidegraph::plan::Plan, MemoryPlan) {
-    let nodes: Vec<TextureNode> =
-        s.textures.iter().enumerate().map(|(i, t)| TextureNode { name: format!("t{i}"), residency: t.2 }).collect();
-    let plan = schedule(&nodes, &s.passes, s.output).unwrap_or_else(|e| panic!("{e:?}"));
+    let nodes: Vec<TextureNode> = s.textures.iter().map(|t| TextureNode { residency: t.2 }).collect();
+    let passes: Vec<PassNode> = s.passes.iter().map(|p| p.1.clone()).collect();
+    let names = NameOrder::new(s.passes.iter().map(|p| p.0.as_str()));
+    let plan = schedule(&nodes, &passes, s.output, &names).unwrap_or_else(|e| panic!("{e:?}"));
     let memory: Vec<MemoryNode> = s
         .textures
         .iter()
@@ -43,7 +44,7 @@ fn plan(s: &Synthetic) -> (tidegraph::plan::Plan, MemoryPlan) {
 /// The two properties, checked independently of the planner's own arithmetic.
 fn check(s: &Synthetic) -> MemoryPlan {
     let (plan, m) = plan(s);
-    for slot in &m.slots {
+    for slot in m.slots() {
         for (i, &a) in slot.iter().enumerate() {
             for &b in &slot[i + 1..] {
                 let (la, lb) = (plan.lifetimes[a].unwrap(), plan.lifetimes[b].unwrap());
@@ -77,13 +78,9 @@ fn check(s: &Synthetic) -> MemoryPlan {
     m
 }
 
-fn pass(name: String, reads: &[usize], writes: &[usize]) -> PassNode {
-    PassNode {
-        name,
-        reads: reads.to_vec(),
-        writes: writes.iter().map(|&t| (t, WriteMode::Clear)).collect(),
-        after: vec![],
-    }
+fn pass(name: String, reads: &[usize], writes: &[usize]) -> (String, PassNode) {
+    let writes = writes.iter().map(|&t| (t, WriteMode::Clear)).collect();
+    (name, PassNode { reads: reads.into(), writes, after: Default::default() })
 }
 
 const RGBA: Format = Format::Rgba8Unorm;
@@ -97,7 +94,7 @@ fn chain_reuses_two_textures() {
         s.passes.push(pass(format!("p{i:02}"), &[i - 1], &[i]));
     }
     let m = check(&s);
-    assert_eq!(m.slots.len(), 3, "two ping-pong slots plus the output");
+    assert_eq!(m.slot_count(), 3, "two ping-pong slots plus the output");
 }
 
 #[test]
@@ -147,7 +144,7 @@ fn formats_sizes_and_persistence_keep_textures_apart() {
         output: 5,
     };
     let m = check(&s);
-    assert_eq!(m.slot_of[4], m.slots.iter().position(|sl| sl == &vec![4]), "a persistent texture is never shared");
+    assert_eq!(m.slot_of[4], m.slots().position(|sl| sl == [4]), "a persistent texture is never shared");
 }
 
 /// xorshift, so the property test is the same on every run.
@@ -179,7 +176,7 @@ fn random_graphs_plan_optimally_without_overlaps() {
             })
             .collect();
         textures[n - 1].2 = Residency::Transient;
-        let passes: Vec<PassNode> = (0..n)
+        let passes: Vec<(String, PassNode)> = (0..n)
             .map(|i| {
                 let reads: Vec<usize> = (0..i).filter(|_| rng.below(4) == 0).take(4).collect();
                 pass(format!("p{:03}", rng.below(1000) * 1000 + i), &reads, &[i])
@@ -213,7 +210,7 @@ fn reuse_changes_no_pixel_of_any_shipped_graph() {
         let (_, b) = common::render_with(ctx, common::compile(&path, None), (160, 90), 2.0, off);
         assert!(a == b, "{g}: reuse changed the image");
         if g == "postprocess.ron" {
-            assert!(r.memory_plan().slots.iter().any(|s| s.len() > 1), "the bloom chain should share a texture");
+            assert!(r.memory_plan().slots().any(|s| s.len() > 1), "the bloom chain should share a texture");
             assert!(r.texture("bright").is_none(), "a shared texture is not offered for reading");
         }
     }

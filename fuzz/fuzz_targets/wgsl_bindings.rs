@@ -39,7 +39,7 @@ fuzz_target!(|data: &[u8]| {
         let mut shaders = BTreeMap::new();
         shaders.insert(f.lit.0.clone(), Ok(f.lit.1.clone()));
         shaders.insert(f.target.clone(), fuzzed);
-        let graph = Parsed { value: f.graph.value.clone(), source: f.graph.source.clone(), spans: f.graph.spans.clone() };
+        let graph = Parsed::new(f.graph.value.clone(), f.graph.source.clone());
         let _ = tidegraph::validate::validate(graph, Some(&f.scene), &shaders);
     }
 });

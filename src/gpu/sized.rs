@@ -38,7 +38,7 @@ impl Renderer {
         if self.options.transient_attachments && !self.options.inspectable {
             for (t, lifetime) in compiled.plan.lifetimes.iter().enumerate() {
                 let single = lifetime.is_some_and(|l| l.first == l.last)
-                    && memory.slots[memory.slot_of[t].unwrap_or(0)].len() == 1;
+                    && memory.slot(memory.slot_of[t].unwrap_or(0)).len() == 1;
                 let attachment_only =
                     usage[t] & !wgpu::TextureUsages::COPY_SRC == wgpu::TextureUsages::RENDER_ATTACHMENT;
                 if single
@@ -53,7 +53,7 @@ impl Renderer {
         }
         let mut textures: Vec<Option<GpuTexture>> = (0..g.textures.len()).map(|_| None).collect();
         let mut shared = vec![false; g.textures.len()];
-        for members in &memory.slots {
+        for members in memory.slots() {
             let first = members[0];
             if g.textures[first].kind != TextureKind::Transient && g.textures[first].kind != TextureKind::Persistent {
                 continue; // images are loaded once, in `images`

@@ -1,6 +1,7 @@
 //! RON text to description types, with every parser error located and coded.
 
 use std::path::Path;
+use std::sync::OnceLock;
 
 use serde::de::DeserializeOwned;
 
@@ -12,14 +13,16 @@ use crate::names::did_you_mean;
 const RECURSION_LIMIT: usize = 64;
 
 /// A parsed file: the value, its text, and where each value stands in the text.
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub struct Parsed<T> {
     /// The description.
     pub value: T,
     /// The text, for messages.
     pub source: Source,
-    /// Where each value stands.
-    pub spans: SpanMap,
+    /// Map keys given twice, by path (`passes[3].params.tint`): errors serde cannot see.
+    pub duplicate_keys: Vec<String>,
+    /// Where each value stands: scanned when the first message needs a place.
+    spans: OnceLock<SpanMap>,
 }
 
 /// Reads and parses a RON file. `what` names the expected top-level value in messages.
@@ -75,10 +78,7 @@ pub fn parse_str<T: DeserializeOwned>(source: Source, what: &str) -> Result<Pars
         )
         .with_recursion_limit(RECURSION_LIMIT);
     match options.from_str::<T>(&source.text) {
-        Ok(value) => {
-            let spans = SpanMap::scan(&source.text);
-            Ok(Parsed { value, source, spans })
-        }
+        Ok(value) => Ok(Parsed::new(value, source)),
         Err(err) => Err(Diagnostics(vec![ron_diagnostic(&source, &err, what)])),
     }
 }
@@ -157,9 +157,19 @@ fn lower_first(s: &str) -> String {
 }
 
 impl<T> Parsed<T> {
+    /// A value parsed from `source`.
+    pub fn new(value: T, source: Source) -> Parsed<T> {
+        Parsed { value, duplicate_keys: SpanMap::duplicate_keys(&source.text), source, spans: OnceLock::new() }
+    }
+
+    /// Where each value stands in the text.
+    pub fn spans(&self) -> &SpanMap {
+        self.spans.get_or_init(|| SpanMap::scan(&self.source.text))
+    }
+
     /// A diagnostic at the value stored under `path` (or its nearest recorded ancestor).
     pub fn error(&self, code: Code, path: &str, message: impl Into<String>) -> Diagnostic {
-        let location = match self.spans.find(path) {
+        let location = match self.spans().find(path) {
             Some(span) => self.source.locate(span.offset, span.len),
             None => Location { line: 1, col: 1, len: 1 },
         };

@@ -2,9 +2,10 @@
 //!
 //! serde drops positions once a value is deserialized, so later checks (unknown names,
 //! mismatched formats) find their place here instead. The scanner runs only on text that
-//! RON has already accepted, but never panics on anything.
+//! RON has already accepted, but never panics on anything. A valid file never needs its
+//! spans, so [`Parsed`](super::Parsed) scans for them only when the first message asks.
 
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 /// Byte offset and length of a value's first token.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -18,7 +19,7 @@ pub struct Span {
 /// The spans of every value of a file, by path.
 #[derive(Clone, Debug, Default)]
 pub struct SpanMap {
-    spans: HashMap<String, Span>,
+    spans: FxHashMap<String, Span>,
     /// Map keys that appear twice in one map: path of the second one.
     pub duplicate_keys: Vec<String>,
 }
@@ -26,20 +27,22 @@ pub struct SpanMap {
 impl SpanMap {
     /// Scans RON text.
     pub fn scan(text: &str) -> SpanMap {
-        let mut s = Scanner { src: text.as_bytes(), pos: 0, map: SpanMap::default(), depth: 0 };
-        s.skip_ws();
-        while s.peek() == Some(b'#') {
-            s.skip_attribute();
-            s.skip_ws();
+        Scanner::run(text, true)
+    }
+
+    /// The paths of map keys that appear twice in one map. These are errors that serde cannot
+    /// see (a map keeps the last value), so they are looked for in every file; where the text
+    /// has no map at all, without a scan, and otherwise by a scan that records nothing else.
+    pub fn duplicate_keys(text: &str) -> Vec<String> {
+        if !text.as_bytes().contains(&b'{') || Scanner::run(text, false).duplicate_keys.is_empty() {
+            return Vec::new();
         }
-        let mut path = String::new();
-        s.value(&mut path);
-        s.map
+        Self::scan(text).duplicate_keys
     }
 
     /// Whether the text holds nothing but blanks and comments.
     pub fn is_blank(text: &str) -> bool {
-        let mut s = Scanner { src: text.as_bytes(), pos: 0, map: SpanMap::default(), depth: 0 };
+        let mut s = Scanner { src: text.as_bytes(), pos: 0, map: SpanMap::default(), depth: 0, record: false };
         s.skip_ws();
         s.pos >= s.src.len()
     }
@@ -62,11 +65,35 @@ struct Scanner<'a> {
     pos: usize,
     map: SpanMap,
     depth: usize,
+    /// Whether to record spans and build paths; off, only duplicate map keys are found.
+    record: bool,
 }
 
 const MAX_DEPTH: usize = 128;
 
-impl Scanner<'_> {
+impl<'a> Scanner<'a> {
+    fn run(text: &str, record: bool) -> SpanMap {
+        let mut s = Scanner { src: text.as_bytes(), pos: 0, map: SpanMap::default(), depth: 0, record };
+        s.skip_ws();
+        while s.peek() == Some(b'#') {
+            s.skip_attribute();
+            s.skip_ws();
+        }
+        let mut path = String::new();
+        s.value(&mut path);
+        s.map
+    }
+
+    /// Appends a path segment (when recording); returns the length to truncate back to.
+    fn enter(&self, path: &mut String, segment: std::fmt::Arguments<'_>) -> usize {
+        let len = path.len();
+        if self.record {
+            use std::fmt::Write;
+            let _ = path.write_fmt(segment);
+        }
+        len
+    }
+
     fn peek(&self) -> Option<u8> {
         self.src.get(self.pos).copied()
     }
@@ -122,7 +149,9 @@ impl Scanner<'_> {
     }
 
     fn record(&mut self, path: &str, offset: usize, len: usize) {
-        self.map.spans.insert(path.to_owned(), Span { offset, len: len.max(1) });
+        if self.record {
+            self.map.spans.insert(path.to_owned(), Span { offset, len: len.max(1) });
+        }
     }
 
     fn ident_len(&self, at: usize) -> usize {
@@ -241,20 +270,13 @@ impl Scanner<'_> {
                 _ => {}
             }
             let before = self.pos;
+            let dot = if path.is_empty() { "" } else { "." };
             if let Some(field) = self.field_name() {
-                let len = path.len();
-                if !path.is_empty() {
-                    path.push('.');
-                }
-                path.push_str(&field);
+                let len = self.enter(path, format_args!("{dot}{field}"));
                 self.value(path);
                 path.truncate(len);
             } else {
-                let len = path.len();
-                if !path.is_empty() {
-                    path.push('.');
-                }
-                path.push_str(&index.to_string());
+                let len = self.enter(path, format_args!("{dot}{index}"));
                 self.value(path);
                 path.truncate(len);
                 index += 1;
@@ -266,7 +288,7 @@ impl Scanner<'_> {
     }
 
     /// `ident :` at the cursor: consumes it and returns the name.
-    fn field_name(&mut self) -> Option<String> {
+    fn field_name(&mut self) -> Option<&'a str> {
         let n = self.ident_len(self.pos);
         if n == 0 || !(self.src[self.pos].is_ascii_alphabetic() || self.src[self.pos] == b'_') {
             return None;
@@ -275,9 +297,10 @@ impl Scanner<'_> {
         self.pos += n;
         self.skip_ws();
         if self.peek() == Some(b':') && self.src.get(self.pos + 1) != Some(&b':') {
-            let name = String::from_utf8_lossy(&self.src[save..save + n]).into_owned();
             self.pos += 1;
-            Some(name)
+            // An identifier is ASCII, so always valid UTF-8.
+            let src: &'a [u8] = self.src;
+            std::str::from_utf8(&src[save..save + n]).ok()
         } else {
             self.pos = save;
             None
@@ -302,8 +325,7 @@ impl Scanner<'_> {
                 _ => {}
             }
             let before = self.pos;
-            let len = path.len();
-            path.push_str(&format!("[{index}]"));
+            let len = self.enter(path, format_args!("[{index}]"));
             self.value(path);
             path.truncate(len);
             index += 1;
@@ -340,11 +362,8 @@ impl Scanner<'_> {
             if self.peek() == Some(b':') {
                 self.pos += 1;
             }
-            let len = path.len();
-            if !path.is_empty() {
-                path.push('.');
-            }
-            path.push_str(&key);
+            let dot = if path.is_empty() { "" } else { "." };
+            let len = self.enter(path, format_args!("{dot}{key}"));
             self.record(path, key_start, raw.trim().len());
             if !seen.insert(key) {
                 self.map.duplicate_keys.push(path.clone());
@@ -352,7 +371,7 @@ impl Scanner<'_> {
             // The key's span stays recorded under `path.key@`; the value's under `path.key`.
             let key_span = self.map.spans.get(path.as_str()).copied();
             self.value(path);
-            if let Some(s) = key_span {
+            if let (Some(s), true) = (key_span, self.record) {
                 self.map.spans.insert(format!("{path}@"), s);
             }
             path.truncate(len);

@@ -3,12 +3,14 @@
 //!
 //! wgpu has no aliased memory, so the unit of reuse is a whole texture. Within each group of
 //! compatible textures, the fewest physical textures possible is the largest number of the
-//! group's textures alive at one pass; assigning slots in order of first use, each to a slot
-//! freed the earliest, reaches it (interval-graph colouring).
+//! group's textures alive at one pass. One sweep over the schedule's positions reaches it
+//! (interval-graph colouring): at each position, textures first used there take a free slot
+//! of their group, then textures last used there give theirs back. No sorting: the cost
+//! grows linearly with textures and passes.
 
-use std::cmp::Reverse;
-use std::collections::{BTreeMap, BinaryHeap};
+use rustc_hash::FxHashMap;
 
+use super::lists::Lists;
 use super::Lifetime;
 use crate::desc::Format;
 
@@ -58,8 +60,10 @@ pub struct MemoryNode {
 pub struct MemoryPlan {
     /// Per logical texture: its physical slot, if allocated.
     pub slot_of: Vec<Option<usize>>,
+    /// Per slot: its size in bytes.
+    pub slot_bytes: Vec<u64>,
     /// Per slot: the logical textures that share it, in order of use.
-    pub slots: Vec<Vec<usize>>,
+    members: Lists<usize>,
     /// Bytes if every allocated texture had its own memory.
     pub naive_bytes: u64,
     /// Bytes of the slots.
@@ -69,54 +73,98 @@ pub struct MemoryPlan {
     pub optimal_bytes: u64,
 }
 
+impl MemoryPlan {
+    /// How many physical textures there are.
+    pub fn slot_count(&self) -> usize {
+        self.members.keys()
+    }
+
+    /// The logical textures that share slot `s`, in order of use.
+    pub fn slot(&self, s: usize) -> &[usize] {
+        self.members.of(s)
+    }
+
+    /// Every slot's logical textures, by slot.
+    pub fn slots(&self) -> impl ExactSizeIterator<Item = &[usize]> + '_ {
+        (0..self.slot_count()).map(|s| self.slot(s))
+    }
+}
+
+const NONE: u32 = u32::MAX;
+
 /// Plans the textures' memory. With `reuse` off, every texture gets its own slot.
 pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
     let mut slot_of = vec![None; nodes.len()];
-    let mut slots: Vec<Vec<usize>> = Vec::new();
     let mut slot_bytes: Vec<u64> = Vec::new();
-    let mut groups: BTreeMap<CompatKey, Vec<usize>> = BTreeMap::new();
-    let mut naive = 0;
-    let mut optimal = 0;
+    // (slot, texture) in the order slots are taken: each slot's textures in order of use.
+    let mut taken: Vec<(usize, usize)> = Vec::with_capacity(nodes.len());
+    let mut group_of = vec![NONE; nodes.len()];
+    let mut groups: FxHashMap<CompatKey, u32> = FxHashMap::default();
+    let mut last_key: Option<(CompatKey, u32)> = None;
+    let (mut naive, mut optimal, mut positions) = (0, 0, 0);
     for (t, n) in nodes.iter().enumerate() {
         if n.lifetime.is_none() && !n.always {
             continue;
         }
         naive += n.bytes;
         match (n.key, n.lifetime, reuse) {
-            (Some(key), Some(_), true) => groups.entry(key).or_default().push(t),
+            (Some(key), Some(life), true) => {
+                // Neighbours mostly share a key: look the group up only when it changes.
+                let g = match last_key {
+                    Some((k, g)) if k == key => g,
+                    _ => {
+                        let next = groups.len() as u32;
+                        let g = *groups.entry(key).or_insert(next);
+                        last_key = Some((key, g));
+                        g
+                    }
+                };
+                group_of[t] = g;
+                positions = positions.max(life.last + 1);
+            }
             _ => {
                 optimal += n.bytes;
-                slot_of[t] = Some(slots.len());
-                slots.push(vec![t]);
+                slot_of[t] = Some(slot_bytes.len());
+                taken.push((slot_bytes.len(), t));
                 slot_bytes.push(n.bytes);
             }
         }
     }
-    for members in groups.values_mut() {
-        let life = |t: usize| nodes[t].lifetime.unwrap_or(Lifetime { first: 0, last: 0 });
-        members.sort_unstable_by_key(|&t| (life(t).first, t));
-        optimal += peak(members.iter().map(|&t| life(t))) as u64 * nodes[members[0]].bytes;
-        // Slots of this group by the last position they are busy, earliest first.
-        let mut busy: BinaryHeap<Reverse<(usize, usize)>> = BinaryHeap::new();
-        for &t in members.iter() {
-            let l = life(t);
-            let slot = match busy.peek() {
-                Some(&Reverse((end, slot))) if end < l.first => {
-                    busy.pop();
-                    slot
-                }
-                _ => {
-                    slots.push(Vec::new());
-                    slot_bytes.push(nodes[t].bytes);
-                    slots.len() - 1
-                }
-            };
-            slots[slot].push(t);
+    let shared =
+        || nodes.iter().enumerate().filter(|&(t, _)| group_of[t] != NONE).filter_map(|(t, n)| Some((t, n.lifetime?)));
+    let starting = Lists::new(positions, shared().map(|(t, l)| (l.first, t as u32)));
+    let ending = Lists::new(positions, shared().map(|(t, l)| (l.last, t as u32)));
+    let mut free: Vec<Vec<usize>> = vec![Vec::new(); groups.len()];
+    let (mut alive, mut peak, mut bytes) =
+        (vec![0u32; groups.len()], vec![0u32; groups.len()], vec![0u64; groups.len()]);
+    for pos in 0..positions {
+        for &t in starting.of(pos) {
+            let (t, g) = (t as usize, group_of[t as usize] as usize);
+            let slot = free[g].pop().unwrap_or_else(|| {
+                slot_bytes.push(nodes[t].bytes);
+                slot_bytes.len() - 1
+            });
             slot_of[t] = Some(slot);
-            busy.push(Reverse((l.last, slot)));
+            taken.push((slot, t));
+            alive[g] += 1;
+            peak[g] = peak[g].max(alive[g]);
+            bytes[g] = nodes[t].bytes;
+        }
+        for &t in ending.of(pos) {
+            let (t, g) = (t as usize, group_of[t as usize] as usize);
+            free[g].extend(slot_of[t]);
+            alive[g] -= 1;
         }
     }
-    MemoryPlan { slot_of, slots, naive_bytes: naive, planned_bytes: slot_bytes.iter().sum(), optimal_bytes: optimal }
+    optimal += peak.iter().zip(&bytes).map(|(&p, &b)| u64::from(p) * b).sum::<u64>();
+    MemoryPlan {
+        slot_of,
+        members: Lists::new(slot_bytes.len(), taken.iter().copied()),
+        planned_bytes: slot_bytes.iter().sum(),
+        slot_bytes,
+        naive_bytes: naive,
+        optimal_bytes: optimal,
+    }
 }
 
 /// The largest number of lifetimes that share one position: a sweep over a difference array
@@ -155,7 +203,7 @@ mod tests {
     fn a_chain_needs_two_slots() {
         let nodes: Vec<_> = (0..6).map(|i| node(8, i, i + 1)).collect();
         let plan = plan_memory(&nodes, true);
-        assert_eq!(plan.slots.len(), 2);
+        assert_eq!(plan.slot_count(), 2);
         assert_eq!(plan.planned_bytes, plan.optimal_bytes);
         assert_eq!(plan.naive_bytes, 6 * 256);
     }
@@ -164,7 +212,7 @@ mod tests {
     fn without_reuse_every_texture_has_its_own_slot() {
         let nodes: Vec<_> = (0..6).map(|i| node(8, i, i + 1)).collect();
         let plan = plan_memory(&nodes, false);
-        assert_eq!(plan.slots.len(), 6);
+        assert_eq!(plan.slot_count(), 6);
         assert_eq!(plan.planned_bytes, plan.naive_bytes);
     }
 }

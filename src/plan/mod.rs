@@ -5,12 +5,16 @@
 //! tested and measured without shaders, scenes or devices.
 
 mod lifetimes;
+mod lists;
 mod memory;
+mod ready;
 mod schedule;
+
+use smallvec::SmallVec;
 
 pub use lifetimes::Lifetime;
 pub use memory::{peak, plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan};
-pub use schedule::{schedule, schedule_by, NameOrder};
+pub use schedule::{schedule, Dependencies, NameOrder};
 
 /// How long a texture's contents live, as far as ordering is concerned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,11 +27,10 @@ pub enum Residency {
     Image,
 }
 
-/// A texture as the scheduler sees it.
-#[derive(Clone, Debug)]
+/// A texture as the scheduler sees it. Names stay in the description: the plan speaks of
+/// indices only, and callers put names in messages.
+#[derive(Clone, Copy, Debug)]
 pub struct TextureNode {
-    /// Its name, for messages.
-    pub name: String,
     /// Its residency.
     pub residency: Residency,
 }
@@ -41,26 +44,17 @@ pub enum WriteMode {
     Load,
 }
 
-/// A pass as the scheduler sees it. Ids are indices into the texture and pass lists.
+/// A pass as the scheduler sees it. Ids are indices into the texture and pass lists; the
+/// lists are inline up to a typical pass's size, so building a graph allocates nothing per
+/// pass.
 #[derive(Clone, Debug, Default)]
 pub struct PassNode {
-    /// Its name: the tie-breaker that makes the order independent of the file order.
-    pub name: String,
     /// Textures it samples.
-    pub reads: Vec<usize>,
+    pub reads: SmallVec<[usize; 4]>,
     /// Textures it writes, and how.
-    pub writes: Vec<(usize, WriteMode)>,
+    pub writes: SmallVec<[(usize, WriteMode); 3]>,
     /// Passes it must follow.
-    pub after: Vec<usize>,
-}
-
-/// Why a pass does not run.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Culled {
-    /// The pass.
-    pub pass: usize,
-    /// Why, in words.
-    pub reason: String,
+    pub after: SmallVec<[usize; 2]>,
 }
 
 /// The result of scheduling.
@@ -68,8 +62,8 @@ pub struct Culled {
 pub struct Plan {
     /// Passes that run, in order.
     pub order: Vec<usize>,
-    /// Passes that do not, with the reason.
-    pub culled: Vec<Culled>,
+    /// Passes that do not: nothing they write reaches the output.
+    pub culled: Vec<usize>,
     /// Per texture: first and last position in `order` that uses it, if any.
     pub lifetimes: Vec<Option<Lifetime>>,
     /// Textures written and never read (warnings).

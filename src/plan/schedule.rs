@@ -5,25 +5,26 @@
 //! texture must be ordered by other edges, or the order is ambiguous and an error. The order is
 //! a topological sort whose ties go to the pass whose name sorts first, so it never depends on
 //! where a pass stands in the file.
+//!
+//! The dependency graph is petgraph's compressed sparse row graph, built in one pass from
+//! edges generated already sorted; the cost of the whole schedule grows linearly with the
+//! passes (see docs/performance.md).
 
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
-
-use petgraph::graph::{DiGraph, NodeIndex};
-use petgraph::visit::EdgeRef;
-use petgraph::Direction;
+use petgraph::csr::Csr;
 
 use super::lifetimes::lifetimes;
-use super::{Culled, PassNode, Plan, PlanError, Residency, TextureNode, WriteMode};
+use super::lists::Lists;
+use super::ready::ReadySet;
+use super::{PassNode, Plan, PlanError, Residency, TextureNode, WriteMode};
 
-/// Orders, culls and measures lifetimes. All errors are collected.
-pub fn schedule(textures: &[TextureNode], passes: &[PassNode], output: usize) -> Result<Plan, Vec<PlanError>> {
-    schedule_by(textures, passes, output, &NameOrder::new(passes))
-}
+/// The passes' dependencies: an edge runs from a pass to each pass that must follow it.
+pub type Dependencies = Csr<(), (), petgraph::Directed, u32>;
 
-/// [`schedule`] with the passes' name order computed beforehand (it depends on the names
-/// only, so a graph computes it once when it is built).
-pub fn schedule_by(
+const NONE: u32 = u32::MAX;
+
+/// Orders, culls and measures lifetimes. `names` is the passes' order by name, the
+/// tie-break (a graph computes it once, when it is built). All errors are collected.
+pub fn schedule(
     textures: &[TextureNode],
     passes: &[PassNode],
     output: usize,
@@ -31,10 +32,8 @@ pub fn schedule_by(
 ) -> Result<Plan, Vec<PlanError>> {
     let mut errors = Vec::new();
     let n = passes.len();
-    let mut clearer: Vec<Option<usize>> = vec![None; textures.len()];
-    // Loads are rare: a list per texture. Reads are not: one flat array, indexed per texture.
-    let mut loaders: Vec<Vec<usize>> = vec![Vec::new(); textures.len()];
-    let readers = Readers::new(textures.len(), passes);
+    let mut clearer = vec![NONE; textures.len()];
+    let mut loads: Vec<(usize, usize)> = Vec::new();
     for (p, pass) in passes.iter().enumerate() {
         for &(t, mode) in &pass.writes {
             if textures[t].residency == Residency::Image {
@@ -44,116 +43,121 @@ pub fn schedule_by(
                 errors.push(PlanError::ReadsOwnWrite { texture: t, pass: p });
             }
             match mode {
-                WriteMode::Clear => match clearer[t] {
-                    Some(first) if first != p => errors.push(PlanError::TwoClears { texture: t, passes: (first, p) }),
-                    _ => clearer[t] = Some(p),
-                },
-                WriteMode::Load => loaders[t].push(p),
+                WriteMode::Clear if clearer[t] == NONE => clearer[t] = p as u32,
+                WriteMode::Clear if clearer[t] as usize != p => {
+                    errors.push(PlanError::TwoClears { texture: t, passes: (clearer[t] as usize, p) })
+                }
+                WriteMode::Clear => {}
+                WriteMode::Load => loads.push((t, p)),
             }
         }
     }
+    let readers = Lists::new(
+        textures.len(),
+        passes.iter().enumerate().flat_map(|(p, pass)| pass.reads.iter().map(move |&t| (t, p as u32))),
+    );
+    // Loads and `after` are rare: no walk at all where there are none.
+    let loaders = match loads.is_empty() {
+        true => Lists::empty(textures.len()),
+        false => Lists::new(textures.len(), loads.iter().map(|&(t, p)| (t, p as u32))),
+    };
+    let followers = match passes.iter().all(|p| p.after.is_empty()) {
+        true => Lists::empty(n),
+        false => Lists::new(
+            n,
+            passes.iter().enumerate().flat_map(|(p, pass)| pass.after.iter().map(move |&a| (a, p as u32))),
+        ),
+    };
+    for t in 0..textures.len() {
+        if clearer[t] == NONE && textures[t].residency == Residency::Transient {
+            errors.extend(loaders.of(t).iter().map(|&l| PlanError::LoadWithoutClear { texture: t, pass: l as usize }));
+        }
+        if clearer[t] == NONE && loaders.of(t).is_empty() && textures[t].residency != Residency::Image {
+            errors.extend(readers.of(t).iter().map(|&r| PlanError::ReadBeforeWrite { texture: t, pass: r as usize }));
+        }
+    }
 
-    let mut graph: DiGraph<(), (), u32> = DiGraph::with_capacity(n, n * 2);
-    for _ in 0..n {
+    // Each pass's successors, sorted and without repeats, as petgraph's CSR wants them.
+    let mut edges: Vec<(u32, u32)> = Vec::with_capacity(n + readers.len());
+    let mut next: Vec<u32> = Vec::new();
+    for (p, pass) in passes.iter().enumerate() {
+        next.clear();
+        for &(t, _) in &pass.writes {
+            next.extend_from_slice(readers.of(t));
+            if clearer[t] as usize == p {
+                next.extend_from_slice(loaders.of(t));
+            }
+        }
+        next.extend_from_slice(followers.of(p));
+        if next.len() > 1 {
+            next.sort_unstable();
+            next.dedup();
+        }
+        edges.extend(next.iter().map(|&s| (p as u32, s)));
+    }
+    let mut graph = Dependencies::from_sorted_edges(&edges).expect("edges are generated sorted and without repeats");
+    while graph.node_count() < n {
         graph.add_node(());
     }
-    let node = |i: usize| NodeIndex::new(i);
-    for t in 0..textures.len() {
-        if let Some(c) = clearer[t] {
-            for &l in &loaders[t] {
-                graph.add_edge(node(c), node(l), ());
-            }
-        } else if textures[t].residency == Residency::Transient {
-            for &l in &loaders[t] {
-                errors.push(PlanError::LoadWithoutClear { texture: t, pass: l });
-            }
-        }
-        let has_writer = clearer[t].is_some() || !loaders[t].is_empty();
-        for &r in readers.of(t) {
-            let r = r as usize;
-            if !has_writer && textures[t].residency != Residency::Image {
-                errors.push(PlanError::ReadBeforeWrite { texture: t, pass: r });
-            }
-            for w in clearer[t].iter().chain(&loaders[t]) {
-                graph.add_edge(node(*w), node(r), ());
-            }
-        }
-    }
-    for (p, pass) in passes.iter().enumerate() {
-        for &a in &pass.after {
-            graph.add_edge(node(a), node(p), ());
-        }
-    }
 
-    let order = match topological_order(&graph, passes, names) {
+    let order = match topological_order(&graph, &edges, names) {
         Ok(order) => order,
         Err(cycle) => {
             errors.push(PlanError::Cycle(cycle));
             return Err(errors);
         }
     };
-    let mut position = vec![0; n];
-    for (i, &p) in order.iter().enumerate() {
-        position[p] = i;
-    }
-    for (t, list) in loaders.iter().enumerate() {
-        let mut sorted = list.clone();
-        sorted.sort_by_key(|&p| position[p]);
-        for pair in sorted.windows(2) {
-            if !petgraph::algo::has_path_connecting(&graph, node(pair[0]), node(pair[1]), None) {
-                errors.push(PlanError::AmbiguousLoads { texture: t, passes: (pair[0], pair[1]) });
-            }
-        }
-    }
+    ambiguous_loads(&graph, &order, &loaders, textures.len(), &mut errors);
 
-    // Culling: keep the passes the output's writers depend on.
+    // Culling, in reverse order: a pass is kept if it writes the output or precedes a kept pass.
     let mut keep = vec![false; n];
-    let mut stack: Vec<usize> = clearer[output].iter().chain(&loaders[output]).copied().collect();
-    if stack.is_empty() {
-        errors.push(PlanError::OutputNotWritten);
+    let output_writers =
+        (clearer[output] != NONE).then_some(clearer[output]).into_iter().chain(loaders.of(output).iter().copied());
+    let mut any = false;
+    for w in output_writers {
+        keep[w as usize] = true;
+        any = true;
     }
-    while let Some(p) = stack.pop() {
-        if std::mem::replace(&mut keep[p], true) {
-            continue;
-        }
-        stack.extend(graph.edges_directed(node(p), Direction::Incoming).map(|e| e.source().index()));
+    if !any {
+        errors.push(PlanError::OutputNotWritten);
     }
     if !errors.is_empty() {
         return Err(errors);
     }
-    let culled = (0..n)
-        .filter(|&p| !keep[p])
-        .map(|p| Culled { pass: p, reason: cull_reason(&passes[p], textures, &textures[output].name) })
-        .collect();
+    for &p in order.iter().rev() {
+        if !keep[p] {
+            keep[p] = graph.neighbors_slice(p as u32).iter().any(|&s| keep[s as usize]);
+        }
+    }
+    let culled = (0..n).filter(|&p| !keep[p]).collect();
     let order: Vec<usize> = order.into_iter().filter(|&p| keep[p]).collect();
     let unread = (0..textures.len())
-        .filter(|&t| t != output && readers.of(t).is_empty() && loaders[t].is_empty() && clearer[t].is_some())
+        .filter(|&t| t != output && clearer[t] != NONE && readers.of(t).is_empty() && loaders.of(t).is_empty())
         .collect();
     Ok(Plan { lifetimes: lifetimes(passes, &order, textures.len()), order, culled, unread })
 }
 
 /// Kahn's algorithm, ties broken by name. On a cycle, returns one cycle's passes.
-fn topological_order(
-    graph: &DiGraph<(), (), u32>,
-    passes: &[PassNode],
-    names: &NameOrder,
-) -> Result<Vec<usize>, Vec<usize>> {
-    let n = passes.len();
+fn topological_order(graph: &Dependencies, edges: &[(u32, u32)], names: &NameOrder) -> Result<Vec<usize>, Vec<usize>> {
+    let n = graph.node_count();
     let (by_name, rank) = (&names.by_name, &names.rank);
     let mut indegree: Vec<u32> = vec![0; n];
-    for e in graph.raw_edges() {
-        indegree[e.target().index()] += 1;
+    for &(_, s) in edges {
+        indegree[s as usize] += 1;
     }
-    let mut ready: BinaryHeap<Reverse<u32>> = (0..n).filter(|&p| indegree[p] == 0).map(|p| Reverse(rank[p])).collect();
+    let mut ready = ReadySet::new(n);
+    for p in (0..n).filter(|&p| indegree[p] == 0) {
+        ready.insert(rank[p]);
+    }
     let mut order = Vec::with_capacity(n);
-    while let Some(Reverse(r)) = ready.pop() {
+    while let Some(r) = ready.take_min() {
         let p = by_name[r as usize];
         order.push(p);
-        for next in graph.neighbors_directed(NodeIndex::new(p), Direction::Outgoing) {
-            let i = next.index();
+        for &s in graph.neighbors_slice(p as u32) {
+            let i = s as usize;
             indegree[i] -= 1;
             if indegree[i] == 0 {
-                ready.push(Reverse(rank[i]));
+                ready.insert(rank[i]);
             }
         }
     }
@@ -161,26 +165,51 @@ fn topological_order(
         return Ok(order);
     }
     // Every pass left has a predecessor that is also left: walk back until one repeats.
+    let preds = Lists::new(n, edges.iter().map(|&(a, b)| (b as usize, a)));
     let mut seen = vec![usize::MAX; n];
     let mut path = Vec::new();
     let mut p = (0..n).find(|&p| indegree[p] > 0).unwrap_or(0);
     while seen[p] == usize::MAX {
         seen[p] = path.len();
         path.push(p);
-        p = graph
-            .neighbors_directed(NodeIndex::new(p), Direction::Incoming)
-            .map(|q| q.index())
-            .find(|&q| indegree[q] > 0)
-            .unwrap_or(p);
+        p = preds.of(p).iter().map(|&q| q as usize).find(|&q| indegree[q] > 0).unwrap_or(p);
     }
     let mut cycle: Vec<usize> = path[seen[p]..].to_vec();
     cycle.reverse();
     // Start the cycle at its first pass by name, for stable messages.
-    if let Some(min) = (0..cycle.len()).min_by_key(|&i| &passes[cycle[i]].name) {
+    if let Some(min) = (0..cycle.len()).min_by_key(|&i| rank[cycle[i]]) {
         cycle.rotate_left(min);
     }
     cycle.push(cycle[0]);
     Err(cycle)
+}
+
+/// Passes that load one texture must be ordered by other edges: consecutive loaders in the
+/// order need a path between them.
+fn ambiguous_loads(
+    graph: &Dependencies,
+    order: &[usize],
+    loaders: &Lists,
+    textures: usize,
+    errors: &mut Vec<PlanError>,
+) {
+    let shared: Vec<usize> = (0..textures).filter(|&t| loaders.of(t).len() > 1).collect();
+    if shared.is_empty() {
+        return;
+    }
+    let mut position = vec![0; graph.node_count()];
+    for (i, &p) in order.iter().enumerate() {
+        position[p] = i;
+    }
+    for t in shared {
+        let mut sorted: Vec<usize> = loaders.of(t).iter().map(|&p| p as usize).collect();
+        sorted.sort_by_key(|&p| position[p]);
+        for pair in sorted.windows(2) {
+            if !petgraph::algo::has_path_connecting(graph, pair[0] as u32, pair[1] as u32, None) {
+                errors.push(PlanError::AmbiguousLoads { texture: t, passes: (pair[0], pair[1]) });
+            }
+        }
+    }
 }
 
 /// The passes in the order of their names: the scheduler's tie-break.
@@ -193,10 +222,11 @@ pub struct NameOrder {
 }
 
 impl NameOrder {
-    /// The order of `passes` by name.
-    pub fn new(passes: &[PassNode]) -> NameOrder {
-        let by_name = by_name(passes);
-        let mut rank = vec![0u32; passes.len()];
+    /// The order of the passes named `names` (in pass order), bytewise as `str` orders them.
+    pub fn new<'a>(names: impl ExactSizeIterator<Item = &'a str>) -> NameOrder {
+        let names: Vec<&str> = names.collect();
+        let by_name = by_name(&names);
+        let mut rank = vec![0u32; names.len()];
         for (r, &p) in by_name.iter().enumerate() {
             rank[p] = r as u32;
         }
@@ -204,62 +234,20 @@ impl NameOrder {
     }
 }
 
-/// Pass indices in the order of their names (bytewise, as `str` orders them). Names are
-/// compared by their first eight bytes as one integer, and in full only where those tie.
-fn by_name(passes: &[PassNode]) -> Vec<usize> {
+/// Indices of `names` in the order of the names. Names are compared by their first eight
+/// bytes as one integer, and in full only where those tie.
+fn by_name(names: &[&str]) -> Vec<usize> {
     let prefix = |s: &str| {
         let mut k = [0u8; 8];
         let b = s.as_bytes();
         k[..b.len().min(8)].copy_from_slice(&b[..b.len().min(8)]);
         u64::from_be_bytes(k)
     };
-    let mut keyed: Vec<(u64, u32)> = passes.iter().enumerate().map(|(i, p)| (prefix(&p.name), i as u32)).collect();
+    let mut keyed: Vec<(u64, u32)> = names.iter().enumerate().map(|(i, s)| (prefix(s), i as u32)).collect();
     keyed.sort_unstable_by(|a, b| {
-        a.0.cmp(&b.0).then_with(|| passes[a.1 as usize].name.cmp(&passes[b.1 as usize].name)).then(a.1.cmp(&b.1))
+        a.0.cmp(&b.0).then_with(|| names[a.1 as usize].cmp(names[b.1 as usize])).then(a.1.cmp(&b.1))
     });
     keyed.into_iter().map(|(_, i)| i as usize).collect()
-}
-
-/// Which passes read each texture, in one flat array.
-struct Readers {
-    start: Vec<u32>,
-    passes: Vec<u32>,
-}
-
-impl Readers {
-    fn new(textures: usize, passes: &[PassNode]) -> Readers {
-        let mut start = vec![0u32; textures + 1];
-        for p in passes {
-            for &t in &p.reads {
-                start[t + 1] += 1;
-            }
-        }
-        for i in 0..textures {
-            start[i + 1] += start[i];
-        }
-        let mut next = start.clone();
-        let mut list = vec![0u32; start[textures] as usize];
-        for (i, p) in passes.iter().enumerate() {
-            for &t in &p.reads {
-                list[next[t] as usize] = i as u32;
-                next[t] += 1;
-            }
-        }
-        Readers { start, passes: list }
-    }
-
-    fn of(&self, t: usize) -> &[u32] {
-        &self.passes[self.start[t] as usize..self.start[t + 1] as usize]
-    }
-}
-
-fn cull_reason(pass: &PassNode, textures: &[TextureNode], output: &str) -> String {
-    let written: Vec<String> = pass.writes.iter().map(|&(t, _)| format!("`{}`", textures[t].name)).collect();
-    if written.is_empty() {
-        format!("it writes nothing, so nothing it does reaches the output `{output}`")
-    } else {
-        format!("nothing that reaches the output `{output}` reads what it writes ({})", written.join(", "))
-    }
 }
 
 #[cfg(test)]
@@ -267,10 +255,14 @@ mod tests {
     use super::*;
 
     fn tex(names: &[&str]) -> Vec<TextureNode> {
-        names.iter().map(|n| TextureNode { name: n.to_string(), residency: Residency::Transient }).collect()
+        names.iter().map(|_| TextureNode { residency: Residency::Transient }).collect()
     }
-    fn pass(name: &str, reads: &[usize], writes: &[(usize, WriteMode)]) -> PassNode {
-        PassNode { name: name.into(), reads: reads.to_vec(), writes: writes.to_vec(), after: vec![] }
+    fn pass(name: &'static str, reads: &[usize], writes: &[(usize, WriteMode)]) -> (&'static str, PassNode) {
+        (name, PassNode { reads: reads.into(), writes: writes.into(), after: Default::default() })
+    }
+    fn schedule(t: &[TextureNode], passes: &[(&str, PassNode)], output: usize) -> Result<Plan, Vec<PlanError>> {
+        let nodes: Vec<PassNode> = passes.iter().map(|p| p.1.clone()).collect();
+        super::schedule(t, &nodes, output, &NameOrder::new(passes.iter().map(|p| p.0)))
     }
     use WriteMode::*;
 
@@ -284,7 +276,7 @@ mod tests {
         let mut rev = passes.clone();
         rev.reverse();
         let plan2 = schedule(&t, &rev, 2).unwrap();
-        let names = |p: &Plan, ps: &[PassNode]| p.order.iter().map(|&i| ps[i].name.clone()).collect::<Vec<_>>();
+        let names = |p: &Plan, ps: &[(&'static str, PassNode)]| p.order.iter().map(|&i| ps[i].0).collect::<Vec<_>>();
         assert_eq!(names(&plan, &passes), names(&plan2, &rev));
     }
 
@@ -307,9 +299,7 @@ mod tests {
             vec![pass("a", &[], &[(0, Clear)]), pass("dead", &[], &[(1, Clear)]), pass("final", &[0], &[(2, Clear)])];
         let plan = schedule(&t, &passes, 2).unwrap();
         assert_eq!(plan.order, vec![0, 2]);
-        assert_eq!(plan.culled.len(), 1);
-        assert_eq!(plan.culled[0].pass, 1);
-        assert!(plan.culled[0].reason.contains("`unused`"));
+        assert_eq!(plan.culled, vec![1]);
         assert_eq!(plan.unread, vec![1]);
     }
 
@@ -322,7 +312,7 @@ mod tests {
         three.push(pass("c_load", &[], &[(0, Load)]));
         let err = schedule(&t, &three, 0).unwrap_err();
         assert!(matches!(err[0], PlanError::AmbiguousLoads { texture: 0, .. }));
-        three[2].after = vec![0];
+        three[2].1.after = [0][..].into();
         assert_eq!(schedule(&t, &three, 0).unwrap().order, vec![1, 0, 2]);
     }
 

@@ -2,9 +2,12 @@
 //! each located in the file it concerns. Nothing here needs a GPU.
 
 mod bindings;
+mod name_index;
 mod names;
 mod passes;
 mod schedule;
+
+pub use name_index::Names;
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -15,9 +18,6 @@ use crate::load::Parsed;
 use crate::plan::{NameOrder, PassNode, Plan, TextureNode};
 use crate::scene::Scene;
 use crate::shader::ShaderInfo;
-
-/// Name to index, with a fast hash (names are short and trusted).
-pub type Names = rustc_hash::FxHashMap<String, usize>;
 
 /// A graph whose names all resolve: descriptions plus look-up tables and the scheduler's view.
 #[derive(Clone, Debug)]
@@ -46,6 +46,20 @@ pub struct Graph {
     pub pass_nodes: Vec<PassNode>,
     /// The passes' order by name, the scheduler's tie-break.
     pub name_order: NameOrder,
+}
+
+impl Graph {
+    /// Why a culled pass does not run, in words.
+    pub fn why_culled(&self, pass: usize) -> String {
+        let output = self.textures.name(self.output);
+        let written: Vec<String> =
+            self.pass_nodes[pass].writes.iter().map(|&(t, _)| format!("`{}`", self.textures.name(t))).collect();
+        if written.is_empty() {
+            format!("it writes nothing, so nothing it does reaches the output `{output}`")
+        } else {
+            format!("nothing that reaches the output `{output}` reads what it writes ({})", written.join(", "))
+        }
+    }
 }
 
 /// Builds the graph from its description: names resolved to indices, the scheduler's view of

@@ -18,7 +18,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
     let samplers = table(parsed, diags, "samplers", g.samplers.iter().map(|t| t.name.as_str()));
     let pipelines = table(parsed, diags, "pipelines", g.pipelines.iter().map(|t| t.name()));
     let passes = table(parsed, diags, "passes", g.passes.iter().map(|t| t.name()));
-    for key in &parsed.spans.duplicate_keys {
+    for key in &parsed.duplicate_keys {
         diags.push(parsed.error(
             Code::DuplicateName,
             &format!("{key}@"),
@@ -30,7 +30,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         let found = map.get(name).copied();
         if found.is_none() {
             let d = parsed.error(Code::UnknownName, &at(), format!("unknown {what} `{name}`"));
-            let d = match did_you_mean(name, map.keys().map(String::as_str)) {
+            let d = match did_you_mean(name, map.keys()) {
                 Some(best) => d.with_help(format!("did you mean `{best}`?")),
                 None if map.is_empty() => d.with_help(format!("the graph declares no {what}s")),
                 None => d,
@@ -54,7 +54,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
     let mut pass_nodes = Vec::with_capacity(g.passes.len());
     for (i, pass) in g.passes.iter().enumerate() {
         let at = move |f: &str| format!("passes[{i}].{f}");
-        let mut node = PassNode { name: pass.name().to_owned(), ..Default::default() };
+        let mut node = PassNode::default();
         lookup(diags, &pipelines, "pipeline", pass.pipeline(), &|| at("pipeline"));
         for (j, a) in pass.after().iter().enumerate() {
             if let Some(p) = lookup(diags, &passes, "pass", a, &|| format!("passes[{i}].after[{j}]")) {
@@ -117,7 +117,6 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         .textures
         .iter()
         .map(|t| TextureNode {
-            name: t.name.clone(),
             residency: match t.kind {
                 TextureKind::Transient => Residency::Transient,
                 TextureKind::Persistent => Residency::Persistent,
@@ -145,7 +144,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         passes,
         output,
         texture_nodes,
-        name_order: NameOrder::new(&pass_nodes),
+        name_order: NameOrder::new(g.passes.iter().map(|p| p.name())),
         pass_nodes,
     }
 }
@@ -199,9 +198,9 @@ fn table<'a>(
     list: &str,
     names: impl ExactSizeIterator<Item = &'a str>,
 ) -> Names {
-    let mut map = Names::with_capacity_and_hasher(names.len(), Default::default());
+    let mut map = Names::with_capacity(names.len());
     for (i, name) in names.enumerate() {
-        if let Some(first) = map.insert(name.to_owned(), i) {
+        if let Some(first) = map.push(name) {
             diags.push(
                 parsed
                     .error(
@@ -211,7 +210,6 @@ fn table<'a>(
                     )
                     .with_note(format!("the first definition is {list}[{first}]")),
             );
-            map.insert(name.to_owned(), first);
         }
     }
     map

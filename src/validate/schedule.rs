@@ -3,7 +3,7 @@
 use crate::desc::{GraphDesc, Input, PassDesc};
 use crate::diag::{Code, Diagnostics};
 use crate::load::Parsed;
-use crate::plan::{schedule_by, Plan, PlanError};
+use crate::plan::{schedule, Plan, PlanError};
 
 use super::Graph;
 
@@ -11,7 +11,7 @@ pub(super) fn plan(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagno
     let g = &parsed.value;
     let pname = |p: usize| g.passes[p].name();
     let tname = |t: usize| g.textures[t].name.as_str();
-    match schedule_by(&graph.texture_nodes, &graph.pass_nodes, graph.output, &graph.name_order) {
+    match schedule(&graph.texture_nodes, &graph.pass_nodes, graph.output, &graph.name_order) {
         Ok(plan) => {
             // A depth buffer that only serves its own pass's depth test is not worth a warning.
             for &t in plan.unread.iter().filter(|&&t| !g.textures[t].format.is_depth()) {

@@ -52,9 +52,9 @@ pub fn run(args: Args) -> u8 {
             "size": [args.size.0, args.size.1],
             "reuse": !args.no_reuse,
             "passes": plan.order.iter().map(|&p| pass_name(p)).collect::<Vec<_>>(),
-            "culled": plan.culled.iter().map(|c| serde_json::json!({"pass": pass_name(c.pass), "reason": c.reason})).collect::<Vec<_>>(),
+            "culled": plan.culled.iter().map(|&c| serde_json::json!({"pass": pass_name(c), "reason": g.why_culled(c)})).collect::<Vec<_>>(),
             "textures": textures,
-            "slots": memory.slots.iter().map(|m| m.iter().map(|&t| g.desc.textures[t].name.clone()).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            "slots": memory.slots().map(|m| m.iter().map(|&t| g.desc.textures[t].name.clone()).collect::<Vec<_>>()).collect::<Vec<_>>(),
             "naive_bytes": memory.naive_bytes,
             "planned_bytes": memory.planned_bytes,
             "optimal_bytes": memory.optimal_bytes,
@@ -69,8 +69,8 @@ pub fn run(args: Args) -> u8 {
     }
     if !plan.culled.is_empty() {
         println!("\nculled:");
-        for c in &plan.culled {
-            println!("  {}: {}", pass_name(c.pass), c.reason);
+        for &c in &plan.culled {
+            println!("  {}: {}", pass_name(c), g.why_culled(c));
         }
     }
     let width = g.desc.textures.iter().map(|t| t.name.len()).max().unwrap_or(4).max(7);
@@ -97,8 +97,7 @@ pub fn run(args: Args) -> u8 {
         );
     }
     let shared: Vec<String> = memory
-        .slots
-        .iter()
+        .slots()
         .enumerate()
         .filter(|(_, m)| m.len() > 1)
         .map(|(s, m)| {
