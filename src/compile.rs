@@ -71,13 +71,14 @@ impl Compiled {
             .enumerate()
             .map(|(t, desc)| {
                 let shareable = desc.kind == TextureKind::Transient && t != self.graph.output;
+                let (w, h) = self.texture_extent(t, output);
                 MemoryNode {
                     key: shareable.then(|| CompatKey {
-                        size: self.texture_extent(t, output),
+                        size: (w, h),
                         samples: desc.samples,
                         format: FormatClass::of(desc.format),
                     }),
-                    bytes: self.texture_bytes(t, output),
+                    bytes: u64::from(w) * u64::from(h) * desc.format.bytes_per_texel() * u64::from(desc.samples),
                     lifetime: self.plan.lifetimes[t],
                     always: t == self.graph.output || self.graph.image_paths[t].is_some(),
                 }
@@ -117,13 +118,13 @@ pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, 
     };
 
     let mut shaders: BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>> = BTreeMap::new();
-    for (i, p) in parsed.value.pipelines.iter().enumerate() {
-        let path = resolve(graph_path, p.shader());
-        if shaders.contains_key(&path) {
+    let shader_paths: Vec<PathBuf> = parsed.value.pipelines.iter().map(|p| resolve(graph_path, p.shader())).collect();
+    for (i, path) in shader_paths.iter().enumerate() {
+        if shaders.contains_key(path) {
             continue;
         }
         let result = if path.is_file() {
-            ShaderInfo::load(&path)
+            ShaderInfo::load(path)
         } else {
             let why = if path.is_dir() { "is a directory, expected a WGSL file" } else { "does not exist" };
             Err(Diagnostics(vec![parsed.error(
@@ -135,10 +136,10 @@ pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, 
         if let Err(e) = &result {
             diags.extend(e.clone());
         }
-        shaders.insert(path, result);
+        shaders.insert(path.clone(), result);
     }
 
-    let (result, found) = validate(parsed, scene.as_ref(), &shaders);
+    let (result, found) = validate(parsed, scene.as_ref(), shader_paths, &shaders);
     diags.extend(found);
     match (result, scene) {
         (Some((graph, plan)), Some(scene)) if !diags.has_errors() => Ok(Compiled {

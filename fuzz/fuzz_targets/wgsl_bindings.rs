@@ -40,6 +40,7 @@ fuzz_target!(|data: &[u8]| {
         shaders.insert(f.lit.0.clone(), Ok(f.lit.1.clone()));
         shaders.insert(f.target.clone(), fuzzed);
         let graph = Parsed::new(f.graph.value.clone(), f.graph.source.clone());
-        let _ = tidegraph::validate::validate(graph, Some(&f.scene), &shaders);
+        let paths = graph.value.pipelines.iter().map(|p| resolve(&graph.source.path, p.shader())).collect();
+        let _ = tidegraph::validate::validate(graph, Some(&f.scene), paths, &shaders);
     }
 });

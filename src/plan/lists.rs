@@ -30,9 +30,9 @@ impl<V: Copy + Default> Lists<V> {
         Lists { start, values }
     }
 
-    /// No values for any of `keys` keys, without walking anything.
-    pub(super) fn empty(keys: usize) -> Lists<V> {
-        Lists { start: vec![0; keys + 1], values: Vec::new() }
+    /// No values for any key, without walking or allocating anything.
+    pub(super) fn empty() -> Lists<V> {
+        Lists { start: Vec::new(), values: Vec::new() }
     }
 
     /// How many values there are in all.
@@ -42,11 +42,14 @@ impl<V: Copy + Default> Lists<V> {
 
     /// How many keys there are.
     pub(super) fn keys(&self) -> usize {
-        self.start.len() - 1
+        self.start.len().saturating_sub(1)
     }
 
     /// The values of key `k`.
     pub(super) fn of(&self, k: usize) -> &[V] {
+        if self.values.is_empty() {
+            return &[];
+        }
         &self.values[self.start[k] as usize..self.start[k + 1] as usize]
     }
 }

@@ -92,6 +92,36 @@ impl MemoryPlan {
 
 const NONE: u32 = u32::MAX;
 
+/// Textures bucketed by a position, as linked lists through two arrays: built in the walk
+/// that finds the groups, with no counting pass.
+struct Buckets {
+    head: Vec<u32>,
+    next: Vec<u32>,
+}
+
+impl Buckets {
+    fn new(items: usize) -> Buckets {
+        Buckets { head: Vec::new(), next: vec![NONE; items] }
+    }
+
+    fn add(&mut self, pos: usize, t: usize) {
+        if self.head.len() <= pos {
+            self.head.resize((pos + 1).max(self.head.len() * 2), NONE);
+        }
+        self.next[t] = self.head[pos];
+        self.head[pos] = t as u32;
+    }
+
+    fn of(&self, pos: usize) -> impl Iterator<Item = usize> + '_ {
+        let first = self.head.get(pos).copied().unwrap_or(NONE);
+        std::iter::successors((first != NONE).then_some(first), |&t| {
+            let n = self.next[t as usize];
+            (n != NONE).then_some(n)
+        })
+        .map(|t| t as usize)
+    }
+}
+
 /// Plans the textures' memory. With `reuse` off, every texture gets its own slot.
 pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
     let mut slot_of = vec![None; nodes.len()];
@@ -101,6 +131,7 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
     let mut group_of = vec![NONE; nodes.len()];
     let mut groups: FxHashMap<CompatKey, u32> = FxHashMap::default();
     let mut last_key: Option<(CompatKey, u32)> = None;
+    let (mut starting, mut ending) = (Buckets::new(nodes.len()), Buckets::new(nodes.len()));
     let (mut naive, mut optimal, mut positions) = (0, 0, 0);
     for (t, n) in nodes.iter().enumerate() {
         if n.lifetime.is_none() && !n.always {
@@ -120,6 +151,8 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
                     }
                 };
                 group_of[t] = g;
+                starting.add(life.first, t);
+                ending.add(life.last, t);
                 positions = positions.max(life.last + 1);
             }
             _ => {
@@ -130,16 +163,12 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
             }
         }
     }
-    let shared =
-        || nodes.iter().enumerate().filter(|&(t, _)| group_of[t] != NONE).filter_map(|(t, n)| Some((t, n.lifetime?)));
-    let starting = Lists::new(positions, shared().map(|(t, l)| (l.first, t as u32)));
-    let ending = Lists::new(positions, shared().map(|(t, l)| (l.last, t as u32)));
     let mut free: Vec<Vec<usize>> = vec![Vec::new(); groups.len()];
     let (mut alive, mut peak, mut bytes) =
         (vec![0u32; groups.len()], vec![0u32; groups.len()], vec![0u64; groups.len()]);
     for pos in 0..positions {
-        for &t in starting.of(pos) {
-            let (t, g) = (t as usize, group_of[t as usize] as usize);
+        for t in starting.of(pos) {
+            let g = group_of[t] as usize;
             let slot = free[g].pop().unwrap_or_else(|| {
                 slot_bytes.push(nodes[t].bytes);
                 slot_bytes.len() - 1
@@ -150,8 +179,8 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
             peak[g] = peak[g].max(alive[g]);
             bytes[g] = nodes[t].bytes;
         }
-        for &t in ending.of(pos) {
-            let (t, g) = (t as usize, group_of[t as usize] as usize);
+        for t in ending.of(pos) {
+            let g = group_of[t] as usize;
             free[g].extend(slot_of[t]);
             alive[g] -= 1;
         }

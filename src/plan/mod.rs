@@ -7,6 +7,7 @@
 mod lifetimes;
 mod lists;
 mod memory;
+mod name_order;
 mod ready;
 mod schedule;
 
@@ -14,7 +15,8 @@ use smallvec::SmallVec;
 
 pub use lifetimes::Lifetime;
 pub use memory::{peak, plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan};
-pub use schedule::{schedule, Dependencies, NameOrder};
+pub use name_order::NameOrder;
+pub use schedule::{schedule, Dependencies};
 
 /// How long a texture's contents live, as far as ordering is concerned.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -5,24 +5,31 @@
 //! insert and take cost a few word operations at any size. A binary heap costs log n per
 //! operation, which dominated graphs where thousands of passes are ready at once.
 
+use smallvec::SmallVec;
+
 /// A set of ranks below a bound, with insert and take-smallest.
 pub(super) struct ReadySet {
     /// The smallest rank, kept out of the bits: where one pass at a time is ready (a chain),
     /// the bits are never touched.
     front: Option<u32>,
-    /// `levels[0]` has a bit per rank; `levels[k + 1]` a bit per non-empty word of `levels[k]`.
-    levels: Vec<Vec<u64>>,
+    /// Every level's words, the finest first: level 0 has a bit per rank, level k + 1 a bit
+    /// per non-empty word of level k, and the last level is one word.
+    bits: Vec<u64>,
+    /// Where each level starts in `bits`.
+    starts: SmallVec<[usize; 4]>,
 }
 
 impl ReadySet {
     /// An empty set for ranks `0..n`.
     pub(super) fn new(n: usize) -> ReadySet {
-        let mut levels = Vec::new();
+        let mut starts = SmallVec::new();
         let mut words = n.div_ceil(64).max(1);
+        let mut total = 0;
         loop {
-            levels.push(vec![0u64; words]);
+            starts.push(total);
+            total += words;
             if words == 1 {
-                return ReadySet { front: None, levels };
+                return ReadySet { front: None, bits: vec![0; total], starts };
             }
             words = words.div_ceil(64);
         }
@@ -41,14 +48,14 @@ impl ReadySet {
             _ => rank,
         };
         let mut i = rank as usize;
-        for level in &mut self.levels {
-            level[i / 64] |= 1 << (i % 64);
+        for &start in &self.starts {
+            self.bits[start + i / 64] |= 1 << (i % 64);
             i /= 64;
         }
     }
 
     fn is_empty_below(&self) -> bool {
-        self.levels[self.levels.len() - 1][0] == 0
+        self.bits[self.bits.len() - 1] == 0
     }
 
     /// Removes and returns the smallest rank.
@@ -60,12 +67,12 @@ impl ReadySet {
             return None;
         }
         let mut i = 0usize;
-        for level in self.levels.iter().rev() {
-            i = i * 64 + level[i].trailing_zeros() as usize;
+        for &start in self.starts.iter().rev() {
+            i = i * 64 + self.bits[start + i].trailing_zeros() as usize;
         }
         let rank = i as u32;
-        for level in &mut self.levels {
-            let word = &mut level[i / 64];
+        for &start in &self.starts {
+            let word = &mut self.bits[start + i / 64];
             *word &= !(1 << (i % 64));
             if *word != 0 {
                 break;

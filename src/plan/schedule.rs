@@ -15,7 +15,7 @@ use petgraph::csr::Csr;
 use super::lifetimes::lifetimes;
 use super::lists::Lists;
 use super::ready::ReadySet;
-use super::{PassNode, Plan, PlanError, Residency, TextureNode, WriteMode};
+use super::{NameOrder, PassNode, Plan, PlanError, Residency, TextureNode, WriteMode};
 
 /// The passes' dependencies: an edge runs from a pass to each pass that must follow it.
 pub type Dependencies = Csr<(), (), petgraph::Directed, u32>;
@@ -58,11 +58,11 @@ pub fn schedule(
     );
     // Loads and `after` are rare: no walk at all where there are none.
     let loaders = match loads.is_empty() {
-        true => Lists::empty(textures.len()),
+        true => Lists::empty(),
         false => Lists::new(textures.len(), loads.iter().map(|&(t, p)| (t, p as u32))),
     };
     let followers = match passes.iter().all(|p| p.after.is_empty()) {
-        true => Lists::empty(n),
+        true => Lists::empty(),
         false => Lists::new(
             n,
             passes.iter().enumerate().flat_map(|(p, pass)| pass.after.iter().map(move |&a| (a, p as u32))),
@@ -130,7 +130,8 @@ pub fn schedule(
         }
     }
     let culled = (0..n).filter(|&p| !keep[p]).collect();
-    let order: Vec<usize> = order.into_iter().filter(|&p| keep[p]).collect();
+    let mut order = order;
+    order.retain(|&p| keep[p]);
     let unread = (0..textures.len())
         .filter(|&t| t != output && clearer[t] != NONE && readers.of(t).is_empty() && loaders.of(t).is_empty())
         .collect();
@@ -140,24 +141,23 @@ pub fn schedule(
 /// Kahn's algorithm, ties broken by name. On a cycle, returns one cycle's passes.
 fn topological_order(graph: &Dependencies, edges: &[(u32, u32)], names: &NameOrder) -> Result<Vec<usize>, Vec<usize>> {
     let n = graph.node_count();
-    let (by_name, rank) = (&names.by_name, &names.rank);
     let mut indegree: Vec<u32> = vec![0; n];
     for &(_, s) in edges {
         indegree[s as usize] += 1;
     }
     let mut ready = ReadySet::new(n);
     for p in (0..n).filter(|&p| indegree[p] == 0) {
-        ready.insert(rank[p]);
+        ready.insert(names.rank(p));
     }
     let mut order = Vec::with_capacity(n);
     while let Some(r) = ready.take_min() {
-        let p = by_name[r as usize];
+        let p = names.pass(r);
         order.push(p);
         for &s in graph.neighbors_slice(p as u32) {
             let i = s as usize;
             indegree[i] -= 1;
             if indegree[i] == 0 {
-                ready.insert(rank[i]);
+                ready.insert(names.rank(i));
             }
         }
     }
@@ -177,7 +177,7 @@ fn topological_order(graph: &Dependencies, edges: &[(u32, u32)], names: &NameOrd
     let mut cycle: Vec<usize> = path[seen[p]..].to_vec();
     cycle.reverse();
     // Start the cycle at its first pass by name, for stable messages.
-    if let Some(min) = (0..cycle.len()).min_by_key(|&i| rank[cycle[i]]) {
+    if let Some(min) = (0..cycle.len()).min_by_key(|&i| names.rank(cycle[i])) {
         cycle.rotate_left(min);
     }
     cycle.push(cycle[0]);
@@ -210,44 +210,6 @@ fn ambiguous_loads(
             }
         }
     }
-}
-
-/// The passes in the order of their names: the scheduler's tie-break.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct NameOrder {
-    /// Pass indices, by name.
-    by_name: Vec<usize>,
-    /// Each pass's position in `by_name`.
-    rank: Vec<u32>,
-}
-
-impl NameOrder {
-    /// The order of the passes named `names` (in pass order), bytewise as `str` orders them.
-    pub fn new<'a>(names: impl ExactSizeIterator<Item = &'a str>) -> NameOrder {
-        let names: Vec<&str> = names.collect();
-        let by_name = by_name(&names);
-        let mut rank = vec![0u32; names.len()];
-        for (r, &p) in by_name.iter().enumerate() {
-            rank[p] = r as u32;
-        }
-        NameOrder { by_name, rank }
-    }
-}
-
-/// Indices of `names` in the order of the names. Names are compared by their first eight
-/// bytes as one integer, and in full only where those tie.
-fn by_name(names: &[&str]) -> Vec<usize> {
-    let prefix = |s: &str| {
-        let mut k = [0u8; 8];
-        let b = s.as_bytes();
-        k[..b.len().min(8)].copy_from_slice(&b[..b.len().min(8)]);
-        u64::from_be_bytes(k)
-    };
-    let mut keyed: Vec<(u64, u32)> = names.iter().enumerate().map(|(i, s)| (prefix(s), i as u32)).collect();
-    keyed.sort_unstable_by(|a, b| {
-        a.0.cmp(&b.0).then_with(|| names[a.1 as usize].cmp(names[b.1 as usize])).then(a.1.cmp(&b.1))
-    });
-    keyed.into_iter().map(|(_, i)| i as usize).collect()
 }
 
 #[cfg(test)]

@@ -34,7 +34,8 @@ pub struct Graph {
     pub pipelines: Names,
     /// Pass index by name.
     pub passes: Names,
-    /// Per pipeline: its shader file, resolved.
+    /// Per pipeline: its shader file, resolved (by the caller of [`validate`], which loads
+    /// the shaders; empty after [`build_graph`] alone).
     pub shader_paths: Vec<PathBuf>,
     /// Per texture: its image file, resolved, for `Image` textures.
     pub image_paths: Vec<Option<PathBuf>>,
@@ -71,15 +72,18 @@ pub fn build_graph(parsed: &Parsed<GraphDesc>) -> (Graph, Diagnostics) {
     (graph, diags)
 }
 
-/// Runs every check. Returns the resolved graph and plan when there is no error; warnings
-/// come back either way.
+/// Runs every check. `shader_paths` has each pipeline's shader file, resolved, and `shaders`
+/// what loading each file gave. Returns the resolved graph and plan when there is no error;
+/// warnings come back either way.
 pub fn validate(
     parsed: Parsed<GraphDesc>,
     scene: Option<&Scene>,
+    shader_paths: Vec<PathBuf>,
     shaders: &BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>>,
 ) -> (Option<(Graph, Plan)>, Diagnostics) {
     let mut diags = Diagnostics::default();
     let mut graph = names::resolve(&parsed, &mut diags);
+    graph.shader_paths = shader_paths;
     if let Some(scene) = scene {
         names::check_scene_names(&parsed, scene, &mut diags);
     }

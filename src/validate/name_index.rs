@@ -47,7 +47,7 @@ impl Names {
 
     /// The index of `name`.
     pub fn get(&self, name: &str) -> Option<&usize> {
-        self.table.find(FxBuildHasher.hash_one(name), |&j| self.name(j) == name)
+        self.table.find(hash(name), |&j| same(self.name(j), name))
     }
 
     /// The name of entry `i`.
@@ -66,14 +66,27 @@ impl Names {
     }
 
     /// The names, in list order (a repeated name once per entry).
-    pub fn keys(&self) -> impl Iterator<Item = &str> + '_ {
+    pub fn keys(&self) -> impl ExactSizeIterator<Item = &str> + '_ {
         (0..self.len()).map(|i| self.name(i))
     }
 }
 
+#[inline]
 fn name_in<'a>(text: &'a str, ends: &[u32], i: usize) -> &'a str {
     let start = if i == 0 { 0 } else { ends[i - 1] as usize };
     &text[start..ends[i] as usize]
+}
+
+#[inline]
+fn hash(name: &str) -> u64 {
+    FxBuildHasher.hash_one(name)
+}
+
+/// String equality without a call to `memcmp` for the short names graphs use.
+#[inline]
+fn same(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    a.len() == b.len() && if a.len() <= 16 { a.iter().zip(b).all(|(x, y)| x == y) } else { a == b }
 }
 
 impl std::ops::Index<&str> for Names {

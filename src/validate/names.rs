@@ -125,11 +125,13 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         })
         .collect();
     let path = &parsed.source.path;
+    // From the index's one buffer of names: a cache-friendly walk.
+    let name_order = NameOrder::new(passes.keys());
     Graph {
         path: path.clone(),
         // The description itself is moved in at the end of validation, not copied.
         desc: GraphDesc::default(),
-        shader_paths: g.pipelines.iter().map(|p| resolve_path(path, p.shader())).collect(),
+        shader_paths: Vec::new(),
         image_paths: g
             .textures
             .iter()
@@ -144,7 +146,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         passes,
         output,
         texture_nodes,
-        name_order: NameOrder::new(g.passes.iter().map(|p| p.name())),
+        name_order,
         pass_nodes,
     }
 }
