@@ -24,14 +24,34 @@ fn parse(path: &Path, text: &str) -> tidegraph::load::Parsed<GraphDesc> {
     parse_str(Source::new(path, text.to_owned()), "Graph").unwrap()
 }
 
+/// Schedule, lifetimes and memory plan, as a re-plan does: the lifetimes the memory planner
+/// sees come from the schedule just made.
+fn plan_once(compiled: &tidegraph::Compiled) -> tidegraph::plan::MemoryPlan {
+    use tidegraph::plan::{plan_memory, schedule, CompatKey, FormatClass, MemoryNode};
+    let g = &compiled.graph;
+    let p = schedule(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
+    let key = CompatKey { size: (64, 64), samples: 1, format: FormatClass::of(tidegraph::desc::Format::Rgba8Unorm) };
+    let nodes: Vec<MemoryNode> = (0..g.texture_nodes.len())
+        .map(|t| MemoryNode {
+            key: (t != g.output).then_some(key),
+            bytes: 64 * 64 * 4,
+            lifetime: p.lifetimes[t],
+            always: t == g.output,
+        })
+        .collect();
+    plan_memory(&nodes, true)
+}
+
+// Setup happens inside each benchmark's closure, so that a filtered run (`-- summary`)
+// does none of it.
 fn compile_costs(c: &mut Criterion) {
     for shape in ["chain", "wide"] {
         let mut build = c.benchmark_group(format!("build/{shape}"));
         for n in SIZES {
-            let (_dir, path, text) = project(shape, n);
-            let parsed = parse(&path, &text);
             build.throughput(Throughput::Elements(n as u64));
-            build.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            build.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, &n| {
+                let (_dir, path, text) = project(shape, n);
+                let parsed = parse(&path, &text);
                 b.iter(|| tidegraph::validate::build_graph(&parsed));
             });
         }
@@ -39,39 +59,21 @@ fn compile_costs(c: &mut Criterion) {
 
         let mut plan = c.benchmark_group(format!("schedule+lifetimes+memory/{shape}"));
         for n in SIZES {
-            let (_dir, path, text) = project(shape, n);
-            let compiled = tidegraph::compile(&path, None).unwrap_or_else(|e| panic!("{e}"));
-            let g = &compiled.graph;
             plan.throughput(Throughput::Elements(n as u64));
-            plan.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-                b.iter(|| {
-                    let p =
-                        tidegraph::plan::schedule(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
-                    let nodes: Vec<tidegraph::plan::MemoryNode> = (0..g.texture_nodes.len())
-                        .map(|t| tidegraph::plan::MemoryNode {
-                            key: (t != g.output).then_some(tidegraph::plan::CompatKey {
-                                size: (64, 64),
-                                samples: 1,
-                                format: tidegraph::plan::FormatClass::of(tidegraph::desc::Format::Rgba8Unorm),
-                            }),
-                            bytes: 64 * 64 * 4,
-                            lifetime: p.lifetimes[t],
-                            always: t == g.output,
-                        })
-                        .collect();
-                    tidegraph::plan::plan_memory(&nodes, true)
-                });
+            plan.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, &n| {
+                let (_dir, path, _) = project(shape, n);
+                let compiled = tidegraph::compile(&path, None).unwrap_or_else(|e| panic!("{e}"));
+                b.iter(|| plan_once(&compiled));
             });
-            let _ = text;
         }
         plan.finish();
 
         let mut pv = c.benchmark_group(format!("parse+validate/{shape}"));
         pv.sample_size(10);
         for n in SIZES {
-            let (_dir, path, text) = project(shape, n);
             pv.throughput(Throughput::Elements(n as u64));
-            pv.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            pv.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, &n| {
+                let (_dir, path, text) = project(shape, n);
                 b.iter(|| tidegraph::compile_source(Source::new(&path, text.clone()), None).unwrap());
             });
         }
@@ -81,29 +83,27 @@ fn compile_costs(c: &mut Criterion) {
 
 /// CPU time to record one frame of n trivial passes (a chain), without submitting it.
 fn record_costs(c: &mut Criterion) {
-    let Ok(ctx) = tidegraph::GpuContext::headless() else {
-        eprintln!("no GPU adapter: the per-frame recording benchmark is not run");
-        return;
-    };
     let mut group = c.benchmark_group("record/chain");
+    let mut ctx = None;
     for n in [10, 100, 1_000] {
-        let (_dir, path, _) = project("chain", n);
-        let compiled = tidegraph::compile(&path, None).unwrap();
-        let mut r = tidegraph::Renderer::new(&ctx.device, &ctx.queue, compiled, (64, 64)).unwrap();
-        let frame = tidegraph::Frame::default();
         group.throughput(Throughput::Elements(n as u64));
-        group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+        group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, &n| {
+            let ctx = ctx.get_or_insert_with(|| tidegraph::GpuContext::headless().expect("a GPU adapter"));
+            let (_dir, path, _) = project("chain", n);
+            let compiled = tidegraph::compile(&path, None).unwrap();
+            let mut r = tidegraph::Renderer::new(&ctx.device, &ctx.queue, compiled, (64, 64)).unwrap();
+            let frame = tidegraph::Frame::default();
             b.iter(|| {
                 let mut encoder = ctx.device.create_command_encoder(&Default::default());
                 r.render(&ctx.queue, &mut encoder, &frame, None);
                 encoder
             });
+            // Keep the queue from growing: submit one frame and wait.
+            let mut encoder = ctx.device.create_command_encoder(&Default::default());
+            r.render(&ctx.queue, &mut encoder, &frame, None);
+            ctx.queue.submit([encoder.finish()]);
+            let _ = ctx.device.poll(wgpu::PollType::wait_indefinitely());
         });
-        // Keep the queue from growing: submit one frame and wait.
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        r.render(&ctx.queue, &mut encoder, &frame, None);
-        ctx.queue.submit([encoder.finish()]);
-        let _ = ctx.device.poll(wgpu::PollType::wait_indefinitely());
     }
     group.finish();
 }
@@ -134,6 +134,7 @@ fn summary(_: &mut Criterion) {
         "\nns per pass, median / best of 11 batches\n{:<6} {:>7} {:>15} {:>26} {:>18}",
         "shape", "passes", "build", "schedule+lifetimes+memory", "parse+validate"
     );
+    let mut thousand = Vec::new();
     for shape in ["chain", "wide"] {
         for n in SIZES {
             let (_dir, path, text) = project(shape, n);
@@ -142,18 +143,35 @@ fn summary(_: &mut Criterion) {
                 std::hint::black_box(tidegraph::validate::build_graph(&parsed));
             });
             let compiled = tidegraph::compile(&path, None).unwrap();
-            let g = &compiled.graph;
             let plan = median(&mut || {
-                let p = tidegraph::plan::schedule(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
-                std::hint::black_box(compiled.memory_plan((64, 64), true));
-                std::hint::black_box(p);
+                std::hint::black_box(plan_once(&compiled));
             });
             let pv = median(&mut || {
                 std::hint::black_box(tidegraph::compile_source(Source::new(&path, text.clone()), None).unwrap());
             });
             let per = |(m, b): (f64, f64)| format!("{:.1} / {:.1}", m / n as f64, b / n as f64);
             println!("{shape:<6} {n:>7} {:>15} {:>26} {:>18}", per(build), per(plan), per(pv));
+            if n == 1_000 {
+                // The shaders' share: naga parsing and validating them, which the graph's size
+                // does not change (the wide graph's gather shader has 999 bindings).
+                let dir = path.parent().unwrap().to_path_buf();
+                let naga = median(&mut || {
+                    for f in ["first.wgsl", "copy.wgsl", "gather.wgsl"] {
+                        std::hint::black_box(tidegraph::shader::ShaderInfo::load(&dir.join(f)).unwrap());
+                    }
+                });
+                thousand.push(format!(
+                    "{shape}: {:.2} ms (best {:.2}), of which loading the three shaders {:.2} ms",
+                    pv.0 / 1e6,
+                    pv.1 / 1e6,
+                    naga.0 / 1e6
+                ));
+            }
         }
+    }
+    println!("\nparse+validate of the 1,000-pass file, median:");
+    for line in thousand {
+        println!("  {line}");
     }
 }
 

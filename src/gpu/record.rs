@@ -45,8 +45,9 @@ impl Renderer {
             }
         };
         let timer = self.timer.as_ref();
+        // One clock reading per pass boundary: a pass's end is the next one's start.
+        let mut started = std::time::Instant::now();
         for (k, gp) in self.passes.iter().enumerate() {
-            let started = std::time::Instant::now();
             match &self.pipelines[k] {
                 PassPipeline::Render { pipeline, .. } => {
                     let mut colors: [Option<wgpu::RenderPassColorAttachment>; MAX_COLORS] = Default::default();
@@ -98,12 +99,15 @@ impl Renderer {
                     cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]);
                 }
             }
-            self.cpu_us[k] = started.elapsed().as_secs_f64() * 1e6;
+            let ended = std::time::Instant::now();
+            self.cpu_us[k] = (ended - started).as_secs_f64() * 1e6;
+            started = ended;
         }
         if let Some(t) = timer {
             t.resolve(encoder);
+            started = std::time::Instant::now();
         }
-        self.frame_cpu_us = frame_start.elapsed().as_secs_f64() * 1e6;
+        self.frame_cpu_us = (started - frame_start).as_secs_f64() * 1e6;
     }
 
     /// Microseconds the last [`Renderer::render`] took on the CPU, uniforms and upload

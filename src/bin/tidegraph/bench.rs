@@ -124,22 +124,36 @@ fn against_baseline(
     graph.enable_gpu_timing(&ctx.device, &ctx.queue);
     hand.enable_gpu_timing(&ctx.device, &ctx.queue);
     let (mut gc, mut hc, mut gg, mut hg) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    // The two alternate, and which goes first alternates too: neither always follows the
+    // other's wait for its timestamps (which leaves caches and clocks in another state).
     for i in 0..warmup + frames {
         let time = i as f32 / 60.0;
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        graph.render(&ctx.queue, &mut encoder, &tidegraph::Frame { time, camera: None }, None);
-        ctx.queue.submit([encoder.finish()]);
-        let t = graph.timings(&ctx.device);
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        hand.render(&ctx.queue, &mut encoder, &scene, time);
-        ctx.queue.submit([encoder.finish()]);
-        let h = hand.gpu_ms(&ctx.device);
+        let mut graph_frame = || {
+            let mut encoder = ctx.device.create_command_encoder(&Default::default());
+            graph.render(&ctx.queue, &mut encoder, &tidegraph::Frame { time, camera: None }, None);
+            ctx.queue.submit([encoder.finish()]);
+            let t = graph.timings(&ctx.device);
+            (graph.frame_cpu_us(), t.iter().map(|p| p.gpu_ms).sum::<Option<f64>>())
+        };
+        let mut hand_frame = || {
+            let mut encoder = ctx.device.create_command_encoder(&Default::default());
+            hand.render(&ctx.queue, &mut encoder, &scene, time);
+            ctx.queue.submit([encoder.finish()]);
+            (hand.cpu_us, hand.gpu_ms(&ctx.device))
+        };
+        let (g, h) = if i % 2 == 0 {
+            let g = graph_frame();
+            (g, hand_frame())
+        } else {
+            let h = hand_frame();
+            (graph_frame(), h)
+        };
         if i < warmup {
             continue;
         }
-        gc.push(graph.frame_cpu_us());
-        hc.push(hand.cpu_us);
-        if let (Some(g), Some(h)) = (t.iter().map(|p| p.gpu_ms).sum::<Option<f64>>(), h) {
+        gc.push(g.0);
+        hc.push(h.0);
+        if let (Some(g), Some(h)) = (g.1, h.1) {
             gg.push(g);
             hg.push(h);
         }
