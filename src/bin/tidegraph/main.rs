@@ -6,6 +6,7 @@ mod dot;
 // because it knows that one frame's passes, which the framework does not.
 #[path = "../../../benches/baseline/handwritten.rs"]
 mod handwritten;
+mod overlay;
 mod plan;
 mod project;
 mod render;

@@ -2,8 +2,9 @@
 //!
 //! Mouse drag orbits, the wheel zooms, W A S D Q E fly, Space pauses time, `.` steps it,
 //! Tab cycles the texture shown (the output, then every texture of the graph), R resets the
-//! camera, Escape quits. The title shows the texture, time, frame rate and per-pass CPU time;
-//! a red border marks a failed reload while the last good frame keeps running.
+//! camera, F1 hides the overlay, Escape quits. The overlay shows each pass's GPU and CPU
+//! time; a failed reload shows its message there, and a red border, while the last good
+//! frame keeps running.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -20,6 +21,7 @@ use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::keyboard::{KeyCode, PhysicalKey};
 use winit::window::{Window, WindowId};
 
+use crate::overlay::{Overlay, Readout};
 use crate::{EXIT_GPU, EXIT_USAGE};
 
 #[derive(clap::Args)]
@@ -100,6 +102,11 @@ struct State {
     title_at: Instant,
     record_ms: f64,
     reported: std::collections::HashSet<String>,
+    overlay: Overlay,
+    /// Per-pass times, read twice a second (reading GPU times waits for the frame).
+    timings: Vec<tidegraph::gpu::PassTiming>,
+    gpu_timed: bool,
+    fps: f64,
 }
 
 impl ApplicationHandler for App {
@@ -118,6 +125,9 @@ impl ApplicationHandler for App {
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
         let Some(s) = self.state.as_mut() else { return };
+        // Pointer input egui uses (a drag on the overlay) does not also move the camera. Keys
+        // always reach the viewer: the overlay has no text field, and egui claims every Tab.
+        let on_overlay = s.overlay.on_event(&s.window, &event);
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => s.resize(size.width, size.height),
@@ -131,7 +141,7 @@ impl ApplicationHandler for App {
                 }
             }
             WindowEvent::MouseInput { state, button: MouseButton::Left, .. } => {
-                s.drag = (state == ElementState::Pressed).then_some(s.cursor);
+                s.drag = (state == ElementState::Pressed && !on_overlay).then_some(s.cursor);
             }
             WindowEvent::CursorMoved { position, .. } => {
                 s.cursor = (position.x, position.y);
@@ -141,7 +151,7 @@ impl ApplicationHandler for App {
                     s.drag = Some((position.x, position.y));
                 }
             }
-            WindowEvent::MouseWheel { delta, .. } => {
+            WindowEvent::MouseWheel { delta, .. } if !on_overlay => {
                 let d = match delta {
                     MouseScrollDelta::LineDelta(_, y) => y,
                     MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
@@ -195,7 +205,9 @@ impl State {
         surface.configure(&ctx.device, &config);
         // Every texture keeps its own memory, so that any of them can be shown.
         let options = RenderOptions { reuse: false, inspectable: true, ..RenderOptions::for_adapter(&ctx.info) };
-        let live = LiveGraph::new(&ctx, graph, scene, (w, h), options)?;
+        let mut live = LiveGraph::new(&ctx, graph, scene, (w, h), options)?;
+        let gpu_timed = live.renderer_mut().enable_gpu_timing(&ctx.device, &ctx.queue);
+        let overlay = Overlay::new(&window, &ctx.device, format);
         let mut watcher = Watcher::new(DEFAULT_DEBOUNCE)?;
         watcher.watch_files(live.files())?;
         let home = Orbit::from(&live.renderer().compiled().scene.cameras[0]);
@@ -222,6 +234,10 @@ impl State {
             title_at: Instant::now(),
             record_ms: 0.0,
             reported: Default::default(),
+            overlay,
+            timings: Vec::new(),
+            gpu_timed,
+            fps: 0.0,
         };
         s.rebind();
         Ok(s)
@@ -269,6 +285,7 @@ impl State {
                 self.shown += 1;
                 self.rebind();
             }
+            KeyCode::F1 => self.overlay.visible = !self.overlay.visible,
             KeyCode::Space => self.paused = !self.paused,
             KeyCode::Period if self.paused => self.time += 1.0 / 30.0,
             KeyCode::KeyR => self.orbit = self.home.clone(),
@@ -289,6 +306,8 @@ impl State {
                     let names: Vec<String> = changes.paths.iter().map(|p| p.display().to_string()).collect();
                     println!("reloaded {} in {ms:.1} ms", names.join(", "));
                     let _ = self.watcher.watch_files(self.live.files());
+                    self.gpu_timed = self.live.renderer_mut().enable_gpu_timing(&self.ctx.device, &self.ctx.queue);
+                    self.timings.clear();
                 }
                 ReloadOutcome::Failed { message, repeated } => {
                     if !repeated {
@@ -323,6 +342,20 @@ impl State {
         if let Some(bind) = &self.bind {
             self.blit.draw(&mut encoder, &view, bind);
         }
+        let names = self.names();
+        let shown = names.get(self.shown).cloned().unwrap_or_default();
+        let readout = Readout {
+            status: format!(
+                "showing {shown} | t = {:.1} s{} | {:.0} fps",
+                self.time,
+                if self.paused { " (paused)" } else { "" },
+                self.fps
+            ),
+            timings: &self.timings,
+            gpu_timed: self.gpu_timed,
+            error: self.live.error(),
+        };
+        self.overlay.draw(&self.window, &self.ctx.device, &self.ctx.queue, &mut encoder, &view, &readout);
         self.ctx.queue.submit([encoder.finish()]);
         self.ctx.queue.present(surface);
         for e in self.ctx.take_uncaptured() {
@@ -334,8 +367,8 @@ impl State {
         self.frames += 1;
         let elapsed = self.title_at.elapsed().as_secs_f64();
         if elapsed > 0.5 {
-            let names = self.names();
-            let shown = names.get(self.shown).cloned().unwrap_or_default();
+            self.timings = self.live.renderer().timings(&self.ctx.device);
+            self.fps = f64::from(self.frames) / elapsed;
             let passes = self.live.renderer().compiled().plan.order.len();
             let status = if self.live.error().is_some() { " | RELOAD FAILED (see terminal)" } else { "" };
             self.window.set_title(&format!(

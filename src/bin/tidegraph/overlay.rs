@@ -1,0 +1,141 @@
+//! The viewer's overlay, drawn with egui over the frame: each pass's GPU and CPU time and the
+//! frame's, and the full text of a failed reload (the frame underneath keeps running).
+
+use std::sync::Arc;
+
+use tidegraph::gpu::PassTiming;
+use winit::window::Window;
+
+/// What the overlay shows.
+pub struct Readout<'a> {
+    /// The graph file, the texture shown, the time and the frame rate.
+    pub status: String,
+    /// The last per-pass times (schedule order), GPU where the adapter has timestamps.
+    pub timings: &'a [PassTiming],
+    /// Whether the adapter has timestamp queries.
+    pub gpu_timed: bool,
+    /// The last failed reload's message, if the current state is not the latest edit.
+    pub error: Option<&'a str>,
+}
+
+pub struct Overlay {
+    ctx: egui::Context,
+    input: egui_winit::State,
+    renderer: egui_wgpu::Renderer,
+    /// Toggled with F1.
+    pub visible: bool,
+}
+
+impl Overlay {
+    pub fn new(window: &Arc<Window>, device: &wgpu::Device, format: wgpu::TextureFormat) -> Overlay {
+        let ctx = egui::Context::default();
+        let input = egui_winit::State::new(ctx.clone(), egui::ViewportId::ROOT, window, None, None, None);
+        let renderer = egui_wgpu::Renderer::new(device, format, egui_wgpu::RendererOptions::default());
+        Overlay { ctx, input, renderer, visible: true }
+    }
+
+    /// Passes a window event to egui; true if egui used it (a drag on the overlay).
+    pub fn on_event(&mut self, window: &Window, event: &winit::event::WindowEvent) -> bool {
+        self.visible && self.input.on_window_event(window, event).consumed
+    }
+
+    /// Records the overlay into `view`, after the frame.
+    pub fn draw(
+        &mut self,
+        window: &Window,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &wgpu::TextureView,
+        readout: &Readout<'_>,
+    ) {
+        if !self.visible && readout.error.is_none() {
+            return;
+        }
+        let raw = self.input.take_egui_input(window);
+        let visible = self.visible;
+        let out = self.ctx.run_pass(raw, |ctx| {
+            if visible {
+                timings_window(ctx, readout);
+            }
+            if let Some(message) = readout.error {
+                error_window(ctx, message);
+            }
+        });
+        self.input.handle_platform_output(window, out.platform_output);
+        let jobs = self.ctx.tessellate(out.shapes, out.pixels_per_point);
+        let size = window.inner_size();
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: [size.width, size.height],
+            pixels_per_point: out.pixels_per_point,
+        };
+        for (id, deltas) in &out.textures_delta.set {
+            for delta in deltas {
+                self.renderer.update_texture(device, queue, *id, delta);
+            }
+        }
+        let extra = self.renderer.update_buffers(device, queue, encoder, &jobs, &screen);
+        if !extra.is_empty() {
+            queue.submit(extra);
+        }
+        {
+            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("overlay"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Load, store: wgpu::StoreOp::Store },
+                })],
+                ..Default::default()
+            });
+            self.renderer.render(&mut pass.forget_lifetime(), &jobs, &screen);
+        }
+        for id in &out.textures_delta.free {
+            self.renderer.free_texture(id);
+        }
+    }
+}
+
+fn timings_window(ctx: &egui::Context, r: &Readout<'_>) {
+    egui::Window::new("tidegraph").default_pos([12.0, 12.0]).resizable(false).show(ctx, |ui| {
+        ui.label(&r.status);
+        ui.separator();
+        egui::Grid::new("timings").striped(true).num_columns(3).show(ui, |ui| {
+            ui.strong("pass");
+            ui.strong("GPU ms");
+            ui.strong("CPU us");
+            ui.end_row();
+            // Right-aligned by padding, in a fixed-width font.
+            let number = |ui: &mut egui::Ui, text: String| {
+                ui.monospace(format!("{text:>9}"));
+            };
+            for p in r.timings {
+                ui.label(&p.name);
+                number(ui, p.gpu_ms.map_or("-".into(), |g| format!("{g:.3}")));
+                number(ui, format!("{:.1}", p.cpu_us));
+                ui.end_row();
+            }
+            let gpu: Option<f64> = r.timings.iter().map(|p| p.gpu_ms).sum();
+            ui.strong("frame");
+            number(ui, gpu.map_or("-".into(), |g| format!("{g:.3}")));
+            number(ui, format!("{:.1}", r.timings.iter().map(|p| p.cpu_us).sum::<f64>()));
+            ui.end_row();
+        });
+        if !r.gpu_timed {
+            ui.label("this adapter has no timestamp queries: CPU times only");
+        }
+        ui.small("F1 hides this; Tab cycles the texture shown");
+    });
+}
+
+fn error_window(ctx: &egui::Context, message: &str) {
+    egui::Window::new("reload failed: still showing the last good frame")
+        .default_pos([12.0, 260.0])
+        .default_width(720.0)
+        .show(ctx, |ui| {
+            egui::ScrollArea::vertical().max_height(360.0).show(ui, |ui| {
+                ui.label(egui::RichText::new(message).monospace().color(egui::Color32::from_rgb(255, 140, 120)));
+            });
+        });
+}
