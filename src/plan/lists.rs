@@ -11,13 +11,21 @@ pub(super) struct Lists<V = u32> {
 impl<V: Copy + Default> Lists<V> {
     /// Groups `(key, value)` pairs by key; `pairs` is walked twice.
     pub(super) fn new<I: Iterator<Item = (usize, V)> + Clone>(keys: usize, pairs: I) -> Lists<V> {
-        // Counts land two places up; after the prefix sum `start[k + 1]` is where key k's
-        // values begin, and filling advances it to where they end, which is `start[k + 1]`
-        // of the finished rows: one array serves as both cursor and result.
-        let mut start = vec![0u32; keys + 2];
+        let mut counts = vec![0u32; keys + 2];
         for (k, _) in pairs.clone() {
-            start[k + 2] += 1;
+            counts[k + 2] += 1;
         }
+        Lists::from_counts(counts, pairs)
+    }
+
+    /// [`Lists::new`] where the caller has counted: `counts[k + 2]` is how many values key
+    /// k has (`counts` has two more entries than there are keys), and `pairs` is walked once.
+    pub(super) fn from_counts<I: Iterator<Item = (usize, V)>>(counts: Vec<u32>, pairs: I) -> Lists<V> {
+        // After the prefix sum `start[k + 1]` is where key k's values begin, and filling
+        // advances it to where they end, which is `start[k + 1]` of the finished rows: one
+        // array serves as both cursor and result.
+        let mut start = counts;
+        let keys = start.len() - 2;
         for i in 2..keys + 2 {
             start[i] += start[i - 1];
         }

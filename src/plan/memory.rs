@@ -92,34 +92,48 @@ impl MemoryPlan {
 
 const NONE: u32 = u32::MAX;
 
-/// Textures bucketed by a position, as linked lists through two arrays: built in the walk
-/// that finds the groups, with no counting pass.
+/// Textures bucketed by the position of their first use (`FIRST`) and of their last
+/// (`LAST`), as linked lists through two arrays: built in the walk that finds the groups,
+/// with no counting pass.
 struct Buckets {
-    head: Vec<u32>,
-    next: Vec<u32>,
+    head: Vec<[u32; 2]>,
+    next: Vec<[u32; 2]>,
 }
+
+const FIRST: usize = 0;
+const LAST: usize = 1;
 
 impl Buckets {
     fn new(items: usize) -> Buckets {
-        Buckets { head: Vec::new(), next: vec![NONE; items] }
+        Buckets { head: Vec::new(), next: vec![[NONE; 2]; items] }
     }
 
-    fn add(&mut self, pos: usize, t: usize) {
+    fn add(&mut self, which: usize, pos: usize, t: usize) {
         if self.head.len() <= pos {
-            self.head.resize((pos + 1).max(self.head.len() * 2), NONE);
+            self.head.resize((pos + 1).max(self.head.len() * 2), [NONE; 2]);
         }
-        self.next[t] = self.head[pos];
-        self.head[pos] = t as u32;
+        self.next[t][which] = self.head[pos][which];
+        self.head[pos][which] = t as u32;
     }
 
-    fn of(&self, pos: usize) -> impl Iterator<Item = usize> + '_ {
-        let first = self.head.get(pos).copied().unwrap_or(NONE);
-        std::iter::successors((first != NONE).then_some(first), |&t| {
-            let n = self.next[t as usize];
+    fn of(&self, which: usize, pos: usize) -> impl Iterator<Item = usize> + '_ {
+        let first = self.head.get(pos).map_or(NONE, |h| h[which]);
+        std::iter::successors((first != NONE).then_some(first), move |&t| {
+            let n = self.next[t as usize][which];
             (n != NONE).then_some(n)
         })
         .map(|t| t as usize)
     }
+}
+
+/// A group of compatible textures during the sweep.
+#[derive(Clone, Copy)]
+struct Group {
+    alive: u32,
+    peak: u32,
+    bytes: u64,
+    /// The first of the group's free slots, linked through `next_free`.
+    free: u32,
 }
 
 /// Plans the textures' memory. With `reuse` off, every texture gets its own slot.
@@ -129,9 +143,10 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
     // (slot, texture) in the order slots are taken: each slot's textures in order of use.
     let mut taken: Vec<(usize, usize)> = Vec::with_capacity(nodes.len());
     let mut group_of = vec![NONE; nodes.len()];
-    let mut groups: FxHashMap<CompatKey, u32> = FxHashMap::default();
+    let mut keys: FxHashMap<CompatKey, u32> = FxHashMap::default();
+    let mut groups: Vec<Group> = Vec::new();
     let mut last_key: Option<(CompatKey, u32)> = None;
-    let (mut starting, mut ending) = (Buckets::new(nodes.len()), Buckets::new(nodes.len()));
+    let mut uses = Buckets::new(nodes.len());
     let (mut naive, mut optimal, mut positions) = (0, 0, 0);
     for (t, n) in nodes.iter().enumerate() {
         if n.lifetime.is_none() && !n.always {
@@ -144,15 +159,17 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
                 let g = match last_key {
                     Some((k, g)) if k == key => g,
                     _ => {
-                        let next = groups.len() as u32;
-                        let g = *groups.entry(key).or_insert(next);
+                        let g = *keys.entry(key).or_insert_with(|| {
+                            groups.push(Group { alive: 0, peak: 0, bytes: n.bytes, free: NONE });
+                            groups.len() as u32 - 1
+                        });
                         last_key = Some((key, g));
                         g
                     }
                 };
                 group_of[t] = g;
-                starting.add(life.first, t);
-                ending.add(life.last, t);
+                uses.add(FIRST, life.first, t);
+                uses.add(LAST, life.last, t);
                 positions = positions.max(life.last + 1);
             }
             _ => {
@@ -163,29 +180,34 @@ pub fn plan_memory(nodes: &[MemoryNode], reuse: bool) -> MemoryPlan {
             }
         }
     }
-    let mut free: Vec<Vec<usize>> = vec![Vec::new(); groups.len()];
-    let (mut alive, mut peak, mut bytes) =
-        (vec![0u32; groups.len()], vec![0u32; groups.len()], vec![0u64; groups.len()]);
+    let mut next_free: Vec<u32> = vec![NONE; slot_bytes.len()];
     for pos in 0..positions {
-        for t in starting.of(pos) {
-            let g = group_of[t] as usize;
-            let slot = free[g].pop().unwrap_or_else(|| {
+        for t in uses.of(FIRST, pos) {
+            let g = &mut groups[group_of[t] as usize];
+            let slot = if g.free != NONE {
+                let s = g.free as usize;
+                g.free = next_free[s];
+                s
+            } else {
                 slot_bytes.push(nodes[t].bytes);
+                next_free.push(NONE);
                 slot_bytes.len() - 1
-            });
+            };
             slot_of[t] = Some(slot);
             taken.push((slot, t));
-            alive[g] += 1;
-            peak[g] = peak[g].max(alive[g]);
-            bytes[g] = nodes[t].bytes;
+            g.alive += 1;
+            g.peak = g.peak.max(g.alive);
         }
-        for t in ending.of(pos) {
-            let g = group_of[t] as usize;
-            free[g].extend(slot_of[t]);
-            alive[g] -= 1;
+        for t in uses.of(LAST, pos) {
+            let g = &mut groups[group_of[t] as usize];
+            if let Some(s) = slot_of[t] {
+                next_free[s] = g.free;
+                g.free = s as u32;
+            }
+            g.alive -= 1;
         }
     }
-    optimal += peak.iter().zip(&bytes).map(|(&p, &b)| u64::from(p) * b).sum::<u64>();
+    optimal += groups.iter().map(|g| u64::from(g.peak) * g.bytes).sum::<u64>();
     MemoryPlan {
         slot_of,
         members: Lists::new(slot_bytes.len(), taken.iter().copied()),

@@ -34,7 +34,13 @@ pub fn schedule(
     let n = passes.len();
     let mut clearer = vec![NONE; textures.len()];
     let mut loads: Vec<(usize, usize)> = Vec::new();
+    let mut read_counts = vec![0u32; textures.len() + 2];
+    let mut any_after = false;
     for (p, pass) in passes.iter().enumerate() {
+        for &t in &pass.reads {
+            read_counts[t + 2] += 1;
+        }
+        any_after |= !pass.after.is_empty();
         for &(t, mode) in &pass.writes {
             if textures[t].residency == Residency::Image {
                 errors.push(PlanError::WritesImage { texture: t, pass: p });
@@ -52,8 +58,8 @@ pub fn schedule(
             }
         }
     }
-    let readers = Lists::new(
-        textures.len(),
+    let readers = Lists::from_counts(
+        read_counts,
         passes.iter().enumerate().flat_map(|(p, pass)| pass.reads.iter().map(move |&t| (t, p as u32))),
     );
     // Loads and `after` are rare: no walk at all where there are none.
@@ -61,24 +67,33 @@ pub fn schedule(
         true => Lists::empty(),
         false => Lists::new(textures.len(), loads.iter().map(|&(t, p)| (t, p as u32))),
     };
-    let followers = match passes.iter().all(|p| p.after.is_empty()) {
+    let followers = match !any_after {
         true => Lists::empty(),
         false => Lists::new(
             n,
             passes.iter().enumerate().flat_map(|(p, pass)| pass.after.iter().map(move |&a| (a, p as u32))),
         ),
     };
+    let mut unread = Vec::new();
     for t in 0..textures.len() {
-        if clearer[t] == NONE && textures[t].residency == Residency::Transient {
-            errors.extend(loaders.of(t).iter().map(|&l| PlanError::LoadWithoutClear { texture: t, pass: l as usize }));
-        }
-        if clearer[t] == NONE && loaders.of(t).is_empty() && textures[t].residency != Residency::Image {
-            errors.extend(readers.of(t).iter().map(|&r| PlanError::ReadBeforeWrite { texture: t, pass: r as usize }));
+        if clearer[t] == NONE {
+            if textures[t].residency == Residency::Transient {
+                errors.extend(
+                    loaders.of(t).iter().map(|&l| PlanError::LoadWithoutClear { texture: t, pass: l as usize }),
+                );
+            }
+            if loaders.of(t).is_empty() && textures[t].residency != Residency::Image {
+                errors
+                    .extend(readers.of(t).iter().map(|&r| PlanError::ReadBeforeWrite { texture: t, pass: r as usize }));
+            }
+        } else if t != output && readers.of(t).is_empty() && loaders.of(t).is_empty() {
+            unread.push(t);
         }
     }
 
     // Each pass's successors, sorted and without repeats, as petgraph's CSR wants them.
     let mut edges: Vec<(u32, u32)> = Vec::with_capacity(n + readers.len());
+    let mut indegree = vec![0u32; n];
     let mut next: Vec<u32> = Vec::new();
     for (p, pass) in passes.iter().enumerate() {
         next.clear();
@@ -93,14 +108,17 @@ pub fn schedule(
             next.sort_unstable();
             next.dedup();
         }
-        edges.extend(next.iter().map(|&s| (p as u32, s)));
+        for &s in &next {
+            indegree[s as usize] += 1;
+            edges.push((p as u32, s));
+        }
     }
     let mut graph = Dependencies::from_sorted_edges(&edges).expect("edges are generated sorted and without repeats");
     while graph.node_count() < n {
         graph.add_node(());
     }
 
-    let order = match topological_order(&graph, &edges, names) {
+    let order = match topological_order(&graph, &edges, &mut indegree, names) {
         Ok(order) => order,
         Err(cycle) => {
             errors.push(PlanError::Cycle(cycle));
@@ -109,13 +127,14 @@ pub fn schedule(
     };
     ambiguous_loads(&graph, &order, &loaders, textures.len(), &mut errors);
 
-    // Culling, in reverse order: a pass is kept if it writes the output or precedes a kept pass.
-    let mut keep = vec![false; n];
+    // Culling, in reverse order: a pass is kept if it writes the output or precedes a kept
+    // pass. Kahn's order left every indegree at zero: the array serves as the flags.
+    let keep = &mut indegree;
     let output_writers =
         (clearer[output] != NONE).then_some(clearer[output]).into_iter().chain(loaders.of(output).iter().copied());
     let mut any = false;
     for w in output_writers {
-        keep[w as usize] = true;
+        keep[w as usize] = 1;
         any = true;
     }
     if !any {
@@ -125,26 +144,25 @@ pub fn schedule(
         return Err(errors);
     }
     for &p in order.iter().rev() {
-        if !keep[p] {
-            keep[p] = graph.neighbors_slice(p as u32).iter().any(|&s| keep[s as usize]);
+        if keep[p] == 0 {
+            keep[p] = u32::from(graph.neighbors_slice(p as u32).iter().any(|&s| keep[s as usize] != 0));
         }
     }
-    let culled = (0..n).filter(|&p| !keep[p]).collect();
+    let culled = (0..n).filter(|&p| keep[p] == 0).collect();
     let mut order = order;
-    order.retain(|&p| keep[p]);
-    let unread = (0..textures.len())
-        .filter(|&t| t != output && clearer[t] != NONE && readers.of(t).is_empty() && loaders.of(t).is_empty())
-        .collect();
+    order.retain(|&p| keep[p] != 0);
     Ok(Plan { lifetimes: lifetimes(passes, &order, textures.len()), order, culled, unread })
 }
 
 /// Kahn's algorithm, ties broken by name. On a cycle, returns one cycle's passes.
-fn topological_order(graph: &Dependencies, edges: &[(u32, u32)], names: &NameOrder) -> Result<Vec<usize>, Vec<usize>> {
+/// `indegree` holds each pass's count of predecessors, and is left at zero on success.
+fn topological_order(
+    graph: &Dependencies,
+    edges: &[(u32, u32)],
+    indegree: &mut [u32],
+    names: &NameOrder,
+) -> Result<Vec<usize>, Vec<usize>> {
     let n = graph.node_count();
-    let mut indegree: Vec<u32> = vec![0; n];
-    for &(_, s) in edges {
-        indegree[s as usize] += 1;
-    }
     let mut ready = ReadySet::new(n);
     for p in (0..n).filter(|&p| indegree[p] == 0) {
         ready.insert(names.rank(p));
