@@ -3,6 +3,8 @@
 
 use std::collections::HashMap;
 
+use smallvec::SmallVec;
+
 use super::frame::PassTransforms;
 use super::params::{params_size, write_params};
 use super::pipelines::{group_layout, render_pipeline};
@@ -110,14 +112,19 @@ pub(super) struct PassSlots {
     pub(super) objects: Vec<(usize, u64)>,
 }
 
+/// A colour attachment: texture, resolve texture, load and store ops.
+pub(super) type ColorTarget = (usize, Option<usize>, wgpu::LoadOp<wgpu::Color>, wgpu::StoreOp);
+
+/// What recording one pass needs, inline where small: a frame walks these, and when the CPU
+/// comes back cold from waiting on the GPU every separate allocation is a cache miss.
 pub(super) struct GpuPass {
     pub(super) bind0: wgpu::BindGroup,
-    pub(super) bind1: Vec<wgpu::BindGroup>,
+    pub(super) bind1: SmallVec<[wgpu::BindGroup; 4]>,
     pub(super) draws: Vec<DrawItem>,
     pub(super) dispatch: [u32; 3],
     pub(super) target: (u32, u32),
-    /// Colour attachments: texture, resolve texture, load and store ops.
-    pub(super) colors: Vec<(usize, Option<usize>, wgpu::LoadOp<wgpu::Color>, wgpu::StoreOp)>,
+    /// Colour attachments.
+    pub(super) colors: SmallVec<[ColorTarget; 2]>,
     /// The depth attachment: texture, load and store ops.
     pub(super) depth: Option<(usize, wgpu::LoadOp<f32>, wgpu::StoreOp)>,
     /// Whether group 1 takes a dynamic offset (the pipeline binds `Object`).

@@ -4,6 +4,8 @@
 use std::collections::HashMap;
 use std::num::NonZeroU64;
 
+use smallvec::SmallVec;
+
 use super::renderer::{DrawItem, GpuPass, PassPipeline, Renderer};
 use super::resources::{create_texture, usages, GpuTexture};
 use super::GpuError;
@@ -87,6 +89,11 @@ impl Renderer {
         self.transient = transient;
 
         let mut passes = Vec::with_capacity(self.pipelines.len());
+        // A material's group 1 depends on the pipeline description and the material only, so
+        // passes drawing with one pipeline (its state overrides aside) share it: fewer objects
+        // for the device to track, as a hand-written program would have. Layouts of equal
+        // entries are one layout to wgpu.
+        let mut material_groups: HashMap<(usize, usize), wgpu::BindGroup> = HashMap::new();
         for (k, &p) in compiled.plan.order.iter().enumerate() {
             let pass = &g.passes[p];
             let slots = &self.slots[k];
@@ -137,7 +144,7 @@ impl Renderer {
                 entries: &entries,
             });
 
-            let mut bind1 = Vec::new();
+            let mut bind1 = SmallVec::new();
             let mut draws = Vec::new();
             let mut by_material: HashMap<usize, usize> = HashMap::new();
             if let (Some(group1), PipelineDesc::Render(pdesc)) = (group1, &g.pipelines[pi]) {
@@ -146,7 +153,9 @@ impl Renderer {
                     let obj = &compiled.scene.objects[o];
                     let next = bind1.len();
                     let index = *by_material.entry(obj.material).or_insert(next);
-                    if index == next {
+                    if let (true, Some(shared)) = (index == next, material_groups.get(&(pi, obj.material))) {
+                        bind1.push(shared.clone());
+                    } else if index == next {
                         let material = &compiled.scene.materials[obj.material];
                         let mut entries = Vec::new();
                         if wants_object {
@@ -178,11 +187,13 @@ impl Renderer {
                                 });
                             }
                         }
-                        bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                             label: Some(&material.name),
                             layout: group1,
                             entries: &entries,
-                        }));
+                        });
+                        material_groups.insert((pi, obj.material), group.clone());
+                        bind1.push(group);
                     }
                     draws.push(DrawItem {
                         mesh: obj.mesh,
@@ -241,7 +252,7 @@ impl Renderer {
                     }),
                     matches!(r.draw, Draw::FullScreen),
                 ),
-                PassDesc::Compute(_) => (Vec::new(), None, false),
+                PassDesc::Compute(_) => (SmallVec::new(), None, false),
             };
             let dynamic = compiled.graph.desc.pipelines[pi].uniforms().contains(&Uniform::Object);
             passes.push(GpuPass { bind0, bind1, draws, dispatch, target, colors, depth, dynamic, full_screen });
