@@ -109,7 +109,7 @@ pub(super) enum PassPipeline {
 pub(super) struct PassSlots {
     pub(super) frame: u64,
     pub(super) params: Option<(u64, u64)>,
-    pub(super) objects: Vec<(usize, u64)>,
+    pub(super) objects: SmallVec<[(usize, u64); 8]>,
 }
 
 /// A colour attachment: texture, resolve texture, load and store ops.
@@ -120,7 +120,7 @@ pub(super) type ColorTarget = (usize, Option<usize>, wgpu::LoadOp<wgpu::Color>, 
 pub(super) struct GpuPass {
     pub(super) bind0: wgpu::BindGroup,
     pub(super) bind1: SmallVec<[wgpu::BindGroup; 4]>,
-    pub(super) draws: Vec<DrawItem>,
+    pub(super) draws: SmallVec<[DrawItem; 8]>,
     pub(super) dispatch: [u32; 3],
     pub(super) target: (u32, u32),
     /// Colour attachments.
@@ -289,7 +289,7 @@ impl Renderer {
                 cursor = up(cursor + s);
                 (at, s)
             });
-            let mut objects = Vec::new();
+            let mut objects = SmallVec::new();
             if let PassDesc::Render(r) = pass {
                 if let Draw::Objects(sel) = &r.draw {
                     for (o, obj) in scene.objects.iter().enumerate() {

@@ -145,7 +145,7 @@ impl Renderer {
             });
 
             let mut bind1 = SmallVec::new();
-            let mut draws = Vec::new();
+            let mut draws = SmallVec::new();
             let mut by_material: HashMap<usize, usize> = HashMap::new();
             if let (Some(group1), PipelineDesc::Render(pdesc)) = (group1, &g.pipelines[pi]) {
                 let wants_object = pdesc.uniforms.contains(&Uniform::Object);
