@@ -159,7 +159,17 @@ fn lower_first(s: &str) -> String {
 impl<T> Parsed<T> {
     /// A value parsed from `source`.
     pub fn new(value: T, source: Source) -> Parsed<T> {
-        Parsed { value, duplicate_keys: SpanMap::duplicate_keys(&source.text), source, spans: OnceLock::new() }
+        let spans = OnceLock::new();
+        // Repeated keys are reported with their place: the full scan they need is kept.
+        let duplicate_keys = if SpanMap::has_duplicate_keys(&source.text) {
+            let map = SpanMap::scan(&source.text);
+            let keys = map.duplicate_keys.clone();
+            let _ = spans.set(map);
+            keys
+        } else {
+            Vec::new()
+        };
+        Parsed { value, source, duplicate_keys, spans }
     }
 
     /// Where each value stands in the text.

@@ -30,19 +30,16 @@ impl SpanMap {
         Scanner::run(text, true)
     }
 
-    /// The paths of map keys that appear twice in one map. These are errors that serde cannot
-    /// see (a map keeps the last value), so they are looked for in every file; where the text
-    /// has no map at all, without a scan, and otherwise by a scan that records nothing else.
-    pub fn duplicate_keys(text: &str) -> Vec<String> {
-        if !text.as_bytes().contains(&b'{') || Scanner::run(text, false).duplicate_keys.is_empty() {
-            return Vec::new();
-        }
-        Self::scan(text).duplicate_keys
+    /// Whether a map of the text has a key twice. Such keys are errors that serde cannot see
+    /// (a map keeps the last value), so every file is checked: where the text has no map at
+    /// all, without a scan, and otherwise by a scan that records nothing else.
+    pub fn has_duplicate_keys(text: &str) -> bool {
+        text.as_bytes().contains(&b'{') && !Scanner::run(text, false).duplicate_keys.is_empty()
     }
 
     /// Whether the text holds nothing but blanks and comments.
     pub fn is_blank(text: &str) -> bool {
-        let mut s = Scanner { src: text.as_bytes(), pos: 0, map: SpanMap::default(), depth: 0, record: false };
+        let mut s = Scanner::new(text, false);
         s.skip_ws();
         s.pos >= s.src.len()
     }
@@ -72,8 +69,12 @@ struct Scanner<'a> {
 const MAX_DEPTH: usize = 128;
 
 impl<'a> Scanner<'a> {
+    fn new(text: &'a str, record: bool) -> Scanner<'a> {
+        Scanner { src: text.as_bytes(), pos: 0, map: SpanMap::default(), depth: 0, record }
+    }
+
     fn run(text: &str, record: bool) -> SpanMap {
-        let mut s = Scanner { src: text.as_bytes(), pos: 0, map: SpanMap::default(), depth: 0, record };
+        let mut s = Scanner::new(text, record);
         s.skip_ws();
         while s.peek() == Some(b'#') {
             s.skip_attribute();

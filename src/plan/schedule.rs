@@ -63,16 +63,15 @@ pub fn schedule(
         passes.iter().enumerate().flat_map(|(p, pass)| pass.reads.iter().map(move |&t| (t, p as u32))),
     );
     // Loads and `after` are rare: no walk at all where there are none.
-    let loaders = match loads.is_empty() {
-        true => Lists::empty(),
-        false => Lists::new(textures.len(), loads.iter().map(|&(t, p)| (t, p as u32))),
+    let loaders = if loads.is_empty() {
+        Lists::empty()
+    } else {
+        Lists::new(textures.len(), loads.iter().map(|&(t, p)| (t, p as u32)))
     };
-    let followers = match !any_after {
-        true => Lists::empty(),
-        false => Lists::new(
-            n,
-            passes.iter().enumerate().flat_map(|(p, pass)| pass.after.iter().map(move |&a| (a, p as u32))),
-        ),
+    let followers = if any_after {
+        Lists::new(n, passes.iter().enumerate().flat_map(|(p, pass)| pass.after.iter().map(move |&a| (a, p as u32))))
+    } else {
+        Lists::empty()
     };
     let mut unread = Vec::new();
     for t in 0..textures.len() {
@@ -211,6 +210,10 @@ fn ambiguous_loads(
     textures: usize,
     errors: &mut Vec<PlanError>,
 ) {
+    // Most graphs load nothing: then there is no texture to look at.
+    if loaders.len() < 2 {
+        return;
+    }
     let shared: Vec<usize> = (0..textures).filter(|&t| loaders.of(t).len() > 1).collect();
     if shared.is_empty() {
         return;
