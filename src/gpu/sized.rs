@@ -153,47 +153,47 @@ impl Renderer {
                     let obj = &compiled.scene.objects[o];
                     let next = bind1.len();
                     let index = *by_material.entry(obj.material).or_insert(next);
-                    if let (true, Some(shared)) = (index == next, material_groups.get(&(pi, obj.material))) {
-                        bind1.push(shared.clone());
-                    } else if index == next {
-                        let material = &compiled.scene.materials[obj.material];
-                        let mut entries = Vec::new();
-                        if wants_object {
-                            entries.push(wgpu::BindGroupEntry {
-                                binding: 0,
-                                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                                    buffer: &self.arena,
-                                    offset: 0,
-                                    size: NonZeroU64::new(std::mem::size_of::<ObjectUniforms>() as u64),
-                                }),
-                            });
-                        }
-                        for m in &pdesc.material {
-                            if let MaterialBinding::Texture { binding, slot, srgb } = m {
-                                let v = self.materials.view(material.textures.get(slot).map(|p| p.as_path()), *srgb);
+                    if index == next {
+                        let group = material_groups.entry((pi, obj.material)).or_insert_with(|| {
+                            let material = &compiled.scene.materials[obj.material];
+                            let mut entries = Vec::new();
+                            if wants_object {
                                 entries.push(wgpu::BindGroupEntry {
-                                    binding: *binding,
-                                    resource: wgpu::BindingResource::TextureView(v),
+                                    binding: 0,
+                                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                                        buffer: &self.arena,
+                                        offset: 0,
+                                        size: NonZeroU64::new(std::mem::size_of::<ObjectUniforms>() as u64),
+                                    }),
                                 });
                             }
-                        }
-                        for m in &pdesc.material {
-                            if let MaterialBinding::Sampler { binding, sampler } = m {
-                                entries.push(wgpu::BindGroupEntry {
-                                    binding: *binding,
-                                    resource: wgpu::BindingResource::Sampler(
-                                        &self.samplers[compiled.graph.samplers[sampler]],
-                                    ),
-                                });
+                            for m in &pdesc.material {
+                                if let MaterialBinding::Texture { binding, slot, srgb } = m {
+                                    let v =
+                                        self.materials.view(material.textures.get(slot).map(|p| p.as_path()), *srgb);
+                                    entries.push(wgpu::BindGroupEntry {
+                                        binding: *binding,
+                                        resource: wgpu::BindingResource::TextureView(v),
+                                    });
+                                }
                             }
-                        }
-                        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                            label: Some(&material.name),
-                            layout: group1,
-                            entries: &entries,
+                            for m in &pdesc.material {
+                                if let MaterialBinding::Sampler { binding, sampler } = m {
+                                    entries.push(wgpu::BindGroupEntry {
+                                        binding: *binding,
+                                        resource: wgpu::BindingResource::Sampler(
+                                            &self.samplers[compiled.graph.samplers[sampler]],
+                                        ),
+                                    });
+                                }
+                            }
+                            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                                label: Some(&material.name),
+                                layout: group1,
+                                entries: &entries,
+                            })
                         });
-                        material_groups.insert((pi, obj.material), group.clone());
-                        bind1.push(group);
+                        bind1.push(group.clone());
                     }
                     draws.push(DrawItem {
                         mesh: obj.mesh,

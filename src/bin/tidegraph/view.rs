@@ -91,6 +91,8 @@ struct State {
     blit: Blitter,
     bind: Option<wgpu::BindGroup>,
     shown: usize,
+    /// The name of the texture shown, kept by `rebind` (the only place `shown` takes effect).
+    shown_name: String,
     orbit: Orbit,
     home: Orbit,
     time: f32,
@@ -223,6 +225,7 @@ impl State {
             blit,
             bind: None,
             shown: 0,
+            shown_name: String::new(),
             orbit: home.clone(),
             home,
             time: 0.0,
@@ -256,6 +259,7 @@ impl State {
     fn rebind(&mut self) {
         let names = self.names();
         self.shown %= names.len().max(1);
+        self.shown_name = names.get(self.shown).cloned().unwrap_or_default();
         let r = self.live.renderer();
         self.bind = names
             .get(self.shown)
@@ -342,11 +346,10 @@ impl State {
         if let Some(bind) = &self.bind {
             self.blit.draw(&mut encoder, &view, bind);
         }
-        let names = self.names();
-        let shown = names.get(self.shown).cloned().unwrap_or_default();
         let readout = Readout {
             status: format!(
-                "showing {shown} | t = {:.1} s{} | {:.0} fps",
+                "showing {} | t = {:.1} s{} | {:.0} fps",
+                self.shown_name,
                 self.time,
                 if self.paused { " (paused)" } else { "" },
                 self.fps
@@ -372,11 +375,12 @@ impl State {
             let passes = self.live.renderer().compiled().plan.order.len();
             let status = if self.live.error().is_some() { " | RELOAD FAILED (see terminal)" } else { "" };
             self.window.set_title(&format!(
-                "tidegraph | {} | showing {shown} (Tab) | t = {:.1} s{} | {:.0} fps | CPU record {:.3} ms for {passes} passes{status}",
+                "tidegraph | {} | showing {} (Tab) | t = {:.1} s{} | {:.0} fps | CPU record {:.3} ms for {passes} passes{status}",
                 self.live.renderer().compiled().graph.path.display(),
+                self.shown_name,
                 self.time,
                 if self.paused { " paused" } else { "" },
-                f64::from(self.frames) / elapsed,
+                self.fps,
                 self.record_ms / f64::from(self.frames),
             ));
             self.frames = 0;
