@@ -1,7 +1,5 @@
 //! `tidegraph bench`: per-pass GPU and CPU times over many frames, beside the fill floor.
 
-use std::path::PathBuf;
-
 use tidegraph::bench::{run, BenchReport};
 use tidegraph::gpu::{GpuContext, RenderOptions};
 
@@ -9,12 +7,8 @@ use crate::{EXIT_GPU, EXIT_USAGE};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The graph file (default: the one `tidegraph.ron` names).
-    #[arg(long)]
-    graph: Option<PathBuf>,
-    /// The scene file (default: the one the graph names).
-    #[arg(long)]
-    scene: Option<PathBuf>,
+    #[command(flatten)]
+    input: crate::GraphArgs,
     /// Output size.
     #[arg(long, default_value = "1920x1080", value_parser = crate::parse_size)]
     size: (u32, u32),
@@ -37,7 +31,7 @@ pub struct Args {
 }
 
 pub fn run_cli(args: Args) -> u8 {
-    let (_, compiled) = match crate::open_graph(args.graph, args.scene.as_deref()) {
+    let (_, compiled) = match args.input.open() {
         Ok(g) => g,
         Err(code) => return code,
     };

@@ -80,18 +80,28 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
-/// The graph given or the project's default, compiled, with diagnostics printed; `Err` is the
-/// exit status.
-pub fn open_graph(
-    graph: Option<std::path::PathBuf>,
-    scene: Option<&std::path::Path>,
-) -> Result<(std::path::PathBuf, tidegraph::Compiled), u8> {
-    let graph = project::graph_or_default(graph).map_err(|e| {
-        eprintln!("error: {e}");
-        EXIT_USAGE
-    })?;
-    let compiled = compile_or_report(&graph, scene)?;
-    Ok((graph, compiled))
+/// The graph and scene arguments every command that renders takes.
+#[derive(clap::Args)]
+pub struct GraphArgs {
+    /// The graph file (default: the one `tidegraph.ron` names).
+    #[arg(long)]
+    pub graph: Option<std::path::PathBuf>,
+    /// The scene file (default: the one the graph names).
+    #[arg(long)]
+    pub scene: Option<std::path::PathBuf>,
+}
+
+impl GraphArgs {
+    /// The graph given or the project's default, compiled, with diagnostics printed; `Err`
+    /// is the exit status.
+    pub fn open(&self) -> Result<(std::path::PathBuf, tidegraph::Compiled), u8> {
+        let graph = project::graph_or_default(self.graph.clone()).map_err(|e| {
+            eprintln!("error: {e}");
+            EXIT_USAGE
+        })?;
+        let compiled = compile_or_report(&graph, self.scene.as_deref())?;
+        Ok((graph, compiled))
+    }
 }
 
 /// The default adapter's device, or the exit status after printing why there is none.

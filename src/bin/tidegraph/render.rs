@@ -10,12 +10,8 @@ use crate::{EXIT_GPU, EXIT_USAGE};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The graph file (default: the one `tidegraph.ron` names).
-    #[arg(long)]
-    graph: Option<PathBuf>,
-    /// The scene file (default: the one the graph names).
-    #[arg(long)]
-    scene: Option<PathBuf>,
+    #[command(flatten)]
+    input: crate::GraphArgs,
     /// Output size.
     #[arg(long, default_value = "1280x720", value_parser = crate::parse_size)]
     size: (u32, u32),
@@ -46,7 +42,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> u8 {
-    let (graph, compiled) = match crate::open_graph(args.graph, args.scene.as_deref()) {
+    let (graph, compiled) = match args.input.open() {
         Ok(g) => g,
         Err(code) => return code,
     };
@@ -73,7 +69,7 @@ pub fn run(args: Args) -> u8 {
             reuse: !args.no_reuse,
             ..RenderOptions::for_adapter(&ctx.info)
         };
-        return crate::watch::run(&ctx, &graph, args.scene.as_deref(), args.size, args.time, &args.out, options);
+        return crate::watch::run(&ctx, &graph, args.input.scene.as_deref(), args.size, args.time, &args.out, options);
     }
     let frame = Frame { time: args.time, camera: None };
     // A dump reads every texture after the frame, so each needs memory of its own.

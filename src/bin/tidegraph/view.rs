@@ -26,17 +26,13 @@ use crate::{EXIT_GPU, EXIT_USAGE};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The graph file (default: the one `tidegraph.ron` names).
-    #[arg(long)]
-    graph: Option<PathBuf>,
-    /// The scene file (default: the one the graph names).
-    #[arg(long)]
-    scene: Option<PathBuf>,
+    #[command(flatten)]
+    input: crate::GraphArgs,
 }
 
 pub fn run(args: Args) -> u8 {
     // Checked before a window opens, so a broken graph is reported in the terminal.
-    let graph = match crate::open_graph(args.graph, args.scene.as_deref()) {
+    let graph = match args.input.open() {
         Ok((g, _)) => g,
         Err(code) => return code,
     };
@@ -60,7 +56,7 @@ pub fn run(args: Args) -> u8 {
             return EXIT_USAGE;
         }
     };
-    let mut app = App { graph, scene: args.scene, state: None, failure: None };
+    let mut app = App { graph, scene: args.input.scene, state: None, failure: None };
     if let Err(e) = event_loop.run_app(&mut app) {
         eprintln!("error: the window's event loop failed: {e}");
         return EXIT_GPU;
