@@ -86,14 +86,7 @@ fn deleted_and_duplicated_lines_of_every_shipped_file() {
 #[test]
 fn deleted_lines_of_every_shipped_shader() {
     // Copies of the shipped tree, so that the graph finds the mutated shader by its path.
-    let dir = tempfile::tempdir().unwrap();
-    for sub in ["graphs", "shaders", "assets/scenes", "assets/textures"] {
-        std::fs::create_dir_all(dir.path().join(sub)).unwrap();
-        for e in std::fs::read_dir(common::repo().join(sub)).unwrap() {
-            let p = e.unwrap().path();
-            std::fs::copy(&p, dir.path().join(sub).join(p.file_name().unwrap())).unwrap();
-        }
-    }
+    let dir = common::project_copy();
     for (graph, shader) in [("water.ron", "water.wgsl"), ("water.ron", "lit.wgsl"), ("postprocess.ron", "blur.wgsl")] {
         let shader_path = dir.path().join("shaders").join(shader);
         let original = std::fs::read_to_string(common::repo().join("shaders").join(shader)).unwrap();

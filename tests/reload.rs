@@ -15,20 +15,6 @@ use tidegraph::Frame;
 
 const SIZE: (u32, u32) = (128, 72);
 
-/// A copy of graphs/, shaders/ and assets/ (and the project file).
-fn project() -> tempfile::TempDir {
-    let dir = tempfile::tempdir().unwrap();
-    for sub in ["graphs", "shaders", "assets/scenes", "assets/textures"] {
-        std::fs::create_dir_all(dir.path().join(sub)).unwrap();
-        for e in std::fs::read_dir(common::repo().join(sub)).unwrap() {
-            let p = e.unwrap().path();
-            std::fs::copy(&p, dir.path().join(sub).join(p.file_name().unwrap())).unwrap();
-        }
-    }
-    std::fs::copy(common::repo().join("tidegraph.ron"), dir.path().join("tidegraph.ron")).unwrap();
-    dir
-}
-
 fn edit(path: &Path, from: &str, to: &str) {
     let text = std::fs::read_to_string(path).unwrap();
     assert!(text.contains(from), "`{from}` not in {}", path.display());
@@ -48,7 +34,7 @@ fn live(dir: &Path, graph: &str) -> LiveGraph {
 #[test]
 fn shader_edits_reload_and_broken_shaders_keep_the_old_pipeline() {
     let ctx = gpu_or_skip!();
-    let dir = project();
+    let dir = common::project_copy();
     let mut live = live(dir.path(), "water.ron");
     let before = frame(&mut live);
     let water = dir.path().join("shaders/water.wgsl");
@@ -93,7 +79,7 @@ fn shader_edits_reload_and_broken_shaders_keep_the_old_pipeline() {
 #[test]
 fn graph_edits_reschedule_and_cycles_are_refused() {
     let ctx = gpu_or_skip!();
-    let dir = project();
+    let dir = common::project_copy();
     let mut live = live(dir.path(), "postprocess.ron");
     let graph = dir.path().join("graphs/postprocess.ron");
     let order = |l: &LiveGraph| {
@@ -147,7 +133,7 @@ fn graph_edits_reschedule_and_cycles_are_refused() {
 #[test]
 fn a_deleted_file_is_reported_and_its_return_recovers() {
     let ctx = gpu_or_skip!();
-    let dir = project();
+    let dir = common::project_copy();
     let mut live = live(dir.path(), "mirror_floor.ron");
     let shader = dir.path().join("shaders/mirror.wgsl");
     let text = std::fs::read_to_string(&shader).unwrap();
@@ -168,7 +154,7 @@ fn a_deleted_file_is_reported_and_its_return_recovers() {
 #[test]
 fn persistent_textures_keep_their_contents_across_a_reload() {
     let ctx = gpu_or_skip!();
-    let dir = project();
+    let dir = common::project_copy();
     let graph = dir.path().join("graphs/mirror_floor.ron");
     edit(
         &graph,
@@ -189,7 +175,7 @@ fn persistent_textures_keep_their_contents_across_a_reload() {
 
 #[test]
 fn the_watcher_sees_writes_renames_and_deletions_but_not_reads() {
-    let dir = project();
+    let dir = common::project_copy();
     let shader = dir.path().join("shaders/lit.wgsl");
     let mut w = Watcher::new(Duration::from_millis(30)).unwrap();
     w.watch_files(std::slice::from_ref(&shader)).unwrap();
@@ -263,7 +249,7 @@ impl Drop for Running {
 #[test]
 fn watch_mode_reloads_reports_and_recovers_without_ever_writing_a_partial_png() {
     gpu_or_skip!();
-    let dir = project();
+    let dir = common::project_copy();
     let out = dir.path().join("watched.png");
     let mut run = Running::start(dir.path(), &out);
     run.expect("watching", &out);

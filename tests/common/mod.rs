@@ -88,6 +88,21 @@ pub fn temp_files(files: &[(&str, &str)]) -> TempGraph {
     TempGraph { dir, path }
 }
 
+/// A copy of the shipped project: graphs/, shaders/, assets/ and the project file, so that
+/// files can be edited or broken where the graphs find them.
+pub fn project_copy() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    for sub in ["graphs", "shaders", "assets/scenes", "assets/textures"] {
+        std::fs::create_dir_all(dir.path().join(sub)).unwrap();
+        for e in std::fs::read_dir(repo().join(sub)).unwrap() {
+            let p = e.unwrap().path();
+            std::fs::copy(&p, dir.path().join(sub).join(p.file_name().unwrap())).unwrap();
+        }
+    }
+    std::fs::copy(repo().join("tidegraph.ron"), dir.path().join("tidegraph.ron")).unwrap();
+    dir
+}
+
 /// A shipped graph with some text replaced, its relative paths made absolute.
 pub fn shipped_variant(graph: &str, edits: &[(&str, &str)]) -> TempGraph {
     let mut text = std::fs::read_to_string(repo().join("graphs").join(graph)).unwrap();
