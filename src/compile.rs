@@ -59,8 +59,15 @@ impl Compiled {
     }
 
     /// Which textures share memory at an output size. Transient textures other than the
-    /// output may share; persistent, image and output textures never do.
+    /// output may share; persistent, image and output textures never do. Formats that differ
+    /// only in sRGB-ness share, as views of one texture (see [`Compiled::memory_plan_for`]).
     pub fn memory_plan(&self, output: (u32, u32), reuse: bool) -> MemoryPlan {
+        self.memory_plan_for(output, reuse, true)
+    }
+
+    /// [`Compiled::memory_plan`] for a device that can (`srgb_views`) or cannot (GL) view a
+    /// texture in the other sRGB-ness of its format: without, only equal formats share.
+    pub fn memory_plan_for(&self, output: (u32, u32), reuse: bool, srgb_views: bool) -> MemoryPlan {
         let nodes: Vec<MemoryNode> = self
             .graph
             .desc
@@ -74,7 +81,11 @@ impl Compiled {
                     key: shareable.then(|| CompatKey {
                         size: (w, h),
                         samples: desc.samples,
-                        format: FormatClass::of(desc.format),
+                        format: if srgb_views {
+                            FormatClass::of(desc.format)
+                        } else {
+                            FormatClass::exact(desc.format)
+                        },
                     }),
                     bytes: bytes_at(desc, (w, h)),
                     lifetime: self.plan.lifetimes[t],

@@ -67,6 +67,12 @@ impl Format {
         }
     }
 
+    /// Whether an image file can be uploaded as a texture of this format: every colour
+    /// format can (the file is converted on upload); depth formats cannot.
+    pub fn holds_images(self) -> bool {
+        !self.is_depth()
+    }
+
     /// Whether shaders may sample it with filtering.
     pub fn is_filterable(self) -> bool {
         !matches!(self, Format::R32Float | Format::Rgba32Float) && !self.is_depth()

@@ -8,6 +8,7 @@ mod blit;
 mod context;
 mod error;
 mod frame;
+mod image_texels;
 mod params;
 mod pipelines;
 mod readback;

@@ -31,6 +31,9 @@ pub struct RenderOptions {
     pub inspectable: bool,
     /// Define `DEPTH_LOAD` for shaders: the backend can read depth textures (not GL).
     pub depth_load: bool,
+    /// The device can view a texture in the other sRGB-ness of its format (not GL), so such
+    /// textures may share memory.
+    pub srgb_views: bool,
 }
 
 impl Default for RenderOptions {
@@ -41,6 +44,7 @@ impl Default for RenderOptions {
             transient_attachments: false,
             inspectable: false,
             depth_load: true,
+            srgb_views: true,
         }
     }
 }
@@ -51,6 +55,7 @@ impl RenderOptions {
         RenderOptions {
             transient_attachments: info.transient_saves_memory == Some(true),
             depth_load: info.backend != wgpu::Backend::Gl,
+            srgb_views: info.backend != wgpu::Backend::Gl,
             ..Default::default()
         }
     }
@@ -264,11 +269,11 @@ impl Renderer {
                     queue,
                     &t.name,
                     &decode_image(p)?,
-                    t.format.to_wgpu(),
+                    t.format,
                     wgpu::TextureUsages::TEXTURE_BINDING
                         | wgpu::TextureUsages::COPY_DST
                         | wgpu::TextureUsages::COPY_SRC,
-                )),
+                )?),
                 None => None,
             });
         }
@@ -325,7 +330,7 @@ impl Renderer {
         }
 
         let compiled_passes = compiled.plan.order.len();
-        let mut materials = MaterialImages::new(device, queue);
+        let mut materials = MaterialImages::new(device, queue)?;
         for p in &g.pipelines {
             let PipelineDesc::Render(p) = p else { continue };
             for m in &p.material {
@@ -463,7 +468,7 @@ impl Renderer {
 
     /// The memory plan in use.
     pub fn memory_plan(&self) -> crate::plan::MemoryPlan {
-        self.compiled.memory_plan(self.size, self.options.reuse)
+        self.compiled.memory_plan_for(self.size, self.options.reuse, self.options.srgb_views)
     }
 }
 

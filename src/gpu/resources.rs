@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use wgpu::util::DeviceExt;
 
 use super::GpuError;
-use crate::desc::{Address, Compare, Filter, SamplerDesc, TextureDesc, TextureKind};
+use super::image_texels::image_texels;
+use crate::desc::{Address, Compare, Filter, Format, SamplerDesc, TextureDesc, TextureKind};
 use crate::plan::PassNode;
 use crate::scene::MeshData;
 
@@ -41,14 +42,16 @@ pub fn usages(textures: &[TextureDesc], passes: &[PassNode], storage: &[bool]) -
     out
 }
 
-/// Creates a graph texture, checking the device's size limit first.
+/// Creates a graph texture in `format` (its own, or the linear one of a shared slot), checking
+/// the device's size limit first.
 pub fn create_texture(
     device: &wgpu::Device,
     desc: &TextureDesc,
+    format: wgpu::TextureFormat,
     size: (u32, u32),
     usage: wgpu::TextureUsages,
     view_formats: &[wgpu::TextureFormat],
-) -> Result<GpuTexture, GpuError> {
+) -> Result<wgpu::Texture, GpuError> {
     let limit = device.limits().max_texture_dimension_2d;
     if size.0 > limit || size.1 > limit {
         return Err(GpuError::TooLarge { texture: desc.name.clone(), width: size.0, height: size.1, limit });
@@ -59,30 +62,32 @@ pub fn create_texture(
         mip_level_count: 1,
         sample_count: desc.samples,
         dimension: wgpu::TextureDimension::D2,
-        format: desc.format.to_wgpu(),
+        format,
         usage,
         view_formats,
     });
-    let view = texture.create_view(&Default::default());
-    Ok(GpuTexture { texture, view })
+    Ok(texture)
 }
 
-/// Decodes an image file to RGBA8.
-pub fn decode_image(path: &Path) -> Result<image::RgbaImage, GpuError> {
-    image::open(path)
-        .map(|i| i.to_rgba8())
-        .map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })
+/// Decodes an image file.
+pub fn decode_image(path: &Path) -> Result<image::DynamicImage, GpuError> {
+    image::open(path).map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })
 }
 
-/// Uploads an RGBA8 image as a texture of `format` (an 8-bit RGBA format).
+/// Uploads a decoded image as a texture of `format`, converted to it (see
+/// [`image_texels`](super::image_texels::image_texels)).
 pub fn upload_image(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     label: &str,
-    img: &image::RgbaImage,
-    format: wgpu::TextureFormat,
+    img: &image::DynamicImage,
+    format: Format,
     usage: wgpu::TextureUsages,
-) -> GpuTexture {
+) -> Result<GpuTexture, GpuError> {
+    let texels = image_texels(img, format).ok_or_else(|| GpuError::Image {
+        path: label.to_owned(),
+        message: format!("an image cannot be uploaded as {format:?}"),
+    })?;
     let texture = device.create_texture_with_data(
         queue,
         &wgpu::TextureDescriptor {
@@ -91,15 +96,15 @@ pub fn upload_image(
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
-            format,
+            format: format.to_wgpu(),
             usage,
             view_formats: &[],
         },
         wgpu::util::TextureDataOrder::LayerMajor,
-        img.as_raw(),
+        &texels,
     );
     let view = texture.create_view(&Default::default());
-    GpuTexture { texture, view }
+    Ok(GpuTexture { texture, view })
 }
 
 /// Material images by file, uploaded once, plus a white fallback for missing slots.
@@ -111,17 +116,10 @@ pub struct MaterialImages {
 
 impl MaterialImages {
     /// An empty cache.
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Self {
-        let img = image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4]));
-        let white = upload_image(
-            device,
-            queue,
-            "white",
-            &img,
-            wgpu::TextureFormat::Rgba8Unorm,
-            wgpu::TextureUsages::TEXTURE_BINDING,
-        );
-        MaterialImages { by_path: HashMap::new(), white }
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, GpuError> {
+        let img = image::DynamicImage::ImageRgba8(image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])));
+        let white = upload_image(device, queue, "white", &img, Format::Rgba8Unorm, wgpu::TextureUsages::TEXTURE_BINDING)?;
+        Ok(MaterialImages { by_path: HashMap::new(), white })
     }
 
     /// Loads an image file once.
@@ -134,7 +132,7 @@ impl MaterialImages {
     ) -> Result<(), GpuError> {
         if let std::collections::hash_map::Entry::Vacant(slot) = self.by_path.entry((path.to_path_buf(), srgb)) {
             let img = decode_image(path)?;
-            let format = if srgb { wgpu::TextureFormat::Rgba8UnormSrgb } else { wgpu::TextureFormat::Rgba8Unorm };
+            let format = if srgb { Format::Rgba8UnormSrgb } else { Format::Rgba8Unorm };
             let t = upload_image(
                 device,
                 queue,
@@ -142,7 +140,7 @@ impl MaterialImages {
                 &img,
                 format,
                 wgpu::TextureUsages::TEXTURE_BINDING,
-            );
+            )?;
             slot.insert(t);
         }
         Ok(())

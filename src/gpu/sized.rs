@@ -35,7 +35,7 @@ impl Renderer {
                 }
             }
         }
-        let memory = compiled.memory_plan(self.size, self.options.reuse);
+        let memory = compiled.memory_plan_for(self.size, self.options.reuse, self.options.srgb_views);
         let mut transient = vec![false; g.textures.len()];
         if self.options.transient_attachments && !self.options.inspectable {
             for (t, lifetime) in compiled.plan.lifetimes.iter().enumerate() {
@@ -61,9 +61,14 @@ impl Renderer {
                 continue; // images are loaded once, in `images`
             }
             let slot_usage = members.iter().fold(wgpu::TextureUsages::empty(), |u, &t| u | usage[t]);
+            // Members whose formats differ in sRGB-ness share one texture of the linear format
+            // (the one that can be a storage texture), each seen through a view of its own.
+            let own = g.textures[first].format.to_wgpu();
+            let mixed = members.iter().any(|&t| g.textures[t].format.to_wgpu() != own);
+            let format = if mixed { own.remove_srgb_suffix() } else { own };
             let mut view_formats: Vec<wgpu::TextureFormat> =
-                members.iter().map(|&t| g.textures[t].format.to_wgpu()).collect();
-            view_formats.retain(|f| *f != g.textures[first].format.to_wgpu());
+                members.iter().map(|&t| g.textures[t].format.to_wgpu()).filter(|f| *f != format).collect();
+            view_formats.sort_by_key(|f| format!("{f:?}"));
             view_formats.dedup();
             let size = g.textures[first].size.resolve(self.size);
             // A persistent texture of the same description keeps its contents across a rebuild.
@@ -71,17 +76,19 @@ impl Renderer {
                 .then(|| previous.and_then(|p| p.persistent_texture(&g.textures[first], size, slot_usage)))
                 .flatten();
             let physical = match kept {
-                Some(texture) => GpuTexture { view: texture.create_view(&Default::default()), texture },
-                None => create_texture(device, &g.textures[first], size, slot_usage, &view_formats)?,
+                Some(texture) => texture,
+                None => create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?,
             };
             for &t in members {
                 shared[t] = members.len() > 1;
-                let view = physical.texture.create_view(&wgpu::TextureViewDescriptor {
+                // A view may use only what its own format allows (no storage through sRGB).
+                let view = physical.create_view(&wgpu::TextureViewDescriptor {
                     label: Some(&g.textures[t].name),
                     format: Some(g.textures[t].format.to_wgpu()),
+                    usage: mixed.then_some(usage[t] & !wgpu::TextureUsages::COPY_SRC),
                     ..Default::default()
                 });
-                textures[t] = Some(GpuTexture { texture: physical.texture.clone(), view });
+                textures[t] = Some(GpuTexture { texture: physical.clone(), view });
             }
         }
         self.textures = textures;

@@ -40,6 +40,11 @@ impl FormatClass {
         };
         FormatClass(linear as u8)
     }
+
+    /// The class of exactly one format, for devices without view formats.
+    pub fn exact(f: Format) -> FormatClass {
+        FormatClass(f as u8)
+    }
 }
 
 /// A texture as the memory planner sees it.

@@ -131,11 +131,21 @@ fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &
                 format!("image `{}` does not exist", p.display()),
             ));
         }
-        if t.samples != 1 || t.format.is_depth() {
+        if !t.format.holds_images() {
             diags.push(parsed.error(
                 Code::WrongUse,
-                &format!("textures[{i}]"),
-                format!("image texture `{}` must be a colour format with 1 sample", t.name),
+                &format!("textures[{i}].format"),
+                format!(
+                    "image texture `{}` is {:?}: an image file can be uploaded to a colour format only",
+                    t.name, t.format
+                ),
+            ));
+        }
+        if t.samples != 1 {
+            diags.push(parsed.error(
+                Code::WrongUse,
+                &format!("textures[{i}].samples"),
+                format!("image texture `{}` has {} samples; images have 1", t.name, t.samples),
             ));
         }
     }
