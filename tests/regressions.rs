@@ -100,3 +100,29 @@ fn srgb_and_storage_textures_share_memory_and_render() {
         assert!(p[1].abs_diff(128) <= 2 && p[2].abs_diff(64) <= 2, "x {x}: {p:?}");
     }
 }
+
+/// A multisampled attachment resolved into another texture draws no "never read" warning,
+/// and its resolve is the picture.
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_resolved_msaa_attachment_is_not_unread() {
+    let ctx = gpu_or_skip!();
+    let c = common::compile(&regression("msaa_resolve.ron"), None);
+    assert!(c.warnings.is_empty(), "{}", c.warnings);
+    let (_, img) = common::render_with(ctx, c, (32, 8), 0.0, RenderOptions::default());
+    let p = img.get_pixel(16, 4);
+    assert!(p[0].abs_diff(131) <= 2 && p[1].abs_diff(128) <= 2 && p[2].abs_diff(64) <= 2, "{p:?}");
+}
+
+/// Nine colour targets, or more bytes per sample than WebGPU allows, are refused where the
+/// pipeline declares them (the recorder once cut such passes to eight attachments).
+#[test]
+fn colour_target_limits_are_located_errors() {
+    for (file, message) in [
+        ("too_many_targets.ron", "has 9 colour targets; at most 8 are allowed"),
+        ("too_many_target_bytes.ron", "take 48 bytes per sample; at most 32 are allowed"),
+    ] {
+        let e = tidegraph::check(common::repo().join("tests/bad").join(file)).expect_err(file).to_string();
+        assert!(e.contains("error[E0600]") && e.contains(message), "{file}: {e}");
+    }
+}

@@ -5,7 +5,8 @@ use super::frame::Frame;
 use super::renderer::{PassPipeline, Renderer};
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
-/// The most colour attachments a pass can have (WebGPU's limit).
+/// The most colour attachments a pass can have: WebGPU's limit, which validation enforces
+/// (`check_targets`), so no pass is cut short here.
 const MAX_COLORS: usize = 8;
 
 impl Renderer {

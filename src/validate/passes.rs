@@ -20,6 +20,11 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
     for (i, t) in g.textures.iter().enumerate() {
         check_texture(parsed, i, t, diags);
     }
+    for (i, p) in g.pipelines.iter().enumerate() {
+        if let PipelineDesc::Render(p) = p {
+            check_targets(parsed, i, p, diags);
+        }
+    }
     for (i, pass) in g.passes.iter().enumerate() {
         let Some(&pi) = graph.pipelines.get(pass.pipeline()) else { continue };
         let pipeline = &g.pipelines[pi];
@@ -84,6 +89,45 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                 }
             }
         }
+    }
+}
+
+/// A render pipeline's colour targets within the limits every WebGPU adapter has (wgpu's
+/// defaults): how many, and how many bytes per sample all of them take, counted as WebGPU
+/// counts them (each target aligned to its component size).
+fn check_targets(parsed: &Parsed<GraphDesc>, i: usize, p: &RenderPipelineDesc, diags: &mut Diagnostics) {
+    let limits = wgpu::Limits::default();
+    let at = format!("pipelines[{i}].targets");
+    if p.targets.len() > limits.max_color_attachments as usize {
+        diags.push(parsed.error(
+            Code::OverLimit,
+            &at,
+            format!(
+                "pipeline `{}` has {} colour targets; at most {} are allowed",
+                p.name,
+                p.targets.len(),
+                limits.max_color_attachments
+            ),
+        ));
+        return;
+    }
+    let mut bytes = 0u32;
+    for t in &p.targets {
+        let f = t.format.to_wgpu();
+        let (Some(cost), Some(align)) = (f.target_pixel_byte_cost(), f.target_component_alignment()) else {
+            continue; // depth formats as colour targets are refused elsewhere
+        };
+        bytes = bytes.div_ceil(align) * align + cost;
+    }
+    if bytes > limits.max_color_attachment_bytes_per_sample {
+        diags.push(parsed.error(
+            Code::OverLimit,
+            &at,
+            format!(
+                "pipeline `{}`'s colour targets take {bytes} bytes per sample; at most {} are allowed (use fewer or smaller formats)",
+                p.name, limits.max_color_attachment_bytes_per_sample
+            ),
+        ));
     }
 }
 

@@ -13,8 +13,17 @@ pub(super) fn plan(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagno
     let tname = |t: usize| g.textures[t].name.as_str();
     match schedule(&graph.texture_nodes, &graph.pass_nodes, graph.output, &graph.name_order) {
         Ok(plan) => {
-            // A depth buffer that only serves its own pass's depth test is not worth a warning.
-            for &t in plan.unread.iter().filter(|&&t| !g.textures[t].format.is_depth()) {
+            // A depth buffer that only serves its own pass's depth test is not worth a warning,
+            // nor is a multisampled attachment whose samples are resolved into another texture.
+            let resolved = |t: usize| {
+                g.passes.iter().any(|p| match p {
+                    PassDesc::Render(r) => {
+                        r.color.iter().any(|c| c.resolve.is_some() && graph.textures.get(&c.texture) == Some(&t))
+                    }
+                    PassDesc::Compute(_) => false,
+                })
+            };
+            for &t in plan.unread.iter().filter(|&&t| !g.textures[t].format.is_depth() && !resolved(t)) {
                 diags.push(parsed.error(
                     Code::UnreadTexture,
                     &format!("textures[{t}].name"),
