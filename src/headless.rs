@@ -41,22 +41,43 @@ pub fn read_named(ctx: &GpuContext, renderer: &Renderer, name: &str) -> Result<I
     read_texture(&ctx.device, &ctx.queue, texture)
 }
 
-/// Writes every allocated, single-sampled texture of the graph as `DIR/<name>.png` (depth
-/// as greyscale). Returns the files written.
-pub fn dump_textures(ctx: &GpuContext, renderer: &Renderer, dir: &Path) -> Result<Vec<PathBuf>, DumpError> {
+/// What a dump wrote, and the textures it could not write, with why.
+#[derive(Debug, Default)]
+pub struct Dump {
+    /// The files written.
+    pub written: Vec<PathBuf>,
+    /// Textures left out: their name and why (multisampled, shared memory, a format that
+    /// cannot be read back).
+    pub skipped: Vec<(String, String)>,
+}
+
+/// Writes every allocated texture of the graph as `DIR/<name>.png` (depth as greyscale).
+/// A texture that cannot be read is listed in [`Dump::skipped`] and the others still written;
+/// only a file that cannot be written is an error.
+pub fn dump_textures(ctx: &GpuContext, renderer: &Renderer, dir: &Path) -> Result<Dump, DumpError> {
     std::fs::create_dir_all(dir).map_err(|source| DumpError::Io { path: dir.to_path_buf(), source })?;
-    let mut written = Vec::new();
+    let mut dump = Dump::default();
     for t in &renderer.compiled().graph.desc.textures {
-        let Some(texture) = renderer.texture(&t.name) else { continue };
+        let Some(texture) = renderer.texture(&t.name) else {
+            dump.skipped.push((t.name.clone(), "not allocated, or shares its memory with another texture".into()));
+            continue;
+        };
         if texture.sample_count() != 1 {
+            dump.skipped.push((t.name.clone(), "multisampled: dump its resolve target".into()));
             continue;
         }
-        let image = read_texture(&ctx.device, &ctx.queue, texture)?;
+        let image = match read_texture(&ctx.device, &ctx.queue, texture) {
+            Ok(i) => i,
+            Err(e) => {
+                dump.skipped.push((t.name.clone(), e.to_string()));
+                continue;
+            }
+        };
         let path = dir.join(format!("{}.png", t.name));
         write_png(&path, &image).map_err(|source| DumpError::Io { path: path.clone(), source })?;
-        written.push(path);
+        dump.written.push(path);
     }
-    Ok(written)
+    Ok(dump)
 }
 
 /// A failed dump.

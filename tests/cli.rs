@@ -156,3 +156,57 @@ fn every_graph_renders_on_the_gl_fallback_too() {
         assert!(common::distinct_colors(&image::open(&out).unwrap().to_rgba8()) > 100, "{g}");
     }
 }
+
+/// `--dump` writes every single-sampled texture, depth formats that cannot be copied out
+/// (`Depth24Plus`) and 16-bit depth included, beside the frame; `--timings` still writes the
+/// PNG. Once, the dump stopped at the first such depth texture and `--timings` wrote nothing.
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn dump_writes_every_depth_format_and_timings_still_write_the_frame() {
+    let _ = gpu_or_skip!();
+    for depth in ["Depth24Plus", "Depth16Unorm"] {
+        let g = common::shipped_variant("water.ron", &[]);
+        let text_of = std::fs::read_to_string(&g.path).unwrap().replace("Depth32Float", depth);
+        std::fs::write(&g.path, text_of).unwrap();
+        let dir = g.dir.path();
+        let out = dir.join("frame.png");
+        let dump = dir.join("dump");
+        let args = ["render", "--graph", g.path.to_str().unwrap(), "--size", "96x54", "--time", "1"];
+        let o = tidegraph(
+            &[&args[..], &["--out", out.to_str().unwrap(), "--dump", dump.to_str().unwrap(), "--timings"]].concat(),
+        );
+        assert_eq!(o.status.code(), Some(0), "{depth}: {}", text(&o));
+        assert!(text(&o).contains("frame "), "{depth}: no timings printed: {}", text(&o));
+        assert_eq!(image::open(&out).unwrap().width(), 96, "{depth}");
+        for t in ["depth", "refraction_depth", "reflection_depth", "refraction", "reflection", "frame"] {
+            let img = image::open(dump.join(format!("{t}.png"))).unwrap_or_else(|e| panic!("{depth} {t}: {e}"));
+            let img = img.to_rgba8();
+            assert!(common::distinct_colors(&img) > 8, "{depth} {t}: a flat dump");
+        }
+    }
+}
+
+/// `plan` and `dot` take the graph arguments of `render`: a positional graph, `--graph`,
+/// `--scene`, or the project's default graph.
+#[test]
+fn plan_and_dot_take_the_same_graph_arguments_as_render() {
+    for args in [
+        vec!["plan"],
+        vec!["plan", "graphs/water.ron"],
+        vec!["plan", "--graph", "graphs/water.ron", "--scene", "assets/scenes/pool.ron"],
+        vec!["dot"],
+        vec!["dot", "--graph", "graphs/water.ron", "--scene", "assets/scenes/pool.ron"],
+    ] {
+        let o = tidegraph(&args);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", text(&o));
+    }
+    // The scene given is the one checked: the mirror floor's plane is not in the pool.
+    let o = tidegraph(&["dot", "--graph", "graphs/mirror_floor.ron", "--scene", "assets/scenes/pool.ron"]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(text(&o).contains("unknown plane `floor`"), "{}", text(&o));
+    let o = tidegraph(&["plan", "--graph", "graphs/water.ron", "--scene", "no/such/scene.ron"]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("no/such/scene.ron"), "{}", text(&o));
+    let o = tidegraph(&["plan", "graphs/water.ron", "--graph", "graphs/water.ron"]);
+    assert_eq!(o.status.code(), Some(2), "a positional graph and --graph together: {}", text(&o));
+}

@@ -6,6 +6,7 @@
 
 mod blit;
 mod context;
+mod depth_copy;
 mod error;
 mod frame;
 mod image_texels;

@@ -10,6 +10,22 @@ pub type Image = image::RgbaImage;
 /// sRGB-encoded, depth becomes greyscale stretched over the depths present (near is dark).
 pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Image, GpuError> {
     use wgpu::TextureFormat as F;
+    let format = texture.format();
+    if format.is_depth_stencil_format() {
+        let (w, h) = (texture.width(), texture.height());
+        let depths = read_depth(device, queue, texture)?;
+        let (lo, hi) = depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
+        let mut out = Vec::with_capacity(depths.len() * 4);
+        for d in depths {
+            let v = match d {
+                d if d >= 1.0 => 255,
+                _ if hi <= lo => 0,
+                d => ((d - lo) / (hi - lo) * 254.0) as u8,
+            };
+            out.extend_from_slice(&[v, v, v, 255]);
+        }
+        return Image::from_raw(w, h, out).ok_or_else(|| GpuError::Readback(format!("{format:?}"), "size mismatch".into()));
+    }
     let raw = read_raw(device, queue, texture)?;
     let (w, h, format) = (raw.width, raw.height, raw.format);
     let name = format!("{format:?}");
@@ -17,54 +33,49 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
     let f32_at = |t: &[u8], i: usize| f32::from_le_bytes([t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]]);
     let f16_at = |t: &[u8], i: usize| half_to_f32(u16::from_le_bytes([t[2 * i], t[2 * i + 1]]));
     let mut out = Vec::with_capacity((w * h * 4) as usize);
-    match format {
-        F::Depth32Float => {
-            let depths: Vec<f32> = texels.iter().map(|t| f32_at(t, 0)).collect();
-            let (lo, hi) =
-                depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
-            for d in depths {
-                let v = if d >= 1.0 || hi <= lo {
-                    if d >= 1.0 {
-                        255
-                    } else {
-                        0
-                    }
-                } else {
-                    ((d - lo) / (hi - lo) * 254.0) as u8
-                };
-                out.extend_from_slice(&[v, v, v, 255]);
-            }
-        }
-        _ => {
-            for t in texels {
-                let px: [u8; 4] = match format {
-                    F::R8Unorm => [t[0], t[0], t[0], 255],
-                    F::Rg8Unorm => [t[0], t[1], 0, 255],
-                    F::Rgba8Unorm | F::Rgba8UnormSrgb => [t[0], t[1], t[2], t[3]],
-                    F::Bgra8Unorm | F::Bgra8UnormSrgb => [t[2], t[1], t[0], t[3]],
-                    F::R32Float => grey(f32_at(t, 0)),
-                    F::R16Float => grey(f16_at(t, 0)),
-                    F::Rg16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), 0, 255],
-                    F::Rgba16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), srgb(f16_at(t, 2)), unorm(f16_at(t, 3))],
-                    _ => [srgb(f32_at(t, 0)), srgb(f32_at(t, 1)), srgb(f32_at(t, 2)), unorm(f32_at(t, 3))],
-                };
-                out.extend_from_slice(&px);
-            }
-        }
+    for t in texels {
+        let px: [u8; 4] = match format {
+            F::R8Unorm => [t[0], t[0], t[0], 255],
+            F::Rg8Unorm => [t[0], t[1], 0, 255],
+            F::Rgba8Unorm | F::Rgba8UnormSrgb => [t[0], t[1], t[2], t[3]],
+            F::Bgra8Unorm | F::Bgra8UnormSrgb => [t[2], t[1], t[0], t[3]],
+            F::R32Float => grey(f32_at(t, 0)),
+            F::R16Float => grey(f16_at(t, 0)),
+            F::Rg16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), 0, 255],
+            F::Rgba16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), srgb(f16_at(t, 2)), unorm(f16_at(t, 3))],
+            _ => [srgb(f32_at(t, 0)), srgb(f32_at(t, 1)), srgb(f32_at(t, 2)), unorm(f32_at(t, 3))],
+        };
+        out.extend_from_slice(&px);
     }
     Image::from_raw(w, h, out).ok_or_else(|| GpuError::Readback(name, "size mismatch".into()))
 }
 
-/// The depth values of a `Depth32Float` texture, row by row.
+/// The depth values of a depth texture, row by row, in 0..1. `Depth24Plus` cannot be copied
+/// out, so it is read through a shader, which needs the texture to have `TEXTURE_BINDING`
+/// usage (renderers built with `inspectable` give every single-sampled texture that).
 pub fn read_depth(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Vec<f32>, GpuError> {
-    if texture.format() != wgpu::TextureFormat::Depth32Float {
-        return Err(GpuError::Readback(
-            format!("{:?}", texture.format()),
-            "only Depth32Float depth can be read".into(),
-        ));
-    }
-    let raw = read_raw(device, queue, texture)?;
-    Ok(raw.bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect())
+    use wgpu::TextureFormat as F;
+    let format = texture.format();
+    let name = format!("{format:?}");
+    let raw = match format {
+        F::Depth32Float | F::Depth16Unorm => read_raw(device, queue, texture)?,
+        F::Depth24Plus | F::Depth24PlusStencil8 | F::Depth32FloatStencil8 => {
+            if !texture.usage().contains(wgpu::TextureUsages::TEXTURE_BINDING) || texture.sample_count() != 1 {
+                return Err(GpuError::Readback(
+                    name,
+                    "this depth format can only be read through a shader, and this texture cannot be sampled".into(),
+                ));
+            }
+            let float =
+                super::scoped(device, "reading depth", || Ok(super::depth_copy::depth_as_float(device, queue, texture)))?;
+            read_raw(device, queue, &float)?
+        }
+        other => return Err(GpuError::Readback(name, format!("{other:?} is not a depth format"))),
+    };
+    Ok(match raw.bpp {
+        2 => raw.bytes.chunks_exact(2).map(|b| f32::from(u16::from_le_bytes([b[0], b[1]])) / 65535.0).collect(),
+        _ => raw.bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect(),
+    })
 }
 
 fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Raw, GpuError> {
@@ -77,7 +88,7 @@ fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture)
     }
     let bpp = match format {
         F::R8Unorm => 1,
-        F::Rg8Unorm | F::R16Float => 2,
+        F::Rg8Unorm | F::R16Float | F::Depth16Unorm => 2,
         F::Rgba8Unorm
         | F::Rgba8UnormSrgb
         | F::Bgra8Unorm
@@ -102,7 +113,11 @@ fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture)
             texture,
             mip_level: 0,
             origin: wgpu::Origin3d::ZERO,
-            aspect: wgpu::TextureAspect::All,
+            aspect: if format.is_depth_stencil_format() {
+                wgpu::TextureAspect::DepthOnly
+            } else {
+                wgpu::TextureAspect::All
+            },
         },
         wgpu::TexelCopyBufferInfo {
             buffer: &buffer,

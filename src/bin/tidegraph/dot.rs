@@ -1,10 +1,8 @@
-//! `tidegraph dot FILE`
+//! `tidegraph dot [GRAPH] [--graph FILE] [--scene FILE]`
 
-use std::path::Path;
-
-pub fn run(file: &Path) -> u8 {
-    match crate::compile_or_report(file, None) {
-        Ok(c) => {
+pub fn run(input: &crate::GraphArgs) -> u8 {
+    match input.open() {
+        Ok((_, c)) => {
             print!("{}", tidegraph::dot::to_dot(&c));
             0
         }

@@ -51,8 +51,8 @@ enum Command {
     Bench(bench::Args),
     /// Print the graph in Graphviz DOT.
     Dot {
-        /// The graph file.
-        file: PathBuf,
+        #[command(flatten)]
+        input: GraphArgs,
     },
 }
 
@@ -62,7 +62,7 @@ fn main() -> ExitCode {
         Command::Render(args) => render::run(args),
         Command::Validate { files } => validate::run(&files),
         Command::Plan(args) => plan::run(args),
-        Command::Dot { file } => dot::run(&file),
+        Command::Dot { input } => dot::run(&input),
         Command::View(args) => view::run(args),
         Command::Bench(args) => bench::run_cli(args),
     };
@@ -80,12 +80,16 @@ pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
-/// The graph and scene arguments every command that renders takes.
+/// The graph and scene arguments of every command that takes one graph: `render`, `bench`,
+/// `view`, `plan` and `dot`.
 #[derive(clap::Args)]
 pub struct GraphArgs {
     /// The graph file (default: the one `tidegraph.ron` names).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "file")]
     pub graph: Option<std::path::PathBuf>,
+    /// The graph file, as `--graph` gives it.
+    #[arg(value_name = "GRAPH")]
+    pub file: Option<std::path::PathBuf>,
     /// The scene file (default: the one the graph names).
     #[arg(long)]
     pub scene: Option<std::path::PathBuf>,
@@ -95,7 +99,7 @@ impl GraphArgs {
     /// The graph given or the project's default, compiled, with diagnostics printed; `Err`
     /// is the exit status.
     pub fn open(&self) -> Result<(std::path::PathBuf, tidegraph::Compiled), u8> {
-        let graph = project::graph_or_default(self.graph.clone()).map_err(|e| {
+        let graph = project::graph_or_default(self.graph.clone().or_else(|| self.file.clone())).map_err(|e| {
             eprintln!("error: {e}");
             EXIT_USAGE
         })?;

@@ -1,11 +1,9 @@
-//! `tidegraph plan FILE [--size WxH] [--json] [--no-reuse]`
-
-use std::path::PathBuf;
+//! `tidegraph plan [GRAPH] [--graph FILE] [--scene FILE] [--size WxH] [--json] [--no-reuse]`
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The graph file.
-    file: PathBuf,
+    #[command(flatten)]
+    input: crate::GraphArgs,
     /// Output size the texture sizes are computed for.
     #[arg(long, default_value = "1280x720", value_parser = crate::parse_size)]
     size: (u32, u32),
@@ -18,8 +16,8 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> u8 {
-    let c = match crate::compile_or_report(&args.file, None) {
-        Ok(c) => c,
+    let c = match args.input.open() {
+        Ok((_, c)) => c,
         Err(code) => return code,
     };
     let g = &c.graph;

@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use tidegraph::gpu::RenderOptions;
-use tidegraph::headless::{dump_textures, render_image, write_png};
-use tidegraph::{Frame, GpuContext};
+use tidegraph::headless::{dump_textures, render_frame, write_png};
+use tidegraph::{Frame, GpuContext, Renderer};
 
 use crate::{EXIT_GPU, EXIT_USAGE};
 
@@ -46,7 +46,9 @@ pub fn run(args: Args) -> u8 {
         Ok(g) => g,
         Err(code) => return code,
     };
-    let planned = compiled.memory_plan(args.size, !args.no_reuse && args.dump.is_none()).planned_bytes;
+    // A dump reads every texture after the frame, so each needs memory of its own.
+    let reuse = !args.no_reuse && args.dump.is_none();
+    let planned = compiled.memory_plan(args.size, reuse).planned_bytes;
     if let Some(max) = args.max_memory {
         if planned > max {
             eprintln!(
@@ -63,79 +65,89 @@ pub fn run(args: Args) -> u8 {
         Err(code) => return code,
     };
     println!("adapter: {}", ctx.describe());
-    if args.watch {
-        let options = RenderOptions {
-            hardware_clip_distances: !args.no_clip_distances,
-            reuse: !args.no_reuse,
-            ..RenderOptions::for_adapter(&ctx.info)
-        };
-        return crate::watch::run(&ctx, &graph, args.input.scene.as_deref(), args.size, args.time, &args.out, options);
-    }
-    let frame = Frame { time: args.time, camera: None };
-    // A dump reads every texture after the frame, so each needs memory of its own.
-    let reuse = !args.no_reuse && args.dump.is_none();
     let options = RenderOptions {
         hardware_clip_distances: !args.no_clip_distances,
         reuse,
+        // Dumps read depth through a shader and every texture as it is.
+        inspectable: args.dump.is_some(),
         ..RenderOptions::for_adapter(&ctx.info)
     };
-    let (renderer, image) = match render_image(&ctx, compiled, args.size, &frame, options) {
+    let outputs = Outputs { png: args.out.clone(), dump: args.dump.clone(), timings: args.timings };
+    let frame = Frame { time: args.time, camera: None };
+    if args.watch {
+        return crate::watch::run(&ctx, &graph, args.input.scene.as_deref(), args.size, &frame, &outputs, options);
+    }
+    let mut renderer = match Renderer::with_options(&ctx.device, &ctx.queue, compiled, args.size, options) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {e}");
             return EXIT_GPU;
         }
     };
-    if args.timings {
-        print_timings(&ctx, renderer, &frame);
-        return 0;
-    }
     if !renderer.uses_clip_distances() {
         println!("clip planes: discard fallback (no hardware clip distances)");
     }
     if !options.depth_load {
         println!("shaders: no depth-texture reads on this backend (DEPTH_LOAD undefined)");
     }
-    if let Err(e) = write_png(&args.out, &image) {
-        eprintln!("error: cannot write `{}`: {e}", args.out.display());
-        return EXIT_USAGE;
-    }
-    println!("wrote {} ({}x{})", args.out.display(), args.size.0, args.size.1);
-    if let Some(dir) = &args.dump {
-        match dump_textures(&ctx, &renderer, dir) {
-            Ok(files) => {
-                for f in files {
-                    println!("wrote {}", f.display());
-                }
-            }
-            Err(e) => {
-                eprintln!("error: {e}");
-                return EXIT_USAGE;
-            }
+    let code = match outputs.render(&ctx, &mut renderer, &frame) {
+        Ok(()) => 0,
+        Err((code, e)) => {
+            eprintln!("error: {e}");
+            code
         }
-    }
+    };
     for e in ctx.take_uncaptured() {
         eprintln!("warning: wgpu reported: {e}");
     }
-    0
+    code
 }
 
-/// Renders the frame twice more with timing on (the first warms the pipelines up) and prints
-/// the second's per-pass times.
-fn print_timings(ctx: &GpuContext, mut renderer: tidegraph::Renderer, frame: &Frame) {
-    let gpu = renderer.enable_gpu_timing(&ctx.device, &ctx.queue);
-    let mut timings = Vec::new();
-    for _ in 0..2 {
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        renderer.render(&ctx.queue, &mut encoder, frame, None);
-        ctx.queue.submit([encoder.finish()]);
-        timings = renderer.timings(&ctx.device);
+/// What `render` writes after each frame: the PNG, the dump, the timings.
+pub struct Outputs {
+    /// The frame's PNG.
+    pub png: PathBuf,
+    /// Where to dump every texture, if anywhere.
+    pub dump: Option<PathBuf>,
+    /// Print per-pass times.
+    pub timings: bool,
+}
+
+impl Outputs {
+    /// Renders a frame and writes every output; `Err` holds the exit status and the message.
+    pub fn render(&self, ctx: &GpuContext, renderer: &mut Renderer, frame: &Frame) -> Result<(), (u8, String)> {
+        let gpu_timing = self.timings && renderer.enable_gpu_timing(&ctx.device, &ctx.queue);
+        // With timings, a first frame warms the pipelines up; the second is measured.
+        if self.timings {
+            render_frame(ctx, renderer, frame).map_err(|e| (EXIT_GPU, e.to_string()))?;
+        }
+        let image = render_frame(ctx, renderer, frame).map_err(|e| (EXIT_GPU, e.to_string()))?;
+        let timings = self.timings.then(|| renderer.timings(&ctx.device));
+        write_png(&self.png, &image).map_err(|e| (EXIT_USAGE, format!("cannot write `{}`: {e}", self.png.display())))?;
+        println!("wrote {} ({}x{})", self.png.display(), image.width(), image.height());
+        if let Some(dir) = &self.dump {
+            let dump = dump_textures(ctx, renderer, dir).map_err(|e| (EXIT_USAGE, e.to_string()))?;
+            for f in &dump.written {
+                println!("wrote {}", f.display());
+            }
+            for (name, why) in &dump.skipped {
+                println!("skipped {name}: {why}");
+            }
+        }
+        if let Some(t) = timings {
+            print_timings(&t, gpu_timing);
+        }
+        Ok(())
     }
+}
+
+/// Prints per-pass times, and the frame's.
+fn print_timings(timings: &[tidegraph::gpu::PassTiming], gpu: bool) {
     if !gpu {
         println!("(this adapter has no timestamp queries: CPU times only)");
     }
     println!("{:<16} {:>10} {:>12}", "pass", "gpu ms", "cpu record us");
-    for t in &timings {
+    for t in timings {
         println!("{:<16} {:>10} {:>12.1}", t.name, t.gpu_ms.map_or("-".into(), |g| format!("{g:.3}")), t.cpu_us);
     }
     let gpu_total: Option<f64> = timings.iter().map(|t| t.gpu_ms).sum();

@@ -4,9 +4,10 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 use tidegraph::gpu::{GpuContext, RenderOptions};
-use tidegraph::headless::{render_frame, write_png};
 use tidegraph::reload::{LiveGraph, ReloadOutcome, Watcher, DEFAULT_DEBOUNCE};
 use tidegraph::Frame;
+
+use crate::render::Outputs;
 
 use crate::{EXIT_GPU, EXIT_INVALID, EXIT_USAGE};
 
@@ -15,8 +16,8 @@ pub fn run(
     graph: &Path,
     scene: Option<&Path>,
     size: (u32, u32),
-    time: f32,
-    out: &Path,
+    frame: &Frame,
+    outputs: &Outputs,
     options: RenderOptions,
 ) -> u8 {
     let mut live = match LiveGraph::new(ctx, graph, scene, size, options) {
@@ -26,10 +27,10 @@ pub fn run(
             return EXIT_INVALID;
         }
     };
-    let frame = Frame { time, camera: None };
+    let out = outputs.png.as_path();
+    // The PNG, and the dump and timings where asked for, after every frame.
     let write = |live: &mut LiveGraph| -> Result<(), String> {
-        let image = render_frame(ctx, live.renderer_mut(), &frame).map_err(|e| e.to_string())?;
-        write_png(out, &image).map_err(|e| format!("cannot write `{}`: {e}", out.display()))
+        outputs.render(ctx, live.renderer_mut(), frame).map_err(|(_, e)| e)
     };
     if let Err(e) = write(&mut live) {
         eprintln!("error: {e}");
