@@ -81,11 +81,7 @@ impl Compiled {
                     key: shareable.then(|| CompatKey {
                         size: (w, h),
                         samples: desc.samples,
-                        format: if srgb_views {
-                            FormatClass::of(desc.format)
-                        } else {
-                            FormatClass::exact(desc.format)
-                        },
+                        format: if srgb_views { FormatClass::of(desc.format) } else { FormatClass::exact(desc.format) },
                     }),
                     bytes: bytes_at(desc, (w, h)),
                     lifetime: self.plan.lifetimes[t],

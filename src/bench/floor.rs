@@ -1,167 +1,117 @@
-//! The fill floor of each render pass: the GPU time of a bare full-screen pass that clears and
-//! writes the same attachments (formats, sample counts, size), measured on the same device.
+//! The floors of each render pass, measured on the renderer's own textures: the pass's exact
+//! attachments, load and store operations, resolves and sample counts, with nothing drawn
+//! (`bare`: no pass with those attachments can take less), and with one full-screen triangle
+//! writing every attachment once (`fill`: what touching every pixel costs). A pass that draws
+//! less than a full screen can take less than its fill, never less than its bare floor.
 
 use super::median;
-use crate::compile::Compiled;
-use crate::desc::PassDesc;
-use crate::gpu::{GpuContext, GpuError};
+use crate::gpu::{GpuContext, GpuError, GpuTimer, Renderer};
 
-/// Per scheduled pass: its floor in milliseconds (`None` for compute passes, or without
-/// timestamp queries).
-pub fn floor_times(
-    ctx: &GpuContext,
-    c: &Compiled,
-    size: (u32, u32),
-    repeats: usize,
-) -> Result<Vec<Option<f64>>, GpuError> {
-    let device = &ctx.device;
-    if !device.features().contains(wgpu::Features::TIMESTAMP_QUERY) {
-        return Ok(vec![None; c.plan.order.len()]);
+/// The floors' pipelines and timer for one renderer.
+pub struct Floors {
+    /// Per scheduled pass: the fill pipeline (render passes only).
+    fill: Vec<Option<wgpu::RenderPipeline>>,
+    timer: GpuTimer,
+    /// Per scheduled pass: bare and fill milliseconds of each measured round.
+    bare_ms: Vec<Vec<f64>>,
+    fill_ms: Vec<Vec<f64>>,
+}
+
+impl Floors {
+    /// Floors for `renderer`'s render passes; `None` without timestamp queries.
+    pub fn new(ctx: &GpuContext, renderer: &Renderer) -> Result<Option<Floors>, GpuError> {
+        let n = renderer.compiled().plan.order.len();
+        let Some(timer) = GpuTimer::new(&ctx.device, &ctx.queue, 2 * n) else { return Ok(None) };
+        let fill = crate::gpu::scoped(&ctx.device, "building the fill floors' pipelines", || {
+            Ok((0..n).map(|k| fill_pipeline(&ctx.device, renderer, k)).collect())
+        })?;
+        Ok(Some(Floors { fill, timer, bare_ms: vec![Vec::new(); n], fill_ms: vec![Vec::new(); n] }))
     }
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("fill floor"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("floor.wgsl").into()),
-    });
-    let set = device.create_query_set(&wgpu::QuerySetDescriptor {
-        label: Some("floor"),
-        ty: wgpu::QueryType::Timestamp,
-        count: 2,
-    });
-    let resolve = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("floor resolve"),
-        size: 16,
-        usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    });
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("floor readback"),
-        size: 16,
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let period = f64::from(ctx.queue.get_timestamp_period());
-    let g = &c.graph;
-    let mut out = Vec::new();
-    for &p in &c.plan.order {
-        let PassDesc::Render(r) = &g.desc.passes[p] else {
-            out.push(None);
-            continue;
-        };
-        let tex = |name: &str| &g.desc.textures[g.textures[name]];
-        let make = |name: &str| {
-            let t = tex(name);
-            let (w, h) = c.texture_extent(g.textures[name], size);
-            device
-                .create_texture(&wgpu::TextureDescriptor {
-                    label: Some("floor target"),
-                    size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-                    mip_level_count: 1,
-                    sample_count: t.samples,
-                    dimension: wgpu::TextureDimension::D2,
-                    format: t.format.to_wgpu(),
-                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-                    view_formats: &[],
-                })
-                .create_view(&Default::default())
-        };
-        let colors: Vec<wgpu::TextureView> = r.color.iter().take(4).map(|a| make(&a.texture)).collect();
-        let depth = r.depth.as_ref().map(|d| make(&d.texture));
-        let samples = r
-            .color
-            .first()
-            .map(|a| tex(&a.texture).samples)
-            .or(r.depth.as_ref().map(|d| tex(&d.texture).samples))
-            .unwrap_or(1);
-        let targets: Vec<Option<wgpu::ColorTargetState>> =
-            r.color.iter().take(4).map(|a| Some(tex(&a.texture).format.to_wgpu().into())).collect();
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("fill floor"),
-            layout: None,
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[],
-            },
-            primitive: Default::default(),
-            depth_stencil: r.depth.as_ref().map(|d| wgpu::DepthStencilState {
-                format: tex(&d.texture).format.to_wgpu(),
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Always),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &targets,
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let mut times = Vec::with_capacity(repeats);
-        for _ in 0..repeats + 2 {
-            let mut encoder = device.create_command_encoder(&Default::default());
-            {
-                let attachments: Vec<Option<wgpu::RenderPassColorAttachment>> = colors
-                    .iter()
-                    .map(|v| {
-                        Some(wgpu::RenderPassColorAttachment {
-                            view: v,
-                            depth_slice: None,
-                            resolve_target: None,
-                            ops: wgpu::Operations {
-                                load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
-                                store: wgpu::StoreOp::Store,
-                            },
-                        })
-                    })
-                    .collect();
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("fill floor"),
-                    color_attachments: &attachments,
-                    depth_stencil_attachment: depth.as_ref().map(|v| wgpu::RenderPassDepthStencilAttachment {
-                        view: v,
-                        depth_ops: Some(wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(1.0),
-                            store: wgpu::StoreOp::Store,
-                        }),
-                        stencil_ops: None,
-                    }),
-                    timestamp_writes: Some(wgpu::RenderPassTimestampWrites {
-                        query_set: &set,
-                        beginning_of_pass_write_index: Some(0),
-                        end_of_pass_write_index: Some(1),
-                    }),
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                pass.set_pipeline(&pipeline);
-                pass.draw(0..3, 0..1);
-            }
-            encoder.resolve_query_set(&set, 0..2, &resolve, 0);
-            encoder.copy_buffer_to_buffer(&resolve, 0, &readback, 0, 16);
-            ctx.queue.submit([encoder.finish()]);
-            let slice = readback.slice(..);
-            let (tx, rx) = std::sync::mpsc::channel();
-            slice.map_async(wgpu::MapMode::Read, move |r| {
-                let _ = tx.send(r);
-            });
-            device
-                .poll(wgpu::PollType::wait_indefinitely())
-                .map_err(|e| GpuError::Wgpu { what: "measuring the fill floor".into(), message: e.to_string() })?;
-            if let Ok(Ok(())) = rx.recv() {
-                if let Ok(data) = slice.get_mapped_range() {
-                    let t: &[u64] = bytemuck::cast_slice(&data);
-                    times.push(t[1].saturating_sub(t[0]) as f64 * period / 1e6);
+
+    /// Records every render pass's bare and fill floor in one submission, waits for it and
+    /// keeps the times; `keep` false for warm-up rounds.
+    pub fn measure(&mut self, ctx: &GpuContext, renderer: &Renderer, keep: bool) -> Result<(), GpuError> {
+        crate::gpu::scoped(&ctx.device, "recording the floors", || {
+            let mut encoder = ctx.device.create_command_encoder(&Default::default());
+            for (k, fill) in self.fill.iter().enumerate() {
+                if let Some(fill) = fill {
+                    renderer.record_bare(&mut encoder, k, None, Some(self.timer.render_writes(2 * k)));
+                    renderer.record_bare(&mut encoder, k, Some(fill), Some(self.timer.render_writes(2 * k + 1)));
                 }
-                readback.unmap();
+            }
+            self.timer.resolve(&mut encoder);
+            ctx.queue.submit([encoder.finish()]);
+            Ok(())
+        })?;
+        let times = self.timer.read(&ctx.device).ok_or_else(|| GpuError::Wgpu {
+            what: "reading the floors' timestamps".into(),
+            message: "the query results could not be mapped".into(),
+        })?;
+        if keep {
+            for (k, fill) in self.fill.iter().enumerate() {
+                if fill.is_some() {
+                    self.bare_ms[k].push(times[2 * k]);
+                    self.fill_ms[k].push(times[2 * k + 1]);
+                }
             }
         }
-        // The first two warm the pipeline up.
-        out.push(median(&times[2.min(times.len())..]));
+        Ok(())
     }
-    Ok(out)
+
+    /// Per scheduled pass: the median bare floor and fill floor (`None` for compute passes).
+    pub fn medians(&self) -> Vec<(Option<f64>, Option<f64>)> {
+        self.bare_ms.iter().zip(&self.fill_ms).map(|(b, f)| (median(b), median(f))).collect()
+    }
+}
+
+/// A pipeline drawing one full-screen triangle into pass `k`'s attachments: a constant to
+/// every colour target, the far plane's depth (always passing) to the depth attachment.
+fn fill_pipeline(device: &wgpu::Device, renderer: &Renderer, k: usize) -> Option<wgpu::RenderPipeline> {
+    let (colors, depth, samples) = renderer.attachment_formats(k)?;
+    let outputs: String = (0..colors.len()).map(|i| format!("@location({i}) o{i}: vec4f, ")).collect();
+    let values: String = (0..colors.len()).map(|_| "v, ").collect();
+    let fragment = if colors.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "struct Out {{ {outputs} }}\n@fragment fn fs_main() -> Out {{ let v = vec4f(0.25, 0.5, 0.75, 1.0); return Out({values}); }}\n"
+        )
+    };
+    let source = format!(
+        "@vertex fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f {{\n\
+         let uv = vec2f(f32((i << 1u) & 2u), f32(i & 2u));\n\
+         return vec4f(uv * 2.0 - 1.0, 0.5, 1.0);\n}}\n{fragment}"
+    );
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("fill floor"),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    });
+    let targets: Vec<Option<wgpu::ColorTargetState>> = colors.iter().map(|f| Some((*f).into())).collect();
+    Some(device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("fill floor"),
+        layout: None,
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        primitive: Default::default(),
+        depth_stencil: depth.map(|format| wgpu::DepthStencilState {
+            format,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Always),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
+        fragment: (!colors.is_empty()).then(|| wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    }))
 }

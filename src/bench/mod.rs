@@ -4,7 +4,7 @@
 mod floor;
 mod stats;
 
-pub use floor::floor_times;
+pub use floor::Floors;
 pub use stats::{median, percentile};
 
 use serde::Serialize;
@@ -31,9 +31,13 @@ pub struct PassStats {
     pub bytes_read: u64,
     /// Bytes of the textures the pass writes.
     pub bytes_written: u64,
-    /// GPU milliseconds of a bare full-screen pass writing the same attachments (render
-    /// passes only).
+    /// GPU milliseconds of the pass's own attachments with their own load and store
+    /// operations and resolves, on the same textures, with nothing drawn: its floor (render
+    /// passes only, median).
     pub floor_ms: Option<f64>,
+    /// The floor plus one full-screen triangle writing every attachment: the cost of
+    /// touching each pixel once (render passes only, median).
+    pub fill_ms: Option<f64>,
 }
 
 /// A whole benchmark.
@@ -53,15 +57,24 @@ pub struct BenchReport {
     pub frame_gpu_ms_median: Option<f64>,
     /// The frame's GPU milliseconds, 95th percentile.
     pub frame_gpu_ms_p95: Option<f64>,
+    /// GPU milliseconds from the first pass's start to the last one's end: the passes and the
+    /// gaps between them (barriers, layout transitions), median.
+    pub whole_frame_gpu_ms: Option<f64>,
+    /// The same, 95th percentile.
+    pub whole_frame_gpu_ms_p95: Option<f64>,
     /// CPU microseconds of the whole frame (uniforms, upload, recording), median.
     pub frame_cpu_us_median: f64,
     /// CPU microseconds of the whole frame, 95th percentile.
     pub frame_cpu_us_p95: f64,
-    /// Sum of the render passes' fill floors.
+    /// Sum of the render passes' floors.
     pub floor_ms: Option<f64>,
+    /// Sum of the render passes' fill floors.
+    pub fill_ms: Option<f64>,
 }
 
-/// Renders `warmup` then `frames` frames, waiting for each, and summarises the times.
+/// Renders `warmup` then `frames` frames, waiting for each, and summarises the times. Each
+/// frame is paired with a round of its passes' floors on the same textures; which of the two
+/// goes first alternates, so that neither always follows the other's wait.
 pub fn run(
     ctx: &GpuContext,
     compiled: Compiled,
@@ -71,20 +84,34 @@ pub fn run(
     options: RenderOptions,
 ) -> Result<BenchReport, GpuError> {
     let bytes = pass_bytes(&compiled, size);
-    let floors = floor_times(ctx, &compiled, size, frames.clamp(5, 50))?;
     let mut renderer = Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options)?;
     renderer.enable_gpu_timing(&ctx.device, &ctx.queue);
+    let mut floors = Floors::new(ctx, &renderer)?;
     let n = renderer.compiled().plan.order.len();
     let mut gpu: Vec<Vec<f64>> = vec![Vec::new(); n];
     let mut cpu: Vec<Vec<f64>> = vec![Vec::new(); n];
-    let (mut frame_gpu, mut frame_cpu) = (Vec::new(), Vec::new());
+    let (mut frame_gpu, mut whole_gpu, mut frame_cpu) = (Vec::new(), Vec::new(), Vec::new());
     for i in 0..warmup + frames {
+        let keep = i >= warmup;
+        if i % 2 == 1 {
+            if let Some(f) = floors.as_mut() {
+                f.measure(ctx, &renderer, keep)?;
+            }
+        }
         let frame = Frame { time: i as f32 / 60.0, camera: None };
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        renderer.render(&ctx.queue, &mut encoder, &frame, None);
-        ctx.queue.submit([encoder.finish()]);
-        let t = renderer.timings(&ctx.device);
-        if i < warmup {
+        crate::gpu::scoped(&ctx.device, "rendering a measured frame", || {
+            let mut encoder = ctx.device.create_command_encoder(&Default::default());
+            renderer.render(&ctx.queue, &mut encoder, &frame, None);
+            ctx.queue.submit([encoder.finish()]);
+            Ok(())
+        })?;
+        let (t, whole) = renderer.frame_timings(&ctx.device);
+        if i % 2 == 0 {
+            if let Some(f) = floors.as_mut() {
+                f.measure(ctx, &renderer, keep)?;
+            }
+        }
+        if !keep {
             continue;
         }
         for (k, p) in t.iter().enumerate() {
@@ -96,8 +123,15 @@ pub fn run(
         if t.iter().all(|p| p.gpu_ms.is_some()) {
             frame_gpu.push(t.iter().filter_map(|p| p.gpu_ms).sum());
         }
+        whole_gpu.extend(whole);
         frame_cpu.push(renderer.frame_cpu_us());
     }
+    // Errors outside any scope (device loss among them) mean the times are of invalid work.
+    let reported = ctx.take_uncaptured();
+    if !reported.is_empty() {
+        return Err(GpuError::Wgpu { what: "benchmarking".into(), message: reported.join("; ") });
+    }
+    let floors = floors.map_or_else(|| vec![(None, None); n], |f| f.medians());
     let c = renderer.compiled();
     let passes: Vec<PassStats> = c
         .plan
@@ -112,10 +146,11 @@ pub fn run(
             cpu_us_p95: percentile(&cpu[k], 95.0).unwrap_or(0.0),
             bytes_read: bytes[p].0,
             bytes_written: bytes[p].1,
-            floor_ms: floors[k],
+            floor_ms: floors[k].0,
+            fill_ms: floors[k].1,
         })
         .collect();
-    let floor_ms = floors.iter().flatten().copied().reduce(|a, b| a + b);
+    let sum = |v: &mut dyn Iterator<Item = Option<f64>>| v.flatten().reduce(|a, b| a + b);
     Ok(BenchReport {
         adapter: ctx.info.name.clone(),
         backend: format!("{:?}", ctx.info.backend),
@@ -123,9 +158,12 @@ pub fn run(
         frames,
         frame_gpu_ms_median: median(&frame_gpu),
         frame_gpu_ms_p95: percentile(&frame_gpu, 95.0),
+        whole_frame_gpu_ms: median(&whole_gpu),
+        whole_frame_gpu_ms_p95: percentile(&whole_gpu, 95.0),
         frame_cpu_us_median: median(&frame_cpu).unwrap_or(0.0),
         frame_cpu_us_p95: percentile(&frame_cpu, 95.0).unwrap_or(0.0),
-        floor_ms,
+        floor_ms: sum(&mut floors.iter().map(|f| f.0)),
+        fill_ms: sum(&mut floors.iter().map(|f| f.1)),
         passes,
     })
 }

@@ -6,7 +6,7 @@ use super::defaults::*;
 use super::*;
 
 /// A pipeline state.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Deserialize)]
 #[serde(rename = "Pipeline")]
 pub enum PipelineDesc {
     /// A render pipeline.
@@ -40,7 +40,7 @@ impl PipelineDesc {
 }
 
 /// A render pipeline: shader, vertex input and fixed-function state.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[serde(rename = "RenderPipeline")]
 pub struct RenderPipelineDesc {
@@ -84,7 +84,7 @@ pub struct RenderPipelineDesc {
 }
 
 /// A compute pipeline.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[serde(rename = "ComputePipeline")]
 pub struct ComputePipelineDesc {
@@ -110,7 +110,7 @@ pub enum Uniform {
 }
 
 /// A material resource bound in group 1.
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Deserialize)]
 pub enum MaterialBinding {
     /// The material's texture in a slot (`"diffuse"`, `"specular"`, ...).
     Texture {
@@ -129,6 +129,15 @@ pub enum MaterialBinding {
         /// The sampler's name.
         sampler: String,
     },
+}
+
+impl MaterialBinding {
+    /// The WGSL binding in group 1.
+    pub fn binding(&self) -> u32 {
+        match self {
+            MaterialBinding::Texture { binding, .. } | MaterialBinding::Sampler { binding, .. } => *binding,
+        }
+    }
 }
 
 /// What a render pipeline's vertex shader reads.
@@ -172,7 +181,7 @@ pub enum FrontFace {
 }
 
 /// Depth-stencil state.
-#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DepthState {
     /// The depth attachment's format.
@@ -186,7 +195,7 @@ pub struct DepthState {
 }
 
 /// One colour target of a render pipeline.
-#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[serde(rename = "Target")]
 pub struct TargetDesc {

@@ -54,10 +54,8 @@ pub fn depth_as_float(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     });
-    let source = texture.create_view(&wgpu::TextureViewDescriptor {
-        aspect: wgpu::TextureAspect::DepthOnly,
-        ..Default::default()
-    });
+    let source = texture
+        .create_view(&wgpu::TextureViewDescriptor { aspect: wgpu::TextureAspect::DepthOnly, ..Default::default() });
     let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
         label: Some("depth copy"),
         layout: &pipeline.get_bind_group_layout(0),

@@ -51,6 +51,20 @@ pub enum GpuError {
     /// A texture cannot be read back in its format.
     #[error("texture `{0}` cannot be read back ({1})")]
     Readback(String, String),
+    /// A description names something its graph lacks: only a `Compiled` edited after
+    /// validation can, since validation resolves every name.
+    #[error("the graph has no {kind} named `{name}` (was the compiled graph changed after validation?)")]
+    NotInGraph {
+        /// Texture, sampler or pipeline.
+        kind: &'static str,
+        /// The name.
+        name: String,
+    },
+}
+
+/// The index of `name` in a graph's name table, or [`GpuError::NotInGraph`].
+pub(crate) fn lookup(names: &crate::validate::Names, kind: &'static str, name: &str) -> Result<usize, GpuError> {
+    names.get(name).copied().ok_or_else(|| GpuError::NotInGraph { kind, name: name.to_owned() })
 }
 
 /// A wgpu error's full text: its description and every cause, not only "Validation Error".

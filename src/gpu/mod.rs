@@ -4,6 +4,7 @@
 //! textures, pipelines, bind groups and uniform buffer once, then records frames into one
 //! command encoder with nothing allocated per frame.
 
+mod arena;
 mod blit;
 mod context;
 mod depth_copy;
@@ -11,6 +12,8 @@ mod error;
 mod frame;
 mod image_texels;
 mod params;
+mod pass_binding;
+mod pipeline_cache;
 mod pipelines;
 mod readback;
 mod record;

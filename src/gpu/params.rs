@@ -2,8 +2,14 @@
 //! reflected struct layout.
 
 use crate::compile::Compiled;
-use crate::desc::Input;
-use crate::shader::BindingKind;
+use crate::desc::{Input, PassDesc};
+use crate::shader::{BindingKind, ShaderInfo};
+
+/// The shader of a pass's pipeline, where the compiled graph has it.
+fn shader_of<'c>(c: &'c Compiled, desc: &PassDesc) -> Option<&'c ShaderInfo> {
+    let pi = *c.graph.pipelines.get(desc.pipeline())?;
+    c.shaders.get(c.graph.shader_paths.get(pi)?)
+}
 
 /// The size of a pass's parameter block, from its shader's declaration.
 pub(super) fn params_size(c: &Compiled, pass: usize) -> Option<u64> {
@@ -12,7 +18,7 @@ pub(super) fn params_size(c: &Compiled, pass: usize) -> Option<u64> {
         Input::Params { binding } => Some(*binding),
         _ => None,
     })?;
-    let shader = &c.shaders[&c.graph.shader_paths[c.graph.pipelines[desc.pipeline()]]];
+    let shader = shader_of(c, desc)?;
     match &shader.bindings.get(&(0, binding))?.kind {
         BindingKind::Uniform { size, .. } => Some(u64::from(*size)),
         _ => None,
@@ -29,7 +35,7 @@ pub(super) fn write_params(c: &Compiled, pass: usize, out: &mut [u8]) {
     }) else {
         return;
     };
-    let shader = &c.shaders[&c.graph.shader_paths[c.graph.pipelines[desc.pipeline()]]];
+    let Some(shader) = shader_of(c, desc) else { return };
     let Some(BindingKind::Uniform { members, .. }) = shader.bindings.get(&(0, binding)).map(|b| &b.kind) else {
         return;
     };

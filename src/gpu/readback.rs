@@ -14,7 +14,8 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
     if format.is_depth_stencil_format() {
         let (w, h) = (texture.width(), texture.height());
         let depths = read_depth(device, queue, texture)?;
-        let (lo, hi) = depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
+        let (lo, hi) =
+            depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
         let mut out = Vec::with_capacity(depths.len() * 4);
         for d in depths {
             let v = match d {
@@ -24,7 +25,8 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
             };
             out.extend_from_slice(&[v, v, v, 255]);
         }
-        return Image::from_raw(w, h, out).ok_or_else(|| GpuError::Readback(format!("{format:?}"), "size mismatch".into()));
+        return Image::from_raw(w, h, out)
+            .ok_or_else(|| GpuError::Readback(format!("{format:?}"), "size mismatch".into()));
     }
     let raw = read_raw(device, queue, texture)?;
     let (w, h, format) = (raw.width, raw.height, raw.format);
@@ -66,8 +68,9 @@ pub fn read_depth(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Te
                     "this depth format can only be read through a shader, and this texture cannot be sampled".into(),
                 ));
             }
-            let float =
-                super::scoped(device, "reading depth", || Ok(super::depth_copy::depth_as_float(device, queue, texture)))?;
+            let float = super::scoped(device, "reading depth", || {
+                Ok(super::depth_copy::depth_as_float(device, queue, texture))
+            })?;
             read_raw(device, queue, &float)?
         }
         other => return Err(GpuError::Readback(name, format!("{other:?} is not a depth format"))),

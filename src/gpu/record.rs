@@ -2,7 +2,8 @@
 //! pass recorded into the caller's encoder. Nothing is created here.
 
 use super::frame::Frame;
-use super::renderer::{PassPipeline, Renderer};
+use super::renderer::{GpuPass, PassPipeline, Renderer};
+use super::resources::GpuTexture;
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
 /// The most colour attachments a pass can have: WebGPU's limit, which validation enforces
@@ -39,10 +40,7 @@ impl Renderer {
         let view = |t: usize| -> &wgpu::TextureView {
             match (t == output, target) {
                 (true, Some(v)) => v,
-                _ => match (&textures[t], &images[t]) {
-                    (Some(x), _) | (None, Some(x)) => &x.view,
-                    (None, None) => white,
-                },
+                _ => view_in(textures, images, white, t),
             }
         };
         let timer = self.timer.as_ref();
@@ -51,28 +49,7 @@ impl Renderer {
         for (k, gp) in self.passes.iter().enumerate() {
             match &self.pipelines[k] {
                 PassPipeline::Render { pipeline, .. } => {
-                    let mut colors: [Option<wgpu::RenderPassColorAttachment>; MAX_COLORS] = Default::default();
-                    for (slot, &(t, resolve, load, store)) in colors.iter_mut().zip(&gp.colors) {
-                        *slot = Some(wgpu::RenderPassColorAttachment {
-                            view: view(t),
-                            depth_slice: None,
-                            resolve_target: resolve.map(view),
-                            ops: wgpu::Operations { load, store },
-                        });
-                    }
-                    let depth = gp.depth.map(|(t, load, store)| wgpu::RenderPassDepthStencilAttachment {
-                        view: view(t),
-                        depth_ops: Some(wgpu::Operations { load, store }),
-                        stencil_ops: None,
-                    });
-                    let mut rp = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                        label: None,
-                        color_attachments: &colors[..gp.colors.len().min(MAX_COLORS)],
-                        depth_stencil_attachment: depth,
-                        timestamp_writes: timer.map(|t| t.render_writes(k)),
-                        occlusion_query_set: None,
-                        multiview_mask: None,
-                    });
+                    let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
                     rp.set_pipeline(pipeline);
                     rp.set_bind_group(0, &gp.bind0, &[]);
                     if gp.full_screen {
@@ -111,9 +88,98 @@ impl Renderer {
         self.frame_cpu_us = (started - frame_start).as_secs_f64() * 1e6;
     }
 
+    /// Records scheduled pass `k`'s attachments with their own load and store operations and
+    /// resolves, on the frame's textures, drawing nothing or, with `fill`, one full-screen
+    /// triangle: the floors a benchmark compares the pass with. `false` for compute passes.
+    pub(crate) fn record_bare(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        k: usize,
+        fill: Option<&wgpu::RenderPipeline>,
+        timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+    ) -> bool {
+        if !matches!(self.pipelines[k], PassPipeline::Render { .. }) {
+            return false;
+        }
+        let view = |t: usize| self.view_of(t);
+        let mut rp = begin_attachments(encoder, &self.passes[k], &view, timestamps);
+        if let Some(fill) = fill {
+            rp.set_pipeline(fill);
+            rp.draw(0..3, 0..1);
+        }
+        true
+    }
+
+    /// The formats of scheduled pass `k`'s colour and depth attachments and its sample count;
+    /// `None` for compute passes.
+    pub(crate) fn attachment_formats(
+        &self,
+        k: usize,
+    ) -> Option<(Vec<wgpu::TextureFormat>, Option<wgpu::TextureFormat>, u32)> {
+        if !matches!(self.pipelines[k], PassPipeline::Render { .. }) {
+            return None;
+        }
+        let gp = &self.passes[k];
+        let tex = |t: usize| &self.compiled.graph.desc.textures[t];
+        let colors = gp.colors.iter().map(|c| tex(c.0).format.to_wgpu()).collect();
+        let depth = gp.depth.map(|d| tex(d.0).format.to_wgpu());
+        let samples = gp.colors.first().map(|c| c.0).or(gp.depth.map(|d| d.0)).map_or(1, |t| tex(t).samples);
+        Some((colors, depth, samples))
+    }
+
+    /// The view passes use for logical texture `t`.
+    pub(super) fn view_of(&self, t: usize) -> &wgpu::TextureView {
+        view_in(&self.textures, &self.images, &self.materials.white.view, t)
+    }
+
     /// Microseconds the last [`Renderer::render`] took on the CPU, uniforms and upload
     /// included.
     pub fn frame_cpu_us(&self) -> f64 {
         self.frame_cpu_us
+    }
+}
+
+/// Begins a render pass on a pass's attachments, with its own load and store operations and
+/// resolve targets: the frame and its floors record the same attachments by construction.
+fn begin_attachments<'e, 'v>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    gp: &GpuPass,
+    view: &dyn Fn(usize) -> &'v wgpu::TextureView,
+    timestamps: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) -> wgpu::RenderPass<'e> {
+    let mut colors: [Option<wgpu::RenderPassColorAttachment>; MAX_COLORS] = Default::default();
+    for (slot, &(t, resolve, load, store)) in colors.iter_mut().zip(&gp.colors) {
+        *slot = Some(wgpu::RenderPassColorAttachment {
+            view: view(t),
+            depth_slice: None,
+            resolve_target: resolve.map(view),
+            ops: wgpu::Operations { load, store },
+        });
+    }
+    let depth = gp.depth.map(|(t, load, store)| wgpu::RenderPassDepthStencilAttachment {
+        view: view(t),
+        depth_ops: Some(wgpu::Operations { load, store }),
+        stencil_ops: None,
+    });
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: None,
+        color_attachments: &colors[..gp.colors.len().min(MAX_COLORS)],
+        depth_stencil_attachment: depth,
+        timestamp_writes: timestamps,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+}
+
+/// The view of logical texture `t`: its own, an image's, or white where neither exists.
+fn view_in<'a>(
+    textures: &'a [Option<GpuTexture>],
+    images: &'a [Option<GpuTexture>],
+    white: &'a wgpu::TextureView,
+    t: usize,
+) -> &'a wgpu::TextureView {
+    match (&textures[t], &images[t]) {
+        (Some(x), _) | (None, Some(x)) => &x.view,
+        (None, None) => white,
     }
 }

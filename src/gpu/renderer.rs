@@ -1,19 +1,16 @@
 //! A compiled graph on a device: everything created once, then frames recorded into one
 //! command encoder without allocating.
 
-use std::collections::HashMap;
-
 use smallvec::SmallVec;
 
+use super::arena::PassSlots;
 use super::frame::PassTransforms;
-use super::params::{params_size, write_params};
-use super::pipelines::{group_layout, render_pipeline};
+use super::pipeline_cache::{build_pipelines, PipelineCache};
 use super::resources::{create_sampler, decode_image, upload_image, GpuMesh, GpuTexture, MaterialImages};
 use super::GpuError;
 use crate::compile::Compiled;
-use crate::desc::{Draw, MaterialBinding, PassDesc, PipelineDesc, StateOverrides, TextureKind};
+use crate::desc::{MaterialBinding, PipelineDesc, TextureKind};
 use crate::shader::{CLIP_DISTANCES, DEPTH_LOAD};
-use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
 /// Choices made when realizing a graph.
 #[derive(Clone, Copy, Debug)]
@@ -82,8 +79,8 @@ pub struct Renderer {
     pub(super) slots: Vec<PassSlots>,
     pub(super) arena: wgpu::Buffer,
     pub(super) arena_cpu: Vec<u8>,
-    /// Pipelines by a hash of everything they are built from, kept for the next rebuild.
-    pipeline_cache: HashMap<u64, PassPipeline>,
+    /// Pipelines by everything they are built from, kept for the next rebuild.
+    pipeline_cache: PipelineCache,
     /// How many pipelines this renderer compiled (the rest came from its predecessor).
     pipelines_built: usize,
     pub(super) timer: Option<super::timing::GpuTimer>,
@@ -108,13 +105,6 @@ pub struct PassTiming {
 pub(super) enum PassPipeline {
     Render { pipeline: wgpu::RenderPipeline, group0: wgpu::BindGroupLayout, group1: wgpu::BindGroupLayout },
     Compute { pipeline: wgpu::ComputePipeline, group0: wgpu::BindGroupLayout },
-}
-
-/// Where a scheduled pass's uniforms live in the arena buffer.
-pub(super) struct PassSlots {
-    pub(super) frame: u64,
-    pub(super) params: Option<(u64, u64)>,
-    pub(super) objects: SmallVec<[(usize, u64); 8]>,
 }
 
 /// A colour attachment: texture, resolve texture, load and store ops.
@@ -189,74 +179,8 @@ impl Renderer {
             defines.push(DEPTH_LOAD);
         }
         let defines = defines.as_slice();
-        let mut modules: HashMap<usize, wgpu::ShaderModule> = HashMap::new();
-        let mut cache: HashMap<u64, PassPipeline> = HashMap::new();
-        let mut pipelines_built = 0;
-        let mut pipelines = Vec::new();
-        for &p in &compiled.plan.order {
-            let pass = &g.passes[p];
-            let pi = compiled.graph.pipelines[pass.pipeline()];
-            let overrides = match pass {
-                PassDesc::Render(r) => r.overrides,
-                PassDesc::Compute(_) => StateOverrides::default(),
-            };
-            let shader = &compiled.shaders[&compiled.graph.shader_paths[pi]];
-            let source = shader.gpu_source(defines);
-            let key = pipeline_key(&g.pipelines[pi], overrides, &source);
-            if let Some(old) = previous.and_then(|p| p.pipeline_cache.get(&key)) {
-                cache.entry(key).or_insert_with(|| old.clone());
-            }
-            if !cache.contains_key(&key) {
-                pipelines_built += 1;
-            }
-            let built = cache.entry(key).or_insert_with(|| {
-                let module = modules.entry(pi).or_insert_with(|| {
-                    device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                        label: Some(&compiled.graph.shader_paths[pi].display().to_string()),
-                        source: wgpu::ShaderSource::Wgsl(source.into()),
-                    })
-                });
-                match &g.pipelines[pi] {
-                    PipelineDesc::Render(desc) => {
-                        let vis = wgpu::ShaderStages::VERTEX_FRAGMENT;
-                        let group0 = group_layout(device, shader, 0, vis);
-                        let group1 = group_layout(device, shader, 1, vis);
-                        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                            label: Some(&desc.name),
-                            bind_group_layouts: &[Some(&group0), Some(&group1)],
-                            immediate_size: 0,
-                        });
-                        let pipeline = render_pipeline(device, module, &layout, desc, overrides);
-                        PassPipeline::Render { pipeline, group0, group1 }
-                    }
-                    PipelineDesc::Compute(desc) => {
-                        let group0 = group_layout(device, shader, 0, wgpu::ShaderStages::COMPUTE);
-                        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                            label: Some(&desc.name),
-                            bind_group_layouts: &[Some(&group0)],
-                            immediate_size: 0,
-                        });
-                        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                            label: Some(&desc.name),
-                            layout: Some(&layout),
-                            module,
-                            entry_point: Some(&desc.entry),
-                            compilation_options: Default::default(),
-                            cache: None,
-                        });
-                        PassPipeline::Compute { pipeline, group0 }
-                    }
-                }
-            });
-            pipelines.push(match built {
-                PassPipeline::Render { pipeline, group0, group1 } => {
-                    PassPipeline::Render { pipeline: pipeline.clone(), group0: group0.clone(), group1: group1.clone() }
-                }
-                PassPipeline::Compute { pipeline, group0 } => {
-                    PassPipeline::Compute { pipeline: pipeline.clone(), group0: group0.clone() }
-                }
-            });
-        }
+        let (pipelines, pipeline_cache, pipelines_built) =
+            build_pipelines(device, &compiled, defines, previous.map(|p| &p.pipeline_cache))?;
 
         let scene = &compiled.scene;
         let meshes = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
@@ -278,56 +202,15 @@ impl Renderer {
             });
         }
 
-        // The arena: every pass's frame and parameter block and every drawn object's block.
+        let transforms = compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
         let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
-        let up = |x: u64| x.div_ceil(align) * align;
-        let mut cursor = 0u64;
-        let mut slots = Vec::new();
-        let mut transforms = Vec::new();
-        for &p in &compiled.plan.order {
-            let pass = &g.passes[p];
-            transforms.push(PassTransforms::new(pass, scene));
-            let frame = cursor;
-            cursor = up(cursor + std::mem::size_of::<FrameUniforms>() as u64);
-            let params = params_size(&compiled, p).map(|s| {
-                let at = cursor;
-                cursor = up(cursor + s);
-                (at, s)
-            });
-            let mut objects = SmallVec::new();
-            if let PassDesc::Render(r) = pass {
-                if let Draw::Objects(sel) = &r.draw {
-                    for (o, obj) in scene.objects.iter().enumerate() {
-                        let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
-                        let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
-                        let side = sel.touches.as_ref().is_none_or(|s| {
-                            let side = match s {
-                                crate::desc::PlaneSide::Above(_) => crate::desc::Side::Above,
-                                crate::desc::PlaneSide::Below(_) => crate::desc::Side::Below,
-                            };
-                            scene.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
-                        });
-                        if tagged && !excluded && side {
-                            objects.push((o, cursor));
-                            cursor = up(cursor + std::mem::size_of::<ObjectUniforms>() as u64);
-                        }
-                    }
-                }
-            }
-            slots.push(PassSlots { frame, params, objects });
-        }
+        let (slots, arena_cpu) = super::arena::layout(&compiled, align);
         let arena = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("tidegraph uniforms"),
-            size: cursor.max(align),
+            size: arena_cpu.len() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        let mut arena_cpu = vec![0u8; cursor.max(align) as usize];
-        for (k, &p) in compiled.plan.order.iter().enumerate() {
-            if let Some((at, len)) = slots[k].params {
-                write_params(&compiled, p, &mut arena_cpu[at as usize..(at + len) as usize]);
-            }
-        }
 
         let compiled_passes = compiled.plan.order.len();
         let mut materials = MaterialImages::new(device, queue)?;
@@ -360,7 +243,7 @@ impl Renderer {
             slots,
             arena,
             arena_cpu,
-            pipeline_cache: cache,
+            pipeline_cache,
             pipelines_built,
             timer: None,
             cpu_us: vec![0.0; compiled_passes],
@@ -389,18 +272,27 @@ impl Renderer {
     /// The last frame's per-pass times, in schedule order. With GPU timing on, this waits for
     /// the frame to finish on the GPU; call it after submitting the frame.
     pub fn timings(&self, device: &wgpu::Device) -> Vec<PassTiming> {
-        let gpu = self.timer.as_ref().and_then(|t| t.read(device));
-        self.compiled
+        self.frame_timings(device).0
+    }
+
+    /// [`Renderer::timings`], and the whole frame's GPU milliseconds from the first pass's
+    /// start to the last pass's end (where timing is on): what the passes take plus the gaps
+    /// between them.
+    pub fn frame_timings(&self, device: &wgpu::Device) -> (Vec<PassTiming>, Option<f64>) {
+        let gpu = self.timer.as_ref().and_then(|t| t.read_spans(device));
+        let passes = self
+            .compiled
             .plan
             .order
             .iter()
             .enumerate()
             .map(|(k, &p)| PassTiming {
                 name: self.compiled.graph.desc.passes[p].name().to_owned(),
-                gpu_ms: gpu.as_ref().and_then(|g| g.get(k).copied()),
+                gpu_ms: gpu.as_ref().and_then(|g| g.0.get(k).copied()),
                 cpu_us: self.cpu_us[k],
             })
-            .collect()
+            .collect();
+        (passes, gpu.map(|g| g.1))
     }
 
     /// The compiled graph this renders.
@@ -470,17 +362,6 @@ impl Renderer {
     pub fn memory_plan(&self) -> crate::plan::MemoryPlan {
         self.compiled.memory_plan_for(self.size, self.options.reuse, self.options.srgb_views)
     }
-}
-
-/// A hash of everything a pipeline is built from: its description, the pass's overrides and
-/// the full shader text handed to the device.
-fn pipeline_key(desc: &PipelineDesc, overrides: StateOverrides, source: &str) -> u64 {
-    use std::hash::{Hash, Hasher};
-    let mut h = std::collections::hash_map::DefaultHasher::new();
-    format!("{desc:?}").hash(&mut h);
-    overrides.hash(&mut h);
-    source.hash(&mut h);
-    h.finish()
 }
 
 fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), GpuError> {

@@ -5,8 +5,8 @@ use std::path::{Path, PathBuf};
 
 use wgpu::util::DeviceExt;
 
-use super::GpuError;
 use super::image_texels::image_texels;
+use super::GpuError;
 use crate::desc::{Address, Compare, Filter, Format, SamplerDesc, TextureDesc, TextureKind};
 use crate::plan::PassNode;
 use crate::scene::MeshData;
@@ -118,7 +118,8 @@ impl MaterialImages {
     /// An empty cache.
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, GpuError> {
         let img = image::DynamicImage::ImageRgba8(image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])));
-        let white = upload_image(device, queue, "white", &img, Format::Rgba8Unorm, wgpu::TextureUsages::TEXTURE_BINDING)?;
+        let white =
+            upload_image(device, queue, "white", &img, Format::Rgba8Unorm, wgpu::TextureUsages::TEXTURE_BINDING)?;
         Ok(MaterialImages { by_path: HashMap::new(), white })
     }
 

@@ -66,6 +66,13 @@ impl GpuTimer {
 
     /// Waits for the last frame and returns each pass's GPU milliseconds.
     pub fn read(&self, device: &wgpu::Device) -> Option<Vec<f64>> {
+        self.read_spans(device).map(|(passes, _)| passes)
+    }
+
+    /// Waits for the last frame and returns each pass's GPU milliseconds, and the
+    /// milliseconds from the first pass's start to the last one's end: the passes and every
+    /// gap between them (barriers, layout transitions).
+    pub fn read_spans(&self, device: &wgpu::Device) -> Option<(Vec<f64>, f64)> {
         let slice = self.readback.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |r| {
@@ -73,12 +80,18 @@ impl GpuTimer {
         });
         device.poll(wgpu::PollType::wait_indefinitely()).ok()?;
         rx.recv().ok()?.ok()?;
-        let times: Vec<f64> = {
+        let ms = |ticks: u64| ticks as f64 * self.period_ns / 1e6;
+        let spans = {
             let data = slice.get_mapped_range().ok()?;
             let ticks: &[u64] = bytemuck::cast_slice(&data);
-            ticks.chunks_exact(2).map(|t| t[1].saturating_sub(t[0]) as f64 * self.period_ns / 1e6).collect()
+            let passes: Vec<f64> = ticks.chunks_exact(2).map(|t| ms(t[1].saturating_sub(t[0]))).collect();
+            let whole = match (ticks.first(), ticks.last()) {
+                (Some(&first), Some(&last)) => ms(last.saturating_sub(first)),
+                _ => 0.0,
+            };
+            (passes, whole)
         };
         self.readback.unmap();
-        Some(times)
+        Some(spans)
     }
 }

@@ -176,12 +176,12 @@ fn mib(b: u64) -> String {
 fn print_table(r: &BenchReport) {
     println!("adapter: {} ({}), {}x{}, {} frames", r.adapter, r.backend, r.size.0, r.size.1, r.frames);
     println!(
-        "{:<14} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9}",
-        "pass", "gpu ms", "p95", "cpu us", "p95", "read MiB", "write MiB", "floor ms"
+        "{:<14} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>9} {:>9}",
+        "pass", "gpu ms", "p95", "cpu us", "p95", "read MiB", "write MiB", "floor ms", "fill ms"
     );
     for p in &r.passes {
         println!(
-            "{:<14} {:>9} {:>9} {:>10.1} {:>10.1} {:>9} {:>9} {:>9}",
+            "{:<14} {:>9} {:>9} {:>10.1} {:>10.1} {:>9} {:>9} {:>9} {:>9}",
             p.name,
             ms(p.gpu_ms_median),
             ms(p.gpu_ms_p95),
@@ -189,21 +189,29 @@ fn print_table(r: &BenchReport) {
             p.cpu_us_p95,
             mib(p.bytes_read),
             mib(p.bytes_written),
-            ms(p.floor_ms)
+            ms(p.floor_ms),
+            ms(p.fill_ms)
         );
     }
     println!(
-        "{:<14} {:>9} {:>9} {:>10.1} {:>10.1} {:>9} {:>9} {:>9}",
-        "frame",
+        "{:<14} {:>9} {:>9} {:>10.1} {:>10.1} {:>9} {:>9} {:>9} {:>9}",
+        "passes",
         ms(r.frame_gpu_ms_median),
         ms(r.frame_gpu_ms_p95),
         r.frame_cpu_us_median,
         r.frame_cpu_us_p95,
         "",
         "",
-        ms(r.floor_ms)
+        ms(r.floor_ms),
+        ms(r.fill_ms)
     );
-    if let (Some(f), Some(floor)) = (r.frame_gpu_ms_median, r.floor_ms) {
-        println!("frame / fill floor: {:.2}", f / floor);
+    println!(
+        "{:<14} {:>9} {:>9}   (first pass's start to last pass's end)",
+        "whole frame",
+        ms(r.whole_frame_gpu_ms),
+        ms(r.whole_frame_gpu_ms_p95)
+    );
+    if let (Some(f), Some(floor), Some(fill)) = (r.whole_frame_gpu_ms, r.floor_ms, r.fill_ms) {
+        println!("whole frame / floors: {:.2}; / fill floors: {:.2}", f / floor, f / fill);
     }
 }

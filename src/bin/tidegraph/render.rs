@@ -123,7 +123,8 @@ impl Outputs {
         }
         let image = render_frame(ctx, renderer, frame).map_err(|e| (EXIT_GPU, e.to_string()))?;
         let timings = self.timings.then(|| renderer.timings(&ctx.device));
-        write_png(&self.png, &image).map_err(|e| (EXIT_USAGE, format!("cannot write `{}`: {e}", self.png.display())))?;
+        write_png(&self.png, &image)
+            .map_err(|e| (EXIT_USAGE, format!("cannot write `{}`: {e}", self.png.display())))?;
         println!("wrote {} ({}x{})", self.png.display(), image.width(), image.height());
         if let Some(dir) = &self.dump {
             let dump = dump_textures(ctx, renderer, dir).map_err(|e| (EXIT_USAGE, e.to_string()))?;

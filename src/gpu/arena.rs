@@ -1,0 +1,69 @@
+//! The uniform arena: every scheduled pass's `TgFrame` and parameter block, and one
+//! `TgObject` per object it draws, at aligned offsets of one buffer written once per frame.
+
+use smallvec::SmallVec;
+
+use super::params::{params_size, write_params};
+use crate::compile::Compiled;
+use crate::desc::{Draw, PassDesc, PlaneSide, Selection, Side};
+use crate::scene::Scene;
+use crate::uniforms::{FrameUniforms, ObjectUniforms};
+
+/// Where a scheduled pass's uniforms live in the arena.
+pub(super) struct PassSlots {
+    pub(super) frame: u64,
+    pub(super) params: Option<(u64, u64)>,
+    /// The objects it draws, each with its block's offset.
+    pub(super) objects: SmallVec<[(usize, u64); 8]>,
+}
+
+/// Every scheduled pass's slots, and the arena's initial bytes (parameter blocks written;
+/// the rest is written per frame), its length a multiple of `align`.
+pub(super) fn layout(compiled: &Compiled, align: u64) -> (Vec<PassSlots>, Vec<u8>) {
+    let up = |x: u64| x.div_ceil(align) * align;
+    let mut cursor = 0u64;
+    let mut take = |bytes: u64| {
+        let at = cursor;
+        cursor = up(cursor + bytes);
+        at
+    };
+    let mut slots = Vec::with_capacity(compiled.plan.order.len());
+    for &p in &compiled.plan.order {
+        let pass = &compiled.graph.desc.passes[p];
+        let frame = take(std::mem::size_of::<FrameUniforms>() as u64);
+        let params = params_size(compiled, p).map(|s| (take(s), s));
+        let mut objects = SmallVec::new();
+        if let PassDesc::Render(r) = pass {
+            if let Draw::Objects(sel) = &r.draw {
+                for o in selected(sel, &compiled.scene) {
+                    objects.push((o, take(std::mem::size_of::<ObjectUniforms>() as u64)));
+                }
+            }
+        }
+        slots.push(PassSlots { frame, params, objects });
+    }
+    let mut bytes = vec![0u8; cursor.max(align) as usize];
+    for (k, &p) in compiled.plan.order.iter().enumerate() {
+        if let Some((at, len)) = slots[k].params {
+            write_params(compiled, p, &mut bytes[at as usize..(at + len) as usize]);
+        }
+    }
+    (slots, bytes)
+}
+
+/// The objects a selection draws: any of its tags (all when none), none of `exclude`, and
+/// reaching the side of the plane `touches` names, judged from their world bounds.
+fn selected<'s>(sel: &'s Selection, scene: &'s Scene) -> impl Iterator<Item = usize> + 's {
+    scene.objects.iter().enumerate().filter_map(move |(o, obj)| {
+        let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
+        let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
+        let side = sel.touches.as_ref().is_none_or(|s| {
+            let side = match s {
+                PlaneSide::Above(_) => Side::Above,
+                PlaneSide::Below(_) => Side::Below,
+            };
+            scene.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
+        });
+        (tagged && !excluded && side).then_some(o)
+    })
+}

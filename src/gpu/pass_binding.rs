@@ -1,0 +1,237 @@
+//! One scheduled pass's GPU side: its group 0 (frame uniforms, inputs), its draws with their
+//! material groups, its dispatch size and its attachments' load and store operations.
+
+use std::collections::HashMap;
+use std::num::NonZeroU64;
+
+use smallvec::SmallVec;
+
+use super::error::lookup;
+use super::renderer::{ColorTarget, DrawItem, GpuPass, PassPipeline, Renderer};
+use super::GpuError;
+use crate::desc::{
+    Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc, RenderPipelineDesc, Uniform,
+};
+use crate::uniforms::{FrameUniforms, ObjectUniforms};
+
+/// Material bind groups by (pipeline, material), shared by the passes of one build.
+pub(super) type MaterialGroups = HashMap<(usize, usize), wgpu::BindGroup>;
+
+impl Renderer {
+    /// The GPU side of scheduled pass `k`.
+    pub(super) fn gpu_pass(
+        &self,
+        device: &wgpu::Device,
+        k: usize,
+        material_groups: &mut MaterialGroups,
+    ) -> Result<GpuPass, GpuError> {
+        let compiled = &self.compiled;
+        let p = compiled.plan.order[k];
+        let pass = &compiled.graph.desc.passes[p];
+        let pi = lookup(&compiled.graph.pipelines, "pipeline", pass.pipeline())?;
+        let pipeline = &compiled.graph.desc.pipelines[pi];
+        let (group0, group1) = match &self.pipelines[k] {
+            PassPipeline::Render { group0, group1, .. } => (group0, Some(group1)),
+            PassPipeline::Compute { group0, .. } => (group0, None),
+        };
+        let entries = self.group0_entries(k, pass, pipeline.uniforms().contains(&Uniform::Frame))?;
+        let bind0 = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(pass.name()),
+            layout: group0,
+            entries: &entries,
+        });
+        let (mut bind1, mut draws) = (SmallVec::new(), SmallVec::new());
+        if let (Some(group1), PipelineDesc::Render(pdesc), PassDesc::Render(r)) = (group1, pipeline, pass) {
+            (bind1, draws) = self.material_draws(device, k, pi, pdesc, group1, material_groups)?;
+            // A full-screen draw still sets group 1, empty; an empty selection draws nothing.
+            if bind1.is_empty() && matches!(r.draw, Draw::FullScreen) {
+                bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: None,
+                    layout: group1,
+                    entries: &[],
+                }));
+            }
+        }
+        let dispatch = match pass {
+            PassDesc::Compute(c) => match &c.dispatch {
+                Dispatch::Fixed(x, y, z) => [*x, *y, *z],
+                Dispatch::Cover { texture, workgroup } => {
+                    // The texture's own size: an image's is its file's, not the output's.
+                    let (w, h) = self.texture_size(lookup(&compiled.graph.textures, "texture", texture)?);
+                    [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
+                }
+            },
+            PassDesc::Render(_) => [0; 3],
+        };
+        let (colors, depth) = self.attachments(pass)?;
+        Ok(GpuPass {
+            bind0,
+            bind1,
+            draws,
+            dispatch,
+            target: self.pass_target(p)?,
+            colors,
+            depth,
+            dynamic: pipeline.uniforms().contains(&Uniform::Object),
+            full_screen: matches!(pass, PassDesc::Render(r) if matches!(r.draw, Draw::FullScreen)),
+        })
+    }
+
+    /// Group 0: the pass's frame uniforms (if the pipeline binds them), then its inputs.
+    fn group0_entries(
+        &self,
+        k: usize,
+        pass: &PassDesc,
+        frame: bool,
+    ) -> Result<Vec<wgpu::BindGroupEntry<'_>>, GpuError> {
+        let g = &self.compiled.graph;
+        let slots = &self.slots[k];
+        let view = |name: &str| lookup(&g.textures, "texture", name).map(|t| self.view_of(t));
+        let mut entries = Vec::new();
+        if frame {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &self.arena,
+                    offset: slots.frame,
+                    size: NonZeroU64::new(std::mem::size_of::<FrameUniforms>() as u64),
+                }),
+            });
+        }
+        for input in pass.inputs() {
+            let resource = match input {
+                Input::Texture { texture, .. } | Input::Storage { texture, .. } => {
+                    wgpu::BindingResource::TextureView(view(texture)?)
+                }
+                Input::Sampler { sampler, .. } => {
+                    wgpu::BindingResource::Sampler(&self.samplers[lookup(&g.samplers, "sampler", sampler)?])
+                }
+                Input::Params { .. } => {
+                    let (offset, size) = slots.params.unwrap_or((0, 16));
+                    wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &self.arena,
+                        offset,
+                        size: NonZeroU64::new(size),
+                    })
+                }
+            };
+            entries.push(wgpu::BindGroupEntry { binding: input.binding(), resource });
+        }
+        Ok(entries)
+    }
+
+    /// A render pass's draws, one per selected object, and the material groups they use (one
+    /// per material, shared with other passes of the same pipeline).
+    #[allow(clippy::type_complexity)]
+    fn material_draws(
+        &self,
+        device: &wgpu::Device,
+        k: usize,
+        pi: usize,
+        pdesc: &RenderPipelineDesc,
+        group1: &wgpu::BindGroupLayout,
+        material_groups: &mut MaterialGroups,
+    ) -> Result<(SmallVec<[wgpu::BindGroup; 4]>, SmallVec<[DrawItem; 8]>), GpuError> {
+        let wants_object = pdesc.uniforms.contains(&Uniform::Object);
+        let (mut bind1, mut draws) = (SmallVec::new(), SmallVec::new());
+        let mut by_material: HashMap<usize, usize> = HashMap::new();
+        for &(o, offset) in &self.slots[k].objects {
+            let obj = &self.compiled.scene.objects[o];
+            let next = bind1.len();
+            let index = *by_material.entry(obj.material).or_insert(next);
+            if index == next {
+                let group = match material_groups.get(&(pi, obj.material)) {
+                    Some(g) => g.clone(),
+                    None => {
+                        let g = self.material_group(device, pdesc, group1, obj.material, wants_object)?;
+                        material_groups.insert((pi, obj.material), g.clone());
+                        g
+                    }
+                };
+                bind1.push(group);
+            }
+            draws.push(DrawItem { mesh: obj.mesh, bind1: index, offset: if wants_object { offset as u32 } else { 0 } });
+        }
+        Ok((bind1, draws))
+    }
+
+    /// Group 1 for one material: the object uniforms (at a dynamic offset), the material's
+    /// textures in the slots the pipeline names, and its samplers.
+    fn material_group(
+        &self,
+        device: &wgpu::Device,
+        pdesc: &RenderPipelineDesc,
+        layout: &wgpu::BindGroupLayout,
+        material: usize,
+        wants_object: bool,
+    ) -> Result<wgpu::BindGroup, GpuError> {
+        let material = &self.compiled.scene.materials[material];
+        let mut entries = Vec::new();
+        if wants_object {
+            entries.push(wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &self.arena,
+                    offset: 0,
+                    size: NonZeroU64::new(std::mem::size_of::<ObjectUniforms>() as u64),
+                }),
+            });
+        }
+        for m in &pdesc.material {
+            let resource = match m {
+                MaterialBinding::Texture { slot, srgb, .. } => wgpu::BindingResource::TextureView(
+                    self.materials.view(material.textures.get(slot).map(|p| p.as_path()), *srgb),
+                ),
+                MaterialBinding::Sampler { sampler, .. } => wgpu::BindingResource::Sampler(
+                    &self.samplers[lookup(&self.compiled.graph.samplers, "sampler", sampler)?],
+                ),
+            };
+            entries.push(wgpu::BindGroupEntry { binding: m.binding(), resource });
+        }
+        Ok(device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(&material.name),
+            layout,
+            entries: &entries,
+        }))
+    }
+
+    /// A render pass's colour and depth attachments with their operations; a transient
+    /// attachment's contents are discarded.
+    #[allow(clippy::type_complexity)]
+    fn attachments(
+        &self,
+        pass: &PassDesc,
+    ) -> Result<(SmallVec<[ColorTarget; 2]>, Option<(usize, wgpu::LoadOp<f32>, wgpu::StoreOp)>), GpuError> {
+        let PassDesc::Render(r) = pass else { return Ok((SmallVec::new(), None)) };
+        let names = &self.compiled.graph.textures;
+        let store = |keep: bool, t: usize| {
+            if keep && !self.transient[t] {
+                wgpu::StoreOp::Store
+            } else {
+                wgpu::StoreOp::Discard
+            }
+        };
+        let mut colors = SmallVec::new();
+        for c in &r.color {
+            let t = lookup(names, "texture", &c.texture)?;
+            let resolve = c.resolve.as_deref().map(|n| lookup(names, "texture", n)).transpose()?;
+            let load = match c.load {
+                LoadColor::Clear(r, g, b, a) => wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                LoadColor::Load => wgpu::LoadOp::Load,
+            };
+            colors.push((t, resolve, load, store(c.store, t)));
+        }
+        let depth = match &r.depth {
+            Some(d) => {
+                let t = lookup(names, "texture", &d.texture)?;
+                let load = match d.load {
+                    LoadDepth::Clear(v) => wgpu::LoadOp::Clear(v),
+                    LoadDepth::Load => wgpu::LoadOp::Load,
+                };
+                Some((t, load, store(d.store, t)))
+            }
+            None => None,
+        };
+        Ok((colors, depth))
+    }
+}

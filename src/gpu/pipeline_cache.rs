@@ -1,0 +1,113 @@
+//! Every scheduled pass's pipeline, built once per distinct description: keyed by value on
+//! everything a pipeline is made of (its description, the pass's state overrides and the full
+//! shader text handed to the device), so that a rebuild reuses what did not change.
+
+use std::collections::HashMap;
+
+use super::error::lookup;
+use super::pipelines::{group_layout, render_pipeline};
+use super::renderer::PassPipeline;
+use super::GpuError;
+use crate::compile::Compiled;
+use crate::desc::{PassDesc, PipelineDesc, StateOverrides};
+
+/// Everything a pipeline is built from.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub(super) struct PipelineKey {
+    desc: PipelineDesc,
+    overrides: StateOverrides,
+    source: String,
+}
+
+/// Pipelines by what they are built from.
+pub(super) type PipelineCache = HashMap<PipelineKey, PassPipeline>;
+
+/// One pipeline per scheduled pass (clones where passes share one), the cache of them, and
+/// how many were compiled rather than taken from `previous`.
+pub(super) fn build_pipelines(
+    device: &wgpu::Device,
+    compiled: &Compiled,
+    defines: &[&str],
+    previous: Option<&PipelineCache>,
+) -> Result<(Vec<PassPipeline>, PipelineCache, usize), GpuError> {
+    let g = &compiled.graph;
+    let mut modules: HashMap<usize, wgpu::ShaderModule> = HashMap::new();
+    let mut cache = PipelineCache::new();
+    let mut built = 0;
+    let mut pipelines = Vec::with_capacity(compiled.plan.order.len());
+    for &p in &compiled.plan.order {
+        let pass = &g.desc.passes[p];
+        let pi = lookup(&g.pipelines, "pipeline", pass.pipeline())?;
+        let path = &g.shader_paths[pi];
+        let shader = compiled
+            .shaders
+            .get(path)
+            .ok_or_else(|| GpuError::NotInGraph { kind: "shader", name: path.display().to_string() })?;
+        let overrides = match pass {
+            PassDesc::Render(r) => r.overrides,
+            PassDesc::Compute(_) => StateOverrides::default(),
+        };
+        let key = PipelineKey { desc: g.desc.pipelines[pi].clone(), overrides, source: shader.gpu_source(defines) };
+        if let Some(found) = cache.get(&key) {
+            pipelines.push(found.clone());
+            continue;
+        }
+        let pipeline = match previous.and_then(|c| c.get(&key)) {
+            Some(old) => old.clone(),
+            None => {
+                built += 1;
+                let module = modules.entry(pi).or_insert_with(|| {
+                    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                        label: Some(&path.display().to_string()),
+                        source: wgpu::ShaderSource::Wgsl(key.source.as_str().into()),
+                    })
+                });
+                build(device, module, shader, &key.desc, overrides)
+            }
+        };
+        pipelines.push(pipeline.clone());
+        cache.insert(key, pipeline);
+    }
+    Ok((pipelines, cache, built))
+}
+
+/// A pipeline and its bind group layouts, from the shader's reflection.
+fn build(
+    device: &wgpu::Device,
+    module: &wgpu::ShaderModule,
+    shader: &crate::shader::ShaderInfo,
+    desc: &PipelineDesc,
+    overrides: StateOverrides,
+) -> PassPipeline {
+    match desc {
+        PipelineDesc::Render(desc) => {
+            let vis = wgpu::ShaderStages::VERTEX_FRAGMENT;
+            let group0 = group_layout(device, shader, 0, vis);
+            let group1 = group_layout(device, shader, 1, vis);
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(&desc.name),
+                bind_group_layouts: &[Some(&group0), Some(&group1)],
+                immediate_size: 0,
+            });
+            let pipeline = render_pipeline(device, module, &layout, desc, overrides);
+            PassPipeline::Render { pipeline, group0, group1 }
+        }
+        PipelineDesc::Compute(desc) => {
+            let group0 = group_layout(device, shader, 0, wgpu::ShaderStages::COMPUTE);
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(&desc.name),
+                bind_group_layouts: &[Some(&group0)],
+                immediate_size: 0,
+            });
+            let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(&desc.name),
+                layout: Some(&layout),
+                module,
+                entry_point: Some(&desc.entry),
+                compilation_options: Default::default(),
+                cache: None,
+            });
+            PassPipeline::Compute { pipeline, group0 }
+        }
+    }
+}
