@@ -1,11 +1,15 @@
 //! The corpus of bad inputs under `tests/bad/`: every file is refused with a located error of
 //! its expected code, the full text of the diagnostics is snapshot-tested against
-//! `<file>.expected` (rewritten only with `TIDEGRAPH_BLESS=1`), and nothing panics.
+//! `<file>.expected` (rewritten only with `TIDEGRAPH_BLESS_DIAGNOSTICS=1`; the
+//! goldens' `TIDEGRAPH_BLESS` leaves them alone), and nothing panics.
 
 mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// Set to 1 to write the snapshots from this run.
+const BLESS_ENV: &str = "TIDEGRAPH_BLESS_DIAGNOSTICS";
 
 fn corpus() -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(common::repo().join("tests/bad"))
@@ -40,7 +44,7 @@ fn the_corpus_is_large_enough() {
 #[test]
 fn every_bad_input_has_a_located_error_matching_its_snapshot() {
     assert_eq!(std::env::current_dir().unwrap(), common::repo(), "tests run in the repository root");
-    let bless = std::env::var("TIDEGRAPH_BLESS").as_deref() == Ok("1");
+    let bless = std::env::var(BLESS_ENV).as_deref() == Ok("1");
     let mut failures = Vec::new();
     for file in corpus() {
         let text = diagnose(&file);
@@ -61,7 +65,7 @@ fn every_bad_input_has_a_located_error_matching_its_snapshot() {
             Ok(expected) if expected == text => {}
             Ok(expected) => failures.push(format!("{}:\n--- expected\n{expected}--- actual\n{text}", file.display())),
             Err(_) => failures.push(format!(
-                "{}: no snapshot {} (TIDEGRAPH_BLESS=1 writes it)",
+                "{}: no snapshot {} ({BLESS_ENV}=1 writes it)",
                 file.display(),
                 snapshot.display()
             )),

@@ -7,6 +7,7 @@ mod common;
 mod handwritten;
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn the_hand_written_frame_equals_the_graph_frame() {
     let ctx = gpu_or_skip!();
     let compiled = common::compile(&common::repo().join("graphs/water.ron"), None);

@@ -57,6 +57,7 @@ fn plan_and_dot_work_on_every_shipped_graph() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn render_with_no_arguments_writes_the_showcase_and_dumps_its_textures() {
     gpu_or_skip!();
     let dir = tempfile::tempdir().unwrap();
@@ -75,6 +76,7 @@ fn render_with_no_arguments_writes_the_showcase_and_dumps_its_textures() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn render_time_is_periodic_in_the_default_data() {
     gpu_or_skip!();
     let dir = tempfile::tempdir().unwrap();
@@ -100,6 +102,7 @@ fn render_of_an_invalid_graph_exits_1_and_of_a_missing_one_2() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn plan_json_at_4k_meets_the_optimum_and_reuse_keeps_pngs_identical() {
     gpu_or_skip!();
     let dir = tempfile::tempdir().unwrap();
@@ -140,6 +143,7 @@ fn view_without_a_display_exits_with_a_message_pointing_to_render() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn every_graph_renders_on_the_gl_fallback_too() {
     gpu_or_skip!();
     let dir = tempfile::tempdir().unwrap();

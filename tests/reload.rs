@@ -32,6 +32,7 @@ fn live(dir: &Path, graph: &str) -> LiveGraph {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn shader_edits_reload_and_broken_shaders_keep_the_old_pipeline() {
     let ctx = gpu_or_skip!();
     let dir = common::project_copy();
@@ -77,6 +78,7 @@ fn shader_edits_reload_and_broken_shaders_keep_the_old_pipeline() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn graph_edits_reschedule_and_cycles_are_refused() {
     let ctx = gpu_or_skip!();
     let dir = common::project_copy();
@@ -131,6 +133,7 @@ fn graph_edits_reschedule_and_cycles_are_refused() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn a_deleted_file_is_reported_and_its_return_recovers() {
     let ctx = gpu_or_skip!();
     let dir = common::project_copy();
@@ -152,6 +155,7 @@ fn a_deleted_file_is_reported_and_its_return_recovers() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn persistent_textures_keep_their_contents_across_a_reload() {
     let ctx = gpu_or_skip!();
     let dir = common::project_copy();
@@ -247,6 +251,7 @@ impl Drop for Running {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn watch_mode_reloads_reports_and_recovers_without_ever_writing_a_partial_png() {
     gpu_or_skip!();
     let dir = common::project_copy();

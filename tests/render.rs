@@ -29,6 +29,7 @@ fn reverse_passes(text: &str) -> String {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn every_shipped_graph_renders_a_picture() {
     let ctx = gpu_or_skip!();
     for g in GRAPHS {
@@ -41,6 +42,7 @@ fn every_shipped_graph_renders_a_picture() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn pass_order_in_the_file_changes_neither_schedule_nor_image() {
     let ctx = gpu_or_skip!();
     for g in GRAPHS {
@@ -63,6 +65,7 @@ fn pass_order_in_the_file_changes_neither_schedule_nor_image() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn clip_distance_fallback_matches_hardware_clipping() {
     let ctx = gpu_or_skip!();
     if !ctx.device.features().contains(wgpu::Features::CLIP_DISTANCES) {
@@ -88,6 +91,7 @@ fn clip_distance_fallback_matches_hardware_clipping() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn embedding_renders_into_the_applications_own_view() {
     let ctx = gpu_or_skip!();
     let compiled = common::compile(&common::repo().join("graphs/mirror_floor.ron"), None);
@@ -112,6 +116,7 @@ fn embedding_renders_into_the_applications_own_view() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn resize_follows_the_output() {
     let ctx = gpu_or_skip!();
     let compiled = common::compile(&common::repo().join("graphs/water.ron"), None);

@@ -23,6 +23,7 @@ fn objects(device: &wgpu::Device) -> [isize; 10] {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn frames_allocate_no_gpu_objects() {
     let ctx = gpu_or_skip!();
     let counted = objects(&ctx.device);

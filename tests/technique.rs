@@ -61,6 +61,7 @@ const EYE: (f32, f32, f32) = (0.0, 2.5, 8.0);
 const TARGET: (f32, f32, f32) = (0.0, 0.0, 0.0);
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn an_object_above_the_water_appears_mirrored_in_the_reflection() {
     let ctx = gpu_or_skip!();
     let graph = common::shipped_variant("water.ron", &[]);
@@ -84,6 +85,7 @@ fn an_object_above_the_water_appears_mirrored_in_the_reflection() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn nothing_above_the_water_reaches_the_refraction() {
     let ctx = gpu_or_skip!();
     let graph = common::shipped_variant("water.ron", &[]);
@@ -115,6 +117,7 @@ fn covered_depth(r: &tidegraph::Renderer) -> (usize, f32) {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn the_cull_flip_matters() {
     gpu_or_skip!();
     let objects = r#"(name: "box", mesh: "cube", material: "red", translation: (0.0, 1.5, 0.0), rotation: (10.0, 30.0, 0.0), scale: (1.5, 1.5, 1.5), tags: ["solid"]),"#;
@@ -151,6 +154,7 @@ fn halves(r: &tidegraph::Renderer) -> (f32, f32) {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn mirrored_lights_light_the_reflected_top() {
     gpu_or_skip!();
     let eye = (0.0, 0.5, 7.0);
@@ -169,6 +173,7 @@ fn mirrored_lights_light_the_reflected_top() {
 }
 
 #[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn water_moves_with_time_and_repeats_every_period() {
     let ctx = gpu_or_skip!();
     let path = common::repo().join("graphs/water.ron");

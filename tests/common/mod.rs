@@ -9,7 +9,9 @@ use tidegraph::gpu::{GpuContext, Image, RenderOptions, Renderer};
 use tidegraph::headless::{read_named, render_frame};
 use tidegraph::Frame;
 
-/// Set to `1` to report GPU tests as skipped where no adapter exists, instead of failing.
+/// Set to `1` when building the tests to report GPU tests as skipped instead of failing where
+/// no adapter exists: `build.rs` then sets the `tidegraph_skip_gpu` cfg, under which every GPU
+/// test carries `#[ignore]` with its reason, and cargo lists it as ignored.
 pub const SKIP_ENV: &str = "TIDEGRAPH_SKIP_GPU_TESTS";
 
 pub fn repo() -> PathBuf {
@@ -17,7 +19,8 @@ pub fn repo() -> PathBuf {
 }
 
 /// The shared device. Without an adapter this panics, unless `TIDEGRAPH_SKIP_GPU_TESTS=1`
-/// asks to skip, which is printed.
+/// asks to skip (then the GPU tests are ignored; one run anyway with `--ignored` returns
+/// early, which is printed).
 pub fn gpu() -> Option<&'static GpuContext> {
     static CTX: OnceLock<Result<GpuContext, String>> = OnceLock::new();
     match CTX.get_or_init(|| GpuContext::headless().map_err(|e| e.to_string())) {
