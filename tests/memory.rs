@@ -169,19 +169,22 @@ fn touched(p: &PassNode) -> Vec<usize> {
     p.reads.iter().copied().chain(p.writes.iter().map(|w| w.0)).collect()
 }
 
+/// First and last position in the schedule.
+type Life = (usize, usize);
+
 /// Per texture, the first and last position in `order` of a pass that touches it.
-fn own_lifetimes(touches: &[Vec<usize>], order: &[usize], textures: usize) -> Vec<Option<(usize, usize)>> {
+fn own_lifetimes(touches: &[Vec<usize>], order: &[usize], textures: usize) -> Vec<Option<Life>> {
     let mut out = vec![None; textures];
     for (pos, &p) in order.iter().enumerate() {
         for &t in &touches[p] {
-            let l: &mut (usize, usize) = out[t].get_or_insert((pos, pos));
+            let l: &mut Life = out[t].get_or_insert((pos, pos));
             l.1 = pos;
         }
     }
     out
 }
 
-fn disjoint(a: (usize, usize), b: (usize, usize)) -> bool {
+fn disjoint(a: Life, b: Life) -> bool {
     a.1 < b.0 || b.1 < a.0
 }
 
@@ -208,10 +211,10 @@ fn shareable(s: &Synthetic, t: usize) -> bool {
 }
 
 /// A texture the search may place: its class (only equal classes share), bytes, lifetime.
-type Item = (String, u64, (usize, usize));
+type Item = (String, u64, Life);
 
 /// The bytes of unshareable allocated textures, and the shareable ones for the search.
-fn search_items(s: &Synthetic, life: &[Option<(usize, usize)>]) -> (u64, Vec<Item>) {
+fn search_items(s: &Synthetic, life: &[Option<Life>]) -> (u64, Vec<Item>) {
     let (mut fixed, mut items) = (0, Vec::new());
     for (t, &(size, format, _)) in s.textures.iter().enumerate() {
         let bytes = u64::from(size) * u64::from(size) * texel_bytes(format);
@@ -255,7 +258,7 @@ fn brute_force_optimum(items: &[Item]) -> u64 {
 fn the_brute_force_search_finds_known_optima() {
     // Its own check: a chain of three textures of one class fits two slots; two classes never
     // share; overlapping lifetimes never share.
-    let item = |c: &str, l: (usize, usize)| (c.to_string(), 100, l);
+    let item = |c: &str, l: Life| (c.to_string(), 100, l);
     assert_eq!(brute_force_optimum(&[item("a", (0, 1)), item("a", (1, 2)), item("a", (2, 3))]), 200);
     assert_eq!(brute_force_optimum(&[item("a", (0, 0)), item("b", (1, 1))]), 200);
     assert_eq!(brute_force_optimum(&[item("a", (0, 5)), item("a", (2, 3)), item("a", (6, 7))]), 200);
@@ -316,9 +319,9 @@ fn small_random_graphs_match_the_brute_force_optimum() {
     ];
     let (mut graphs, mut saving) = (0, 0);
     for _ in 0..3000 {
-        // 2 or 3 classes: pick a window of the table (index 0 and 1 count as one).
-        let start = rng.below(3);
-        let pool = &classes[start..start + 2 + rng.below(2)];
+        // 2 or 3 classes (entries 0 and 1 are one class).
+        let pools: [&[usize]; 5] = [&[0, 1, 2], &[0, 3], &[1, 2, 3], &[0, 2, 4], &[2, 3, 4]];
+        let pool: Vec<(u32, Format)> = pools[rng.below(5)].iter().map(|&c| classes[c]).collect();
         let n = 2 + rng.below(7);
         let mut textures: Vec<(u32, Format, Residency)> = (0..n)
             .map(|_| {
@@ -348,6 +351,7 @@ fn small_random_graphs_match_the_brute_force_optimum() {
         graphs += 1;
         saving += usize::from(m.planned_bytes < m.naive_bytes);
     }
+    eprintln!("{saving} of {graphs} small random graphs reuse memory");
     // Many of them must share memory, or the comparison proves little.
     assert!(saving * 4 > graphs, "only {saving} of {graphs} graphs reuse any memory");
 }
@@ -355,7 +359,7 @@ fn small_random_graphs_match_the_brute_force_optimum() {
 /// A shipped graph's textures, passes and schedule as this test sees them, read from the
 /// description: what each pass touches (attachments, resolves, depth, inputs), each texture's
 /// class and bytes at `size`, and whether it may share.
-fn shipped_search(c: &tidegraph::Compiled, size: (u32, u32)) -> (u64, Vec<Item>, Vec<Option<(usize, usize)>>) {
+fn shipped_search(c: &tidegraph::Compiled, size: (u32, u32)) -> (u64, Vec<Item>, Vec<Option<Life>>) {
     use tidegraph::desc::{Input, PassDesc, SizeDesc, TextureKind};
     let g = &c.graph.desc;
     let index = |name: &str| g.textures.iter().position(|t| t.name == name).unwrap();

@@ -1,0 +1,543 @@
+//! Semantic mutations of the shipped graphs and scenes, beside the byte-level ones of
+//! `mutations.rs`: every enum value written in a shipped file (formats, sizes, texture kinds,
+//! sample counts, load ops, cull modes, front faces, topologies, filters, address modes,
+//! blend modes, compare functions, pass, input, light and shape kinds, ...) is swapped for
+//! each other value of its kind, one mutation at a time, and fields left at their default
+//! are given each other value. For every mutant, `tidegraph validate` exits 0 or 1, and on 1
+//! prints a located error; a mutant that validates renders at 32x18 with exit 0, or exits 3
+//! with a message: never a panic (101) or a signal.
+//!
+//! The values are found by name in the text (a small RON reader below, and the table of
+//! kinds in [`KINDS`]), so that a value the shipped files start to use is mutated too. Every
+//! mutant that validates is rendered: about 0.1 s each on lavapipe.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// How a site's value is replaced.
+#[derive(Clone, Copy, PartialEq)]
+enum Mode {
+    /// The whole value, arguments included.
+    Whole,
+    /// Only the variant's name; its arguments stay.
+    Name,
+}
+
+/// A kind of enum value: the field that holds it (or, for `list: true`, the list field whose
+/// elements are values of the kind), its variants as written, and its default if it has one.
+struct Kind {
+    field: &'static str,
+    list: bool,
+    mode: Mode,
+    variants: &'static [&'static str],
+    default: Option<&'static str>,
+}
+
+const fn kind(
+    field: &'static str,
+    mode: Mode,
+    variants: &'static [&'static str],
+    default: Option<&'static str>,
+) -> Kind {
+    Kind { field, list: false, mode, variants, default }
+}
+
+const fn list(field: &'static str, mode: Mode, variants: &'static [&'static str]) -> Kind {
+    Kind { field, list: true, mode, variants, default: None }
+}
+
+use Mode::{Name, Whole};
+
+const FORMATS: &[&str] = &[
+    "R8Unorm",
+    "Rg8Unorm",
+    "Rgba8Unorm",
+    "Rgba8UnormSrgb",
+    "Bgra8Unorm",
+    "Bgra8UnormSrgb",
+    "R16Float",
+    "Rg16Float",
+    "Rgba16Float",
+    "R32Float",
+    "Rgba32Float",
+    "Depth16Unorm",
+    "Depth24Plus",
+    "Depth32Float",
+];
+const COMPARES: &[&str] = &["Never", "Less", "LessEqual", "Equal", "Greater", "GreaterEqual", "NotEqual", "Always"];
+const BOOLS: &[&str] = &["true", "false"];
+
+const KINDS: &[Kind] = &[
+    kind("format", Whole, FORMATS, None),
+    kind("size", Whole, &["Output", "Scale(0.5)", "Fixed(20, 12)"], Some("Output")),
+    kind("samples", Whole, &["1", "2", "4", "8"], Some("1")),
+    kind(
+        "kind",
+        Whole,
+        &["Transient", "Persistent", "Image(\"../assets/textures/water_normal.png\")"],
+        Some("Transient"),
+    ),
+    kind("load", Whole, &["Load", "Clear(0.0, 0.0, 0.0, 1.0)", "Clear(1.0)"], Some("Clear")),
+    kind("store", Whole, BOOLS, Some("true")),
+    kind("write", Whole, BOOLS, Some("true")),
+    kind("srgb", Whole, BOOLS, Some("true")),
+    kind("cull", Whole, &["None", "Front", "Back"], Some("Back")),
+    kind("front_face", Whole, &["Ccw", "Cw"], Some("Ccw")),
+    kind("topology", Whole, &["TriangleList", "TriangleStrip", "LineList", "PointList"], Some("TriangleList")),
+    kind("vertex_layout", Whole, &["Mesh", "None"], Some("Mesh")),
+    kind("blend", Whole, &["Replace", "Alpha", "Additive"], Some("Replace")),
+    kind("compare", Whole, COMPARES, None),
+    kind("filter", Whole, &["Linear", "Nearest"], Some("Linear")),
+    kind("address", Whole, &["ClampToEdge", "Repeat", "MirrorRepeat"], Some("ClampToEdge")),
+    kind("keep", Whole, &["Above", "Below"], None),
+    kind("touches", Name, &["Above", "Below"], None),
+    kind("draw", Whole, &["FullScreen", "Objects()"], Some("FullScreen")),
+    kind("dispatch", Whole, &["Fixed(8, 8, 1)", "Cover(texture: \"frame\", workgroup: (8, 8))"], None),
+    kind("shape", Name, &["Plane", "Cube", "Sphere", "Heightfield"], None),
+    list("inputs", Name, &["Texture", "Sampler", "Storage", "Params"]),
+    list("material", Name, &["Texture", "Sampler"]),
+    list("uniforms", Whole, &["Frame", "Object"]),
+    list("lights", Name, &["Directional", "Point"]),
+    list("passes", Name, &["Render", "Compute"]),
+    list("pipelines", Name, &["Render", "Compute"]),
+];
+
+/// Fields given each non-default value where an element of a list leaves them out: the list
+/// field, the element's variant (`""` for a plain struct), the fields.
+const ABSENT: &[(&str, &str, &[&str])] = &[
+    ("textures", "", &["size", "samples", "kind"]),
+    ("samplers", "", &["filter", "address", "compare"]),
+    ("pipelines", "Render", &["samples", "cull", "front_face", "topology", "vertex_layout"]),
+    ("targets", "", &["blend"]),
+    ("color", "", &["load", "store"]),
+];
+
+/// A value in the text: where it is, its head (the variant's name, or the token), what holds
+/// it, and, for a parenthesised value, where its contents start and which fields it has.
+struct Node {
+    start: usize,
+    end: usize,
+    head: String,
+    /// The field it is the value of, or the list field it is an element of.
+    field: String,
+    element: bool,
+    open: Option<usize>,
+    fields: Vec<String>,
+}
+
+/// A small reader of RON's shape: enough to find every value and its field.
+struct Reader<'a> {
+    text: &'a [u8],
+    pos: usize,
+    nodes: Vec<Node>,
+}
+
+impl<'a> Reader<'a> {
+    fn parse(text: &'a str) -> Vec<Node> {
+        let mut r = Reader { text: text.as_bytes(), pos: 0, nodes: Vec::new() };
+        r.value("", false);
+        r.skip();
+        assert_eq!(r.pos, text.len(), "the reader stopped early");
+        r.nodes
+    }
+
+    fn peek(&self) -> u8 {
+        self.text.get(self.pos).copied().unwrap_or(0)
+    }
+
+    fn skip(&mut self) {
+        loop {
+            match (self.peek(), self.text.get(self.pos + 1).copied()) {
+                (b' ' | b'\t' | b'\n' | b'\r', _) => self.pos += 1,
+                (b'/', Some(b'/')) => {
+                    while self.pos < self.text.len() && self.peek() != b'\n' {
+                        self.pos += 1;
+                    }
+                }
+                (b'/', Some(b'*')) => {
+                    self.pos += 2;
+                    while self.pos < self.text.len() && !self.text[self.pos..].starts_with(b"*/") {
+                        self.pos += 1;
+                    }
+                    self.pos += 2;
+                }
+                _ => return,
+            }
+        }
+    }
+
+    fn token(&mut self) -> String {
+        let start = self.pos;
+        while self.peek().is_ascii_alphanumeric() || b"_.+-".contains(&self.peek()) {
+            self.pos += 1;
+        }
+        String::from_utf8_lossy(&self.text[start..self.pos]).into_owned()
+    }
+
+    /// Reads one value; returns its node's index.
+    fn value(&mut self, field: &str, element: bool) -> usize {
+        self.skip();
+        let start = self.pos;
+        let id = self.nodes.len();
+        self.nodes.push(Node {
+            start,
+            end: start,
+            head: String::new(),
+            field: field.to_string(),
+            element,
+            open: None,
+            fields: Vec::new(),
+        });
+        match self.peek() {
+            b'"' => {
+                self.pos += 1;
+                while self.peek() != b'"' {
+                    self.pos += if self.peek() == b'\\' { 2 } else { 1 };
+                }
+                self.pos += 1;
+            }
+            b'[' => {
+                self.pos += 1;
+                self.items(id, field, b']');
+            }
+            b'{' => {
+                self.pos += 1;
+                self.items(id, "", b'}');
+            }
+            b'(' => {
+                self.pos += 1;
+                self.nodes[id].open = Some(self.pos);
+                self.items(id, "", b')');
+            }
+            _ => {
+                let head = self.token();
+                assert!(!head.is_empty(), "unexpected `{}` at byte {}", self.peek() as char, self.pos);
+                self.nodes[id].head = head;
+                if self.peek() == b'(' {
+                    self.pos += 1;
+                    self.nodes[id].open = Some(self.pos);
+                    self.items(id, "", b')');
+                }
+            }
+        }
+        self.nodes[id].end = self.pos;
+        id
+    }
+
+    /// Reads items up to `close`: `name: value` fields (and map entries), or elements of the
+    /// list held by `list_field`.
+    fn items(&mut self, id: usize, list_field: &str, close: u8) {
+        loop {
+            self.skip();
+            if self.peek() == close {
+                self.pos += 1;
+                return;
+            }
+            let back = self.pos;
+            let name = if self.peek() == b'"' {
+                None
+            } else {
+                let name = self.token();
+                self.skip();
+                (self.peek() == b':' && !name.is_empty()).then_some(name)
+            };
+            match name {
+                Some(name) => {
+                    self.pos += 1;
+                    self.nodes[id].fields.push(name.clone());
+                    self.value(&name, false);
+                }
+                None => {
+                    self.pos = back;
+                    let key = self.value(list_field, close == b']');
+                    self.skip();
+                    if close == b'}' && self.peek() == b':' {
+                        // A map entry: its key is not an enum value.
+                        self.nodes[key].field.clear();
+                        self.pos += 1;
+                        self.value("", false);
+                    }
+                }
+            }
+            self.skip();
+            if self.peek() == b',' {
+                self.pos += 1;
+            }
+        }
+    }
+}
+
+fn head_of(variant: &str) -> &str {
+    variant.split('(').next().unwrap()
+}
+
+/// One mutation of one file.
+struct Mutant {
+    /// The shipped file, relative to the repository.
+    file: String,
+    what: String,
+    text: String,
+}
+
+fn mutants_of(file: &str, text: &str) -> Vec<Mutant> {
+    let line = |pos: usize| text[..pos].lines().count().max(1);
+    let mut out = Vec::new();
+    let nodes = Reader::parse(text);
+    for n in &nodes {
+        let Some(k) = KINDS.iter().find(|k| k.field == n.field && k.list == n.element) else { continue };
+        let current = &text[n.start..n.end];
+        if !k.variants.iter().any(|v| head_of(v) == n.head) {
+            continue;
+        }
+        for v in k.variants.iter().filter(|v| head_of(v) != n.head) {
+            let (end, new) = match k.mode {
+                Whole => (n.end, v.to_string()),
+                Name => (n.start + n.head.len(), head_of(v).to_string()),
+            };
+            out.push(Mutant {
+                file: file.to_string(),
+                what: format!("{file}:{}: {} `{current}` -> `{new}`", line(n.start), k.field),
+                text: format!("{}{new}{}", &text[..n.start], &text[end..]),
+            });
+        }
+    }
+    for n in nodes.iter().filter(|n| n.element) {
+        let Some((_, _, fields)) = ABSENT.iter().find(|(l, head, _)| *l == n.field && *head == n.head) else {
+            continue;
+        };
+        let Some(open) = n.open else { continue };
+        for field in fields.iter().filter(|f| !n.fields.iter().any(|g| g == *f)) {
+            let k = KINDS.iter().find(|k| k.field == *field && !k.list).unwrap();
+            for v in k.variants.iter().filter(|v| Some(head_of(v)) != k.default) {
+                out.push(Mutant {
+                    file: file.to_string(),
+                    what: format!("{file}:{}: {field} (default) -> `{v}`", line(n.start)),
+                    text: format!("{}{field}: {v}, {}", &text[..open], &text[open..]),
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Every mutant of every shipped graph and scene.
+fn all_mutants() -> Vec<Mutant> {
+    let mut out = Vec::new();
+    for dir in ["graphs", "assets/scenes"] {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(common::repo().join(dir))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|x| x == "ron"))
+            .collect();
+        files.sort();
+        for p in files {
+            let rel = format!("{dir}/{}", p.file_name().unwrap().to_string_lossy());
+            out.extend(mutants_of(&rel, &std::fs::read_to_string(&p).unwrap()));
+        }
+    }
+    out
+}
+
+/// The graph whose rendering exercises `file`: itself, or for a scene the first shipped
+/// graph that names it.
+fn graph_for(file: &str) -> String {
+    if file.starts_with("graphs/") {
+        return file.to_string();
+    }
+    let scene = Path::new(file).file_name().unwrap().to_string_lossy().into_owned();
+    let mut graphs: Vec<PathBuf> =
+        std::fs::read_dir(common::repo().join("graphs")).unwrap().map(|e| e.unwrap().path()).collect();
+    graphs.sort();
+    let g = graphs
+        .iter()
+        .find(|g| std::fs::read_to_string(g).unwrap().contains(&format!("scenes/{scene}\"")))
+        .unwrap_or_else(|| panic!("no shipped graph draws {file}"));
+    format!("graphs/{}", g.file_name().unwrap().to_string_lossy())
+}
+
+fn tidegraph(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tidegraph")).args(args).current_dir(dir).output().unwrap()
+}
+
+/// Whether `stderr` has a `path:line:col: error[CODE]` line whose file exists (relative to
+/// `dir`) and has that line.
+fn located(dir: &Path, stderr: &str) -> bool {
+    stderr.lines().any(|l| {
+        let Some((place, _)) = l.split_once(": error[E") else { return false };
+        let mut parts = place.rsplitn(3, ':');
+        let (col, line, file) = (parts.next(), parts.next(), parts.next());
+        let (Some(col), Some(line), Some(file)) = (col, line, file) else { return false };
+        let (Ok(col), Ok(line)) = (col.parse::<usize>(), line.parse::<usize>()) else { return false };
+        let lines = std::fs::read_to_string(dir.join(file)).map(|t| t.lines().count().max(1)).unwrap_or(0);
+        col >= 1 && line >= 1 && line <= lines
+    })
+}
+
+/// What one mutant did.
+enum Outcome {
+    Refused,
+    Rendered,
+    /// Exit 3, with the message's first error line.
+    GpuFailure(String),
+    Broken(String),
+}
+
+/// Validates the mutant written into `dir` (a copy of the project) and, if it validates and
+/// `render` is set, renders it.
+fn run(dir: &Path, m: &Mutant, render: bool) -> Outcome {
+    let graph = graph_for(&m.file);
+    let mut files = vec![m.file.as_str()];
+    if graph != m.file {
+        files.push(graph.as_str());
+    }
+    let v = tidegraph(dir, &[&["validate"], &files[..]].concat());
+    let stderr = String::from_utf8_lossy(&v.stderr);
+    match v.status.code() {
+        Some(1) if located(dir, &stderr) => return Outcome::Refused,
+        Some(1) => return Outcome::Broken(format!("validate exit 1 without a located error:\n{stderr}")),
+        Some(0) => {}
+        code => return Outcome::Broken(format!("validate exit {code:?} (a signal if None):\n{stderr}")),
+    }
+    if !render {
+        return Outcome::Rendered;
+    }
+    let out = dir.join("mutant.png");
+    let _ = std::fs::remove_file(&out);
+    let r = tidegraph(dir, &["render", "--graph", &graph, "--size", "32x18", "--out", out.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&r.stderr);
+    // The windowing libraries' own complaint about XDG_RUNTIME_DIR is not tidegraph's message.
+    let message = stderr.lines().find(|l| l.starts_with("error") && !l.contains("XDG_RUNTIME_DIR"));
+    match (r.status.code(), message) {
+        (Some(0), _) if out.exists() => Outcome::Rendered,
+        (Some(0), _) => Outcome::Broken("render exit 0 but no PNG".into()),
+        (Some(3), Some(line)) => Outcome::GpuFailure(line.to_string()),
+        (code, _) => Outcome::Broken(format!("validated, then render exit {code:?} (a signal if None):\n{stderr}")),
+    }
+}
+
+/// Runs every mutant on two threads, each in its own copy of the project; returns the
+/// outcomes in the mutants' order.
+fn run_all(mutants: &[Mutant], render: bool) -> Vec<Outcome> {
+    const THREADS: usize = 2;
+    let mut outcomes: Vec<Option<Outcome>> = (0..mutants.len()).map(|_| None).collect();
+    std::thread::scope(|s| {
+        let workers: Vec<_> = (0..THREADS)
+            .map(|w| {
+                s.spawn(move || {
+                    let dir = common::project_copy();
+                    let mut done = Vec::new();
+                    for (i, m) in mutants.iter().enumerate().skip(w).step_by(THREADS) {
+                        let path = dir.path().join(&m.file);
+                        let original = std::fs::read_to_string(&path).unwrap();
+                        std::fs::write(&path, &m.text).unwrap();
+                        done.push((i, run(dir.path(), m, render)));
+                        std::fs::write(&path, original).unwrap();
+                    }
+                    done
+                })
+            })
+            .collect();
+        for w in workers {
+            for (i, o) in w.join().unwrap() {
+                outcomes[i] = Some(o);
+            }
+        }
+    });
+    outcomes.into_iter().map(Option::unwrap).collect()
+}
+
+/// Prints the counts and fails with every broken mutant.
+fn report(mutants: &[Mutant], outcomes: &[Outcome], what: &str) {
+    let count = |f: fn(&Outcome) -> bool| outcomes.iter().filter(|o| f(o)).count();
+    let broken: Vec<String> = mutants
+        .iter()
+        .zip(outcomes)
+        .filter_map(|(m, o)| match o {
+            Outcome::Broken(why) => Some(format!("{}\n    {}", m.what, why.trim_end().replace('\n', "\n    "))),
+            _ => None,
+        })
+        .collect();
+    eprintln!(
+        "{what}: {} mutants: {} refused with a located error, {} {}, {} GPU failures with a message, {} broken",
+        mutants.len(),
+        count(|o| matches!(o, Outcome::Refused)),
+        count(|o| matches!(o, Outcome::Rendered)),
+        if what == "validate" { "valid" } else { "rendered" },
+        count(|o| matches!(o, Outcome::GpuFailure(_))),
+        broken.len()
+    );
+    for (m, o) in mutants.iter().zip(outcomes) {
+        if let Outcome::GpuFailure(line) = o {
+            eprintln!("  exit 3: {}\n    {line}", m.what);
+        }
+    }
+    assert!(broken.is_empty(), "{} of {} mutants broke:\n{}", broken.len(), mutants.len(), broken.join("\n"));
+}
+
+#[test]
+fn the_table_finds_every_kind_in_the_shipped_files() {
+    // If a kind's field were misspelt in the table, or the reader missed values, this kind
+    // would silently never be mutated.
+    let mutants = all_mutants();
+    for field in [
+        "format",
+        "size",
+        "samples",
+        "kind",
+        "load",
+        "store",
+        "cull",
+        "front_face",
+        "topology",
+        "vertex_layout",
+        "blend",
+        "compare",
+        "filter",
+        "address",
+        "keep",
+        "touches",
+        "draw",
+        "dispatch",
+        "shape",
+        "inputs",
+        "uniforms",
+        "lights",
+        "passes",
+        "pipelines",
+        "material",
+        "write",
+        "srgb",
+    ] {
+        let n = mutants.iter().filter(|m| m.what.contains(&format!(": {field} "))).count();
+        assert!(n > 0, "no mutant of `{field}`");
+    }
+    assert!(mutants.len() > 500, "only {} mutants", mutants.len());
+    // Each mutant changes its file, and only by its value.
+    for m in &mutants {
+        let original = std::fs::read_to_string(common::repo().join(&m.file)).unwrap();
+        assert_ne!(m.text, original, "{}", m.what);
+    }
+}
+
+#[test]
+fn every_enum_swap_is_valid_or_refused_with_a_located_error() {
+    let mutants = all_mutants();
+    let outcomes = run_all(&mutants, false);
+    report(&mutants, &outcomes, "validate");
+}
+
+// KNOWN FAILURE, not fixed here (issue 16, bug 1): `graphs/water.ron:18: format
+// `Rgba8Unorm` -> `Rgba16Float`` validates, then `render` panics in wgpu's
+// `create_texture_with_data` (the image's RGBA8 bytes are half of what Rgba16Float needs).
+// The assertion stays: the test passes once image textures are converted or refused.
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn every_enum_swap_that_validates_renders_or_fails_with_a_message() {
+    // No device is opened here (the binary opens its own), but `render` needs an adapter.
+    gpu_or_skip!();
+    let mutants = all_mutants();
+    let outcomes = run_all(&mutants, true);
+    report(&mutants, &outcomes, "render");
+}
