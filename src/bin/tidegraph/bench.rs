@@ -1,5 +1,7 @@
 //! `tidegraph bench`: per-pass GPU and CPU times over many frames, beside the fill floor.
 
+use std::path::Path;
+
 use tidegraph::bench::{run, BenchReport};
 use tidegraph::gpu::{GpuContext, RenderOptions};
 
@@ -35,23 +37,35 @@ pub fn run_cli(args: Args) -> u8 {
         Ok(g) => g,
         Err(code) => return code,
     };
+    if args.against_baseline {
+        if let Err(e) = drawn_from_shipped_files(&compiled) {
+            eprintln!("error: {e}");
+            eprintln!("the hand-written baseline draws the shipped showcase only: run it with the default graph and scene, unchanged");
+            return EXIT_USAGE;
+        }
+    }
     let ctx = match crate::open_gpu() {
         Ok(c) => c,
         Err(code) => return code,
     };
     let options = RenderOptions { reuse: !args.no_reuse, ..RenderOptions::for_adapter(&ctx.info) };
     let baseline = if args.against_baseline {
-        match against_baseline(&ctx, compiled.clone(), args.size, args.frames.max(1), args.warmup, options) {
+        match against_baseline(&ctx, compiled.clone(), args.size, args.frames.max(1), args.warmup, options)
+            .and_then(|b| no_device_errors(&ctx, "the frames against the baseline").map(|()| b))
+        {
             Ok(b) => Some(b),
             Err(e) => {
                 eprintln!("error: {e}");
-                return EXIT_USAGE;
+                return EXIT_GPU;
             }
         }
     } else {
         None
     };
-    let report = match run(&ctx, compiled, args.size, args.frames.max(1), args.warmup, options) {
+    let report = match run(&ctx, compiled, args.size, args.frames.max(1), args.warmup, options)
+        .map_err(|e| e.to_string())
+        .and_then(|r| no_device_errors(&ctx, "the measured frames").map(|()| r))
+    {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {e}");
@@ -94,6 +108,50 @@ struct Baseline {
     gpu_ratio: Option<f64>,
 }
 
+/// Errors wgpu reported outside any error scope since the last call: frames with any are
+/// invalid work, and their times mean nothing.
+fn no_device_errors(ctx: &GpuContext, what: &str) -> Result<(), String> {
+    let errors = ctx.take_uncaptured();
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("wgpu reported errors during {what}, so they were not timed:\n{}", errors.join("\n")))
+    }
+}
+
+/// Whether every file the graph is drawn from (graph, scene, shaders, images) has the
+/// contents of the shipped file the hand-written baseline was written for; the error names
+/// the first that differs.
+fn drawn_from_shipped_files(compiled: &tidegraph::Compiled) -> Result<(), String> {
+    use crate::handwritten::written_for::{GRAPH, IMAGES, SCENE, SHADERS};
+    let same = |path: &Path, shipped: &[u8]| std::fs::read(path).is_ok_and(|bytes| bytes == shipped);
+    let differs = |path: &Path, shipped: &str| format!("`{}` is not the shipped `{shipped}`", path.display());
+    let (graph, scene) = (&compiled.graph.path, &compiled.scene.path);
+    if !same(graph, GRAPH.1.as_bytes()) {
+        return Err(differs(graph, GRAPH.0));
+    }
+    if !same(scene, SCENE.1.as_bytes()) {
+        return Err(differs(scene, SCENE.0));
+    }
+    // With the graph and scene unchanged, the files they name are known by name.
+    let shipped: Vec<(&str, &[u8])> = SHADERS
+        .iter()
+        .map(|(name, text)| (*name, text.as_bytes()))
+        .chain(IMAGES.iter().map(|(name, png)| (*name, png.bytes())))
+        .collect();
+    for path in compiled.files() {
+        if path == *graph || path == *scene {
+            continue;
+        }
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+        match shipped.iter().find(|(n, _)| *n == name) {
+            Some((_, bytes)) if same(&path, bytes) => {}
+            _ => return Err(differs(&path, name)),
+        }
+    }
+    Ok(())
+}
+
 fn against_baseline(
     ctx: &GpuContext,
     compiled: tidegraph::Compiled,
@@ -103,18 +161,12 @@ fn against_baseline(
     options: RenderOptions,
 ) -> Result<Baseline, String> {
     use tidegraph::bench::median;
-    if !crate::handwritten::HandWritten::renders(&compiled) {
-        return Err(
-            "the hand-written baseline renders the showcase's frame only: run it with the default graph and scene"
-                .into(),
-        );
+    if !options.depth_load {
+        return Err("the hand-written baseline reads depth textures, which this backend cannot".into());
     }
-    let root = compiled.graph.path.parent().and_then(|p| p.parent()).map(|p| p.to_path_buf()).unwrap_or_default();
-    let scene = compiled.scene.clone();
     let mut graph = tidegraph::Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options)
         .map_err(|e| e.to_string())?;
-    let mut hand =
-        crate::handwritten::HandWritten::new(&ctx.device, &ctx.queue, &root, &scene, size, graph.uses_clip_distances());
+    let mut hand = crate::handwritten::HandWritten::new(&ctx.device, &ctx.queue, size, graph.uses_clip_distances())?;
     graph.enable_gpu_timing(&ctx.device, &ctx.queue);
     hand.enable_gpu_timing(&ctx.device, &ctx.queue);
     let (mut gc, mut hc, mut gg, mut hg) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -131,7 +183,7 @@ fn against_baseline(
         };
         let mut hand_frame = || {
             let mut encoder = ctx.device.create_command_encoder(&Default::default());
-            hand.render(&ctx.queue, &mut encoder, &scene, time);
+            hand.render(&ctx.queue, &mut encoder, time);
             ctx.queue.submit([encoder.finish()]);
             (hand.cpu_us, hand.gpu_ms(&ctx.device))
         };
@@ -205,5 +257,36 @@ fn print_table(r: &BenchReport) {
     );
     if let (Some(f), Some(floor)) = (r.frame_gpu_ms_median, r.floor_ms) {
         println!("frame / fill floor: {:.2}", f / floor);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+    fn an_error_wgpu_reports_outside_a_scope_fails_the_bench() {
+        let ctx = match GpuContext::headless() {
+            Ok(c) => c,
+            Err(e) if std::env::var("TIDEGRAPH_SKIP_GPU_TESTS").as_deref() == Ok("1") => {
+                eprintln!("SKIPPED (no GPU adapter): {e}");
+                return;
+            }
+            Err(e) => panic!("no GPU adapter: {e}"),
+        };
+        assert_eq!(no_device_errors(&ctx, "nothing"), Ok(()));
+        // Invalid work outside any error scope, as a frame with a bad command would be: a
+        // mappable buffer cannot also be a vertex buffer.
+        let _ = ctx.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("invalid"),
+            size: 16,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::VERTEX,
+            mapped_at_creation: false,
+        });
+        let _ = ctx.device.poll(wgpu::PollType::wait_indefinitely());
+        let err = no_device_errors(&ctx, "the measured frames").unwrap_err();
+        assert!(err.contains("the measured frames") && err.contains("invalid"), "{err}");
+        assert_eq!(no_device_errors(&ctx, "nothing"), Ok(()), "the errors are taken once");
     }
 }
