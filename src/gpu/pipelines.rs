@@ -131,6 +131,8 @@ pub fn render_pipeline(
                 Topology::LineList => wgpu::PrimitiveTopology::LineList,
                 Topology::PointList => wgpu::PrimitiveTopology::PointList,
             },
+            // Objects draw indexed (u32); a strip pipeline must name the index format.
+            strip_index_format: (desc.topology == Topology::TriangleStrip).then_some(wgpu::IndexFormat::Uint32),
             front_face: match front {
                 FrontFace::Ccw => wgpu::FrontFace::Ccw,
                 FrontFace::Cw => wgpu::FrontFace::Cw,
