@@ -222,8 +222,8 @@ impl Renderer {
                 PassDesc::Compute(c) => match &c.dispatch {
                     Dispatch::Fixed(x, y, z) => [*x, *y, *z],
                     Dispatch::Cover { texture, workgroup } => {
-                        let t = &g.textures[compiled.graph.textures[texture]];
-                        let (w, h) = t.size.resolve(self.size);
+                        // An image's size is its file's, not its size description's.
+                        let (w, h) = compiled.texture_extent(compiled.graph.textures[texture], self.size);
                         [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
                     }
                 },
