@@ -1,5 +1,7 @@
-//! Once a graph is built, a frame creates no GPU objects: counted with wgpu's internal
-//! counters over many frames of every shipped graph, with timing on and off.
+//! Once a graph is built, a frame creates no GPU objects. wgpu's live-object counters drop
+//! when an object is destroyed, so an object made and dropped within a frame would not show
+//! there; wgpu's API trace records every creation, so frames are also read from the trace:
+//! no `Create*` action at all, one uniform upload and one submission per frame.
 
 mod common;
 
@@ -52,6 +54,69 @@ fn frames_allocate_no_gpu_objects() {
                 frame(i);
             }
             assert_eq!(objects(&ctx.device), before, "{g} (timing {timing}): frames created GPU objects (buffers, textures, views, bind groups, layouts, pipelines, samplers, modules, query sets)");
+        }
+    }
+}
+
+/// Every action wgpu's trace records for a device, one line each (`CreateBindGroup(...)`).
+fn trace_actions(dir: &std::path::Path) -> Vec<String> {
+    let text = std::fs::read_to_string(dir.join("trace.ron")).unwrap_or_default();
+    // Each action starts a line of its own, unindented after the opening bracket's line.
+    text.lines()
+        .filter(|l| !l.starts_with(' ') && !l.starts_with('[') && !l.starts_with(']') && !l.is_empty())
+        .map(|l| l.split(['(', ' ', '{', ',']).next().unwrap_or("").to_owned())
+        .collect()
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn frames_create_nothing_in_the_api_trace() {
+    let shared = gpu_or_skip!();
+    for g in ["water.ron", "postprocess.ron", "mirror_floor.ron"] {
+        for timing in [false, true] {
+            let dir = tempfile::tempdir().unwrap();
+            let (device, queue) = pollster::block_on(shared.adapter.request_device(&wgpu::DeviceDescriptor {
+                required_features: shared.device.features(),
+                required_limits: shared.device.limits(),
+                trace: wgpu::Trace::Directory(dir.path().to_path_buf()),
+                ..Default::default()
+            }))
+            .unwrap();
+            let compiled = common::compile(&common::repo().join("graphs").join(g), None);
+            let mut r = Renderer::with_options(&device, &queue, compiled, (96, 54), RenderOptions::default()).unwrap();
+            if timing {
+                r.enable_gpu_timing(&device, &queue);
+            }
+            let mut frame = |i: u32| {
+                let mut encoder = device.create_command_encoder(&Default::default());
+                r.render(&queue, &mut encoder, &Frame { time: i as f32 * 0.1, camera: None }, None);
+                queue.submit([encoder.finish()]);
+                if timing {
+                    r.timings(&device);
+                } else {
+                    device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
+                }
+            };
+            frame(0);
+            let before = trace_actions(dir.path());
+            assert!(
+                before.iter().any(|a| a == "CreateRenderPipeline" || a == "CreateGeneralRenderPipeline"),
+                "{g}: the trace does not record creations: {before:?}"
+            );
+            let frames = 10;
+            for i in 1..=frames {
+                frame(i);
+            }
+            let during = trace_actions(dir.path()).split_off(before.len());
+            let created: Vec<&String> = during.iter().filter(|a| a.starts_with("Create")).collect();
+            assert!(created.is_empty(), "{g} (timing {timing}): frames created {created:?}");
+            let count = |name: &str| during.iter().filter(|a| *a == name).count();
+            assert_eq!(
+                count("WriteBuffer"),
+                frames as usize,
+                "{g} (timing {timing}): one upload per frame: {during:?}"
+            );
+            assert_eq!(count("Submit"), frames as usize, "{g} (timing {timing}): {during:?}");
         }
     }
 }

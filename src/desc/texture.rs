@@ -17,7 +17,7 @@ pub struct TextureDesc {
     /// Its size; the output's size by default.
     #[serde(default)]
     pub size: SizeDesc,
-    /// MSAA sample count: 1, 2, 4 or 8.
+    /// MSAA sample count: 1 or 4.
     #[serde(default = "one")]
     pub samples: u32,
     /// Its lifetime.

@@ -21,6 +21,21 @@ pub struct Camera {
     pub far: f32,
 }
 
+impl Default for Camera {
+    /// The camera of a scene that has none: at (0, 0, 3), looking at the origin.
+    fn default() -> Camera {
+        Camera {
+            name: "default".into(),
+            eye: Vec3::new(0.0, 0.0, 3.0),
+            target: Vec3::ZERO,
+            up: Vec3::Y,
+            fov_y: 60.0,
+            near: 0.1,
+            far: 100.0,
+        }
+    }
+}
+
 impl Camera {
     /// World to view (right-handed, looking down -z).
     pub fn view(&self) -> Mat4 {

@@ -141,15 +141,7 @@ impl Scene {
             materials: Vec::new(),
             objects: Vec::new(),
             lights: Vec::new(),
-            cameras: vec![Camera {
-                name: "default".into(),
-                eye: Vec3::new(0.0, 0.0, 3.0),
-                target: Vec3::ZERO,
-                up: Vec3::Y,
-                fov_y: 60.0,
-                near: 0.1,
-                far: 100.0,
-            }],
+            cameras: vec![Camera::default()],
             planes: BTreeMap::new(),
         }
     }

@@ -132,11 +132,16 @@ fn check_targets(parsed: &Parsed<GraphDesc>, i: usize, p: &RenderPipelineDesc, d
 }
 
 fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &mut Diagnostics) {
-    if ![1, 2, 4, 8].contains(&t.samples) {
+    // WebGPU guarantees 1 and 4 for every multisampled format; other counts are adapter
+    // specific, and validation speaks for every adapter.
+    if ![1, 4].contains(&t.samples) {
         diags.push(parsed.error(
             Code::BadValue,
             &format!("textures[{i}].samples"),
-            format!("texture `{}` has {} samples; expected 1, 2, 4 or 8", t.name, t.samples),
+            format!(
+                "texture `{}` has {} samples; expected 1 or 4 (the counts every WebGPU adapter supports)",
+                t.name, t.samples
+            ),
         ));
     }
     match t.size {

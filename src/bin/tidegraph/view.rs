@@ -188,7 +188,11 @@ impl State {
         let size = window.inner_size();
         let (w, h) = (size.width.max(1), size.height.max(1));
         let caps = surface.get_capabilities(&ctx.adapter);
-        let format = caps.formats.iter().copied().find(|f| f.is_srgb()).unwrap_or(caps.formats[0]);
+        let format =
+            caps.formats.iter().copied().find(|f| f.is_srgb()).or(caps.formats.first().copied()).ok_or_else(|| {
+                format!("the adapter `{}` cannot present to this window (no surface format)", ctx.info.name)
+            })?;
+        let alpha_mode = caps.alpha_modes.first().copied().unwrap_or(wgpu::CompositeAlphaMode::Auto);
         let config = wgpu::SurfaceConfiguration {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             format,
@@ -196,7 +200,7 @@ impl State {
             height: h,
             present_mode: wgpu::PresentMode::AutoVsync,
             desired_maximum_frame_latency: 2,
-            alpha_mode: caps.alpha_modes[0],
+            alpha_mode,
             view_formats: vec![],
             color_space: Default::default(),
         };
@@ -208,7 +212,7 @@ impl State {
         let overlay = Overlay::new(&window, &ctx.device, format);
         let mut watcher = Watcher::new(DEFAULT_DEBOUNCE)?;
         watcher.watch_files(live.files())?;
-        let home = Orbit::from(&live.renderer().compiled().scene.cameras[0]);
+        let home = Orbit::from(&live.renderer().compiled().scene.cameras.first().cloned().unwrap_or_default());
         println!("adapter: {}", ctx.describe());
         let blit = Blitter::new(&ctx.device, format);
         let mut s = State {
@@ -386,7 +390,7 @@ impl State {
     }
 
     fn home_camera(&self) -> Camera {
-        self.live.renderer().compiled().scene.cameras[0].clone()
+        self.live.renderer().compiled().scene.cameras.first().cloned().unwrap_or_default()
     }
 }
 
