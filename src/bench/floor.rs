@@ -43,9 +43,9 @@ impl Floors {
             ctx.queue.submit([encoder.finish()]);
             Ok(())
         })?;
-        let times = self.timer.read(&ctx.device).ok_or_else(|| GpuError::Wgpu {
+        let times = self.timer.read(&ctx.device).ok_or_else(|| GpuError::Reported {
             what: "reading the floors' timestamps".into(),
-            message: "the query results could not be mapped".into(),
+            messages: vec!["the query results could not be mapped".into()],
         })?;
         if keep {
             for (k, fill) in self.fill.iter().enumerate() {

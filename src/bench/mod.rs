@@ -129,7 +129,7 @@ pub fn run(
     // Errors outside any scope (device loss among them) mean the times are of invalid work.
     let reported = ctx.take_uncaptured();
     if !reported.is_empty() {
-        return Err(GpuError::Wgpu { what: "benchmarking".into(), message: reported.join("; ") });
+        return Err(GpuError::Reported { what: "benchmarking".into(), messages: reported });
     }
     let floors = floors.map_or_else(|| vec![(None, None); n], |f| f.medians());
     let c = renderer.compiled();

@@ -15,13 +15,33 @@ pub enum GpuError {
         /// wgpu's message.
         message: String,
     },
-    /// wgpu reported a validation or out-of-memory error while tidegraph was doing `what`.
-    #[error("wgpu error while {what}: {message}")]
+    /// wgpu reported a validation, internal or out-of-memory error while tidegraph was
+    /// doing `what`.
+    #[error("wgpu error while {what}: {}", describe(source))]
     Wgpu {
         /// What tidegraph was doing.
         what: String,
-        /// wgpu's message.
-        message: String,
+        /// wgpu's error.
+        #[source]
+        source: wgpu::Error,
+    },
+    /// Waiting for the device, or mapping a buffer, failed while tidegraph was doing `what`.
+    #[error("{what} failed: {source}")]
+    Wait {
+        /// What tidegraph was doing.
+        what: String,
+        /// wgpu's error.
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
+    },
+    /// wgpu reported errors outside any error scope (through the device's handler) while
+    /// tidegraph was doing `what`.
+    #[error("wgpu reported errors while {what}: {}", messages.join("; "))]
+    Reported {
+        /// What tidegraph was doing.
+        what: String,
+        /// The errors, as the handler received them.
+        messages: Vec<String>,
     },
     /// A texture is larger than the device allows.
     #[error(
@@ -62,6 +82,11 @@ pub enum GpuError {
     },
 }
 
+/// A [`GpuError::Wait`] for `what`.
+pub(crate) fn wait_failed(what: &str) -> impl FnOnce(wgpu::PollError) -> GpuError + '_ {
+    move |e| GpuError::Wait { what: what.into(), source: Box::new(e) }
+}
+
 /// The index of `name` in a graph's name table, or [`GpuError::NotInGraph`].
 pub(crate) fn lookup(names: &crate::validate::Names, kind: &'static str, name: &str) -> Result<usize, GpuError> {
     names.get(name).copied().ok_or_else(|| GpuError::NotInGraph { kind, name: name.to_owned() })
@@ -96,7 +121,7 @@ pub fn scoped<T>(device: &wgpu::Device, what: &str, f: impl FnOnce() -> Result<T
         [pollster::block_on(memory.pop()), pollster::block_on(internal.pop()), pollster::block_on(validation.pop())];
     let result = result?;
     match caught.into_iter().flatten().next() {
-        Some(e) => Err(GpuError::Wgpu { what: what.into(), message: describe(&e) }),
+        Some(source) => Err(GpuError::Wgpu { what: what.into(), source }),
         None => Ok(result),
     }
 }

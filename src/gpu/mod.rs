@@ -29,5 +29,4 @@ pub use frame::Frame;
 pub use readback::{read_depth, read_texture, Image};
 pub use renderer::PassTiming;
 pub use renderer::{RenderOptions, Renderer};
-pub use resources::GpuMesh;
-pub use timing::GpuTimer;
+pub(crate) use timing::GpuTimer;

@@ -133,16 +133,14 @@ fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture)
     buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
         let _ = tx.send(r);
     });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| GpuError::Wgpu { what: "waiting for the readback".into(), message: e.to_string() })?;
+    device.poll(wgpu::PollType::wait_indefinitely()).map_err(super::error::wait_failed("waiting for the readback"))?;
     rx.recv()
         .map_err(|e| GpuError::Readback(name.clone(), e.to_string()))?
-        .map_err(|e| GpuError::Wgpu { what: "mapping the readback buffer".into(), message: e.to_string() })?;
+        .map_err(|e| GpuError::Wait { what: "mapping the readback buffer".into(), source: Box::new(e) })?;
     let data = buffer
         .slice(..)
         .get_mapped_range()
-        .map_err(|e| GpuError::Wgpu { what: "reading the readback buffer".into(), message: e.to_string() })?;
+        .map_err(|e| GpuError::Wait { what: "reading the readback buffer".into(), source: Box::new(e) })?;
     let mut packed = Vec::with_capacity((w * h * bpp) as usize);
     for y in 0..h {
         let start = (y * row) as usize;
