@@ -36,8 +36,10 @@ impl Compiled {
         files.extend(self.shaders.keys().cloned());
         files.extend(self.graph.image_paths.iter().flatten().cloned());
         for m in &self.scene.materials {
-            files.extend(m.textures.values().cloned());
+            // Images decoded from glTF files are watched through their files.
+            files.extend(m.textures.values().filter(|p| !self.scene.images.contains_key(*p)).cloned());
         }
+        files.extend(self.scene.files.iter().cloned());
         files.sort();
         files.dedup();
         files
@@ -188,6 +190,9 @@ pub fn check_file(path: &Path) -> Result<Diagnostics, Diagnostics> {
     let text = std::fs::read(path).map_err(|e| {
         Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
     })?;
+    if crate::scene::is_gltf(path) {
+        return load_scene(path).map(|_| Diagnostics::default());
+    }
     match sniff(&String::from_utf8_lossy(&text)) {
         FileKind::Scene => load_scene(path).map(|_| Diagnostics::default()),
         FileKind::Graph => check(path),

@@ -63,6 +63,23 @@ pub enum Code {
     ParamMismatch,
     /// A texture larger than the adapter allows.
     OverLimit,
+    /// A glTF file that is not JSON (at its line and column) or not a glTF container.
+    GltfSyntax,
+    /// A glTF value that is out of range or invalid, at its JSON path.
+    GltfInvalid,
+    /// A glTF buffer shorter than what its views and accessors need.
+    GltfShortBuffer,
+    /// A glTF extension the file requires that tidegraph does not support.
+    GltfUnsupported,
+    /// A glTF image that cannot be decoded.
+    GltfImage,
+    /// A vertex input of the WGSL that the pipeline's vertex layout does not feed (or feeds
+    /// with another type).
+    VertexInputMismatch,
+    /// A fragment input that the vertex stage does not output alike.
+    StageInterfaceMismatch,
+    /// A drawn mesh lacks an attribute its pipeline reads.
+    MissingAttribute,
     /// Warning: a texture is written and never read.
     UnreadTexture,
 }
@@ -100,6 +117,14 @@ impl Code {
             BindingNotProvided => "E0506",
             ParamMismatch => "E0507",
             OverLimit => "E0600",
+            GltfSyntax => "E0110",
+            GltfInvalid => "E0111",
+            GltfShortBuffer => "E0112",
+            GltfUnsupported => "E0113",
+            GltfImage => "E0114",
+            VertexInputMismatch => "E0508",
+            StageInterfaceMismatch => "E0509",
+            MissingAttribute => "E0510",
             UnreadTexture => "W0001",
         }
     }

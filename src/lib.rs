@@ -25,6 +25,7 @@ pub mod compile;
 pub mod desc;
 pub mod diag;
 pub mod dot;
+pub mod gltf;
 pub mod gpu;
 pub mod headless;
 pub mod load;

@@ -15,7 +15,7 @@ fn corpus() -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(common::repo().join("tests/bad"))
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "ron"))
+        .filter(|p| p.extension().is_some_and(|e| e == "ron" || e == "gltf" || e == "glb"))
         .map(|p| p.strip_prefix(common::repo()).unwrap().to_path_buf())
         .collect();
     files.sort();

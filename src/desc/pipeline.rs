@@ -141,13 +141,80 @@ impl MaterialBinding {
 }
 
 /// What a render pipeline's vertex shader reads.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
 pub enum VertexLayout {
-    /// Scene meshes: position (location 0), normal (1), uv (2).
+    /// Scene meshes: position (location 0), normal (1), uv0 (2); shorthand for those three
+    /// `Attributes`.
     #[default]
     Mesh,
     /// No vertex buffers (full-screen triangles, generated geometry).
     None,
+    /// Mesh attributes by meaning, each at a shader location.
+    Attributes(Vec<VertexAttribute>),
+}
+
+impl VertexLayout {
+    /// The attributes it reads; `Mesh` spelled out.
+    pub fn attributes(&self) -> Vec<VertexAttribute> {
+        match self {
+            VertexLayout::Mesh => vec![
+                VertexAttribute { semantic: Semantic::Position, location: 0 },
+                VertexAttribute { semantic: Semantic::Normal, location: 1 },
+                VertexAttribute { semantic: Semantic::Uv0, location: 2 },
+            ],
+            VertexLayout::None => Vec::new(),
+            VertexLayout::Attributes(a) => a.clone(),
+        }
+    }
+}
+
+/// One mesh attribute a vertex shader reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VertexAttribute {
+    /// What it is.
+    pub semantic: Semantic,
+    /// The WGSL `@location`.
+    pub location: u32,
+}
+
+/// What a vertex attribute means; each has one format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Deserialize)]
+pub enum Semantic {
+    /// Object-space position, `vec3f`.
+    Position,
+    /// Object-space unit normal, `vec3f` (flat where the source has none).
+    Normal,
+    /// Tangent and bitangent sign, `vec4f` (MikkTSpace where the source has none).
+    Tangent,
+    /// First texture coordinates, `vec2f`.
+    Uv0,
+    /// Second texture coordinates, `vec2f`.
+    Uv1,
+    /// Linear RGBA colour, `vec4f` (white where the source has none).
+    Color,
+}
+
+impl Semantic {
+    /// Its component count (all are 32-bit floats).
+    pub fn components(self) -> u8 {
+        match self {
+            Semantic::Position | Semantic::Normal => 3,
+            Semantic::Tangent | Semantic::Color => 4,
+            Semantic::Uv0 | Semantic::Uv1 => 2,
+        }
+    }
+    /// Its name in messages and docs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Semantic::Position => "position",
+            Semantic::Normal => "normal",
+            Semantic::Tangent => "tangent",
+            Semantic::Uv0 => "uv0",
+            Semantic::Uv1 => "uv1",
+            Semantic::Color => "colour",
+        }
+    }
 }
 
 /// Primitive topology.

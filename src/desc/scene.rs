@@ -26,6 +26,33 @@ pub struct SceneDesc {
     /// Named planes, for mirrors, clipping and selection.
     #[serde(default)]
     pub planes: Vec<PlaneDesc>,
+    /// glTF files placed as objects.
+    #[serde(default)]
+    pub models: Vec<ModelDesc>,
+}
+
+/// A glTF file placed in the scene: each of its primitives becomes an object named
+/// `name/node/primitive`, at the model's transform times its node's.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(rename = "Model")]
+pub struct ModelDesc {
+    /// Its name, the prefix of its objects' names.
+    pub name: String,
+    /// The `.gltf` or `.glb` file, relative to the scene file.
+    pub file: String,
+    /// Position.
+    #[serde(default)]
+    pub translation: [f32; 3],
+    /// Rotation as Euler angles in degrees, applied x then y then z.
+    #[serde(default)]
+    pub rotation: [f32; 3],
+    /// Scale per axis.
+    #[serde(default = "ones")]
+    pub scale: [f32; 3],
+    /// Tags of all its objects.
+    #[serde(default)]
+    pub tags: Vec<String>,
 }
 
 /// A named mesh.
@@ -121,6 +148,33 @@ pub struct MaterialDesc {
     /// Light the surface gives off by itself, as a multiple of its colour.
     #[serde(default)]
     pub emissive: f32,
+    /// Metalness for PBR shaders, 0 to 1.
+    #[serde(default)]
+    pub metallic: f32,
+    /// Perceptual roughness for PBR shaders, 0 to 1.
+    #[serde(default = "half")]
+    pub roughness: f32,
+    /// How alpha is used: `Opaque`, `Mask` (cut off below `alpha_cutoff`) or `Blend`.
+    #[serde(default)]
+    pub alpha: AlphaMode,
+    /// The cut-off of `Mask`.
+    #[serde(default = "half")]
+    pub alpha_cutoff: f32,
+    /// Whether back faces are drawn.
+    #[serde(default)]
+    pub double_sided: bool,
+}
+
+/// How a material's alpha is used (glTF's alpha modes).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+pub enum AlphaMode {
+    /// Alpha is ignored.
+    #[default]
+    Opaque,
+    /// Fragments below the cut-off are discarded.
+    Mask,
+    /// Blended over what is behind; drawn back to front.
+    Blend,
 }
 
 fn white() -> [f32; 4] {

@@ -21,6 +21,7 @@ mod renderer;
 mod resources;
 mod sized;
 mod timing;
+mod vertex;
 
 pub use blit::Blitter;
 pub use context::GpuContext;

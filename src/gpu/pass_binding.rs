@@ -74,6 +74,10 @@ impl Renderer {
             depth,
             dynamic: pipeline.uniforms().contains(&Uniform::Object),
             full_screen: matches!(pass, PassDesc::Render(r) if matches!(r.draw, Draw::FullScreen)),
+            streams: match pipeline {
+                PipelineDesc::Render(p) => super::vertex::slots(&p.vertex_layout).iter().map(|s| s.0).collect(),
+                PipelineDesc::Compute(_) => SmallVec::new(),
+            },
         })
     }
 

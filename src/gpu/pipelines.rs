@@ -2,8 +2,7 @@
 
 use std::num::NonZeroU64;
 
-use crate::desc::{Blend, Cull, FrontFace, RenderPipelineDesc, StateOverrides, Topology, VertexLayout};
-use crate::scene::Vertex;
+use crate::desc::{Blend, Cull, FrontFace, RenderPipelineDesc, StateOverrides, Topology};
 use crate::shader::{BindingKind, SampleKind, ShaderInfo};
 
 /// The layout of one bind group, as the shader declares it. Binding 0 of group 1 (the object
@@ -71,9 +70,6 @@ fn storage_format(f: naga::StorageFormat) -> Option<wgpu::TextureFormat> {
     })
 }
 
-const MESH_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x2];
-
 /// A render pipeline with this pass's state overrides applied.
 pub fn render_pipeline(
     device: &wgpu::Device,
@@ -82,15 +78,8 @@ pub fn render_pipeline(
     desc: &RenderPipelineDesc,
     overrides: StateOverrides,
 ) -> wgpu::RenderPipeline {
-    let buffers = [Some(wgpu::VertexBufferLayout {
-        array_stride: std::mem::size_of::<Vertex>() as u64,
-        step_mode: wgpu::VertexStepMode::Vertex,
-        attributes: &MESH_ATTRIBUTES,
-    })];
-    let buffers: &[Option<wgpu::VertexBufferLayout>] = match desc.vertex_layout {
-        VertexLayout::Mesh => &buffers,
-        VertexLayout::None => &[],
-    };
+    let slots = super::vertex::slots(&desc.vertex_layout);
+    let buffers = super::vertex::buffer_layouts(&slots);
     let targets: Vec<Option<wgpu::ColorTargetState>> = desc
         .targets
         .iter()
@@ -122,7 +111,7 @@ pub fn render_pipeline(
             module,
             entry_point: Some(&desc.vertex),
             compilation_options: Default::default(),
-            buffers,
+            buffers: &buffers,
         },
         primitive: wgpu::PrimitiveState {
             topology: match desc.topology {

@@ -62,7 +62,9 @@ impl Renderer {
                         let offsets = [d.offset];
                         rp.set_bind_group(1, &gp.bind1[d.bind1], if gp.dynamic { &offsets[..] } else { &[] });
                         let mesh = &self.meshes[d.mesh];
-                        rp.set_vertex_buffer(0, mesh.vertices.slice(..));
+                        for (slot, &stream) in gp.streams.iter().enumerate() {
+                            rp.set_vertex_buffer(slot as u32, mesh.stream(stream).slice(..));
+                        }
                         rp.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                         rp.draw_indexed(0..mesh.count, 0, 0..1);
                     }

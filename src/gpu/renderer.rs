@@ -126,6 +126,8 @@ pub(super) struct GpuPass {
     pub(super) dynamic: bool,
     /// Draws one full-screen triangle rather than objects.
     pub(super) full_screen: bool,
+    /// The mesh stream of each vertex buffer slot its pipeline reads.
+    pub(super) streams: SmallVec<[super::vertex::Stream; 4]>,
 }
 
 pub(super) struct DrawItem {
@@ -220,7 +222,7 @@ impl Renderer {
                 let MaterialBinding::Texture { slot, srgb, .. } = m else { continue };
                 for mat in &scene.materials {
                     if let Some(path) = mat.textures.get(slot) {
-                        materials.load(device, queue, path, *srgb)?;
+                        materials.load(device, queue, path, *srgb, scene.images.get(path).map(|i| &**i))?;
                     }
                 }
             }

@@ -123,22 +123,31 @@ impl MaterialImages {
         Ok(MaterialImages { by_path: HashMap::new(), white })
     }
 
-    /// Loads an image file once.
+    /// Loads an image file once; `decoded` is its image where the scene has decoded it
+    /// already (glTF textures).
     pub fn load(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         path: &Path,
         srgb: bool,
+        decoded: Option<&image::DynamicImage>,
     ) -> Result<(), GpuError> {
         if let std::collections::hash_map::Entry::Vacant(slot) = self.by_path.entry((path.to_path_buf(), srgb)) {
-            let img = decode_image(path)?;
+            let owned;
+            let img = match decoded {
+                Some(img) => img,
+                None => {
+                    owned = decode_image(path)?;
+                    &owned
+                }
+            };
             let format = if srgb { Format::Rgba8UnormSrgb } else { Format::Rgba8Unorm };
             let t = upload_image(
                 device,
                 queue,
                 &path.display().to_string(),
-                &img,
+                img,
                 format,
                 wgpu::TextureUsages::TEXTURE_BINDING,
             )?;
@@ -193,8 +202,15 @@ pub fn compare(c: Compare) -> wgpu::CompareFunction {
 
 /// A mesh's vertex and index buffers.
 pub struct GpuMesh {
-    /// Vertices.
+    /// Position, normal, uv0, interleaved.
     pub vertices: wgpu::Buffer,
+    /// Tangents.
+    pub tangents: wgpu::Buffer,
+    /// Second texture coordinates (zeros where the mesh has none; validation keeps
+    /// pipelines that read them away from such meshes).
+    pub uv1: wgpu::Buffer,
+    /// Colours (white where the mesh has none).
+    pub colors: wgpu::Buffer,
     /// Indices (u32).
     pub indices: wgpu::Buffer,
     /// Index count.
@@ -214,6 +230,39 @@ impl GpuMesh {
             contents: bytemuck::cast_slice(&m.indices),
             usage: wgpu::BufferUsages::INDEX,
         });
-        GpuMesh { vertices, indices, count: m.indices.len() as u32 }
+        let stream = |bytes: &[u8], label: &str| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                // wgpu refuses empty vertex buffers: a mesh without vertices gets 16 bytes.
+                contents: if bytes.is_empty() { &[0; 16] } else { bytes },
+                usage: wgpu::BufferUsages::VERTEX,
+            })
+        };
+        let n = m.vertices.len();
+        let uv1 = if m.uv1.len() == n { bytemuck::cast_slice(&m.uv1).to_vec() } else { vec![0u8; n * 8] };
+        let colors: Vec<u8> = if m.colors.len() == n {
+            bytemuck::cast_slice(&m.colors).to_vec()
+        } else {
+            bytemuck::cast_slice(&vec![[1.0f32; 4]; n]).to_vec()
+        };
+        GpuMesh {
+            vertices,
+            tangents: stream(bytemuck::cast_slice(&m.tangents), "tangents"),
+            uv1: stream(&uv1, "uv1"),
+            colors: stream(&colors, "colours"),
+            indices,
+            count: m.indices.len() as u32,
+        }
+    }
+
+    /// The buffer of one vertex stream.
+    pub(super) fn stream(&self, s: super::vertex::Stream) -> &wgpu::Buffer {
+        use super::vertex::Stream;
+        match s {
+            Stream::Interleaved => &self.vertices,
+            Stream::Tangent => &self.tangents,
+            Stream::Uv1 => &self.uv1,
+            Stream::Color => &self.colors,
+        }
     }
 }

@@ -5,9 +5,10 @@ use std::path::Path;
 
 use glam::{EulerRot, Mat4, Quat, Vec3};
 
-use super::{Camera, Light, Material, MeshData, Object, Plane, Scene};
+use super::{Camera, Light, Material, MeshData, Object, Pbr, Plane, Scene, TextureInfo};
 use crate::desc::{LightDesc, SceneDesc, Shape};
 use crate::diag::{Code, Diagnostics, Source};
+use crate::gltf::Model;
 use crate::load::{parse_str, read_source, resolve, Parsed};
 use crate::names::did_you_mean;
 use crate::uniforms::MAX_LIGHTS;
@@ -15,9 +16,92 @@ use crate::uniforms::MAX_LIGHTS;
 /// Largest grid resolution or sphere segment count accepted (keeps meshes reasonable).
 const MAX_RESOLUTION: u32 = 1024;
 
-/// Loads and checks a scene file.
+/// Loads and checks a scene file: RON, or a glTF file (`.gltf`, `.glb`) as a scene of its own.
 pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
+    if is_gltf(path) {
+        return Ok(scene_from_model(path, crate::gltf::load_model(path)?));
+    }
     load_scene_source(read_source(path, "Scene")?)
+}
+
+/// Whether a path names a glTF file, by its extension.
+pub fn is_gltf(path: &Path) -> bool {
+    path.extension().is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"))
+}
+
+/// A glTF file as a whole scene: its objects, its lights (else a default sun), its cameras
+/// (else one that frames the model's bounds). Objects are tagged `gltf`.
+pub fn scene_from_model(path: &Path, model: Model) -> Scene {
+    let mut scene = Scene::empty();
+    scene.path = path.to_path_buf();
+    scene.cameras.clear();
+    add_model(&mut scene, model, "", Mat4::IDENTITY, &["gltf".to_owned()]);
+    if scene.lights.is_empty() {
+        scene
+            .lights
+            .push(Light::Directional { direction: Vec3::new(-0.4, -1.0, -0.3).normalize(), color: Vec3::splat(2.5) });
+    }
+    scene.lights.truncate(MAX_LIGHTS);
+    if scene.cameras.is_empty() {
+        let mut lo = Vec3::splat(f32::INFINITY);
+        let mut hi = Vec3::splat(f32::NEG_INFINITY);
+        for o in &scene.objects {
+            lo = lo.min(o.bounds.0);
+            hi = hi.max(o.bounds.1);
+        }
+        scene.cameras.push(frame_bounds(lo, hi));
+    }
+    scene
+}
+
+/// A camera looking at a box from above and in front, far enough to see all of it.
+pub fn frame_bounds(lo: Vec3, hi: Vec3) -> Camera {
+    let (lo, hi) =
+        if lo.x <= hi.x && lo.is_finite() && hi.is_finite() { (lo, hi) } else { (Vec3::splat(-1.0), Vec3::ONE) };
+    let centre = (lo + hi) * 0.5;
+    let radius = ((hi - lo).length() * 0.5).max(1e-3);
+    let fov_y: f32 = 45.0;
+    let distance = radius / (fov_y.to_radians() * 0.5).sin() * 1.05;
+    Camera {
+        name: "default".into(),
+        eye: centre + Vec3::new(0.5, 0.45, 1.0).normalize() * distance,
+        target: centre,
+        up: Vec3::Y,
+        fov_y,
+        near: (distance - radius).max(distance * 0.01),
+        far: distance + radius * 2.0,
+    }
+}
+
+/// Appends a model's meshes, materials, objects (named `prefix/node/primitive`, at
+/// `transform` times their own), lights and cameras to a scene.
+fn add_model(scene: &mut Scene, model: Model, prefix: &str, transform: Mat4, tags: &[String]) {
+    let (mesh0, material0) = (scene.meshes.len(), scene.materials.len());
+    for (o, obj) in model.objects.iter().enumerate() {
+        let world = transform * obj.world;
+        let name = if prefix.is_empty() { obj.name.clone() } else { format!("{prefix}/{}", obj.name) };
+        // Node names need not be unique in glTF; object names must be.
+        let name = if scene.objects.iter().any(|x| x.name == name) { format!("{name}#{o}") } else { name };
+        scene.objects.push(Object {
+            name,
+            mesh: mesh0 + obj.mesh,
+            material: material0 + obj.material,
+            world,
+            tags: tags.to_vec(),
+            bounds: world_bounds(&world, model.meshes[obj.mesh].bounds()),
+        });
+    }
+    scene.meshes.extend(model.meshes);
+    scene.materials.extend(model.materials);
+    scene.lights.extend(model.lights.iter().map(|l| l.transformed(&transform)));
+    for mut c in model.cameras {
+        c.eye = transform.transform_point3(c.eye);
+        c.target = transform.transform_point3(c.target);
+        c.up = transform.transform_vector3(c.up).normalize_or(Vec3::Y);
+        scene.cameras.push(c);
+    }
+    scene.images.extend(model.images);
+    scene.files.extend(model.files);
 }
 
 /// [`load_scene`] for text in memory; `source.path` resolves the files it names.
@@ -121,6 +205,29 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
             ));
         }
     }
+    let mut models = Vec::new();
+    for (i, m) in desc.models.iter().enumerate() {
+        let file = resolve(path, &m.file);
+        if !file.is_file() {
+            diags.push(parsed.error(
+                Code::MissingFile,
+                &format!("models[{i}].file"),
+                format!("model `{}` does not exist", file.display()),
+            ));
+        } else if !is_gltf(&file) {
+            diags.push(parsed.error(
+                Code::WrongUse,
+                &format!("models[{i}].file"),
+                format!("model `{}` is not a .gltf or .glb file", file.display()),
+            ));
+        } else {
+            match crate::gltf::load_model(&file) {
+                Ok(model) => models.push((m, file, model)),
+                Err(e) => diags.extend(e),
+            }
+        }
+    }
+    unique(&parsed, &mut diags, "models", desc.models.iter().map(|m| m.name.as_str()));
     if diags.has_errors() {
         return Err(diags);
     }
@@ -147,7 +254,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
             }
         })
         .collect();
-    Ok(Scene {
+    let mut scene = Scene {
         path: path.to_path_buf(),
         meshes: meshes_data,
         materials: desc
@@ -161,6 +268,24 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
                 specular: m.specular,
                 uv_scale: m.uv_scale,
                 emissive: m.emissive,
+                pbr: Pbr {
+                    base_color: m.color,
+                    metallic: m.metallic,
+                    roughness: m.roughness,
+                    emissive: [m.color[0] * m.emissive, m.color[1] * m.emissive, m.color[2] * m.emissive],
+                    alpha: m.alpha,
+                    alpha_cutoff: m.alpha_cutoff,
+                    double_sided: m.double_sided,
+                    ..Pbr::default()
+                },
+                texture_info: m
+                    .textures
+                    .keys()
+                    .map(|k| {
+                        let t = [[m.uv_scale, 0.0, 0.0], [0.0, m.uv_scale, 0.0]];
+                        (k.clone(), TextureInfo { transform: t, ..TextureInfo::default() })
+                    })
+                    .collect(),
             })
             .collect(),
         objects,
@@ -183,7 +308,25 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
             .iter()
             .map(|p| (p.name.clone(), Plane::from_point_normal(p.point.into(), p.normal.into())))
             .collect::<BTreeMap<_, _>>(),
-    })
+        images: BTreeMap::new(),
+        files: Vec::new(),
+    };
+    for (m, file, model) in models {
+        let r = m.rotation.map(f32::to_radians);
+        let transform = Mat4::from_scale_rotation_translation(
+            Vec3::from(m.scale),
+            Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]),
+            Vec3::from(m.translation),
+        );
+        let (lights, cameras) = (scene.lights.len(), scene.cameras.len());
+        add_model(&mut scene, model, &m.name, transform, &m.tags);
+        // A placed model brings its meshes and materials; the scene file keeps its own
+        // lights and cameras.
+        scene.lights.truncate(lights);
+        scene.cameras.truncate(cameras);
+        scene.files.push(file);
+    }
+    Ok(scene)
 }
 
 /// `x > 0`, false for NaN.

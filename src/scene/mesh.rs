@@ -4,7 +4,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Vec2, Vec3};
 
-use crate::desc::Shape;
+use crate::desc::{Semantic, Shape};
 
 /// One vertex: position (location 0), normal (1), uv (2).
 #[repr(C)]
@@ -18,15 +18,25 @@ pub struct Vertex {
     pub uv: [f32; 2],
 }
 
-/// A triangle mesh on the CPU.
+/// A triangle mesh on the CPU: named attribute streams, one entry per vertex.
 #[derive(Clone, Debug, Default)]
 pub struct MeshData {
     /// Its name.
     pub name: String,
-    /// Vertices.
+    /// Position, normal and first texture coordinates, interleaved (the `Mesh` layout).
     pub vertices: Vec<Vertex>,
     /// Triangle list indices.
     pub indices: Vec<u32>,
+    /// Tangent xyz and bitangent sign w (MikkTSpace where the source had none).
+    pub tangents: Vec<[f32; 4]>,
+    /// The second texture coordinate set; empty where the source has none.
+    pub uv1: Vec<[f32; 2]>,
+    /// Linear RGBA vertex colours; empty means white.
+    pub colors: Vec<[f32; 4]>,
+    /// Whether `vertices[..].uv` came from the source (otherwise they are zeros).
+    pub has_uv0: bool,
+    /// The attributes computed here rather than read from the source.
+    pub generated: Vec<Semantic>,
 }
 
 impl MeshData {
@@ -43,7 +53,26 @@ impl MeshData {
                 m.grid(resolution.max(1), size, |x, z| bowl(x, z, size, depth, flat_radius, roughness));
             }
         }
+        m.has_uv0 = true;
+        m.finish();
         m
+    }
+
+    /// Fills what the source left out: tangents (MikkTSpace).
+    pub fn finish(&mut self) {
+        if self.tangents.len() != self.vertices.len() {
+            self.tangents = super::tangents::generate(self);
+            self.generated.push(Semantic::Tangent);
+        }
+    }
+
+    /// Whether the mesh can feed an attribute: generated ones always can.
+    pub fn has(&self, s: Semantic) -> bool {
+        match s {
+            Semantic::Uv0 => self.has_uv0,
+            Semantic::Uv1 => self.uv1.len() == self.vertices.len() && !self.vertices.is_empty(),
+            _ => true,
+        }
     }
 
     /// Object-space bounds.

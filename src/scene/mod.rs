@@ -4,18 +4,20 @@ mod camera;
 mod load;
 mod mesh;
 mod plane;
+mod tangents;
 
 pub use camera::Camera;
-pub use load::{load_scene, load_scene_source};
+pub use load::{frame_bounds, is_gltf, load_scene, load_scene_source, scene_from_model};
 pub use mesh::{MeshData, Vertex};
 pub use plane::Plane;
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use glam::{Mat4, Vec3};
 
-use crate::desc::Side;
+use crate::desc::{AlphaMode, Side};
 
 /// A scene ready to draw.
 #[derive(Clone, Debug)]
@@ -34,6 +36,10 @@ pub struct Scene {
     pub cameras: Vec<Camera>,
     /// Planes by name.
     pub planes: BTreeMap<String, Plane>,
+    /// Images decoded at load (glTF textures), by the key path materials name them with.
+    pub images: BTreeMap<PathBuf, Arc<image::DynamicImage>>,
+    /// Other files the scene reads (glTF files, their buffers and images), for watching.
+    pub files: Vec<PathBuf>,
 }
 
 /// A material.
@@ -53,6 +59,85 @@ pub struct Material {
     pub uv_scale: f32,
     /// Self-illumination, as a multiple of the colour.
     pub emissive: f32,
+    /// Metallic-roughness factors, alpha mode and sidedness.
+    pub pbr: Pbr,
+    /// Per texture slot: its coordinate set, transform and sampling.
+    pub texture_info: BTreeMap<String, TextureInfo>,
+}
+
+/// The glTF metallic-roughness factors of a material.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pbr {
+    /// Linear base colour and alpha.
+    pub base_color: [f32; 4],
+    /// 0 dielectric, 1 metal.
+    pub metallic: f32,
+    /// Perceptual roughness, 0 to 1.
+    pub roughness: f32,
+    /// Multiplies the normal map's x and y.
+    pub normal_scale: f32,
+    /// How much the occlusion texture darkens.
+    pub occlusion_strength: f32,
+    /// Emitted linear colour, times `KHR_materials_emissive_strength`.
+    pub emissive: [f32; 3],
+    /// Opaque, cut out below `alpha_cutoff`, or blended.
+    pub alpha: AlphaMode,
+    /// The cut-off of `AlphaMode::Mask`.
+    pub alpha_cutoff: f32,
+    /// Whether back faces are drawn (with flipped normals).
+    pub double_sided: bool,
+}
+
+impl Default for Pbr {
+    /// glTF's defaults.
+    fn default() -> Self {
+        Pbr {
+            base_color: [1.0; 4],
+            metallic: 1.0,
+            roughness: 1.0,
+            normal_scale: 1.0,
+            occlusion_strength: 1.0,
+            emissive: [0.0; 3],
+            alpha: AlphaMode::Opaque,
+            alpha_cutoff: 0.5,
+            double_sided: false,
+        }
+    }
+}
+
+/// How a material's texture in one slot is read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TextureInfo {
+    /// 0 for `uv0`, 1 for `uv1`.
+    pub texcoord: u32,
+    /// Rows of the 2x3 affine transform of texture coordinates (`KHR_texture_transform`).
+    pub transform: [[f32; 3]; 2],
+    /// Its sampler.
+    pub sampler: SamplerInfo,
+}
+
+impl Default for TextureInfo {
+    fn default() -> Self {
+        TextureInfo { texcoord: 0, transform: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], sampler: SamplerInfo::default() }
+    }
+}
+
+/// A material texture's sampler (glTF's; linear and repeating by default).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct SamplerInfo {
+    /// Magnification filter.
+    pub mag: crate::desc::Filter,
+    /// Minification filter.
+    pub min: crate::desc::Filter,
+    /// Addressing in u and v.
+    pub wrap: [crate::desc::Address; 2],
+}
+
+impl Default for SamplerInfo {
+    fn default() -> Self {
+        use crate::desc::{Address, Filter};
+        SamplerInfo { mag: Filter::Linear, min: Filter::Linear, wrap: [Address::Repeat; 2] }
+    }
 }
 
 /// An instance of a mesh.
@@ -143,6 +228,8 @@ impl Scene {
             lights: Vec::new(),
             cameras: vec![Camera::default()],
             planes: BTreeMap::new(),
+            images: BTreeMap::new(),
+            files: Vec::new(),
         }
     }
 }

@@ -321,11 +321,11 @@ fn check_render(
             }
         }
     }
-    match (&r.draw, p.vertex_layout) {
-        (Draw::FullScreen, VertexLayout::Mesh) => diags.push(parsed.error(
+    match (&r.draw, &p.vertex_layout) {
+        (Draw::FullScreen, VertexLayout::Mesh | VertexLayout::Attributes(_)) => diags.push(parsed.error(
             Code::WrongUse,
             &at("draw"),
-            format!("a full-screen draw has no vertex buffer, but pipeline `{}` reads `Mesh` vertices; give it `vertex_layout: None`", p.name),
+            format!("a full-screen draw has no vertex buffer, but pipeline `{}` reads mesh vertices; give it `vertex_layout: None`", p.name),
         )),
         (Draw::Objects(_), VertexLayout::None) => diags.push(parsed.error(
             Code::WrongUse,

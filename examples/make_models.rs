@@ -1,0 +1,397 @@
+//! Writes the glTF files the tests and `graphs/pbr.ron` use:
+//! `cargo run --release --example make_models`.
+//!
+//! The JSON is written by hand (serde_json values), independently of the loader it tests:
+//! `tests/gltf/` (a hierarchy with non-uniform scale, u16 and u32 indices, a normal-mapped
+//! quad, alpha mask and blend, a file without normals or tangents, embedded and `.glb`),
+//! broken variants under `tests/bad/`, and `assets/models/spheres.glb`.
+
+use std::f32::consts::{PI, TAU};
+use std::path::Path;
+
+use serde_json::{json, Value};
+
+/// A glTF under construction: one buffer, views and accessors appended.
+#[derive(Default)]
+struct Builder {
+    bin: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+}
+
+impl Builder {
+    fn view(&mut self, bytes: &[u8]) -> usize {
+        while !self.bin.len().is_multiple_of(4) {
+            self.bin.push(0);
+        }
+        self.views.push(json!({"buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len()}));
+        self.bin.extend_from_slice(bytes);
+        self.views.len() - 1
+    }
+
+    fn floats<const N: usize>(&mut self, data: &[[f32; N]], bounds: bool) -> usize {
+        let bytes: Vec<u8> = data.iter().flatten().flat_map(|f| f.to_le_bytes()).collect();
+        let view = self.view(&bytes);
+        let ty = ["", "SCALAR", "VEC2", "VEC3", "VEC4"][N];
+        let mut a = json!({"bufferView": view, "componentType": 5126, "count": data.len(), "type": ty});
+        if bounds {
+            let lo: Vec<f32> = (0..N).map(|c| data.iter().map(|v| v[c]).fold(f32::INFINITY, f32::min)).collect();
+            let hi: Vec<f32> = (0..N).map(|c| data.iter().map(|v| v[c]).fold(f32::NEG_INFINITY, f32::max)).collect();
+            a["min"] = json!(lo);
+            a["max"] = json!(hi);
+        }
+        self.accessors.push(a);
+        self.accessors.len() - 1
+    }
+
+    fn indices_u16(&mut self, idx: &[u32]) -> usize {
+        let bytes: Vec<u8> = idx.iter().flat_map(|&i| (i as u16).to_le_bytes()).collect();
+        let view = self.view(&bytes);
+        self.accessors.push(json!({"bufferView": view, "componentType": 5123, "count": idx.len(), "type": "SCALAR"}));
+        self.accessors.len() - 1
+    }
+
+    fn indices_u32(&mut self, idx: &[u32]) -> usize {
+        let bytes: Vec<u8> = idx.iter().flat_map(|&i| i.to_le_bytes()).collect();
+        let view = self.view(&bytes);
+        self.accessors.push(json!({"bufferView": view, "componentType": 5125, "count": idx.len(), "type": "SCALAR"}));
+        self.accessors.len() - 1
+    }
+
+    /// The root object with the views and accessors, and a buffer of `uri` (or the GLB chunk).
+    fn root(&self, mut root: Value, uri: Option<String>) -> Value {
+        root["asset"] = json!({"version": "2.0", "generator": "tidegraph make_models"});
+        root["bufferViews"] = json!(self.views);
+        root["accessors"] = json!(self.accessors);
+        let mut buffer = json!({"byteLength": self.bin.len()});
+        if let Some(uri) = uri {
+            buffer["uri"] = json!(uri);
+        }
+        root["buffers"] = json!([buffer]);
+        root
+    }
+}
+
+fn base64(bytes: &[u8]) -> String {
+    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::new();
+    for c in bytes.chunks(3) {
+        let n =
+            (u32::from(c[0]) << 16) | (u32::from(*c.get(1).unwrap_or(&0)) << 8) | u32::from(*c.get(2).unwrap_or(&0));
+        for k in 0..4 {
+            if k <= c.len() {
+                out.push(T[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+fn png(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 4]) -> Vec<u8> {
+    let img = image::RgbaImage::from_fn(w, h, |x, y| image::Rgba(f(x, y)));
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, image::ImageFormat::Png).unwrap();
+    out.into_inner()
+}
+
+fn glb(json: &Value, bin: &[u8]) -> Vec<u8> {
+    let mut j = serde_json::to_vec(json).unwrap();
+    while !j.len().is_multiple_of(4) {
+        j.push(b' ');
+    }
+    let mut b = bin.to_vec();
+    while !b.len().is_multiple_of(4) {
+        b.push(0);
+    }
+    let total = 12 + 8 + j.len() + 8 + b.len();
+    let mut out = Vec::new();
+    out.extend_from_slice(b"glTF");
+    out.extend_from_slice(&2u32.to_le_bytes());
+    out.extend_from_slice(&(total as u32).to_le_bytes());
+    out.extend_from_slice(&(j.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"JSON");
+    out.extend_from_slice(&j);
+    out.extend_from_slice(&(b.len() as u32).to_le_bytes());
+    out.extend_from_slice(b"BIN\0");
+    out.extend_from_slice(&b);
+    out
+}
+
+type Mesh = (Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<u32>);
+
+/// A unit cube, 24 vertices, counter-clockwise from outside.
+fn cube() -> Mesh {
+    let mut m: Mesh = Default::default();
+    let faces: [([f32; 3], [f32; 3], [f32; 3]); 6] = [
+        ([1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
+        ([-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
+        ([0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]),
+        ([0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+        ([0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+    ];
+    for (n, u, v) in faces {
+        let base = m.0.len() as u32;
+        for (su, sv) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            m.0.push([0, 1, 2].map(|k| (n[k] + u[k] * su + v[k] * sv) * 0.5));
+            m.1.push(n);
+            m.2.push([(su + 1.0) * 0.5, 1.0 - (sv + 1.0) * 0.5]);
+        }
+        m.3.extend_from_slice(&[base, base + 1, base + 2, base, base + 2, base + 3]);
+    }
+    m
+}
+
+/// A UV sphere of radius 1.
+fn sphere(segments: u32, rings: u32) -> Mesh {
+    let mut m: Mesh = Default::default();
+    for r in 0..=rings {
+        let theta = PI * r as f32 / rings as f32;
+        for s in 0..=segments {
+            let phi = TAU * s as f32 / segments as f32;
+            let n = [theta.sin() * phi.cos(), theta.cos(), -theta.sin() * phi.sin()];
+            m.0.push(n);
+            m.1.push(n);
+            m.2.push([s as f32 / segments as f32, r as f32 / rings as f32]);
+        }
+    }
+    let row = segments + 1;
+    for r in 0..rings {
+        for s in 0..segments {
+            let a = r * row + s;
+            m.3.extend_from_slice(&[a, a + row, a + 1, a + 1, a + row, a + row + 1]);
+        }
+    }
+    m
+}
+
+/// A square of edge `size` in xz facing +y; u runs along +x, v along +z.
+fn quad(size: f32) -> Mesh {
+    let h = size * 0.5;
+    (
+        vec![[-h, 0.0, -h], [h, 0.0, -h], [h, 0.0, h], [-h, 0.0, h]],
+        vec![[0.0, 1.0, 0.0]; 4],
+        vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
+        vec![0, 3, 2, 0, 2, 1],
+    )
+}
+
+fn primitive(b: &mut Builder, m: &Mesh, u32_indices: bool, material: usize) -> Value {
+    let pos = b.floats(&m.0, true);
+    let nrm = b.floats(&m.1, false);
+    let uv = b.floats(&m.2, false);
+    let idx = if u32_indices { b.indices_u32(&m.3) } else { b.indices_u16(&m.3) };
+    json!({"attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": uv}, "indices": idx, "material": material})
+}
+
+fn write(path: &Path, bytes: &[u8]) {
+    std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+    std::fs::write(path, bytes).unwrap();
+    println!("wrote {}", path.display());
+}
+
+fn pretty(v: &Value) -> Vec<u8> {
+    let mut s = serde_json::to_string_pretty(v).unwrap();
+    s.push('\n');
+    s.into_bytes()
+}
+
+/// Two nodes: `base` scaled (2, 1, 0.5), its child `arm` moved 1 along x and turned 90
+/// degrees about z, carrying a cube with u16 indices; a camera and a point light. One
+/// embedded buffer (`data:` URI).
+fn hierarchy() -> Value {
+    let mut b = Builder::default();
+    let prim = primitive(&mut b, &cube(), false, 0);
+    let s = (PI / 4.0).sin();
+    let root = json!({
+        "scene": 0,
+        "scenes": [{"nodes": [0, 2, 3]}],
+        "nodes": [
+            {"name": "base", "scale": [2.0, 1.0, 0.5], "children": [1]},
+            {"name": "arm", "translation": [1.0, 0.0, 0.0], "rotation": [0.0, 0.0, s, s], "mesh": 0},
+            {"name": "eye", "translation": [0.0, 1.0, 6.0], "camera": 0},
+            {"name": "lamp", "translation": [0.0, 3.0, 2.0], "extensions": {"KHR_lights_punctual": {"light": 0}}}
+        ],
+        "meshes": [{"name": "cube", "primitives": [prim]}],
+        "materials": [{"name": "red", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.1, 0.1, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.6}}],
+        "cameras": [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 50.0}}],
+        "extensionsUsed": ["KHR_lights_punctual"],
+        "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "color": [1.0, 0.9, 0.8], "intensity": 20.0, "range": 12.0}]}}
+    });
+    let uri = format!("data:application/octet-stream;base64,{}", base64(&b.bin));
+    b.root(root, Some(uri))
+}
+
+/// The normal map's one normal, in tangent space: tilted towards +u (tangent) by 30 degrees.
+const TILT: [f32; 3] = [0.5, 0.0, 0.866_025_4];
+
+/// A 2x2 quad facing +y with a grey base colour texture and a constant normal map, no
+/// tangents (generated), u32 indices; a `.glb` with its images in the binary chunk.
+fn normal_quad() -> Vec<u8> {
+    let mut b = Builder::default();
+    let prim = primitive(&mut b, &quad(2.0), true, 0);
+    let enc = |x: f32| ((x * 0.5 + 0.5) * 255.0).round() as u8;
+    let base = b.view(&png(4, 4, |_, _| [200, 200, 200, 255]));
+    let normal = b.view(&png(4, 4, |_, _| [enc(TILT[0]), enc(TILT[1]), enc(TILT[2]), 255]));
+    let root = json!({
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"name": "quad", "mesh": 0}],
+        "meshes": [{"primitives": [prim]}],
+        "materials": [{
+            "name": "bumpy",
+            "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "metallicFactor": 0.0, "roughnessFactor": 1.0},
+            "normalTexture": {"index": 1}
+        }],
+        "samplers": [{"magFilter": 9728, "minFilter": 9728}],
+        "textures": [{"source": 0, "sampler": 0}, {"source": 1, "sampler": 0}],
+        "images": [{"bufferView": base, "mimeType": "image/png"}, {"bufferView": normal, "mimeType": "image/png"}]
+    });
+    glb(&b.root(root, None), &b.bin)
+}
+
+/// Positions only (no normals, no tangents, no indices on the first primitive): a masked quad
+/// whose texture is transparent on its left half, and a half-transparent blue quad in front.
+/// An external `.bin` and `.png`.
+fn alpha(dir: &Path) -> Value {
+    let mut b = Builder::default();
+    let q = quad(2.0);
+    // Unindexed: the six corners of the two triangles, facing +z (the quad stood up).
+    let up = |p: [f32; 3], z: f32| [p[0], -p[2], z];
+    let soup: Vec<[f32; 3]> = q.3.iter().map(|&i| up(q.0[i as usize], 0.0)).collect();
+    let soup_uv: Vec<[f32; 2]> = q.3.iter().map(|&i| q.2[i as usize]).collect();
+    let p0 = b.floats(&soup, true);
+    let uv0 = b.floats(&soup_uv, false);
+    let front: Vec<[f32; 3]> = q.0.iter().map(|&p| up(p, 0.5)).collect();
+    let p1 = b.floats(&front, true);
+    let i1 = b.indices_u16(&q.3);
+    write(&dir.join("alpha.bin"), &b.bin);
+    write(&dir.join("alpha.png"), &png(8, 8, |x, _| if x < 4 { [255, 255, 255, 0] } else { [255, 255, 255, 255] }));
+    let root = json!({
+        "scenes": [{"nodes": [0, 1]}],
+        "nodes": [{"name": "cutout", "mesh": 0}, {"name": "glass", "mesh": 1}],
+        "meshes": [
+            {"primitives": [{"attributes": {"POSITION": p0, "TEXCOORD_0": uv0}, "material": 0}]},
+            {"primitives": [{"attributes": {"POSITION": p1}, "indices": i1, "material": 1}]}
+        ],
+        "materials": [
+            {"name": "cutout", "alphaMode": "MASK", "alphaCutoff": 0.5, "doubleSided": true,
+             "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "baseColorFactor": [0.1, 0.9, 0.1, 1.0], "metallicFactor": 0.0}},
+            {"name": "glass", "alphaMode": "BLEND",
+             "pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.2, 1.0, 0.5], "metallicFactor": 0.0}}
+        ],
+        "textures": [{"source": 0}],
+        "images": [{"uri": "alpha.png"}]
+    });
+    b.root(root, Some("alpha.bin".into()))
+}
+
+/// The PBR graph's scene: spheres from smooth metal to rough plastic, a normal-mapped
+/// floor, an emissive cube, a sun and a point light, a camera.
+fn spheres() -> Vec<u8> {
+    let mut b = Builder::default();
+    let ball = sphere(32, 16);
+    let mut materials = Vec::new();
+    let mut nodes = vec![];
+    let mut meshes = vec![];
+    for i in 0..4 {
+        let metal = if i % 2 == 0 { 1.0 } else { 0.0 };
+        let rough = [0.2, 0.3, 0.6, 0.8][i];
+        let color = [[0.95, 0.7, 0.3, 1.0], [0.8, 0.1, 0.1, 1.0], [0.9, 0.9, 0.95, 1.0], [0.1, 0.4, 0.8, 1.0]][i];
+        materials.push(json!({"name": format!("ball{i}"), "pbrMetallicRoughness": {"baseColorFactor": color, "metallicFactor": metal, "roughnessFactor": rough}}));
+        meshes.push(json!({"name": format!("ball{i}"), "primitives": [primitive(&mut b, &ball, false, i)]}));
+        nodes.push(json!({"name": format!("ball{i}"), "mesh": i, "translation": [-2.4 + 1.6 * i as f32, 0.7, 0.0], "scale": [0.7, 0.7, 0.7]}));
+    }
+    // A floor tiled with bumps: the normal map's bumps, the base colour's checks.
+    let floor = quad(8.0);
+    let floor = (floor.0, floor.1, floor.2.iter().map(|uv| [uv[0] * 4.0, uv[1] * 4.0]).collect(), floor.3);
+    let n = 64;
+    let bumps = png(n, n, |x, y| {
+        let (u, v) = (x as f32 / n as f32 * TAU, y as f32 / n as f32 * TAU);
+        let (dx, dy) = (0.6 * u.cos() * v.sin(), 0.6 * u.sin() * v.cos());
+        let len = (dx * dx + dy * dy + 1.0).sqrt();
+        let e = |c: f32| ((c / len * 0.5 + 0.5) * 255.0).round() as u8;
+        [e(-dx), e(-dy), e(1.0), 255]
+    });
+    let checks = png(n, n, |x, y| if (x / 32 + y / 32) % 2 == 0 { [200, 190, 170, 255] } else { [120, 110, 100, 255] });
+    let (bv, cv) = (b.view(&bumps), b.view(&checks));
+    materials.push(json!({"name": "floor", "pbrMetallicRoughness": {"baseColorTexture": {"index": 1}, "metallicFactor": 0.0, "roughnessFactor": 0.7}, "normalTexture": {"index": 0, "scale": 1.0}}));
+    meshes.push(json!({"name": "floor", "primitives": [primitive(&mut b, &floor, true, 4)]}));
+    nodes.push(json!({"name": "floor", "mesh": 4}));
+    materials.push(json!({"name": "glow", "emissiveFactor": [1.0, 0.5, 0.1], "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2.0}}, "pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.05, 0.0, 1.0], "metallicFactor": 0.0}}));
+    meshes.push(json!({"name": "glow", "primitives": [primitive(&mut b, &cube(), false, 5)]}));
+    nodes.push(json!({"name": "glow", "mesh": 5, "translation": [0.0, 0.35, 1.6], "scale": [0.5, 0.7, 0.5], "rotation": [0.0, 0.3826834, 0.0, 0.9238795]}));
+    let (sin, cos) = ((-0.35f32).sin(), (-0.35f32).cos());
+    nodes
+        .push(json!({"name": "camera", "translation": [0.0, 3.0, 7.5], "rotation": [sin, 0.0, 0.0, cos], "camera": 0}));
+    // The sun shines down -z of its node: turned to come from the upper left, in front.
+    nodes.push(json!({"name": "sun", "rotation": [-0.4777144, -0.2310976, -0.1281525, 0.8381984], "extensions": {"KHR_lights_punctual": {"light": 0}}}));
+    nodes.push(
+        json!({"name": "lamp", "translation": [2.5, 2.0, 2.0], "extensions": {"KHR_lights_punctual": {"light": 1}}}),
+    );
+    let count = nodes.len();
+    let root = json!({
+        "scenes": [{"nodes": (0..count).collect::<Vec<_>>()}],
+        "nodes": nodes,
+        "meshes": meshes,
+        "materials": materials,
+        "textures": [{"source": 0}, {"source": 1}],
+        "images": [{"bufferView": bv, "mimeType": "image/png"}, {"bufferView": cv, "mimeType": "image/png"}],
+        "cameras": [{"type": "perspective", "perspective": {"yfov": 0.75, "znear": 0.1, "zfar": 60.0}}],
+        "extensionsUsed": ["KHR_lights_punctual", "KHR_materials_emissive_strength"],
+        "extensions": {"KHR_lights_punctual": {"lights": [
+            {"type": "directional", "color": [1.0, 0.96, 0.9], "intensity": 3.0},
+            {"type": "point", "color": [1.0, 0.7, 0.4], "intensity": 6.0}
+        ]}}
+    });
+    glb(&b.root(root, None), &b.bin)
+}
+
+/// Broken files for `tests/bad/`, each derived from a good one by one change.
+fn bad(dir: &Path, good: &Value) {
+    let text = String::from_utf8(pretty(good)).unwrap();
+    // Cut in the middle of the JSON, inside the node list.
+    let cut = text.find("\"arm\"").unwrap();
+    write(&dir.join("gltf_truncated.gltf"), &text.as_bytes()[..cut]);
+    let mut v = good.clone();
+    v["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = json!(9);
+    write(&dir.join("gltf_bad_index.gltf"), &pretty(&v));
+    let mut v = good.clone();
+    v["buffers"][0]["byteLength"] = json!(v["buffers"][0]["byteLength"].as_u64().unwrap() + 64);
+    write(&dir.join("gltf_short_buffer.gltf"), &pretty(&v));
+    let mut v = good.clone();
+    v["accessors"][0]["count"] = json!(4000);
+    write(&dir.join("gltf_accessor_past_view.gltf"), &pretty(&v));
+    let mut v = good.clone();
+    v["extensionsRequired"] = json!(["KHR_draco_mesh_compression"]);
+    v["extensionsUsed"] = json!(["KHR_lights_punctual", "KHR_draco_mesh_compression"]);
+    write(&dir.join("gltf_required_extension.gltf"), &pretty(&v));
+    let mut v = good.clone();
+    v["images"] = json!([{"uri": format!("data:image/png;base64,{}", base64(b"\x89PNG\r\n\x1a\n not really"))}]);
+    v["textures"] = json!([{"source": 0}]);
+    v["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = json!({"index": 0});
+    write(&dir.join("gltf_bad_image.gltf"), &pretty(&v));
+    let mut v = good.clone();
+    v["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] =
+        v["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"].clone();
+    write(&dir.join("gltf_wrong_accessor_type.gltf"), &pretty(&v));
+    let mut v = good.clone();
+    v["nodes"][1]["children"] = json!([0]);
+    write(&dir.join("gltf_cyclic_nodes.gltf"), &pretty(&v));
+}
+
+fn main() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let tests = root.join("tests/gltf");
+    let h = hierarchy();
+    write(&tests.join("hierarchy.gltf"), &pretty(&h));
+    let quad = normal_quad();
+    write(&tests.join("normal_quad.glb"), &quad);
+    let a = alpha(&tests);
+    write(&tests.join("alpha.gltf"), &pretty(&a));
+    write(&root.join("assets/models/spheres.glb"), &spheres());
+    let bad_dir = root.join("tests/bad");
+    bad(&bad_dir, &h);
+    write(&bad_dir.join("gltf_truncated.glb"), &quad[..quad.len() - 100]);
+}

@@ -1,0 +1,250 @@
+//! Accessor data read with every range checked: the `gltf` crate's own reader slices its
+//! buffers without checks, so a short or lying file would panic there.
+
+use gltf::accessor::{DataType, Dimensions};
+
+use super::Fault;
+use crate::diag::Code;
+
+/// Accessors without a buffer view are zeros; this many values at most (an absurd `count`
+/// must not allocate the machine away).
+const MAX_VIEWLESS: usize = 1 << 24;
+
+/// How many components a `Dimensions` has.
+fn components(d: Dimensions) -> usize {
+    match d {
+        Dimensions::Scalar => 1,
+        Dimensions::Vec2 => 2,
+        Dimensions::Vec3 => 3,
+        Dimensions::Vec4 | Dimensions::Mat2 => 4,
+        Dimensions::Mat3 => 9,
+        Dimensions::Mat4 => 16,
+    }
+}
+
+fn component_size(t: DataType) -> usize {
+    match t {
+        DataType::I8 | DataType::U8 => 1,
+        DataType::I16 | DataType::U16 => 2,
+        DataType::U32 | DataType::F32 => 4,
+    }
+}
+
+/// One component as f32: floats as they are, normalized integers to 0..1 (or -1..1), other
+/// integers as their value.
+fn component(t: DataType, normalized: bool, b: &[u8]) -> f32 {
+    match (t, normalized) {
+        (DataType::F32, _) => f32::from_le_bytes([b[0], b[1], b[2], b[3]]),
+        (DataType::U8, true) => f32::from(b[0]) / 255.0,
+        (DataType::U16, true) => f32::from(u16::from_le_bytes([b[0], b[1]])) / 65535.0,
+        (DataType::I8, true) => (f32::from(b[0] as i8) / 127.0).max(-1.0),
+        (DataType::I16, true) => (f32::from(i16::from_le_bytes([b[0], b[1]])) / 32767.0).max(-1.0),
+        (DataType::U8, false) => f32::from(b[0]),
+        (DataType::U16, false) => f32::from(u16::from_le_bytes([b[0], b[1]])),
+        (DataType::I8, false) => f32::from(b[0] as i8),
+        (DataType::I16, false) => f32::from(i16::from_le_bytes([b[0], b[1]])),
+        (DataType::U32, _) => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f32,
+    }
+}
+
+fn integer(t: DataType, b: &[u8]) -> u32 {
+    match t {
+        DataType::U8 | DataType::I8 => u32::from(b[0]),
+        DataType::U16 | DataType::I16 => u32::from(u16::from_le_bytes([b[0], b[1]])),
+        DataType::U32 | DataType::F32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]),
+    }
+}
+
+/// The bytes of `count` elements of `elem` bytes at `offset` into a buffer view, with the
+/// view's stride: each element's slice, all checked against the view and its buffer.
+fn elements<'b>(
+    doc: &gltf::Document,
+    buffers: &'b [Vec<u8>],
+    view: usize,
+    offset: usize,
+    count: usize,
+    elem: usize,
+    path: &str,
+) -> Result<Vec<&'b [u8]>, Fault> {
+    let v = doc.views().nth(view).ok_or_else(|| Fault::new(Code::GltfInvalid, path, "no such buffer view"))?;
+    let vpath = format!("bufferViews[{view}]");
+    let data = &buffers[v.buffer().index()];
+    let (vstart, vlen) = (v.offset(), v.length());
+    let vend = vstart.checked_add(vlen).filter(|&e| e <= data.len()).ok_or_else(|| {
+        Fault::new(
+            Code::GltfShortBuffer,
+            &vpath,
+            format!(
+                "buffer view {view} covers bytes {vstart}..{} of buffer {}, which has {} bytes",
+                vstart.saturating_add(vlen),
+                v.buffer().index(),
+                data.len()
+            ),
+        )
+    })?;
+    let bytes = &data[vstart..vend];
+    let stride = v.stride().unwrap_or(elem);
+    if stride < elem {
+        return Err(Fault::new(
+            Code::GltfInvalid,
+            &format!("{vpath}.byteStride"),
+            format!("a stride of {stride} bytes is less than one element ({elem} bytes)"),
+        ));
+    }
+    let need = count
+        .checked_sub(1)
+        .and_then(|c| c.checked_mul(stride))
+        .and_then(|x| x.checked_add(elem))
+        .and_then(|x| x.checked_add(offset));
+    match need {
+        Some(n) if n <= bytes.len() => {}
+        _ => {
+            return Err(Fault::new(
+                Code::GltfShortBuffer,
+                path,
+                format!(
+                    "{count} elements of {elem} bytes (stride {stride}) from byte {offset} need more than the {} bytes of buffer view {view}",
+                    bytes.len()
+                ),
+            ))
+        }
+    }
+    Ok((0..count).map(|i| &bytes[offset + i * stride..offset + i * stride + elem]).collect())
+}
+
+/// Reads accessor `index` as `n`-component float vectors. `path` is where the accessor is
+/// referenced (for messages); `dims` and `types` the shapes this use allows.
+pub fn read_floats<const N: usize>(
+    doc: &gltf::Document,
+    buffers: &[Vec<u8>],
+    index: usize,
+    path: &str,
+    dims: &[Dimensions],
+    types: &[DataType],
+) -> Result<Vec<[f32; N]>, Fault> {
+    let acc = doc.accessors().nth(index).ok_or_else(|| Fault::new(Code::GltfInvalid, path, "no such accessor"))?;
+    let (dt, dim) = (acc.data_type(), acc.dimensions());
+    if !dims.contains(&dim) || !types.contains(&dt) || (dt != DataType::F32 && !acc.normalized()) {
+        return Err(Fault::new(
+            Code::GltfInvalid,
+            path,
+            format!(
+                "accessor {index} is {dim:?} of {dt:?}{}, which this attribute cannot be",
+                if acc.normalized() { " (normalized)" } else { "" }
+            ),
+        ));
+    }
+    let n = components(dim);
+    let size = component_size(dt);
+    let count = acc.count();
+    let mut out = vec![[0.0f32; N]; 0];
+    let push = |bytes: &[u8], out: &mut Vec<[f32; N]>| {
+        let mut v = [0.0; N];
+        for (c, slot) in v.iter_mut().enumerate().take(n.min(N)) {
+            *slot = component(dt, acc.normalized(), &bytes[c * size..]);
+        }
+        // A missing fourth component (RGB colours) is opaque.
+        if N == 4 && n == 3 {
+            v[3] = 1.0;
+        }
+        out.push(v);
+    };
+    match acc.view() {
+        Some(view) => {
+            for e in elements(doc, buffers, view.index(), acc.offset(), count, n * size, path)? {
+                push(e, &mut out);
+            }
+        }
+        None => {
+            if count > MAX_VIEWLESS {
+                return Err(Fault::new(
+                    Code::GltfInvalid,
+                    path,
+                    format!("accessor {index} has {count} values and no data"),
+                ));
+            }
+            out = vec![[0.0; N]; count];
+        }
+    }
+    if let Some(sparse) = acc.sparse() {
+        let idx = sparse.indices();
+        let vals = sparse.values();
+        let spath = format!("accessors[{index}].sparse");
+        let is = elements(
+            doc,
+            buffers,
+            idx.view().index(),
+            idx.offset(),
+            sparse.count(),
+            component_size(match idx.index_type() {
+                gltf::accessor::sparse::IndexType::U8 => DataType::U8,
+                gltf::accessor::sparse::IndexType::U16 => DataType::U16,
+                gltf::accessor::sparse::IndexType::U32 => DataType::U32,
+            }),
+            &spath,
+        )?;
+        let vs = elements(doc, buffers, vals.view().index(), vals.offset(), sparse.count(), n * size, &spath)?;
+        let it = match idx.index_type() {
+            gltf::accessor::sparse::IndexType::U8 => DataType::U8,
+            gltf::accessor::sparse::IndexType::U16 => DataType::U16,
+            gltf::accessor::sparse::IndexType::U32 => DataType::U32,
+        };
+        for (i, v) in is.iter().zip(vs) {
+            let at = integer(it, i) as usize;
+            if at >= out.len() {
+                return Err(Fault::new(
+                    Code::GltfInvalid,
+                    &spath,
+                    format!("sparse index {at} is past the accessor's {} values", out.len()),
+                ));
+            }
+            let mut tmp = Vec::with_capacity(1);
+            push(v, &mut tmp);
+            out[at] = tmp[0];
+        }
+    }
+    Ok(out)
+}
+
+/// Reads an index accessor (unsigned byte, short or int scalars), each index checked
+/// against the vertex count.
+pub fn read_indices(
+    doc: &gltf::Document,
+    buffers: &[Vec<u8>],
+    index: usize,
+    path: &str,
+    vertices: usize,
+) -> Result<(Vec<u32>, DataType), Fault> {
+    let acc = doc.accessors().nth(index).ok_or_else(|| Fault::new(Code::GltfInvalid, path, "no such accessor"))?;
+    let dt = acc.data_type();
+    if acc.dimensions() != Dimensions::Scalar || !matches!(dt, DataType::U8 | DataType::U16 | DataType::U32) {
+        return Err(Fault::new(
+            Code::GltfInvalid,
+            path,
+            format!(
+                "indices must be unsigned byte, short or int scalars; accessor {index} is {:?} of {dt:?}",
+                acc.dimensions()
+            ),
+        ));
+    }
+    if acc.sparse().is_some() {
+        return Err(Fault::new(Code::GltfUnsupported, path, "sparse index accessors are not supported"));
+    }
+    let Some(view) = acc.view() else {
+        return Err(Fault::new(Code::GltfInvalid, path, format!("index accessor {index} has no buffer view")));
+    };
+    let elems = elements(doc, buffers, view.index(), acc.offset(), acc.count(), component_size(dt), path)?;
+    let mut out = Vec::with_capacity(elems.len());
+    for e in elems {
+        let i = integer(dt, e);
+        if i as usize >= vertices {
+            return Err(Fault::new(
+                Code::GltfInvalid,
+                path,
+                format!("index {i} is past the primitive's {vertices} vertices"),
+            ));
+        }
+        out.push(i);
+    }
+    Ok((out, dt))
+}

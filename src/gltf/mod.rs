@@ -1,0 +1,192 @@
+//! glTF 2.0 files (`.gltf` with external or `data:` buffers and images, `.glb`) into the scene
+//! model: meshes with named attributes, materials with metallic-roughness factors and
+//! textures, the node hierarchy's transforms, cameras and `KHR_lights_punctual` lights.
+//!
+//! The `gltf` crate parses and validates the JSON (indices, required extensions); buffers,
+//! images and accessor data are read here with every range checked, since a broken file must
+//! give a located error and never a panic.
+
+mod accessors;
+mod json_path;
+mod material;
+mod mesh;
+mod nodes;
+mod uri;
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use glam::Mat4;
+
+use crate::diag::{Code, Diagnostic, Diagnostics, Source};
+use crate::scene::{Camera, Light, Material, MeshData};
+
+pub use json_path::locate;
+
+/// A problem at a JSON path of the file.
+#[derive(Clone, Debug)]
+pub struct Fault {
+    code: Code,
+    path: String,
+    message: String,
+}
+
+impl Fault {
+    fn new(code: Code, path: &str, message: impl Into<String>) -> Fault {
+        Fault { code, path: path.to_owned(), message: message.into() }
+    }
+}
+
+/// An instance of one mesh primitive, at its node's world transform.
+#[derive(Clone, Debug)]
+pub struct ModelObject {
+    /// `node/primitive`, from the node's name or index.
+    pub name: String,
+    /// Index into [`Model::meshes`].
+    pub mesh: usize,
+    /// Index into [`Model::materials`].
+    pub material: usize,
+    /// Model to world (the node's world matrix).
+    pub world: Mat4,
+}
+
+/// What a glTF file holds, in the scene model's types.
+#[derive(Clone, Debug, Default)]
+pub struct Model {
+    /// One mesh per primitive of each glTF mesh.
+    pub meshes: Vec<MeshData>,
+    /// The file's materials, then a default one (glTF's defaults) for primitives without.
+    pub materials: Vec<Material>,
+    /// Every primitive of every node of the default scene.
+    pub objects: Vec<ModelObject>,
+    /// Lights, in world space.
+    pub lights: Vec<Light>,
+    /// Perspective cameras, in world space.
+    pub cameras: Vec<Camera>,
+    /// Decoded images by the key material textures name them with (`file#images[3]`).
+    pub images: Vec<(PathBuf, Arc<image::DynamicImage>)>,
+    /// Other files it reads (external buffers and images), for the reload watcher.
+    pub files: Vec<PathBuf>,
+}
+
+/// Loads a `.gltf` or `.glb` file.
+pub fn load_model(path: &Path) -> Result<Model, Diagnostics> {
+    let bytes = std::fs::read(path).map_err(|e| {
+        Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
+    })?;
+    load_model_bytes(path, &bytes)
+}
+
+/// [`load_model`] for bytes in memory; `path` names it in messages and resolves its
+/// external files.
+pub fn load_model_bytes(path: &Path, bytes: &[u8]) -> Result<Model, Diagnostics> {
+    let (json, blob) = split(path, bytes)?;
+    let source = Source::new(path, String::from_utf8_lossy(json).into_owned());
+    let glb = json.len() != bytes.len();
+    let located = |f: Fault| located(&source, glb, f);
+    let doc = parse(&source, glb, json)?;
+    let mut files = Vec::new();
+    let buffers = uri::buffers(&doc, path, blob, &mut files).map_err(|f| Diagnostics(vec![located(f)]))?;
+    let images = uri::images(&doc, path, &buffers, &mut files).map_err(|f| Diagnostics(vec![located(f)]))?;
+    let mut model = Model { files, ..Default::default() };
+    model.materials = material::materials(&doc, path);
+    let meshes = mesh::meshes(&doc, &buffers).map_err(|f| Diagnostics(vec![located(f)]))?;
+    nodes::instantiate(&doc, &meshes, &mut model).map_err(|f| Diagnostics(vec![located(f)]))?;
+    model.meshes = meshes.into_iter().flatten().map(|(m, _)| m).collect();
+    model.images = images.into_iter().enumerate().map(|(i, img)| (material::image_key(path, i), img)).collect();
+    Ok(model)
+}
+
+/// The JSON text and, for `.glb`, the binary chunk.
+fn split<'a>(path: &Path, bytes: &'a [u8]) -> Result<(&'a [u8], Option<Vec<u8>>), Diagnostics> {
+    if !bytes.starts_with(b"glTF") {
+        return Ok((bytes, None));
+    }
+    let fail = |msg: String| Diagnostics(vec![Diagnostic::file(Code::GltfSyntax, path, msg)]);
+    let word = |at: usize| bytes.get(at..at + 4).map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize);
+    let (Some(version), Some(length)) = (word(4), word(8)) else {
+        return Err(fail("the binary glTF header is cut short".into()));
+    };
+    if version != 2 {
+        return Err(fail(format!("binary glTF version {version}; only version 2 is supported")));
+    }
+    if length > bytes.len() || length < 12 {
+        return Err(fail(format!(
+            "the binary glTF is truncated: its header says {length} bytes, the file has {}",
+            bytes.len()
+        )));
+    }
+    match gltf::Glb::from_slice(&bytes[..length]) {
+        Ok(glb) => {
+            let json_len = glb.json.len();
+            // The JSON chunk starts after the 12-byte header and its own 8-byte header.
+            Ok((&bytes[20..20 + json_len], glb.bin.map(|b| b.into_owned())))
+        }
+        Err(e) => Err(fail(format!("not a valid binary glTF: {e}"))),
+    }
+}
+
+fn parse(source: &Source, glb: bool, json: &[u8]) -> Result<gltf::Document, Diagnostics> {
+    match gltf::Gltf::from_slice_without_validation(json) {
+        Err(gltf::Error::Deserialize(e)) => {
+            let loc = crate::diag::Location { line: e.line(), col: e.column().max(1), len: 1 };
+            let msg = strip_position(&e.to_string());
+            let d = Diagnostic::at(Code::GltfSyntax, source, loc, format!("glTF JSON: {msg}"));
+            Err(Diagnostics(vec![if glb { d.with_note("in the file's JSON chunk") } else { d }]))
+        }
+        Err(e) => Err(Diagnostics(vec![Diagnostic::file(Code::GltfSyntax, &source.path, format!("not glTF: {e}"))])),
+        Ok(g) => {
+            use gltf::json::validation::Validate;
+            let mut errors = Vec::new();
+            let root = g.document.as_json();
+            root.validate(root, gltf::json::Path::new, &mut |path, error| errors.push((path(), error)));
+            if errors.is_empty() {
+                return Ok(g.document);
+            }
+            Err(Diagnostics(
+                errors.into_iter().take(16).map(|(p, e)| located(source, glb, validation(&p.0, e))).collect(),
+            ))
+        }
+    }
+}
+
+/// serde_json ends its messages with "at line L column C", which the location already says.
+fn strip_position(msg: &str) -> String {
+    match msg.rfind(" at line ") {
+        Some(i) => msg[..i].to_owned(),
+        None => msg.to_owned(),
+    }
+}
+
+fn validation(path: &str, e: gltf::json::validation::Error) -> Fault {
+    use gltf::json::validation::Error as E;
+    // `extensionsRequired[0] = "KHR_x"`: the path and the name in one string.
+    if let Some((at, name)) = path.split_once(" = ") {
+        return Fault::new(
+            Code::GltfUnsupported,
+            at,
+            format!("the file requires extension {name}, which tidegraph does not support"),
+        );
+    }
+    let path = dotted(path);
+    let (code, what) = match e {
+        E::IndexOutOfBounds => (Code::GltfInvalid, "an index that is out of range"),
+        E::Invalid => (Code::GltfInvalid, "an invalid value"),
+        E::Missing => (Code::GltfInvalid, "a required value is missing"),
+        E::Oversize => (Code::GltfInvalid, "a size beyond what this machine can address"),
+        E::Unsupported => (Code::GltfUnsupported, "something tidegraph does not support"),
+    };
+    Fault::new(code, &path, what)
+}
+
+/// `attributes["NORMAL"]` as `attributes.NORMAL`, the way the path is written in messages.
+fn dotted(path: &str) -> String {
+    path.replace("[\"", ".").replace("\"]", "")
+}
+
+fn located(source: &Source, glb: bool, f: Fault) -> Diagnostic {
+    let (at, len) = locate(&source.text, &f.path);
+    let d = Diagnostic::at(f.code, source, source.locate(at, len), f.message);
+    let d = if glb { d.with_note("in the file's JSON chunk") } else { d };
+    d.with_note(format!("at `{}`", dotted(&f.path)))
+}

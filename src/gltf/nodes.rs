@@ -1,0 +1,94 @@
+//! The default scene's node hierarchy: world matrices, and the meshes, cameras and lights
+//! the nodes carry.
+
+use glam::{Mat4, Vec3};
+
+use super::mesh::Meshes;
+use super::{Fault, Model, ModelObject};
+use crate::diag::Code;
+use crate::scene::{Camera, Light};
+
+/// Deeper hierarchies are refused (and a cycle is found this way too).
+const MAX_DEPTH: usize = 256;
+
+/// Walks the default scene (else the first, else every root node) into `model`.
+pub fn instantiate(doc: &gltf::Document, meshes: &Meshes, model: &mut Model) -> Result<(), Fault> {
+    let roots: Vec<gltf::Node> = match doc.default_scene().or_else(|| doc.scenes().next()) {
+        Some(s) => s.nodes().collect(),
+        None => {
+            let mut is_child = vec![false; doc.nodes().len()];
+            for n in doc.nodes() {
+                for c in n.children() {
+                    is_child[c.index()] = true;
+                }
+            }
+            doc.nodes().filter(|n| !is_child[n.index()]).collect()
+        }
+    };
+    let default_material = model.materials.len() - 1;
+    let mut stack: Vec<(gltf::Node, Mat4, usize)> = roots.into_iter().rev().map(|n| (n, Mat4::IDENTITY, 0)).collect();
+    let mut visits = 0usize;
+    while let Some((node, parent, depth)) = stack.pop() {
+        visits += 1;
+        if depth > MAX_DEPTH || visits > doc.nodes().len() * 64 + 64 {
+            return Err(Fault::new(
+                Code::GltfInvalid,
+                &format!("nodes[{}].children", node.index()),
+                "the node hierarchy is cyclic or deeper than 256 levels",
+            ));
+        }
+        let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
+        let node_name = node.name().map_or_else(|| format!("node{}", node.index()), str::to_owned);
+        if let Some(mesh) = node.mesh() {
+            let first: usize = meshes[..mesh.index()].iter().map(Vec::len).sum();
+            for (k, (_, material)) in meshes[mesh.index()].iter().enumerate() {
+                model.objects.push(ModelObject {
+                    name: format!("{node_name}/{k}"),
+                    mesh: first + k,
+                    material: material.unwrap_or(default_material),
+                    world,
+                });
+            }
+        }
+        if let Some(cam) = node.camera() {
+            if let gltf::camera::Projection::Perspective(p) = cam.projection() {
+                let near = p.znear();
+                let far = p.zfar().unwrap_or(near * 10_000.0);
+                let eye = world.transform_point3(Vec3::ZERO);
+                let forward = world.transform_vector3(Vec3::NEG_Z).normalize_or(Vec3::NEG_Z);
+                let fov = p.yfov().to_degrees();
+                if near > 0.0 && far > near && fov > 0.0 && fov < 180.0 && eye.is_finite() {
+                    model.cameras.push(Camera {
+                        name: cam.name().map_or_else(|| format!("camera{}", cam.index()), str::to_owned),
+                        eye,
+                        target: eye + forward,
+                        up: world.transform_vector3(Vec3::Y).normalize_or(Vec3::Y),
+                        fov_y: fov,
+                        near,
+                        far,
+                    });
+                }
+            }
+        }
+        if let Some(light) = node.light() {
+            let color = Vec3::from(light.color()) * light.intensity();
+            model.lights.push(match light.kind() {
+                gltf::khr_lights_punctual::Kind::Directional => Light::Directional {
+                    direction: world.transform_vector3(Vec3::NEG_Z).normalize_or(Vec3::NEG_Y),
+                    color,
+                },
+                // Spot lights light as points: there are no cones in the scene model yet.
+                _ => Light::Point {
+                    position: world.transform_point3(Vec3::ZERO),
+                    color,
+                    // Without a range, where the inverse-square falloff drops below 1/256.
+                    range: light.range().unwrap_or_else(|| (light.intensity().max(0.0) * 256.0).sqrt().max(1.0)),
+                },
+            });
+        }
+        for c in node.children().collect::<Vec<_>>().into_iter().rev() {
+            stack.push((c, world, depth + 1));
+        }
+    }
+    Ok(())
+}
