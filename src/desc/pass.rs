@@ -263,6 +263,10 @@ pub struct Selection {
     /// Only objects whose bounds reach at least partly to this side of a plane.
     #[serde(default)]
     pub touches: Option<PlaneSide>,
+    /// Only objects whose material has one of these alpha modes; every object when empty.
+    /// `Blend` objects are drawn after the others, farthest first.
+    #[serde(default)]
+    pub alpha: Vec<super::AlphaMode>,
 }
 
 /// One side of a named scene plane.

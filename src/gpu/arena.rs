@@ -5,8 +5,7 @@ use smallvec::SmallVec;
 
 use super::params::{params_size, write_params};
 use crate::compile::Compiled;
-use crate::desc::{Draw, PassDesc, PlaneSide, Selection, Side};
-use crate::scene::Scene;
+use crate::desc::{Draw, PassDesc};
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
 /// Where a scheduled pass's uniforms live in the arena.
@@ -35,7 +34,7 @@ pub(super) fn layout(compiled: &Compiled, align: u64) -> (Vec<PassSlots>, Vec<u8
         let mut objects = SmallVec::new();
         if let PassDesc::Render(r) = pass {
             if let Draw::Objects(sel) = &r.draw {
-                for o in selected(sel, &compiled.scene) {
+                for o in compiled.scene.selected(sel) {
                     objects.push((o, take(std::mem::size_of::<ObjectUniforms>() as u64)));
                 }
             }
@@ -49,21 +48,4 @@ pub(super) fn layout(compiled: &Compiled, align: u64) -> (Vec<PassSlots>, Vec<u8
         }
     }
     (slots, bytes)
-}
-
-/// The objects a selection draws: any of its tags (all when none), none of `exclude`, and
-/// reaching the side of the plane `touches` names, judged from their world bounds.
-fn selected<'s>(sel: &'s Selection, scene: &'s Scene) -> impl Iterator<Item = usize> + 's {
-    scene.objects.iter().enumerate().filter_map(move |(o, obj)| {
-        let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
-        let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
-        let side = sel.touches.as_ref().is_none_or(|s| {
-            let side = match s {
-                PlaneSide::Above(_) => Side::Above,
-                PlaneSide::Below(_) => Side::Below,
-            };
-            scene.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
-        });
-        (tagged && !excluded && side).then_some(o)
-    })
 }

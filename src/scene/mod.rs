@@ -17,7 +17,7 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3};
 
-use crate::desc::{AlphaMode, Side};
+use crate::desc::{AlphaMode, PlaneSide, Selection, Side};
 
 /// A scene ready to draw.
 #[derive(Clone, Debug)]
@@ -211,6 +211,26 @@ impl Light {
 }
 
 impl Scene {
+    /// The objects a selection draws: any of its tags (all when none), none of `exclude`,
+    /// reaching the side of the plane `touches` names (judged from their world bounds), with
+    /// one of the alpha modes `alpha` names (all when none).
+    pub fn selected<'s>(&'s self, sel: &'s Selection) -> impl Iterator<Item = usize> + 's {
+        self.objects.iter().enumerate().filter_map(move |(o, obj)| {
+            let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
+            let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
+            let side = sel.touches.as_ref().is_none_or(|s| {
+                let side = match s {
+                    PlaneSide::Above(_) => Side::Above,
+                    PlaneSide::Below(_) => Side::Below,
+                };
+                self.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
+            });
+            let alpha = sel.alpha.is_empty()
+                || self.materials.get(obj.material).is_some_and(|m| sel.alpha.contains(&m.pbr.alpha));
+            (tagged && !excluded && side && alpha).then_some(o)
+        })
+    }
+
     /// The camera of that name.
     pub fn camera(&self, name: &str) -> Option<&Camera> {
         self.cameras.iter().find(|c| c.name == name)

@@ -5,7 +5,7 @@ mod preprocess;
 mod reflect;
 
 pub use preprocess::{preprocess, PreprocessError};
-pub use reflect::{BindingKind, EntryPoint, Member, SampleKind, ShaderBinding};
+pub use reflect::{BindingKind, EntryPoint, Member, SampleKind, ShaderBinding, StageIo};
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -70,7 +70,7 @@ impl ShaderInfo {
                 used.iter().enumerate().filter(|(i, _)| mask & (1 << i) != 0).map(|(_, d)| *d).collect();
             compile(&source, &defines)?;
         }
-        let (bindings, entry_points) = reflect::reflect(&plain);
+        let (bindings, entry_points) = reflect::reflect(&plain, &source.text);
         Ok(ShaderInfo { source, bindings, entry_points })
     }
 

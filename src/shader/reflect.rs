@@ -118,10 +118,76 @@ pub struct EntryPoint {
     pub stage: naga::ShaderStage,
     /// Workgroup size, for compute.
     pub workgroup_size: [u32; 3],
+    /// Its `@location` inputs (vertex attributes, or what a fragment stage reads).
+    pub inputs: Vec<StageIo>,
+    /// Its `@location` outputs (what a vertex stage passes on, or colour targets).
+    pub outputs: Vec<StageIo>,
+    /// Byte offset of `fn name` in the shader text, for messages.
+    pub offset: usize,
 }
 
-/// Bindings by (group, binding), and entry points.
-pub fn reflect(module: &Module) -> (BTreeMap<(u32, u32), ShaderBinding>, Vec<EntryPoint>) {
+/// One `@location` value crossing a stage boundary.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StageIo {
+    /// The argument's or member's name.
+    pub name: String,
+    /// Its `@location`.
+    pub location: u32,
+    /// Scalar kind and component count; `None` for types that cannot cross (matrices).
+    pub shape: Option<(ScalarKind, u8)>,
+    /// Interpolation with WGSL's defaults applied: perspective for floats, flat otherwise.
+    pub interpolation: naga::Interpolation,
+    /// Sampling with WGSL's default (centre) applied.
+    pub sampling: naga::Sampling,
+    /// Byte offset of its declaration (the struct or the function), for messages.
+    pub offset: usize,
+}
+
+/// The `@location` values of one argument or result type, looking into structs.
+fn stage_io(
+    module: &Module,
+    ty: naga::Handle<naga::Type>,
+    binding: Option<&naga::Binding>,
+    name: &str,
+    offset: usize,
+) -> Vec<StageIo> {
+    let shape = |t: naga::Handle<naga::Type>| match &module.types[t].inner {
+        TypeInner::Scalar(s) => Some((s.kind, 1)),
+        TypeInner::Vector { size, scalar } => Some((scalar.kind, *size as u8)),
+        _ => None,
+    };
+    let one = |b: &naga::Binding, t, name: &str, offset| match b {
+        naga::Binding::Location { location, interpolation, sampling, .. } => {
+            let shape = shape(t);
+            let float = matches!(shape, Some((ScalarKind::Float, _)));
+            Some(StageIo {
+                name: name.to_owned(),
+                location: *location,
+                shape,
+                interpolation: interpolation.unwrap_or(if float {
+                    naga::Interpolation::Perspective
+                } else {
+                    naga::Interpolation::Flat
+                }),
+                sampling: sampling.unwrap_or(naga::Sampling::Center),
+                offset,
+            })
+        }
+        naga::Binding::BuiltIn(_) => None,
+    };
+    match (binding, &module.types[ty].inner) {
+        (Some(b), _) => one(b, ty, name, offset).into_iter().collect(),
+        (None, TypeInner::Struct { members, .. }) => {
+            let at = module.types.get_span(ty).to_range().map_or(offset, |r| r.start);
+            members.iter().filter_map(|m| one(m.binding.as_ref()?, m.ty, m.name.as_deref().unwrap_or(""), at)).collect()
+        }
+        _ => Vec::new(),
+    }
+}
+
+/// Bindings by (group, binding), and entry points; `text` is the shader's own text, to
+/// locate entry points in.
+pub fn reflect(module: &Module, text: &str) -> (BTreeMap<(u32, u32), ShaderBinding>, Vec<EntryPoint>) {
     let mut layouter = naga::proc::Layouter::default();
     let sizes_ok = layouter.update(module.to_ctx()).is_ok();
     let mut bindings = BTreeMap::new();
@@ -168,7 +234,29 @@ pub fn reflect(module: &Module) -> (BTreeMap<(u32, u32), ShaderBinding>, Vec<Ent
     let entries = module
         .entry_points
         .iter()
-        .map(|e| EntryPoint { name: e.name.clone(), stage: e.stage, workgroup_size: e.workgroup_size })
+        .map(|e| {
+            let offset = text.find(&format!("fn {}", e.name)).map_or(0, |i| i + 3);
+            let inputs = e
+                .function
+                .arguments
+                .iter()
+                .flat_map(|a| stage_io(module, a.ty, a.binding.as_ref(), a.name.as_deref().unwrap_or(""), offset))
+                .collect();
+            let outputs = e
+                .function
+                .result
+                .as_ref()
+                .map(|r| stage_io(module, r.ty, r.binding.as_ref(), "", offset))
+                .unwrap_or_default();
+            EntryPoint {
+                name: e.name.clone(),
+                stage: e.stage,
+                workgroup_size: e.workgroup_size,
+                inputs,
+                outputs,
+                offset,
+            }
+        })
         .collect();
     (bindings, entries)
 }

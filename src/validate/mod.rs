@@ -6,6 +6,7 @@ mod name_index;
 mod names;
 mod passes;
 mod schedule;
+mod vertex;
 
 pub use name_index::Names;
 
@@ -89,6 +90,7 @@ pub fn validate(
     }
     passes::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, &mut diags);
+    vertex::check(&parsed, &graph, scene, shaders, &mut diags);
     if diags.has_errors() {
         return (None, diags);
     }
