@@ -322,9 +322,10 @@ fn spheres() -> Vec<u8> {
     materials.push(json!({"name": "glow", "emissiveFactor": [1.0, 0.5, 0.1], "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2.0}}, "pbrMetallicRoughness": {"baseColorFactor": [0.1, 0.05, 0.0, 1.0], "metallicFactor": 0.0}}));
     meshes.push(json!({"name": "glow", "primitives": [primitive(&mut b, &cube(), false, 5)]}));
     nodes.push(json!({"name": "glow", "mesh": 5, "translation": [0.0, 0.35, 1.6], "scale": [0.5, 0.7, 0.5], "rotation": [0.0, 0.3826834, 0.0, 0.9238795]}));
-    let (sin, cos) = ((-0.35f32).sin(), (-0.35f32).cos());
+    // Pitched 20 degrees down.
+    let (sin, cos) = ((-10f32).to_radians().sin(), (-10f32).to_radians().cos());
     nodes
-        .push(json!({"name": "camera", "translation": [0.0, 3.0, 7.5], "rotation": [sin, 0.0, 0.0, cos], "camera": 0}));
+        .push(json!({"name": "camera", "translation": [0.0, 2.6, 6.5], "rotation": [sin, 0.0, 0.0, cos], "camera": 0}));
     // The sun shines down -z of its node: turned to come from the upper left, in front.
     nodes.push(json!({"name": "sun", "rotation": [-0.4777144, -0.2310976, -0.1281525, 0.8381984], "extensions": {"KHR_lights_punctual": {"light": 0}}}));
     nodes.push(
@@ -346,6 +347,24 @@ fn spheres() -> Vec<u8> {
         ]}}
     });
     glb(&b.root(root, None), &b.bin)
+}
+
+/// A quad whose material samples its base colour with `TEXCOORD_1`, which the mesh lacks: a
+/// file that loads, but that no pipeline reading `Uv1` can draw.
+fn needs_uv1() -> Value {
+    let mut b = Builder::default();
+    let prim = primitive(&mut b, &quad(2.0), false, 0);
+    let image = format!("data:image/png;base64,{}", base64(&png(2, 2, |_, _| [255, 255, 255, 255])));
+    let root = json!({
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"name": "quad", "mesh": 0}],
+        "meshes": [{"primitives": [prim]}],
+        "materials": [{"name": "second_set", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1}}}],
+        "textures": [{"source": 0}],
+        "images": [{"uri": image}]
+    });
+    let uri = format!("data:application/octet-stream;base64,{}", base64(&b.bin));
+    b.root(root, Some(uri))
 }
 
 /// Broken files for `tests/bad/`, each derived from a good one by one change.
@@ -390,6 +409,7 @@ fn main() {
     write(&tests.join("normal_quad.glb"), &quad);
     let a = alpha(&tests);
     write(&tests.join("alpha.gltf"), &pretty(&a));
+    write(&tests.join("needs_uv1.gltf"), &pretty(&needs_uv1()));
     write(&root.join("assets/models/spheres.glb"), &spheres());
     let bad_dir = root.join("tests/bad");
     bad(&bad_dir, &h);

@@ -56,6 +56,61 @@ pub struct ObjectUniforms {
     pub material: [f32; 4],
 }
 
+/// `TgTextureRef`: a material texture's coordinate transform rows; `u[3]` is its set.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct TextureRefUniform {
+    /// First row of the 2x3 transform; w: the coordinate set.
+    pub u: [f32; 4],
+    /// Second row; w: 1 where the material has a texture in this slot.
+    pub v: [f32; 4],
+}
+
+/// `TgMaterial`: one per material, written once.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct MaterialUniforms {
+    /// Linear RGBA base colour.
+    pub base_color: [f32; 4],
+    /// rgb: emitted linear colour.
+    pub emissive: [f32; 4],
+    /// x: metallic; y: roughness; z: normal scale; w: occlusion strength.
+    pub params: [f32; 4],
+    /// x: cut-off; y: mode (0 opaque, 1 mask, 2 blend); z: double-sided.
+    pub alpha: [f32; 4],
+    /// Per slot, in [`MATERIAL_SLOTS`] order.
+    pub textures: [TextureRefUniform; 5],
+}
+
+/// The material texture slots `TgMaterial.textures` describes, in order.
+pub const MATERIAL_SLOTS: [&str; 5] = ["base_color", "metallic_roughness", "normal", "occlusion", "emissive"];
+
+impl MaterialUniforms {
+    /// A scene material's block.
+    pub fn of(m: &crate::scene::Material) -> MaterialUniforms {
+        let p = &m.pbr;
+        let mut textures = [TextureRefUniform::default(); 5];
+        for (t, slot) in textures.iter_mut().zip(MATERIAL_SLOTS) {
+            let info = m.texture_info.get(slot).copied().unwrap_or_default();
+            let [a, b] = info.transform;
+            let has = if m.textures.contains_key(slot) { 1.0 } else { 0.0 };
+            *t = TextureRefUniform { u: [a[0], a[1], a[2], info.texcoord as f32], v: [b[0], b[1], b[2], has] };
+        }
+        let mode = match p.alpha {
+            crate::desc::AlphaMode::Opaque => 0.0,
+            crate::desc::AlphaMode::Mask => 1.0,
+            crate::desc::AlphaMode::Blend => 2.0,
+        };
+        MaterialUniforms {
+            base_color: p.base_color,
+            emissive: [p.emissive[0], p.emissive[1], p.emissive[2], 0.0],
+            params: [p.metallic, p.roughness, p.normal_scale, p.occlusion_strength],
+            alpha: [p.alpha_cutoff, mode, if p.double_sided { 1.0 } else { 0.0 }, 0.0],
+            textures,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -73,5 +128,6 @@ mod tests {
         assert_eq!(wgsl_size("TgFrame") as usize, std::mem::size_of::<FrameUniforms>());
         assert_eq!(wgsl_size("TgObject") as usize, std::mem::size_of::<ObjectUniforms>());
         assert_eq!(wgsl_size("TgLight") as usize, std::mem::size_of::<LightUniform>());
+        assert_eq!(wgsl_size("TgMaterial") as usize, std::mem::size_of::<MaterialUniforms>());
     }
 }

@@ -118,9 +118,11 @@ pub enum MaterialBinding {
         binding: u32,
         /// The slot name in the scene's materials.
         slot: String,
-        /// Whether the image holds sRGB colours (diffuse) rather than data (normals).
-        #[serde(default = "yes")]
-        srgb: bool,
+        /// Whether the image holds sRGB colours rather than data; by default, by slot:
+        /// linear for `metallic_roughness`, `normal`, `occlusion` and `specular`, sRGB for the
+        /// others (`base_color`, `emissive`, `diffuse`, ...).
+        #[serde(default)]
+        srgb: Option<bool>,
     },
     /// A graph sampler.
     Sampler {
@@ -129,15 +131,37 @@ pub enum MaterialBinding {
         /// The sampler's name.
         sampler: String,
     },
+    /// The material's own sampler for the texture in a slot (glTF's; linear and repeating
+    /// where the material names none).
+    TextureSampler {
+        /// The WGSL binding in group 1.
+        binding: u32,
+        /// The slot name.
+        slot: String,
+    },
+    /// The material's factors as a `TgMaterial` uniform block.
+    Factors {
+        /// The WGSL binding in group 1.
+        binding: u32,
+    },
 }
 
 impl MaterialBinding {
     /// The WGSL binding in group 1.
     pub fn binding(&self) -> u32 {
         match self {
-            MaterialBinding::Texture { binding, .. } | MaterialBinding::Sampler { binding, .. } => *binding,
+            MaterialBinding::Texture { binding, .. }
+            | MaterialBinding::Sampler { binding, .. }
+            | MaterialBinding::TextureSampler { binding, .. }
+            | MaterialBinding::Factors { binding } => *binding,
         }
     }
+}
+
+/// Whether a material texture slot holds colours (sampled as sRGB) by default, rather than
+/// data.
+pub fn srgb_slot(slot: &str) -> bool {
+    !matches!(slot, "metallic_roughness" | "normal" | "occlusion" | "specular")
 }
 
 /// What a render pipeline's vertex shader reads.

@@ -10,7 +10,8 @@ use super::error::lookup;
 use super::renderer::{ColorTarget, DrawItem, GpuPass, PassPipeline, Renderer};
 use super::GpuError;
 use crate::desc::{
-    Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc, RenderPipelineDesc, Uniform,
+    AlphaMode, Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc,
+    RenderPipelineDesc, Uniform,
 };
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
@@ -40,9 +41,9 @@ impl Renderer {
             layout: group0,
             entries: &entries,
         });
-        let (mut bind1, mut draws) = (SmallVec::new(), SmallVec::new());
+        let (mut bind1, mut draws, mut blend_from) = (SmallVec::new(), SmallVec::new(), 0);
         if let (Some(group1), PipelineDesc::Render(pdesc), PassDesc::Render(r)) = (group1, pipeline, pass) {
-            (bind1, draws) = self.material_draws(device, k, pi, pdesc, group1, material_groups)?;
+            (bind1, draws, blend_from) = self.material_draws(device, k, pi, pdesc, group1, material_groups)?;
             // A full-screen draw still sets group 1, empty; an empty selection draws nothing.
             if bind1.is_empty() && matches!(r.draw, Draw::FullScreen) {
                 bind1.push(device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -74,6 +75,7 @@ impl Renderer {
             depth,
             dynamic: pipeline.uniforms().contains(&Uniform::Object),
             full_screen: matches!(pass, PassDesc::Render(r) if matches!(r.draw, Draw::FullScreen)),
+            blend_from,
             streams: match pipeline {
                 PipelineDesc::Render(p) => super::vertex::slots(&p.vertex_layout).iter().map(|s| s.0).collect(),
                 PipelineDesc::Compute(_) => SmallVec::new(),
@@ -135,9 +137,9 @@ impl Renderer {
         pdesc: &RenderPipelineDesc,
         group1: &wgpu::BindGroupLayout,
         material_groups: &mut MaterialGroups,
-    ) -> Result<(SmallVec<[wgpu::BindGroup; 4]>, SmallVec<[DrawItem; 8]>), GpuError> {
+    ) -> Result<(SmallVec<[wgpu::BindGroup; 4]>, SmallVec<[DrawItem; 8]>, usize), GpuError> {
         let wants_object = pdesc.uniforms.contains(&Uniform::Object);
-        let (mut bind1, mut draws) = (SmallVec::new(), SmallVec::new());
+        let (mut bind1, mut draws, mut blended) = (SmallVec::new(), SmallVec::new(), SmallVec::<[DrawItem; 4]>::new());
         let mut by_material: HashMap<usize, usize> = HashMap::new();
         for &(o, offset) in &self.slots[k].objects {
             let obj = &self.compiled.scene.objects[o];
@@ -154,9 +156,24 @@ impl Renderer {
                 };
                 bind1.push(group);
             }
-            draws.push(DrawItem { mesh: obj.mesh, bind1: index, offset: if wants_object { offset as u32 } else { 0 } });
+            let item = DrawItem {
+                mesh: obj.mesh,
+                bind1: index,
+                offset: if wants_object { offset as u32 } else { 0 },
+                centre: (obj.bounds.0 + obj.bounds.1) * 0.5,
+            };
+            let blend =
+                self.compiled.scene.materials.get(obj.material).is_some_and(|m| m.pbr.alpha == AlphaMode::Blend);
+            if blend {
+                blended.push(item);
+            } else {
+                draws.push(item);
+            }
         }
-        Ok((bind1, draws))
+        // Blended objects last; the others keep the scene's order.
+        let blend_from = draws.len();
+        draws.extend(blended);
+        Ok((bind1, draws, blend_from))
     }
 
     /// Group 1 for one material: the object uniforms (at a dynamic offset), the material's
@@ -169,6 +186,7 @@ impl Renderer {
         material: usize,
         wants_object: bool,
     ) -> Result<wgpu::BindGroup, GpuError> {
+        let index = material;
         let material = &self.compiled.scene.materials[material];
         let mut entries = Vec::new();
         if wants_object {
@@ -183,9 +201,20 @@ impl Renderer {
         }
         for m in &pdesc.material {
             let resource = match m {
-                MaterialBinding::Texture { slot, srgb, .. } => wgpu::BindingResource::TextureView(
-                    self.materials.view(material.textures.get(slot).map(|p| p.as_path()), *srgb),
+                MaterialBinding::Texture { slot, srgb, .. } => wgpu::BindingResource::TextureView(self.materials.view(
+                    material.textures.get(slot).map(|p| p.as_path()),
+                    srgb.unwrap_or(crate::desc::srgb_slot(slot)),
+                )),
+                MaterialBinding::TextureSampler { slot, .. } => wgpu::BindingResource::Sampler(
+                    self.materials
+                        .sampler(material, slot)
+                        .ok_or_else(|| GpuError::NotInGraph { kind: "material sampler", name: slot.clone() })?,
                 ),
+                MaterialBinding::Factors { .. } => wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                    buffer: &self.materials.factors[index],
+                    offset: 0,
+                    size: None,
+                }),
                 MaterialBinding::Sampler { sampler, .. } => wgpu::BindingResource::Sampler(
                     &self.samplers[lookup(&self.compiled.graph.samplers, "sampler", sampler)?],
                 ),

@@ -27,6 +27,14 @@ impl Renderer {
             let f = tr.frame_uniforms(scene, frame, self.passes[k].target);
             let at = slots.frame as usize;
             self.arena_cpu[at..at + std::mem::size_of::<FrameUniforms>()].copy_from_slice(bytemuck::bytes_of(&f));
+            // Blended objects farthest first, seen from this frame's camera (sorted in place:
+            // an unstable sort allocates nothing).
+            let gp = &mut self.passes[k];
+            if gp.blend_from + 1 < gp.draws.len() {
+                let view = glam::Mat4::from_cols_array_2d(&f.view) * tr.world;
+                let depth = |c: glam::Vec3| view.transform_point3(c).z;
+                gp.draws[gp.blend_from..].sort_unstable_by(|a, b| depth(a.centre).total_cmp(&depth(b.centre)));
+            }
             for &(o, offset) in &slots.objects {
                 let u = tr.object_uniforms(scene, o);
                 let at = offset as usize;

@@ -128,12 +128,17 @@ pub(super) struct GpuPass {
     pub(super) full_screen: bool,
     /// The mesh stream of each vertex buffer slot its pipeline reads.
     pub(super) streams: SmallVec<[super::vertex::Stream; 4]>,
+    /// Where the draws of blended objects start: they come last, sorted farthest first
+    /// each frame.
+    pub(super) blend_from: usize,
 }
 
 pub(super) struct DrawItem {
     pub(super) mesh: usize,
     pub(super) bind1: usize,
     pub(super) offset: u32,
+    /// The centre of the object's world bounds, to sort blended objects by.
+    pub(super) centre: glam::Vec3,
 }
 
 impl Renderer {
@@ -220,13 +225,15 @@ impl Renderer {
             let PipelineDesc::Render(p) = p else { continue };
             for m in &p.material {
                 let MaterialBinding::Texture { slot, srgb, .. } = m else { continue };
+                let srgb = srgb.unwrap_or(crate::desc::srgb_slot(slot));
                 for mat in &scene.materials {
                     if let Some(path) = mat.textures.get(slot) {
-                        materials.load(device, queue, path, *srgb, scene.images.get(path).map(|i| &**i))?;
+                        materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i))?;
                     }
                 }
             }
         }
+        materials.prepare(device, &scene.materials);
         let mut r = Renderer {
             materials,
             compiled,

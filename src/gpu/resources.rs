@@ -107,11 +107,16 @@ pub fn upload_image(
     Ok(GpuTexture { texture, view })
 }
 
-/// Material images by file, uploaded once, plus a white fallback for missing slots.
+/// Material images by file, uploaded once, plus a white fallback for missing slots; each
+/// material's `TgMaterial` block and its textures' samplers.
 pub struct MaterialImages {
     by_path: HashMap<(PathBuf, bool), GpuTexture>,
     /// A 1x1 white texture.
     pub white: GpuTexture,
+    /// Per scene material, its factors.
+    pub factors: Vec<wgpu::Buffer>,
+    /// Material texture samplers by description.
+    pub samplers: HashMap<crate::scene::SamplerInfo, wgpu::Sampler>,
 }
 
 impl MaterialImages {
@@ -120,7 +125,38 @@ impl MaterialImages {
         let img = image::DynamicImage::ImageRgba8(image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])));
         let white =
             upload_image(device, queue, "white", &img, Format::Rgba8Unorm, wgpu::TextureUsages::TEXTURE_BINDING)?;
-        Ok(MaterialImages { by_path: HashMap::new(), white })
+        Ok(MaterialImages { by_path: HashMap::new(), white, factors: Vec::new(), samplers: HashMap::new() })
+    }
+
+    /// Every material's `TgMaterial` buffer and its textures' samplers (and the default one).
+    pub fn prepare(&mut self, device: &wgpu::Device, materials: &[crate::scene::Material]) {
+        self.factors = materials
+            .iter()
+            .map(|m| {
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(&m.name),
+                    contents: bytemuck::bytes_of(&crate::uniforms::MaterialUniforms::of(m)),
+                    usage: wgpu::BufferUsages::UNIFORM,
+                })
+            })
+            .collect();
+        let infos = materials.iter().flat_map(|m| m.texture_info.values().map(|i| i.sampler));
+        for info in infos.chain([crate::scene::SamplerInfo::default()]) {
+            self.samplers.entry(info).or_insert_with(|| {
+                let desc =
+                    SamplerDesc { name: "material".into(), filter: info.mag, address: info.wrap[0], compare: None };
+                let mut s = sampler_descriptor(&desc);
+                s.min_filter = filter_mode(info.min);
+                s.address_mode_v = address_mode(info.wrap[1]);
+                device.create_sampler(&s)
+            });
+        }
+    }
+
+    /// The sampler of a material's texture slot (the default where it has none).
+    pub fn sampler(&self, m: &crate::scene::Material, slot: &str) -> Option<&wgpu::Sampler> {
+        let info = m.texture_info.get(slot).map(|i| i.sampler).unwrap_or_default();
+        self.samplers.get(&info)
     }
 
     /// Loads an image file once; `decoded` is its image where the scene has decoded it
@@ -164,16 +200,27 @@ impl MaterialImages {
 
 /// A sampler from its description.
 pub fn create_sampler(device: &wgpu::Device, s: &SamplerDesc) -> wgpu::Sampler {
-    let filter = match s.filter {
+    device.create_sampler(&sampler_descriptor(s))
+}
+
+fn filter_mode(f: Filter) -> wgpu::FilterMode {
+    match f {
         Filter::Linear => wgpu::FilterMode::Linear,
         Filter::Nearest => wgpu::FilterMode::Nearest,
-    };
-    let address = match s.address {
+    }
+}
+
+fn address_mode(a: Address) -> wgpu::AddressMode {
+    match a {
         Address::ClampToEdge => wgpu::AddressMode::ClampToEdge,
         Address::Repeat => wgpu::AddressMode::Repeat,
         Address::MirrorRepeat => wgpu::AddressMode::MirrorRepeat,
-    };
-    device.create_sampler(&wgpu::SamplerDescriptor {
+    }
+}
+
+fn sampler_descriptor(s: &SamplerDesc) -> wgpu::SamplerDescriptor<'_> {
+    let (filter, address) = (filter_mode(s.filter), address_mode(s.address));
+    wgpu::SamplerDescriptor {
         label: Some(&s.name),
         address_mode_u: address,
         address_mode_v: address,
@@ -182,7 +229,7 @@ pub fn create_sampler(device: &wgpu::Device, s: &SamplerDesc) -> wgpu::Sampler {
         min_filter: filter,
         compare: s.compare.map(compare),
         ..Default::default()
-    })
+    }
 }
 
 /// The wgpu comparison.
@@ -206,8 +253,7 @@ pub struct GpuMesh {
     pub vertices: wgpu::Buffer,
     /// Tangents.
     pub tangents: wgpu::Buffer,
-    /// Second texture coordinates (zeros where the mesh has none; validation keeps
-    /// pipelines that read them away from such meshes).
+    /// Second texture coordinates (the first where the mesh has none).
     pub uv1: wgpu::Buffer,
     /// Colours (white where the mesh has none).
     pub colors: wgpu::Buffer,
@@ -239,7 +285,10 @@ impl GpuMesh {
             })
         };
         let n = m.vertices.len();
-        let uv1 = if m.uv1.len() == n { bytemuck::cast_slice(&m.uv1).to_vec() } else { vec![0u8; n * 8] };
+        // Without a second set, the first stands in (validation refuses materials that need
+        // a set the mesh lacks).
+        let uv0: Vec<[f32; 2]> = m.vertices.iter().map(|v| v.uv).collect();
+        let uv1 = bytemuck::cast_slice(if m.uv1.len() == n { &m.uv1 } else { &uv0 }).to_vec();
         let colors: Vec<u8> = if m.colors.len() == n {
             bytemuck::cast_slice(&m.colors).to_vec()
         } else {

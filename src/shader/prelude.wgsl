@@ -41,6 +41,35 @@ struct TgObject {
     material: vec4f,
 }
 
+// How one material texture is read: uv' = (dot(u.xyz, (uv, 1)), dot(v.xyz, (uv, 1))), the
+// KHR_texture_transform of the slot; `u.w` is the coordinate set (0 or 1); `v.w` is 1 where
+// the material has a texture in the slot (the others bind a white texture).
+struct TgTextureRef {
+    u: vec4f,
+    v: vec4f,
+}
+
+// Per material: `@group(1) @binding(N) var<uniform> material: TgMaterial;` with
+// `Factors(binding: N)` in the pipeline's `material`. The glTF metallic-roughness factors.
+struct TgMaterial {
+    // Linear RGBA, multiplied with the base colour texture.
+    base_color: vec4f,
+    // rgb: emitted linear colour (times KHR_materials_emissive_strength).
+    emissive: vec4f,
+    // x: metallic; y: roughness; z: normal scale; w: occlusion strength.
+    params: vec4f,
+    // x: alpha cut-off; y: alpha mode (0 opaque, 1 mask, 2 blend); z: 1 if double-sided.
+    alpha: vec4f,
+    // base_color, metallic_roughness, normal, occlusion, emissive.
+    textures: array<TgTextureRef, 5>,
+}
+
+// The coordinates texture `t` of a material reads, from a vertex's two coordinate sets.
+fn tg_material_uv(t: TgTextureRef, uv0: vec2f, uv1: vec2f) -> vec2f {
+    let uv = select(uv0, uv1, t.u.w > 0.5);
+    return vec2f(dot(t.u.xyz, vec3f(uv, 1.0)), dot(t.v.xyz, vec3f(uv, 1.0)));
+}
+
 // Signed distance of a world position to a plane (a, b, c, d).
 fn tg_plane_distance(plane: vec4f, p: vec3f) -> f32 {
     return dot(plane.xyz, p) + plane.w;

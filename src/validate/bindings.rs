@@ -25,6 +25,8 @@ enum Provided {
     Params,
     MaterialTexture(String),
     MaterialSampler(usize),
+    MaterialFactors,
+    SlotSampler(String),
 }
 
 pub(super) fn check(
@@ -95,6 +97,12 @@ pub(super) fn check(
                         if let Some(&s) = graph.samplers.get(sampler) {
                             provided.push(((1, *binding), Provided::MaterialSampler(s), at));
                         }
+                    }
+                    MaterialBinding::Factors { binding } => {
+                        provided.push(((1, *binding), Provided::MaterialFactors, at))
+                    }
+                    MaterialBinding::TextureSampler { binding, slot } => {
+                        provided.push(((1, *binding), Provided::SlotSampler(slot.clone()), at))
                     }
                 }
             }
@@ -243,6 +251,8 @@ fn describe(what: &Provided, g: &GraphDesc) -> String {
         Provided::Sampler(s) | Provided::MaterialSampler(s) => format!("sampler `{}`", g.samplers[*s].name),
         Provided::Params => "its parameter block".into(),
         Provided::MaterialTexture(slot) => format!("the material's `{slot}` texture"),
+        Provided::MaterialFactors => "the material factors (TgMaterial)".into(),
+        Provided::SlotSampler(slot) => format!("the sampler of the material's `{slot}` texture"),
     }
 }
 
@@ -303,6 +313,10 @@ fn kind_problem(what: &Provided, kind: &BindingKind, g: &GraphDesc) -> Option<St
         (Provided::Params, _) => Some("declare a `var<uniform>` of your own parameter struct".into()),
         (Provided::MaterialTexture(_), K::Texture { sample: SampleKind::Float, multisampled: false, .. }) => None,
         (Provided::MaterialTexture(_), _) => Some("declare it `texture_2d<f32>`".into()),
+        (Provided::MaterialFactors, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgMaterial") => None,
+        (Provided::MaterialFactors, _) => Some("declare it `var<uniform> material: TgMaterial`".into()),
+        (Provided::SlotSampler(_), K::Sampler { comparison: false }) => None,
+        (Provided::SlotSampler(_), _) => Some("declare it `sampler`".into()),
     }
 }
 

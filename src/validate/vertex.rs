@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use naga::ScalarKind;
 
 use super::Graph;
-use crate::desc::{Draw, GraphDesc, PassDesc, PipelineDesc, RenderPipelineDesc, VertexLayout};
+use crate::desc::{Draw, GraphDesc, PassDesc, PipelineDesc, RenderPipelineDesc, Semantic, VertexLayout};
 use crate::diag::{Code, Diagnostic, Diagnostics};
 use crate::load::Parsed;
 use crate::scene::Scene;
@@ -39,7 +39,17 @@ pub(super) fn check(
         for o in scene.selected(sel) {
             let obj = &scene.objects[o];
             let mesh = &scene.meshes[obj.mesh];
-            if let Some(a) = wanted.iter().find(|a| !mesh.has(a.semantic)) {
+            // Texture coordinates a mesh lacks are fed as zeros (uv0) or as uv0 (uv1): only
+            // a material that samples with that set needs the real ones.
+            let needs = |set: u32| {
+                scene.materials.get(obj.material).is_some_and(|m| m.texture_info.values().any(|t| t.texcoord == set))
+            };
+            let missing = |s: Semantic| match s {
+                Semantic::Uv0 => !mesh.has(s) && needs(0),
+                Semantic::Uv1 => !mesh.has(s) && needs(1),
+                _ => !mesh.has(s),
+            };
+            if let Some(a) = wanted.iter().find(|a| missing(a.semantic)) {
                 diags.push(
                     parsed
                         .error(
@@ -53,11 +63,13 @@ pub(super) fn check(
                                 a.location
                             ),
                         )
-                        .with_note(format!(
-                            "mesh `{}` cannot generate it; leave the object out of this pass, or give the mesh {}",
-                            mesh.name,
-                            a.semantic.name()
-                        )),
+                        .with_note(match a.semantic {
+                            Semantic::Uv0 | Semantic::Uv1 => format!(
+                                "its material `{}` samples a texture with that coordinate set, and mesh `{}` has none to give",
+                                scene.materials[obj.material].name, mesh.name
+                            ),
+                            _ => format!("mesh `{}` cannot generate it", mesh.name),
+                        }),
                 );
                 break;
             }

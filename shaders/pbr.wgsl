@@ -1,0 +1,152 @@
+// Metallic-roughness PBR for glTF materials: GGX distribution, Smith-Schlick geometry,
+// Schlick Fresnel; base colour, metallic-roughness, normal (tangent space), occlusion and
+// emissive textures; every light of the frame; alpha mask and blend; double-sided materials.
+
+@group(0) @binding(0) var<uniform> frame: TgFrame;
+@group(0) @binding(1) var<uniform> params: PbrParams;
+@group(1) @binding(0) var<uniform> object: TgObject;
+@group(1) @binding(1) var<uniform> material: TgMaterial;
+@group(1) @binding(2) var base_color_map: texture_2d<f32>;
+@group(1) @binding(3) var base_color_sampler: sampler;
+@group(1) @binding(4) var metallic_roughness_map: texture_2d<f32>;
+@group(1) @binding(5) var metallic_roughness_sampler: sampler;
+@group(1) @binding(6) var normal_map: texture_2d<f32>;
+@group(1) @binding(7) var normal_sampler: sampler;
+@group(1) @binding(8) var occlusion_map: texture_2d<f32>;
+@group(1) @binding(9) var occlusion_sampler: sampler;
+@group(1) @binding(10) var emissive_map: texture_2d<f32>;
+@group(1) @binding(11) var emissive_sampler: sampler;
+
+struct PbrParams {
+    // Multiplies the light reaching the camera before the tone curve.
+    exposure: f32,
+    // Light from the sky (above) and the ground (below), for what no light reaches.
+    sky: vec3f,
+    ground: vec3f,
+}
+
+struct VsIn {
+    @location(0) position: vec3f,
+    @location(1) normal: vec3f,
+    @location(2) tangent: vec4f,
+    @location(3) uv0: vec2f,
+    @location(4) uv1: vec2f,
+    @location(5) color: vec4f,
+}
+
+struct VsOut {
+    @builtin(position) clip: vec4f,
+    @location(0) world: vec3f,
+    @location(1) normal: vec3f,
+    @location(2) tangent: vec4f,
+    @location(3) uv0: vec2f,
+    @location(4) uv1: vec2f,
+    @location(5) color: vec4f,
+}
+
+@vertex
+fn vs_main(v: VsIn) -> VsOut {
+    let world = object.world * vec4f(v.position, 1.0);
+    let m = mat3x3f(object.world[0].xyz, object.world[1].xyz, object.world[2].xyz);
+    // A mirroring world matrix turns the tangent frame's handedness.
+    let handed = select(1.0, -1.0, determinant(m) < 0.0);
+    var out: VsOut;
+    out.clip = frame.view_proj * world;
+    out.world = world.xyz;
+    out.normal = (object.normal_world * vec4f(v.normal, 0.0)).xyz;
+    out.tangent = vec4f(m * v.tangent.xyz, v.tangent.w * handed);
+    out.uv0 = v.uv0;
+    out.uv1 = v.uv1;
+    out.color = v.color;
+    return out;
+}
+
+const PI: f32 = 3.14159265;
+
+fn ggx(n_h: f32, a: f32) -> f32 {
+    let a2 = a * a;
+    let d = n_h * n_h * (a2 - 1.0) + 1.0;
+    return a2 / (PI * d * d);
+}
+
+fn smith_schlick(n_v: f32, n_l: f32, roughness: f32) -> f32 {
+    let k = (roughness + 1.0) * (roughness + 1.0) / 8.0;
+    return n_v / (n_v * (1.0 - k) + k) * n_l / (n_l * (1.0 - k) + k);
+}
+
+fn fresnel_schlick(v_h: f32, f0: vec3f) -> vec3f {
+    return f0 + (1.0 - f0) * pow(1.0 - v_h, 5.0);
+}
+
+@fragment
+fn fs_main(in: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4f {
+    let t = material.textures;
+    // Sample first: derivatives need uniform control flow, and the discards below are not.
+    let base_tex = textureSample(base_color_map, base_color_sampler, tg_material_uv(t[0], in.uv0, in.uv1));
+    let mr = textureSample(metallic_roughness_map, metallic_roughness_sampler, tg_material_uv(t[1], in.uv0, in.uv1));
+    let nt = textureSample(normal_map, normal_sampler, tg_material_uv(t[2], in.uv0, in.uv1)).xyz;
+    let ao = textureSample(occlusion_map, occlusion_sampler, tg_material_uv(t[3], in.uv0, in.uv1)).r;
+    let em = textureSample(emissive_map, emissive_sampler, tg_material_uv(t[4], in.uv0, in.uv1)).rgb;
+
+    // Single-sided materials show no back faces.
+    if !front && material.alpha.z < 0.5 {
+        discard;
+    }
+    let base = material.base_color * in.color * base_tex;
+    if material.alpha.y == 1.0 && base.a < material.alpha.x {
+        discard;
+    }
+    let metallic = clamp(material.params.x * mr.b, 0.0, 1.0);
+    let roughness = clamp(material.params.y * mr.g, 0.04, 1.0);
+
+    var n = normalize(in.normal);
+    var tangent = in.tangent.xyz;
+    if !front {
+        n = -n;
+    }
+    if t[2].v.w > 0.5 {
+        let tg = normalize(tangent - n * dot(n, tangent));
+        let b = cross(n, tg) * in.tangent.w;
+        let s = vec3f((nt.xy * 2.0 - 1.0) * material.params.z, nt.z * 2.0 - 1.0);
+        n = normalize(tg * s.x + b * s.y + n * s.z);
+    }
+    let v = normalize(frame.camera_pos.xyz - in.world);
+    let n_v = max(dot(n, v), 1e-4);
+    let f0 = mix(vec3f(0.04), base.rgb, metallic);
+    let a = roughness * roughness;
+
+    var lit = vec3f(0.0);
+    for (var i = 0u; i < frame.light_count.x; i++) {
+        let light = frame.lights[i];
+        var l = light.position.xyz;
+        var radiance = light.color.rgb;
+        if light.position.w == 1.0 {
+            let to = light.position.xyz - in.world;
+            let d2 = max(dot(to, to), 1e-4);
+            l = to * inverseSqrt(d2);
+            // Inverse square, windowed to reach zero at the range (KHR_lights_punctual).
+            let w = clamp(1.0 - pow(sqrt(d2) / max(light.color.a, 1e-4), 4.0), 0.0, 1.0);
+            radiance = radiance * w * w / d2;
+        }
+        let n_l = dot(n, l);
+        if n_l <= 0.0 {
+            continue;
+        }
+        let h = normalize(l + v);
+        let f = fresnel_schlick(max(dot(v, h), 0.0), f0);
+        let spec = ggx(max(dot(n, h), 0.0), a) * smith_schlick(n_v, n_l, roughness) * f / (4.0 * n_v * n_l);
+        let diffuse = (1.0 - f) * (1.0 - metallic) * base.rgb / PI;
+        lit += (diffuse + spec) * radiance * n_l;
+    }
+    let occlusion = mix(1.0, ao, material.params.w * t[3].v.w);
+    // Light from the sky and the ground: diffuse by the normal, specular by the reflection.
+    let diffuse_env = mix(params.ground, params.sky, n.y * 0.5 + 0.5) * base.rgb * (1.0 - metallic);
+    let r = reflect(-v, n);
+    let specular_env = mix(params.ground, params.sky, smoothstep(-0.2, 0.2, r.y)) * fresnel_schlick(n_v, f0) * (1.0 - 0.7 * roughness);
+    let ambient = (diffuse_env + specular_env) * occlusion;
+    let emitted = material.emissive.rgb * em;
+    // A gentle tone curve: linear near black, rolling off towards white.
+    let c = 1.0 - exp(-(lit + ambient + emitted) * params.exposure);
+    let alpha = select(1.0, base.a, material.alpha.y == 2.0);
+    return vec4f(c, alpha);
+}
