@@ -395,6 +395,10 @@ fn bad(dir: &Path, good: &Value) {
     v["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] =
         v["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"].clone();
     write(&dir.join("gltf_wrong_accessor_type.gltf"), &pretty(&v));
+    // Found by the robustness test: the `gltf` crate's own validation indexed with it.
+    let mut v = good.clone();
+    v["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = json!(99);
+    write(&dir.join("gltf_position_out_of_range.gltf"), &pretty(&v));
     let mut v = good.clone();
     v["nodes"][1]["children"] = json!([0]);
     write(&dir.join("gltf_cyclic_nodes.gltf"), &pretty(&v));

@@ -139,6 +139,20 @@ fn parse(source: &Source, glb: bool, json: &[u8]) -> Result<gltf::Document, Diag
             use gltf::json::validation::Validate;
             let mut errors = Vec::new();
             let root = g.document.as_json();
+            // The crate's validation indexes `accessors` with each POSITION unchecked.
+            for (m, mesh) in root.meshes.iter().enumerate() {
+                for (p, prim) in mesh.primitives.iter().enumerate() {
+                    let pos = prim.attributes.get(&gltf::json::validation::Checked::Valid(gltf::Semantic::Positions));
+                    if pos.is_some_and(|a| a.value() >= root.accessors.len()) {
+                        let at = format!("meshes[{m}].primitives[{p}].attributes.POSITION");
+                        return Err(Diagnostics(vec![located(
+                            source,
+                            glb,
+                            Fault::new(Code::GltfInvalid, &at, "an index that is out of range"),
+                        )]));
+                    }
+                }
+            }
             root.validate(root, gltf::json::Path::new, &mut |path, error| errors.push((path(), error)));
             if errors.is_empty() {
                 return Ok(g.document);
