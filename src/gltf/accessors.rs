@@ -55,8 +55,27 @@ fn integer(t: DataType, b: &[u8]) -> u32 {
     }
 }
 
-/// The bytes of `count` elements of `elem` bytes at `offset` into a buffer view, with the
-/// view's stride: each element's slice, all checked against the view and its buffer.
+/// `count` elements of `elem` bytes, `stride` apart, all known to lie inside `bytes`.
+struct Elements<'b> {
+    bytes: &'b [u8],
+    offset: usize,
+    stride: usize,
+    elem: usize,
+    count: usize,
+}
+
+impl<'b> Elements<'b> {
+    fn iter(&self) -> impl Iterator<Item = &'b [u8]> + '_ {
+        let bytes = self.bytes;
+        (0..self.count).map(move |i| {
+            let at = self.offset + i * self.stride;
+            &bytes[at..at + self.elem]
+        })
+    }
+}
+
+/// The `count` elements of `elem` bytes at `offset` into a buffer view, with the view's
+/// stride, all checked against the view and its buffer.
 fn elements<'b>(
     doc: &gltf::Document,
     buffers: &'b [Vec<u8>],
@@ -65,7 +84,7 @@ fn elements<'b>(
     count: usize,
     elem: usize,
     path: &str,
-) -> Result<Vec<&'b [u8]>, Fault> {
+) -> Result<Elements<'b>, Fault> {
     let v = doc.views().nth(view).ok_or_else(|| Fault::new(Code::GltfInvalid, path, "no such buffer view"))?;
     let vpath = format!("bufferViews[{view}]");
     let data = &buffers[v.buffer().index()];
@@ -109,7 +128,7 @@ fn elements<'b>(
             ))
         }
     }
-    Ok((0..count).map(|i| &bytes[offset + i * stride..offset + i * stride + elem]).collect())
+    Ok(Elements { bytes, offset, stride, elem, count })
 }
 
 /// Reads accessor `index` as `n`-component float vectors. `path` is where the accessor is
@@ -151,8 +170,21 @@ pub fn read_floats<const N: usize>(
     };
     match acc.view() {
         Some(view) => {
-            for e in elements(doc, buffers, view.index(), acc.offset(), count, n * size, path)? {
-                push(e, &mut out);
+            let elems = elements(doc, buffers, view.index(), acc.offset(), count, n * size, path)?;
+            out.reserve_exact(count);
+            if dt == DataType::F32 && n == N {
+                // Plain floats, the usual case: no per-component dispatch.
+                for e in elems.iter() {
+                    let mut v = [0.0f32; N];
+                    for (c, slot) in v.iter_mut().enumerate() {
+                        *slot = f32::from_le_bytes([e[4 * c], e[4 * c + 1], e[4 * c + 2], e[4 * c + 3]]);
+                    }
+                    out.push(v);
+                }
+            } else {
+                for e in elems.iter() {
+                    push(e, &mut out);
+                }
             }
         }
         None => {
@@ -189,7 +221,7 @@ pub fn read_floats<const N: usize>(
             gltf::accessor::sparse::IndexType::U16 => DataType::U16,
             gltf::accessor::sparse::IndexType::U32 => DataType::U32,
         };
-        for (i, v) in is.iter().zip(vs) {
+        for (i, v) in is.iter().zip(vs.iter()) {
             let at = integer(it, i) as usize;
             if at >= out.len() {
                 return Err(Fault::new(
@@ -234,8 +266,8 @@ pub fn read_indices(
         return Err(Fault::new(Code::GltfInvalid, path, format!("index accessor {index} has no buffer view")));
     };
     let elems = elements(doc, buffers, view.index(), acc.offset(), acc.count(), component_size(dt), path)?;
-    let mut out = Vec::with_capacity(elems.len());
-    for e in elems {
+    let mut out = Vec::with_capacity(elems.count);
+    for e in elems.iter() {
         let i = integer(dt, e);
         if i as usize >= vertices {
             return Err(Fault::new(

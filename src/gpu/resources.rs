@@ -286,19 +286,23 @@ impl GpuMesh {
         };
         let n = m.vertices.len();
         // Without a second set, the first stands in (validation refuses materials that need
-        // a set the mesh lacks).
-        let uv0: Vec<[f32; 2]> = m.vertices.iter().map(|v| v.uv).collect();
-        let uv1 = bytemuck::cast_slice(if m.uv1.len() == n { &m.uv1 } else { &uv0 }).to_vec();
-        let colors: Vec<u8> = if m.colors.len() == n {
-            bytemuck::cast_slice(&m.colors).to_vec()
+        // a set the mesh lacks); without colours, white.
+        let uv1 = if m.uv1.len() == n {
+            stream(bytemuck::cast_slice(&m.uv1), "uv1")
         } else {
-            bytemuck::cast_slice(&vec![[1.0f32; 4]; n]).to_vec()
+            let uv0: Vec<[f32; 2]> = m.vertices.iter().map(|v| v.uv).collect();
+            stream(bytemuck::cast_slice(&uv0), "uv1")
+        };
+        let colors = if m.colors.len() == n {
+            stream(bytemuck::cast_slice(&m.colors), "colours")
+        } else {
+            stream(bytemuck::cast_slice(&vec![[1.0f32; 4]; n]), "colours")
         };
         GpuMesh {
             vertices,
             tangents: stream(bytemuck::cast_slice(&m.tangents), "tangents"),
-            uv1: stream(&uv1, "uv1"),
-            colors: stream(&colors, "colours"),
+            uv1,
+            colors,
             indices,
             count: m.indices.len() as u32,
         }
