@@ -179,14 +179,33 @@ fn wait(ctx: &GpuContext) {
     let _ = ctx.device.poll(wgpu::PollType::wait_indefinitely());
 }
 
-/// tidegraph: load (checks, flat normals or tangents where missing) and upload its streams.
+/// tidegraph: load (checks, flat normals or tangents where missing) and upload the streams a
+/// renderer uploads: interleaved position, normal and uv0, tangents, uv1 (uv0 where the file
+/// has none), colours (white where it has none), indices.
 fn tidegraph_mesh(ctx: &GpuContext, path: &Path) {
     let m = tidegraph::gltf::load_model(path).unwrap();
     for mesh in &m.meshes {
-        let g = tidegraph::gpu::GpuMesh::new(&ctx.device, mesh);
-        drop(g);
+        let n = mesh.vertices.len();
+        let uv0: Vec<[f32; 2]>;
+        let uv1: &[[f32; 2]] = if mesh.uv1.len() == n {
+            &mesh.uv1
+        } else {
+            uv0 = mesh.vertices.iter().map(|v| v.uv).collect();
+            &uv0
+        };
+        let white = vec![[1.0f32; 4]; if mesh.colors.len() == n { 0 } else { n }];
+        let colors: &[[f32; 4]] = if mesh.colors.len() == n { &mesh.colors } else { &white };
+        upload_mesh(
+            ctx,
+            &[
+                bytemuck::cast_slice(&mesh.vertices),
+                bytemuck::cast_slice(&mesh.tangents),
+                bytemuck::cast_slice(uv1),
+                bytemuck::cast_slice(colors),
+            ],
+            bytemuck::cast_slice(&mesh.indices),
+        );
     }
-    wait(ctx);
 }
 
 /// The `gltf` crate's own import, its reader for the same attributes, and their upload.
