@@ -30,7 +30,12 @@ fn plan_once(compiled: &tidegraph::Compiled) -> tidegraph::plan::MemoryPlan {
     use tidegraph::plan::{plan_memory, schedule, CompatKey, FormatClass, MemoryNode};
     let g = &compiled.graph;
     let p = schedule(&g.texture_nodes, &g.pass_nodes, g.output, &g.name_order).unwrap();
-    let key = CompatKey { size: (64, 64), samples: 1, format: FormatClass::of(tidegraph::desc::Format::Rgba8Unorm) };
+    let key = CompatKey {
+        size: (64, 64),
+        samples: 1,
+        format: FormatClass::of(tidegraph::desc::Format::Rgba8Unorm),
+        shape: Default::default(),
+    };
     let nodes: Vec<MemoryNode> = (0..g.texture_nodes.len())
         .map(|t| MemoryNode {
             key: (t != g.output).then_some(key),

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use crate::desc::{GraphDesc, TextureDesc, TextureKind};
+use crate::desc::{GraphDesc, TextureKind};
 use crate::diag::{Code, Diagnostic, Diagnostics, Source};
 use crate::load::{parse_str, read_source, resolve};
 use crate::plan::{plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan, Plan};
@@ -55,9 +55,9 @@ impl Compiled {
         }
     }
 
-    /// Bytes a texture takes at an output size (all samples).
+    /// Bytes a texture takes at an output size: every mip level, layer and sample.
     pub fn texture_bytes(&self, t: usize, output: (u32, u32)) -> u64 {
-        bytes_at(&self.graph.desc.textures[t], self.texture_extent(t, output))
+        self.graph.desc.textures[t].bytes_at(self.texture_extent(t, output))
     }
 
     /// Which textures share memory at an output size. Transient textures other than the
@@ -84,8 +84,9 @@ impl Compiled {
                         size: (w, h),
                         samples: desc.samples,
                         format: if srgb_views { FormatClass::of(desc.format) } else { FormatClass::exact(desc.format) },
+                        shape: desc.shape((w, h)),
                     }),
-                    bytes: bytes_at(desc, (w, h)),
+                    bytes: desc.bytes_at((w, h)),
                     lifetime: self.plan.lifetimes[t],
                     always: t == self.graph.output || self.graph.image_paths[t].is_some(),
                 }
@@ -93,11 +94,6 @@ impl Compiled {
             .collect();
         plan_memory(&nodes, reuse)
     }
-}
-
-/// Bytes a texture of this description takes at an extent (all samples).
-fn bytes_at(desc: &TextureDesc, (w, h): (u32, u32)) -> u64 {
-    u64::from(w) * u64::from(h) * desc.format.bytes_per_texel() * u64::from(desc.samples)
 }
 
 /// Loads, validates and plans `graph_path`, drawing `scene` (or the scene the graph names).

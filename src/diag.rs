@@ -80,6 +80,30 @@ pub enum Code {
     StageInterfaceMismatch,
     /// A drawn mesh lacks an attribute its pipeline reads.
     MissingAttribute,
+    /// A texture shape that cannot exist: layers that do not fit the dimension, mips or
+    /// layers on a multisampled texture or an image.
+    TextureShape,
+    /// A cube or cube array whose faces are not square.
+    CubeNotSquare,
+    /// More mip levels than the texture's full chain has.
+    MipsBeyondChain,
+    /// A view naming a mip level or layer the texture does not have.
+    ViewOutOfRange,
+    /// A view that cannot be made of its texture, or that its use cannot take (an
+    /// attachment of several mips, a cube view of a 2D texture).
+    BadView,
+    /// A view dimension that differs from the WGSL declaration.
+    ViewDimensionMismatch,
+    /// A texture's sample type (float, filterable, integer, depth) differs from the WGSL
+    /// declaration.
+    SampleTypeMismatch,
+    /// A filtering sampler used beside a texture that cannot be filtered.
+    FilteringSampler,
+    /// A storage texture's format or access differs from the WGSL declaration, or the format
+    /// cannot be a storage texture.
+    StorageMismatch,
+    /// A pass reads and writes the same sub-resource.
+    SameSubresource,
     /// Warning: a texture is written and never read.
     UnreadTexture,
 }
@@ -125,6 +149,16 @@ impl Code {
             VertexInputMismatch => "E0508",
             StageInterfaceMismatch => "E0509",
             MissingAttribute => "E0510",
+            TextureShape => "E0700",
+            CubeNotSquare => "E0701",
+            MipsBeyondChain => "E0702",
+            ViewOutOfRange => "E0703",
+            BadView => "E0704",
+            ViewDimensionMismatch => "E0705",
+            SampleTypeMismatch => "E0706",
+            FilteringSampler => "E0707",
+            StorageMismatch => "E0708",
+            SameSubresource => "E0709",
             UnreadTexture => "W0001",
         }
     }

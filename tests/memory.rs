@@ -35,6 +35,7 @@ fn plan(s: &Synthetic) -> (tidegraph::plan::Plan, MemoryPlan) {
                 size: (size, size),
                 samples: 1,
                 format: FormatClass::of(format),
+                shape: Default::default(),
             }),
             bytes: u64::from(size) * u64::from(size) * format.bytes_per_texel(),
             lifetime: plan.lifetimes[i],

@@ -57,6 +57,15 @@ pub enum GpuError {
         /// The limit.
         limit: u32,
     },
+    /// A texture's shape does not fit its size at this output size (more mip levels than
+    /// its chain has).
+    #[error("texture `{texture}`: {message}")]
+    Shape {
+        /// The texture.
+        texture: String,
+        /// Why.
+        message: String,
+    },
     /// An image file could not be read.
     #[error("cannot load image `{path}`: {message}")]
     Image {

@@ -7,7 +7,7 @@ use wgpu::util::DeviceExt;
 
 use super::image_texels::image_texels;
 use super::GpuError;
-use crate::desc::{Address, Compare, Filter, Format, SamplerDesc, TextureDesc, TextureKind};
+use crate::desc::{full_chain, Address, Compare, Dimension, Filter, Format, SamplerDesc, TextureDesc, TextureKind};
 use crate::plan::PassNode;
 use crate::scene::MeshData;
 
@@ -52,16 +52,39 @@ pub fn create_texture(
     usage: wgpu::TextureUsages,
     view_formats: &[wgpu::TextureFormat],
 ) -> Result<wgpu::Texture, GpuError> {
-    let limit = device.limits().max_texture_dimension_2d;
+    let limits = device.limits();
+    let limit =
+        if desc.dimension == Dimension::D3 { limits.max_texture_dimension_3d } else { limits.max_texture_dimension_2d };
     if size.0 > limit || size.1 > limit {
         return Err(GpuError::TooLarge { texture: desc.name.clone(), width: size.0, height: size.1, limit });
     }
+    let mips = desc.mip_count(size);
+    let chain = full_chain(desc.max_edge(size));
+    if mips > chain {
+        return Err(GpuError::Shape {
+            texture: desc.name.clone(),
+            message: format!(
+                "{mips} mip levels were asked for, but at {}x{} its full chain has {chain}",
+                size.0, size.1
+            ),
+        });
+    }
+    if matches!(desc.dimension, Dimension::Cube | Dimension::CubeArray) && size.0 != size.1 {
+        return Err(GpuError::Shape {
+            texture: desc.name.clone(),
+            message: format!("a cube's faces are square, not {}x{}", size.0, size.1),
+        });
+    }
     let texture = device.create_texture(&wgpu::TextureDescriptor {
         label: Some(&desc.name),
-        size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
-        mip_level_count: 1,
+        size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: desc.layer_count() },
+        mip_level_count: mips,
         sample_count: desc.samples,
-        dimension: wgpu::TextureDimension::D2,
+        dimension: if desc.dimension == Dimension::D3 {
+            wgpu::TextureDimension::D3
+        } else {
+            wgpu::TextureDimension::D2
+        },
         format,
         usage,
         view_formats,

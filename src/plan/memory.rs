@@ -12,10 +12,11 @@ use rustc_hash::FxHashMap;
 
 use super::lists::Lists;
 use super::Lifetime;
-use crate::desc::Format;
+use crate::desc::{Format, TextureShape};
 
-/// What makes two textures interchangeable: size, sample count, and format up to sRGB-ness
-/// (such formats are view-compatible, so one texture serves both).
+/// What makes two textures interchangeable: size, shape (dimension, layers, mips), sample
+/// count, and format up to sRGB-ness (such formats are view-compatible, so one texture
+/// serves both).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct CompatKey {
     /// Width and height in texels.
@@ -24,6 +25,8 @@ pub struct CompatKey {
     pub samples: u32,
     /// The format with sRGB-ness removed.
     pub format: FormatClass,
+    /// Dimension, layers and mip levels.
+    pub shape: TextureShape,
 }
 
 /// A format up to sRGB-ness.
@@ -248,7 +251,12 @@ mod tests {
 
     fn node(key: u32, first: usize, last: usize) -> MemoryNode {
         MemoryNode {
-            key: Some(CompatKey { size: (key, key), samples: 1, format: FormatClass::of(Format::Rgba8Unorm) }),
+            key: Some(CompatKey {
+                size: (key, key),
+                samples: 1,
+                format: FormatClass::of(Format::Rgba8Unorm),
+                shape: TextureShape::default(),
+            }),
             bytes: u64::from(key) * u64::from(key) * 4,
             lifetime: Some(Lifetime { first, last }),
             always: false,

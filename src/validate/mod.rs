@@ -7,6 +7,7 @@ mod names;
 mod passes;
 mod schedule;
 mod vertex;
+mod shapes;
 
 pub use name_index::Names;
 

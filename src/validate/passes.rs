@@ -132,6 +132,7 @@ fn check_targets(parsed: &Parsed<GraphDesc>, i: usize, p: &RenderPipelineDesc, d
 }
 
 fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &mut Diagnostics) {
+    super::shapes::check_shape(parsed, i, t, diags);
     // WebGPU guarantees 1 and 4 for every multisampled format; other counts are adapter
     // specific, and validation speaks for every adapter.
     if ![1, 4].contains(&t.samples) {

@@ -38,6 +38,10 @@ pub fn run(args: Args) -> u8 {
                     "width": w,
                     "height": h,
                     "samples": desc.samples,
+                    "dimension": format!("{:?}", desc.dimension),
+                    "layers": desc.layer_count(),
+                    "mip_levels": desc.mip_count((w, h)),
+                    "history": false,
                     "kind": format!("{:?}", desc.kind),
                     "bytes": c.texture_bytes(t, args.size),
                     "lifetime": plan.lifetimes[t].map(|l| serde_json::json!({"first": l.first, "last": l.last})),
@@ -88,9 +92,10 @@ pub fn run(args: Args) -> u8 {
         let (w, h) = c.texture_extent(t, args.size);
         let slot = memory.slot_of[t].map_or("-".to_string(), |s| format!("slot {s}"));
         println!(
-            "  {:<width$} {row}  {slot:<7} {:?} {w}x{h} {}",
+            "  {:<width$} {row}  {slot:<7} {:?} {w}x{h}{} {}",
             desc.name,
             desc.format,
+            shape_note(desc, (w, h)),
             human(c.texture_bytes(t, args.size))
         );
     }
@@ -112,6 +117,26 @@ pub fn run(args: Args) -> u8 {
     println!("planned:       {}", human(memory.planned_bytes));
     println!("optimum:       {} (peak of compatible textures alive at once)", human(memory.optimal_bytes));
     0
+}
+
+/// The shape beyond one 2D image, as `x6 Cube, 9 mips`; empty for a plain 2D texture.
+fn shape_note(desc: &tidegraph::desc::TextureDesc, extent: (u32, u32)) -> String {
+    use tidegraph::desc::Dimension;
+    let mut parts = Vec::new();
+    match desc.dimension {
+        Dimension::D2 => {}
+        Dimension::D3 => parts.push(format!("x{} D3", desc.layer_count())),
+        d => parts.push(format!("x{} {d:?}", desc.layer_count())),
+    }
+    let mips = desc.mip_count(extent);
+    if mips > 1 {
+        parts.push(format!("{mips} mips"));
+    }
+    if parts.is_empty() {
+        String::new()
+    } else {
+        format!(" ({})", parts.join(", "))
+    }
 }
 
 fn human(bytes: u64) -> String {
