@@ -19,10 +19,11 @@ pub fn to_dot(c: &Compiled) -> String {
         let style = if culled { ", style=dashed, color=gray" } else { "" };
         let pos = c.plan.order.iter().position(|&o| o == p).map(|i| format!("{}. ", i + 1)).unwrap_or_default();
         let _ = writeln!(out, "  \"pass:{}\" [label=\"{pos}{}\", shape=box{style}];", pass(p), pass(p));
-        for &t in &node.reads {
-            let _ = writeln!(out, "  \"tex:{}\" -> \"pass:{}\";", tex(t), pass(p));
+        for r in &node.reads {
+            let _ = writeln!(out, "  \"tex:{}\" -> \"pass:{}\";", tex(r.texture), pass(p));
         }
-        for &(t, mode) in &node.writes {
+        for &(w, mode) in &node.writes {
+            let t = w.texture;
             let label = if mode == WriteMode::Load { " [label=\"load\"]" } else { "" };
             let _ = writeln!(out, "  \"pass:{}\" -> \"tex:{}\"{label};", pass(p), tex(t));
         }

@@ -97,8 +97,9 @@ fn check(s: &Synthetic) -> MemoryPlan {
 }
 
 fn pass(name: String, reads: &[usize], writes: &[usize]) -> (String, PassNode) {
-    let writes = writes.iter().map(|&t| (t, WriteMode::Clear)).collect();
-    (name, PassNode { reads: reads.into(), writes, after: Default::default() })
+    let writes = writes.iter().map(|&t| (t.into(), WriteMode::Clear)).collect();
+    let reads = reads.iter().map(|&t| t.into()).collect();
+    (name, PassNode { reads, writes, after: Default::default() })
 }
 
 const RGBA: Format = Format::Rgba8Unorm;
@@ -167,7 +168,7 @@ fn formats_sizes_and_persistence_keep_textures_apart() {
 
 /// Textures a pass reads or writes.
 fn touched(p: &PassNode) -> Vec<usize> {
-    p.reads.iter().copied().chain(p.writes.iter().map(|w| w.0)).collect()
+    p.reads.iter().map(|r| r.texture).chain(p.writes.iter().map(|w| w.0.texture)).collect()
 }
 
 /// First and last position in the schedule.

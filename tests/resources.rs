@@ -62,3 +62,109 @@ fn shape_is_part_of_the_memory_reuse_key() {
     assert_eq!(plan_memory(&[node(1, 0), node(1, 1)], true).slot_count(), 1);
     assert_eq!(plan_memory(&[node(1, 0), node(5, 1)], true).slot_count(), 2);
 }
+
+fn render(graph: &str, size: (u32, u32)) -> tidegraph::gpu::Image {
+    let ctx = common::gpu().unwrap();
+    common::render(ctx, &common::repo().join("tests/graphs/resources").join(graph), None, size, 0.0).1
+}
+
+fn unorm(v: f32) -> u8 {
+    (v.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+fn close(a: [u8; 4], b: [u8; 4], tolerance: u8) -> bool {
+    a.iter().zip(b).all(|(&x, y)| x.abs_diff(y) <= tolerance)
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_pass_reads_mip_k_and_writes_mip_k_plus_1_of_one_texture_in_order() {
+    let _ = gpu_or_skip!();
+    let img = render("mips.ron", (4, 4));
+    // mip 0 as fill.wgsl draws it at texel centres, stored as 8-bit; each level below the
+    // mean of 2x2 texels, stored as 8-bit again.
+    let mut level: Vec<[f32; 3]> = (0..256)
+        .map(|i| {
+            let (x, y) = (i % 16, i / 16);
+            let q = |v: f32| f32::from(unorm(v)) / 255.0;
+            [q((x as f32 + 0.5) / 16.0), q((y as f32 + 0.5) / 16.0), ((x + y) % 2) as f32]
+        })
+        .collect();
+    let mut edge = 16;
+    for _ in 0..2 {
+        edge /= 2;
+        level = (0..edge * edge)
+            .map(|i| {
+                let (x, y) = (i % edge, i / edge);
+                let at = |dx: usize, dy: usize| level[(2 * y + dy) * edge * 2 + 2 * x + dx];
+                std::array::from_fn(|c| {
+                    let mean = (at(0, 0)[c] + at(1, 0)[c] + at(0, 1)[c] + at(1, 1)[c]) / 4.0;
+                    f32::from(unorm(mean)) / 255.0
+                })
+            })
+            .collect();
+    }
+    for y in 0..4 {
+        for x in 0..4 {
+            let e = level[y * 4 + x];
+            let want = [unorm(e[0]), unorm(e[1]), unorm(e[2]), 255];
+            let got = img.get_pixel(x as u32, y as u32).0;
+            // One step for rounding at each of two levels.
+            assert!(close(got, want, 2), "mip 2 texel ({x}, {y}): {got:?}, expected {want:?}");
+        }
+    }
+    // The checkerboard averages to one half at every level below 0: blue is the mean.
+    assert!(img.pixels().all(|p| p.0[2].abs_diff(128) <= 1));
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn passes_draw_single_layers_and_a_pass_samples_the_whole_array() {
+    let _ = gpu_or_skip!();
+    let img = render("layers.ron", (12, 4));
+    let colors = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255]];
+    for y in 0..4 {
+        for x in 0..12 {
+            assert_eq!(img.get_pixel(x, y).0, colors[(x / 4) as usize], "pixel ({x}, {y}) shows layer {}", x / 4);
+        }
+    }
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn cube_faces_are_layers_in_the_order_the_axes_sample_them() {
+    let _ = gpu_or_skip!();
+    let img = render("cube.ron", (6, 1));
+    // cube.ron's face colours, in face order +x, -x, +y, -y, +z, -z.
+    let colors = [
+        [255, 0, 0, 255],
+        [0, 255, 0, 255],
+        [0, 0, 255, 255],
+        [255, 255, 0, 255],
+        [0, 255, 255, 255],
+        [255, 0, 255, 255],
+    ];
+    for (x, want) in colors.iter().enumerate() {
+        assert_eq!(&img.get_pixel(x as u32, 0).0, want, "axis {x}");
+    }
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_volume_written_as_storage_reads_back_through_a_3d_view() {
+    let _ = gpu_or_skip!();
+    let img = render("volume.ron", (4, 4));
+    for y in 0..4u32 {
+        for x in 0..4u32 {
+            let want = [unorm(x as f32 / 3.0), unorm(y as f32 / 3.0), unorm(2.0 / 3.0), 255];
+            assert!(close(img.get_pixel(x, y).0, want, 1), "texel ({x}, {y}, 2): {:?}", img.get_pixel(x, y).0);
+        }
+    }
+}
+
+#[test]
+fn views_order_passes_by_the_parts_they_use() {
+    let c = common::compile(&common::repo().join("tests/graphs/resources/mips.ron"), None);
+    let order: Vec<&str> = c.plan.order.iter().map(|&p| c.graph.desc.passes[p].name()).collect();
+    assert_eq!(order, ["d_base", "c_down1", "b_down2", "a_show"]);
+}

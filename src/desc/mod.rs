@@ -9,6 +9,7 @@ mod pass;
 mod pipeline;
 mod scene;
 mod texture;
+mod view;
 
 pub use format::Format;
 pub use graph::*;
@@ -16,3 +17,4 @@ pub use pass::*;
 pub use pipeline::*;
 pub use scene::*;
 pub use texture::*;
+pub use view::*;

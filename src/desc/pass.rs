@@ -151,6 +151,9 @@ pub struct ColorAttachment {
     /// A single-sampled texture the multisampled attachment resolves into.
     #[serde(default)]
     pub resolve: Option<String>,
+    /// The mip level and layer drawn into.
+    #[serde(default)]
+    pub view: ViewDesc,
 }
 
 /// How a colour attachment starts.
@@ -180,6 +183,9 @@ pub struct DepthAttachment {
     /// Whether the result is kept.
     #[serde(default = "yes")]
     pub store: bool,
+    /// The mip level and layer drawn into.
+    #[serde(default)]
+    pub view: ViewDesc,
 }
 
 /// How a depth attachment starts.
@@ -206,6 +212,9 @@ pub enum Input {
         binding: u32,
         /// The texture's name.
         texture: String,
+        /// The part of it bound, and the dimension it is seen as.
+        #[serde(default)]
+        view: ViewDesc,
     },
     /// A sampler.
     Sampler {
@@ -220,6 +229,9 @@ pub enum Input {
         binding: u32,
         /// The texture's name.
         texture: String,
+        /// The mip level (and layers) written.
+        #[serde(default)]
+        view: ViewDesc,
     },
     /// The pass's named parameters, as a uniform struct.
     Params {
@@ -343,6 +355,9 @@ pub enum Dispatch {
     Cover {
         /// The texture.
         texture: String,
+        /// The mip level whose size is covered.
+        #[serde(default)]
+        mip: u32,
         /// The shader's workgroup size in x and y.
         workgroup: (u32, u32),
     },

@@ -11,7 +11,7 @@ use super::renderer::{ColorTarget, DrawItem, GpuPass, PassPipeline, Renderer};
 use super::GpuError;
 use crate::desc::{
     AlphaMode, Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc,
-    RenderPipelineDesc, Uniform,
+    RenderPipelineDesc, Uniform, ViewDesc, ViewUse,
 };
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
@@ -56,9 +56,10 @@ impl Renderer {
         let dispatch = match pass {
             PassDesc::Compute(c) => match &c.dispatch {
                 Dispatch::Fixed(x, y, z) => [*x, *y, *z],
-                Dispatch::Cover { texture, workgroup } => {
+                Dispatch::Cover { texture, mip, workgroup } => {
                     // The texture's own size: an image's is its file's, not the output's.
-                    let (w, h) = self.texture_size(lookup(&compiled.graph.textures, "texture", texture)?);
+                    let size = self.texture_size(lookup(&compiled.graph.textures, "texture", texture)?);
+                    let (w, h) = crate::desc::mip_extent(size, *mip);
                     [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
                 }
             },
@@ -92,7 +93,9 @@ impl Renderer {
     ) -> Result<Vec<wgpu::BindGroupEntry<'_>>, GpuError> {
         let g = &self.compiled.graph;
         let slots = &self.slots[k];
-        let view = |name: &str| lookup(&g.textures, "texture", name).map(|t| self.view_of(t));
+        let view = |name: &str, desc: &ViewDesc, usage: ViewUse| {
+            lookup(&g.textures, "texture", name).map(|t| self.view_of(self.view_index(t, desc, usage)))
+        };
         let mut entries = Vec::new();
         if frame {
             entries.push(wgpu::BindGroupEntry {
@@ -106,8 +109,11 @@ impl Renderer {
         }
         for input in pass.inputs() {
             let resource = match input {
-                Input::Texture { texture, .. } | Input::Storage { texture, .. } => {
-                    wgpu::BindingResource::TextureView(view(texture)?)
+                Input::Texture { texture, view: v, .. } => {
+                    wgpu::BindingResource::TextureView(view(texture, v, ViewUse::Sampled)?)
+                }
+                Input::Storage { texture, view: v, .. } => {
+                    wgpu::BindingResource::TextureView(view(texture, v, ViewUse::Storage)?)
                 }
                 Input::Sampler { sampler, .. } => {
                     wgpu::BindingResource::Sampler(&self.samplers[lookup(&g.samplers, "sampler", sampler)?])
@@ -252,7 +258,7 @@ impl Renderer {
                 LoadColor::Clear(r, g, b, a) => wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
                 LoadColor::Load => wgpu::LoadOp::Load,
             };
-            colors.push((t, resolve, load, store(c.store, t)));
+            colors.push((self.view_index(t, &c.view, ViewUse::Attachment), resolve, load, store(c.store, t)));
         }
         let depth = match &r.depth {
             Some(d) => {
@@ -261,7 +267,7 @@ impl Renderer {
                     LoadDepth::Clear(v) => wgpu::LoadOp::Clear(v),
                     LoadDepth::Load => wgpu::LoadOp::Load,
                 };
-                Some((t, load, store(d.store, t)))
+                Some((self.view_index(t, &d.view, ViewUse::Attachment), load, store(d.store, t)))
             }
             None => None,
         };

@@ -25,17 +25,17 @@ pub fn group_layout(
                     min_binding_size: NonZeroU64::new(u64::from(*size)),
                 },
                 BindingKind::StorageBuffer => return None,
-                BindingKind::Texture { sample, multisampled, .. } => wgpu::BindingType::Texture {
+                BindingKind::Texture { sample, multisampled, dim, arrayed } => wgpu::BindingType::Texture {
                     sample_type: match sample {
                         SampleKind::Float => wgpu::TextureSampleType::Float { filterable: !multisampled },
                         SampleKind::Depth => wgpu::TextureSampleType::Depth,
                         SampleKind::Sint => wgpu::TextureSampleType::Sint,
                         SampleKind::Uint => wgpu::TextureSampleType::Uint,
                     },
-                    view_dimension: wgpu::TextureViewDimension::D2,
+                    view_dimension: view_dimension(*dim, *arrayed),
                     multisampled: *multisampled,
                 },
-                BindingKind::StorageTexture { format, access } => wgpu::BindingType::StorageTexture {
+                BindingKind::StorageTexture { format, access, dim, arrayed } => wgpu::BindingType::StorageTexture {
                     access: if access.contains(naga::StorageAccess::LOAD | naga::StorageAccess::STORE) {
                         wgpu::StorageTextureAccess::ReadWrite
                     } else if access.contains(naga::StorageAccess::STORE) {
@@ -44,7 +44,7 @@ pub fn group_layout(
                         wgpu::StorageTextureAccess::ReadOnly
                     },
                     format: storage_format(*format)?,
-                    view_dimension: wgpu::TextureViewDimension::D2,
+                    view_dimension: view_dimension(*dim, *arrayed),
                 },
                 BindingKind::Sampler { comparison: true } => {
                     wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison)
@@ -57,6 +57,20 @@ pub fn group_layout(
         })
         .collect();
     device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: None, entries: &entries })
+}
+
+/// The wgpu view dimension of a WGSL declaration.
+fn view_dimension(dim: naga::ImageDimension, arrayed: bool) -> wgpu::TextureViewDimension {
+    use naga::ImageDimension as I;
+    use wgpu::TextureViewDimension as V;
+    match (dim, arrayed) {
+        (I::D1, _) => V::D1,
+        (I::D2, false) => V::D2,
+        (I::D2, true) => V::D2Array,
+        (I::Cube, false) => V::Cube,
+        (I::Cube, true) => V::CubeArray,
+        (I::D3, _) => V::D3,
+    }
 }
 
 fn storage_format(f: naga::StorageFormat) -> Option<wgpu::TextureFormat> {

@@ -44,11 +44,12 @@ impl Renderer {
         queue.write_buffer(&self.arena, 0, &self.arena_cpu);
 
         let output = self.compiled.graph.output;
-        let (textures, images, white) = (&self.textures, &self.images, &self.materials.white.view);
-        let view = |t: usize| -> &wgpu::TextureView {
-            match (t == output, target) {
-                (true, Some(v)) => v,
-                _ => view_in(textures, images, white, t),
+        let (textures, images, white, subs) =
+            (&self.textures, &self.images, &self.materials.white.view, &self.sub_views);
+        let view = |v: usize| -> &wgpu::TextureView {
+            match (v == output, target) {
+                (true, Some(target)) => target,
+                _ => view_in(textures, images, white, subs, v),
             }
         };
         let timer = self.timer.as_ref();
@@ -130,16 +131,21 @@ impl Renderer {
             return None;
         }
         let gp = &self.passes[k];
-        let tex = |t: usize| &self.compiled.graph.desc.textures[t];
+        let tex = |v: usize| &self.compiled.graph.desc.textures[self.texture_of_view(v)];
         let colors = gp.colors.iter().map(|c| tex(c.0).format.to_wgpu()).collect();
         let depth = gp.depth.map(|d| tex(d.0).format.to_wgpu());
         let samples = gp.colors.first().map(|c| c.0).or(gp.depth.map(|d| d.0)).map_or(1, |t| tex(t).samples);
         Some((colors, depth, samples))
     }
 
-    /// The view passes use for logical texture `t`.
-    pub(super) fn view_of(&self, t: usize) -> &wgpu::TextureView {
-        view_in(&self.textures, &self.images, &self.materials.white.view, t)
+    /// View `v` (see [`Renderer::view_index`]).
+    pub(super) fn view_of(&self, v: usize) -> &wgpu::TextureView {
+        view_in(&self.textures, &self.images, &self.materials.white.view, &self.sub_views, v)
+    }
+
+    /// The logical texture view `v` shows.
+    pub(super) fn texture_of_view(&self, v: usize) -> usize {
+        v.checked_sub(self.textures.len()).map_or(v, |s| self.sub_views[s].0)
     }
 
     /// Microseconds the last [`Renderer::render`] took on the CPU, uniforms and upload
@@ -181,13 +187,18 @@ fn begin_attachments<'e, 'v>(
     })
 }
 
-/// The view of logical texture `t`: its own, an image's, or white where neither exists.
+/// View `v`: a sub-resource view, or logical texture `v`'s own, an image's, or white where
+/// neither exists.
 fn view_in<'a>(
     textures: &'a [Option<GpuTexture>],
     images: &'a [Option<GpuTexture>],
     white: &'a wgpu::TextureView,
+    subs: &'a [(usize, wgpu::TextureView)],
     t: usize,
 ) -> &'a wgpu::TextureView {
+    if let Some(s) = t.checked_sub(textures.len()) {
+        return &subs[s].1;
+    }
     match (&textures[t], &images[t]) {
         (Some(x), _) | (None, Some(x)) => &x.view,
         (None, None) => white,

@@ -70,6 +70,10 @@ pub struct Renderer {
     /// Per logical texture: a transient attachment, whose store op must discard.
     pub(super) transient: Vec<bool>,
     pub(super) images: Vec<Option<GpuTexture>>,
+    /// Views of parts of textures (mips, layers, other dimensions): the texture and the view.
+    pub(super) sub_views: Vec<(usize, wgpu::TextureView)>,
+    /// The index (texture count + position in `sub_views`) of each (texture, view).
+    pub(super) sub_view_index: std::collections::HashMap<(usize, crate::desc::View), usize>,
     pub(super) samplers: Vec<wgpu::Sampler>,
     pub(super) meshes: Vec<GpuMesh>,
     pub(super) materials: MaterialImages,
@@ -107,7 +111,8 @@ pub(super) enum PassPipeline {
     Compute { pipeline: wgpu::ComputePipeline, group0: wgpu::BindGroupLayout },
 }
 
-/// A colour attachment: texture, resolve texture, load and store ops.
+/// A colour attachment: view, resolve view, load and store ops. Views are numbered as
+/// [`Renderer::view_index`] does: a texture's default view has the texture's index.
 pub(super) type ColorTarget = (usize, Option<usize>, wgpu::LoadOp<wgpu::Color>, wgpu::StoreOp);
 
 /// What recording one pass needs, inline where small: a frame walks these, and when the CPU
@@ -120,7 +125,7 @@ pub(super) struct GpuPass {
     pub(super) target: (u32, u32),
     /// Colour attachments.
     pub(super) colors: SmallVec<[ColorTarget; 2]>,
-    /// The depth attachment: texture, load and store ops.
+    /// The depth attachment: view, load and store ops.
     pub(super) depth: Option<(usize, wgpu::LoadOp<f32>, wgpu::StoreOp)>,
     /// Whether group 1 takes a dynamic offset (the pipeline binds `Object`).
     pub(super) dynamic: bool,
@@ -244,6 +249,8 @@ impl Renderer {
             shared: Vec::new(),
             transient: Vec::new(),
             images,
+            sub_views: Vec::new(),
+            sub_view_index: Default::default(),
             samplers,
             meshes,
             pipelines,

@@ -21,7 +21,13 @@ pub struct GpuTexture {
 
 /// Usage flags from how the passes use each texture: attachments render, inputs sample,
 /// storage inputs store; every single-sampled texture can be copied out (for dumps).
-pub fn usages(textures: &[TextureDesc], passes: &[PassNode], storage: &[bool]) -> Vec<wgpu::TextureUsages> {
+/// `storage` and `attachment` say which textures some pass writes as storage or draws into.
+pub fn usages(
+    textures: &[TextureDesc],
+    passes: &[PassNode],
+    storage: &[bool],
+    attachment: &[bool],
+) -> Vec<wgpu::TextureUsages> {
     use wgpu::TextureUsages as U;
     let mut out: Vec<U> = textures
         .iter()
@@ -32,11 +38,17 @@ pub fn usages(textures: &[TextureDesc], passes: &[PassNode], storage: &[bool]) -
         })
         .collect();
     for p in passes {
-        for &r in &p.reads {
-            out[r] |= U::TEXTURE_BINDING;
+        for r in &p.reads {
+            out[r.texture] |= U::TEXTURE_BINDING;
         }
         for &(w, _) in &p.writes {
-            out[w] |= if storage[w] { U::STORAGE_BINDING } else { U::RENDER_ATTACHMENT };
+            let w = w.texture;
+            if storage[w] {
+                out[w] |= U::STORAGE_BINDING;
+            }
+            if attachment[w] || !storage[w] {
+                out[w] |= U::RENDER_ATTACHMENT;
+            }
         }
     }
     out

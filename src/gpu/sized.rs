@@ -8,7 +8,7 @@ use super::error::lookup;
 use super::renderer::Renderer;
 use super::resources::{create_texture, usages, GpuTexture};
 use super::GpuError;
-use crate::desc::{Input, PassDesc, TextureKind};
+use crate::desc::{mip_extent, Dimension, Input, PassDesc, TextureDesc, TextureKind, View, ViewDesc, ViewUse};
 
 impl Renderer {
     /// Creates the size-dependent textures and every pass's bind groups.
@@ -30,14 +30,21 @@ impl Renderer {
     fn texture_usages(&self) -> Result<Vec<wgpu::TextureUsages>, GpuError> {
         let g = &self.compiled.graph;
         let mut storage = vec![false; g.desc.textures.len()];
+        let mut attachment = vec![false; g.desc.textures.len()];
         for pass in &g.desc.passes {
             for i in pass.inputs() {
                 if let Input::Storage { texture, .. } = i {
                     storage[lookup(&g.textures, "texture", texture)?] = true;
                 }
             }
+            if let PassDesc::Render(r) = pass {
+                let drawn = r.color.iter().flat_map(|c| std::iter::once(&c.texture).chain(&c.resolve));
+                for name in drawn.chain(r.depth.as_ref().map(|d| &d.texture)) {
+                    attachment[lookup(&g.textures, "texture", name)?] = true;
+                }
+            }
         }
-        let mut usage = usages(&g.desc.textures, &g.pass_nodes, &storage);
+        let mut usage = usages(&g.desc.textures, &g.pass_nodes, &storage, &attachment);
         if self.options.inspectable {
             for (u, t) in usage.iter_mut().zip(&g.desc.textures) {
                 if t.samples == 1 {
@@ -73,6 +80,7 @@ impl Renderer {
             }
         }
         let mut textures: Vec<Option<GpuTexture>> = (0..g.textures.len()).map(|_| None).collect();
+        let mut view_usage = vec![None; g.textures.len()];
         let mut shared = vec![false; g.textures.len()];
         for members in memory.slots() {
             let first = members[0];
@@ -100,19 +108,64 @@ impl Renderer {
             for &t in members {
                 shared[t] = members.len() > 1;
                 // A view may use only what its own format allows (no storage through sRGB).
-                let view = physical.create_view(&wgpu::TextureViewDescriptor {
-                    label: Some(&g.textures[t].name),
-                    format: Some(g.textures[t].format.to_wgpu()),
-                    usage: mixed.then_some(usage[t] & !wgpu::TextureUsages::COPY_SRC),
-                    ..Default::default()
-                });
+                view_usage[t] = mixed.then_some(usage[t] & !wgpu::TextureUsages::COPY_SRC);
+                let whole = g.textures[t].whole_view();
+                let view = create_view(&physical, &g.textures[t], whole, view_usage[t]);
                 textures[t] = Some(GpuTexture { texture: physical.clone(), view });
             }
         }
         self.textures = textures;
         self.shared = shared;
         self.transient = transient;
+        self.create_sub_views(&view_usage)?;
         Ok(())
+    }
+
+    /// A view for every use of part of a texture (a mip, a layer, another dimension), each
+    /// made once; uses of the whole texture take its default view.
+    fn create_sub_views(&mut self, view_usage: &[Option<wgpu::TextureUsages>]) -> Result<(), GpuError> {
+        let g = &self.compiled.graph;
+        let mut sub_views = Vec::new();
+        let mut index = HashMap::new();
+        for pass in &g.desc.passes {
+            for (name, desc, usage) in view_uses(pass) {
+                let t = lookup(&g.textures, "texture", name)?;
+                let tex = &g.desc.textures[t];
+                let Ok(view) = desc.resolve(tex, usage) else { continue };
+                if view == tex.whole_view() || index.contains_key(&(t, view)) {
+                    continue;
+                }
+                let physical = match (&self.textures[t], &self.images[t]) {
+                    (Some(x), _) | (None, Some(x)) => &x.texture,
+                    (None, None) => continue,
+                };
+                let mips = physical.mip_level_count();
+                if view.mips.1 != u32::MAX && view.mips.0 + view.mips.1 > mips {
+                    return Err(GpuError::Shape {
+                        texture: tex.name.clone(),
+                        message: format!(
+                            "a pass uses mip level {}, but at this output size it has {mips}",
+                            view.mips.0 + view.mips.1 - 1
+                        ),
+                    });
+                }
+                index.insert((t, view), g.desc.textures.len() + sub_views.len());
+                sub_views.push((t, create_view(physical, tex, view, view_usage[t])));
+            }
+        }
+        self.sub_views = sub_views;
+        self.sub_view_index = index;
+        Ok(())
+    }
+
+    /// The index of the view a pass uses for (part of) texture `t`: below the texture count,
+    /// a texture's default view; above, one of the sub-resource views.
+    pub(super) fn view_index(&self, t: usize, desc: &ViewDesc, usage: ViewUse) -> usize {
+        let tex = &self.compiled.graph.desc.textures[t];
+        match desc.resolve(tex, usage) {
+            Ok(view) => self.sub_view_index.get(&(t, view)).copied().unwrap_or(t),
+            Err(_) => t,
+        }
     }
 
     /// The size of a texture at this renderer's output size: an image's own, else its
@@ -124,16 +177,68 @@ impl Renderer {
         }
     }
 
-    /// The size of a pass's attachments (the output's for compute passes).
+    /// The size of a pass's attachments, at their mip level (the output's for compute
+    /// passes).
     pub(super) fn pass_target(&self, p: usize) -> Result<(u32, u32), GpuError> {
         let g = &self.compiled.graph;
         let first = match &g.desc.passes[p] {
-            PassDesc::Render(r) => r.color.first().map(|c| &c.texture).or(r.depth.as_ref().map(|d| &d.texture)),
+            PassDesc::Render(r) => {
+                r.color.first().map(|c| (&c.texture, &c.view)).or(r.depth.as_ref().map(|d| (&d.texture, &d.view)))
+            }
             PassDesc::Compute(_) => None,
         };
         match first {
-            Some(name) => Ok(self.texture_size(lookup(&g.textures, "texture", name)?)),
+            Some((name, view)) => {
+                let t = lookup(&g.textures, "texture", name)?;
+                let mip = view.resolve(&g.desc.textures[t], ViewUse::Attachment).map_or(0, |v| v.mips.0);
+                Ok(mip_extent(self.texture_size(t), mip))
+            }
             None => Ok(self.size),
         }
     }
+}
+
+/// The textures a pass uses through views, with how it uses each.
+fn view_uses(pass: &PassDesc) -> Vec<(&str, &ViewDesc, ViewUse)> {
+    let mut out: Vec<(&str, &ViewDesc, ViewUse)> = Vec::new();
+    if let PassDesc::Render(r) = pass {
+        out.extend(r.color.iter().map(|c| (c.texture.as_str(), &c.view, ViewUse::Attachment)));
+        out.extend(r.depth.iter().map(|d| (d.texture.as_str(), &d.view, ViewUse::Attachment)));
+    }
+    for i in pass.inputs() {
+        match i {
+            Input::Texture { texture, view, .. } => out.push((texture, view, ViewUse::Sampled)),
+            Input::Storage { texture, view, .. } => out.push((texture, view, ViewUse::Storage)),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// A view of a physical texture: the logical texture's format, the view's mips, layers and
+/// dimension.
+fn create_view(
+    physical: &wgpu::Texture,
+    tex: &TextureDesc,
+    view: View,
+    usage: Option<wgpu::TextureUsages>,
+) -> wgpu::TextureView {
+    use wgpu::TextureViewDimension as V;
+    physical.create_view(&wgpu::TextureViewDescriptor {
+        label: Some(&tex.name),
+        format: Some(tex.format.to_wgpu()),
+        dimension: Some(match view.dimension {
+            Dimension::D2 => V::D2,
+            Dimension::D2Array => V::D2Array,
+            Dimension::Cube => V::Cube,
+            Dimension::CubeArray => V::CubeArray,
+            Dimension::D3 => V::D3,
+        }),
+        usage,
+        base_mip_level: view.mips.0,
+        mip_level_count: (view.mips.1 != u32::MAX).then_some(view.mips.1),
+        base_array_layer: view.layers.0,
+        array_layer_count: Some(view.layers.1),
+        ..Default::default()
+    })
 }

@@ -23,7 +23,7 @@ pub fn lifetimes(passes: &[PassNode], order: &[usize], texture_count: usize) -> 
     let mut out: Vec<Option<Lifetime>> = vec![None; texture_count];
     for (pos, &p) in order.iter().enumerate() {
         let pass = &passes[p];
-        for t in pass.reads.iter().copied().chain(pass.writes.iter().map(|w| w.0)) {
+        for t in pass.reads.iter().map(|r| r.texture).chain(pass.writes.iter().map(|w| w.0.texture)) {
             let l = out[t].get_or_insert(Lifetime { first: pos, last: pos });
             l.last = pos;
         }

@@ -46,15 +46,61 @@ pub enum WriteMode {
     Load,
 }
 
+/// A part of a texture: mip levels and layers, each as (first, count). Ordering works on
+/// these: uses of disjoint parts of one texture do not order each other.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Sub {
+    /// First mip level and how many.
+    pub mips: (u16, u16),
+    /// First layer and how many.
+    pub layers: (u16, u16),
+}
+
+impl Sub {
+    /// Every mip level and layer.
+    pub const ALL: Sub = Sub { mips: (0, u16::MAX), layers: (0, u16::MAX) };
+
+    /// Mip levels and layers as (first, count), clamped to what a `Sub` holds (a count of
+    /// `u32::MAX` is "to the end").
+    pub fn new(mips: (u32, u32), layers: (u32, u32)) -> Sub {
+        let c = |v: u32| v.min(u32::from(u16::MAX)) as u16;
+        Sub { mips: (c(mips.0), c(mips.1)), layers: (c(layers.0), c(layers.1)) }
+    }
+
+    /// Whether two parts share a mip level of a layer.
+    pub fn overlaps(&self, other: &Sub) -> bool {
+        let meet = |a: (u16, u16), b: (u16, u16)| {
+            u32::from(a.0) < u32::from(b.0) + u32::from(b.1) && u32::from(b.0) < u32::from(a.0) + u32::from(a.1)
+        };
+        meet(self.mips, other.mips) && meet(self.layers, other.layers)
+    }
+}
+
+/// A pass's use of (part of) a texture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Use {
+    /// The texture.
+    pub texture: usize,
+    /// The part used.
+    pub sub: Sub,
+}
+
+impl From<usize> for Use {
+    /// The whole texture.
+    fn from(texture: usize) -> Use {
+        Use { texture, sub: Sub::ALL }
+    }
+}
+
 /// A pass as the scheduler sees it. Ids are indices into the texture and pass lists; the
 /// lists are inline up to a typical pass's size, so building a graph allocates nothing per
 /// pass.
 #[derive(Clone, Debug, Default)]
 pub struct PassNode {
-    /// Textures it samples.
-    pub reads: SmallVec<[usize; 4]>,
-    /// Textures it writes, and how.
-    pub writes: SmallVec<[(usize, WriteMode); 3]>,
+    /// What it samples.
+    pub reads: SmallVec<[Use; 4]>,
+    /// What it writes, and how.
+    pub writes: SmallVec<[(Use, WriteMode); 3]>,
     /// Passes it must follow.
     pub after: SmallVec<[usize; 2]>,
 }
@@ -112,7 +158,7 @@ pub enum PlanError {
         /// The writer.
         pass: usize,
     },
-    /// A pass reads and writes the same texture.
+    /// A pass reads and writes the same part of a texture.
     ReadsOwnWrite {
         /// The texture.
         texture: usize,

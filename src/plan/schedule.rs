@@ -1,7 +1,8 @@
 //! Ordering passes from their resource use, with petgraph.
 //!
-//! Edges, per texture: its clearing pass before each pass that loads it; every writer before
-//! every reader; and each pass after those it names in `after`. Several passes that load one
+//! Edges, per part of a texture (mip levels and layers): its clearing pass before each pass
+//! that loads it; every writer before every reader; and each pass after those it names in
+//! `after`. Several passes that load one
 //! texture must be ordered by other edges, or the order is ambiguous and an error. The order is
 //! a topological sort whose ties go to the pass whose name sorts first, so it never depends on
 //! where a pass stands in the file.
@@ -15,15 +16,25 @@ use petgraph::csr::Csr;
 use super::lifetimes::lifetimes;
 use super::lists::Lists;
 use super::ready::ReadySet;
-use super::{NameOrder, PassNode, Plan, PlanError, Residency, TextureNode, WriteMode};
+use super::{NameOrder, PassNode, Plan, PlanError, Residency, Sub, TextureNode, WriteMode};
 
 /// The passes' dependencies: an edge runs from a pass to each pass that must follow it.
 pub type Dependencies = Csr<(), (), petgraph::Directed, u32>;
 
-const NONE: u32 = u32::MAX;
+/// One pass's use of a texture, in the per-texture lists.
+#[derive(Clone, Copy, Debug, Default)]
+struct Access {
+    pass: u32,
+    sub: Sub,
+    load: bool,
+}
 
 /// Orders, culls and measures lifetimes. `names` is the passes' order by name, the
 /// tie-break (a graph computes it once, when it is built). All errors are collected.
+///
+/// Uses are per sub-resource (mip levels and layers): a reader follows the writers of the
+/// parts it reads, a load follows the clear of its part, and uses of disjoint parts of one
+/// texture order nothing, so a pass may read mip k and write mip k + 1.
 pub fn schedule(
     textures: &[TextureNode],
     passes: &[PassNode],
@@ -32,60 +43,69 @@ pub fn schedule(
 ) -> Result<Plan, Vec<PlanError>> {
     let mut errors = Vec::new();
     let n = passes.len();
-    let mut clearer = vec![NONE; textures.len()];
-    let mut loads: Vec<(usize, usize)> = Vec::new();
     let mut read_counts = vec![0u32; textures.len() + 2];
+    let mut write_counts = vec![0u32; textures.len() + 2];
     let mut any_after = false;
     for (p, pass) in passes.iter().enumerate() {
-        for &t in &pass.reads {
-            read_counts[t + 2] += 1;
+        for r in &pass.reads {
+            read_counts[r.texture + 2] += 1;
         }
         any_after |= !pass.after.is_empty();
-        for &(t, mode) in &pass.writes {
-            if textures[t].residency == Residency::Image {
-                errors.push(PlanError::WritesImage { texture: t, pass: p });
+        for &(w, _) in &pass.writes {
+            write_counts[w.texture + 2] += 1;
+            if textures[w.texture].residency == Residency::Image {
+                errors.push(PlanError::WritesImage { texture: w.texture, pass: p });
             }
-            if pass.reads.contains(&t) {
-                errors.push(PlanError::ReadsOwnWrite { texture: t, pass: p });
-            }
-            match mode {
-                WriteMode::Clear if clearer[t] == NONE => clearer[t] = p as u32,
-                WriteMode::Clear if clearer[t] as usize != p => {
-                    errors.push(PlanError::TwoClears { texture: t, passes: (clearer[t] as usize, p) })
-                }
-                WriteMode::Clear => {}
-                WriteMode::Load => loads.push((t, p)),
+            if pass.reads.iter().any(|r| r.texture == w.texture && r.sub.overlaps(&w.sub)) {
+                errors.push(PlanError::ReadsOwnWrite { texture: w.texture, pass: p });
             }
         }
     }
     let readers = Lists::from_counts(
         read_counts,
-        passes.iter().enumerate().flat_map(|(p, pass)| pass.reads.iter().map(move |&t| (t, p as u32))),
+        passes.iter().enumerate().flat_map(|(p, pass)| {
+            pass.reads.iter().map(move |r| (r.texture, Access { pass: p as u32, sub: r.sub, load: false }))
+        }),
     );
-    // Loads and `after` are rare: no walk at all where there are none.
-    let loaders = if loads.is_empty() {
-        Lists::empty()
-    } else {
-        Lists::new(textures.len(), loads.iter().map(|&(t, p)| (t, p as u32)))
-    };
+    let writers = Lists::from_counts(
+        write_counts,
+        passes.iter().enumerate().flat_map(|(p, pass)| {
+            pass.writes.iter().map(move |&(w, mode)| {
+                (w.texture, Access { pass: p as u32, sub: w.sub, load: mode == WriteMode::Load })
+            })
+        }),
+    );
     let followers = if any_after {
         Lists::new(n, passes.iter().enumerate().flat_map(|(p, pass)| pass.after.iter().map(move |&a| (a, p as u32))))
     } else {
         Lists::empty()
     };
     let mut unread = Vec::new();
-    for t in 0..textures.len() {
-        if clearer[t] == NONE {
-            if textures[t].residency == Residency::Transient {
-                errors.extend(
-                    loaders.of(t).iter().map(|&l| PlanError::LoadWithoutClear { texture: t, pass: l as usize }),
-                );
+    let mut any_loads = false;
+    for (t, node) in textures.iter().enumerate() {
+        let ws = writers.of(t);
+        let residency = node.residency;
+        for (i, a) in ws.iter().enumerate().filter(|(_, a)| !a.load) {
+            if let Some(b) = ws[i + 1..].iter().find(|b| !b.load && b.pass != a.pass && b.sub.overlaps(&a.sub)) {
+                errors.push(PlanError::TwoClears { texture: t, passes: (a.pass as usize, b.pass as usize) });
             }
-            if loaders.of(t).is_empty() && textures[t].residency != Residency::Image {
-                errors
-                    .extend(readers.of(t).iter().map(|&r| PlanError::ReadBeforeWrite { texture: t, pass: r as usize }));
+        }
+        for l in ws.iter().filter(|l| l.load) {
+            any_loads = true;
+            let cleared = ws.iter().any(|c| !c.load && c.pass != l.pass && c.sub.overlaps(&l.sub));
+            if !cleared && residency == Residency::Transient {
+                errors.push(PlanError::LoadWithoutClear { texture: t, pass: l.pass as usize });
             }
-        } else if t != output && readers.of(t).is_empty() && loaders.of(t).is_empty() {
+        }
+        if residency != Residency::Image {
+            for r in readers.of(t) {
+                if !ws.iter().any(|w| w.sub.overlaps(&r.sub)) {
+                    errors.push(PlanError::ReadBeforeWrite { texture: t, pass: r.pass as usize });
+                }
+            }
+        }
+        let cleared = ws.iter().any(|w| !w.load);
+        if cleared && t != output && readers.of(t).is_empty() && ws.iter().all(|w| !w.load) {
             unread.push(t);
         }
     }
@@ -96,10 +116,12 @@ pub fn schedule(
     let mut next: Vec<u32> = Vec::new();
     for (p, pass) in passes.iter().enumerate() {
         next.clear();
-        for &(t, _) in &pass.writes {
-            next.extend_from_slice(readers.of(t));
-            if clearer[t] as usize == p {
-                next.extend_from_slice(loaders.of(t));
+        for &(w, mode) in &pass.writes {
+            let me = p as u32;
+            let meets = |a: &&Access| a.pass != me && a.sub.overlaps(&w.sub);
+            next.extend(readers.of(w.texture).iter().filter(meets).map(|a| a.pass));
+            if mode == WriteMode::Clear {
+                next.extend(writers.of(w.texture).iter().filter(|a| a.load).filter(meets).map(|a| a.pass));
             }
         }
         next.extend_from_slice(followers.of(p));
@@ -124,16 +146,16 @@ pub fn schedule(
             return Err(errors);
         }
     };
-    ambiguous_loads(&graph, &order, &loaders, textures.len(), &mut errors);
+    if any_loads {
+        ambiguous_loads(&graph, &order, &writers, textures.len(), &mut errors);
+    }
 
     // Culling, in reverse order: a pass is kept if it writes the output or precedes a kept
     // pass. Kahn's order left every indegree at zero: the array serves as the flags.
     let keep = &mut indegree;
-    let output_writers =
-        (clearer[output] != NONE).then_some(clearer[output]).into_iter().chain(loaders.of(output).iter().copied());
     let mut any = false;
-    for w in output_writers {
-        keep[w as usize] = 1;
+    for w in writers.of(output) {
+        keep[w.pass as usize] = 1;
         any = true;
     }
     if !any {
@@ -201,33 +223,34 @@ fn topological_order(
     Err(cycle)
 }
 
-/// Passes that load one texture must be ordered by other edges: consecutive loaders in the
-/// order need a path between them.
+/// Passes that load one part of a texture must be ordered by other edges: each load needs a
+/// path from the nearest earlier load of an overlapping part.
 fn ambiguous_loads(
     graph: &Dependencies,
     order: &[usize],
-    loaders: &Lists,
+    writers: &Lists<Access>,
     textures: usize,
     errors: &mut Vec<PlanError>,
 ) {
-    // Most graphs load nothing: then there is no texture to look at.
-    if loaders.len() < 2 {
-        return;
-    }
-    let shared: Vec<usize> = (0..textures).filter(|&t| loaders.of(t).len() > 1).collect();
-    if shared.is_empty() {
-        return;
-    }
     let mut position = vec![0; graph.node_count()];
     for (i, &p) in order.iter().enumerate() {
         position[p] = i;
     }
-    for t in shared {
-        let mut sorted: Vec<usize> = loaders.of(t).iter().map(|&p| p as usize).collect();
-        sorted.sort_by_key(|&p| position[p]);
-        for pair in sorted.windows(2) {
-            if !petgraph::algo::has_path_connecting(graph, pair[0] as u32, pair[1] as u32, None) {
-                errors.push(PlanError::AmbiguousLoads { texture: t, passes: (pair[0], pair[1]) });
+    let mut loads: Vec<Access> = Vec::new();
+    for t in 0..textures {
+        loads.clear();
+        loads.extend(writers.of(t).iter().filter(|a| a.load));
+        if loads.len() < 2 {
+            continue;
+        }
+        loads.sort_by_key(|a| position[a.pass as usize]);
+        for j in 1..loads.len() {
+            let b = loads[j];
+            let Some(a) = loads[..j].iter().rev().find(|a| a.sub.overlaps(&b.sub) && a.pass != b.pass) else {
+                continue;
+            };
+            if !petgraph::algo::has_path_connecting(graph, a.pass, b.pass, None) {
+                errors.push(PlanError::AmbiguousLoads { texture: t, passes: (a.pass as usize, b.pass as usize) });
             }
         }
     }
@@ -236,12 +259,15 @@ fn ambiguous_loads(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::plan::Use;
 
     fn tex(names: &[&str]) -> Vec<TextureNode> {
         names.iter().map(|_| TextureNode { residency: Residency::Transient }).collect()
     }
     fn pass(name: &'static str, reads: &[usize], writes: &[(usize, WriteMode)]) -> (&'static str, PassNode) {
-        (name, PassNode { reads: reads.into(), writes: writes.into(), after: Default::default() })
+        let reads = reads.iter().map(|&t| Use::from(t)).collect();
+        let writes = writes.iter().map(|&(t, m)| (Use::from(t), m)).collect();
+        (name, PassNode { reads, writes, after: Default::default() })
     }
     fn schedule(t: &[TextureNode], passes: &[(&str, PassNode)], output: usize) -> Result<Plan, Vec<PlanError>> {
         let nodes: Vec<PassNode> = passes.iter().map(|p| p.1.clone()).collect();
@@ -306,5 +332,45 @@ mod tests {
         assert_eq!(schedule(&t, &passes, 1).unwrap_err(), vec![PlanError::ReadBeforeWrite { texture: 0, pass: 0 }]);
         let passes = vec![pass("x", &[], &[(1, Clear)]), pass("y", &[], &[(1, Clear)])];
         assert_eq!(schedule(&t, &passes, 1).unwrap_err(), vec![PlanError::TwoClears { texture: 1, passes: (0, 1) }]);
+    }
+
+    #[test]
+    fn disjoint_mips_order_nothing_and_overlapping_ones_do() {
+        let t = tex(&["pyramid", "out"]);
+        let mip = |m: u16| Sub { mips: (m, 1), layers: (0, u16::MAX) };
+        let node = |reads: &[(usize, Sub)], writes: &[(usize, Sub)]| PassNode {
+            reads: reads.iter().map(|&(texture, sub)| Use { texture, sub }).collect(),
+            writes: writes.iter().map(|&(texture, sub)| (Use { texture, sub }, Clear)).collect(),
+            after: Default::default(),
+        };
+        // Named so that name order alone would run them backwards.
+        let passes = vec![
+            ("a_final", node(&[(0, mip(2))], &[(1, Sub::ALL)])),
+            ("b_down2", node(&[(0, mip(1))], &[(0, mip(2))])),
+            ("c_down1", node(&[(0, mip(0))], &[(0, mip(1))])),
+            ("d_base", node(&[], &[(0, mip(0))])),
+        ];
+        let plan = schedule(&t, &passes, 1).unwrap();
+        assert_eq!(plan.order, vec![3, 2, 1, 0]);
+        // Reading and writing one mip in one pass is an error; the whole texture overlaps.
+        let passes = vec![("d_base", node(&[], &[(0, mip(0))])), ("x", node(&[(0, Sub::ALL)], &[(0, mip(0))]))];
+        let err = schedule(&t, &passes, 0).unwrap_err();
+        assert!(err.contains(&PlanError::ReadsOwnWrite { texture: 0, pass: 1 }), "{err:?}");
+        // Two clears of different mips are fine; of one mip, ambiguous.
+        let passes = vec![
+            ("m0", node(&[], &[(0, mip(0))])),
+            ("m1", node(&[], &[(0, mip(1))])),
+            ("f", node(&[(0, Sub::ALL)], &[(1, Sub::ALL)])),
+        ];
+        assert_eq!(schedule(&t, &passes, 1).unwrap().order, vec![0, 1, 2]);
+        let passes = vec![
+            ("m0", node(&[], &[(0, mip(0))])),
+            ("again", node(&[], &[(0, mip(0))])),
+            ("f", node(&[(0, Sub::ALL)], &[(1, Sub::ALL)])),
+        ];
+        assert!(matches!(schedule(&t, &passes, 1).unwrap_err()[0], PlanError::TwoClears { texture: 0, .. }));
+        // A read of a mip nobody writes is a read before write, even if other mips are written.
+        let passes = vec![("m0", node(&[], &[(0, mip(0))])), ("f", node(&[(0, mip(3))], &[(1, Sub::ALL)]))];
+        assert_eq!(schedule(&t, &passes, 1).unwrap_err(), vec![PlanError::ReadBeforeWrite { texture: 0, pass: 1 }]);
     }
 }

@@ -36,6 +36,10 @@ pub enum BindingKind {
         format: naga::StorageFormat,
         /// Read, write or both.
         access: naga::StorageAccess,
+        /// 2D or 3D.
+        dim: ImageDimension,
+        /// Whether it is an array.
+        arrayed: bool,
     },
     /// A sampler.
     Sampler {
@@ -52,11 +56,27 @@ impl BindingKind {
                 format!("a uniform buffer ({})", type_name.as_deref().unwrap_or("unnamed type"))
             }
             BindingKind::StorageBuffer => "a storage buffer".into(),
-            BindingKind::Texture { sample, multisampled, .. } => {
+            BindingKind::Texture { sample, multisampled, dim, arrayed } => {
                 let ms = if *multisampled { "multisampled " } else { "" };
-                format!("a {ms}{} texture", sample.describe())
+                let shape = match (dim, arrayed) {
+                    (ImageDimension::D2, false) => "",
+                    (ImageDimension::D2, true) => " 2D array",
+                    (ImageDimension::Cube, false) => " cube",
+                    (ImageDimension::Cube, true) => " cube array",
+                    (ImageDimension::D3, _) => " 3D",
+                    (ImageDimension::D1, _) => " 1D",
+                };
+                format!("a {ms}{}{shape} texture", sample.describe())
             }
-            BindingKind::StorageTexture { format, .. } => format!("a storage texture ({format:?})"),
+            BindingKind::StorageTexture { format, dim, arrayed, .. } => {
+                let shape = match (dim, arrayed) {
+                    (ImageDimension::D2, false) => "",
+                    (ImageDimension::D2, true) => " 2D array",
+                    (ImageDimension::D3, _) => " 3D",
+                    _ => " 1D",
+                };
+                format!("a{shape} storage texture ({format:?})")
+            }
             BindingKind::Sampler { comparison: true } => "a comparison sampler".into(),
             BindingKind::Sampler { comparison: false } => "a sampler".into(),
         }
@@ -213,7 +233,7 @@ pub fn reflect(module: &Module, text: &str) -> (BTreeMap<(u32, u32), ShaderBindi
                     multisampled: *multi,
                 },
                 ImageClass::Storage { format, access } => {
-                    BindingKind::StorageTexture { format: *format, access: *access }
+                    BindingKind::StorageTexture { format: *format, access: *access, dim: *dim, arrayed: *arrayed }
                 }
                 ImageClass::External => continue,
             },

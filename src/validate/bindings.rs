@@ -6,7 +6,10 @@ use std::path::PathBuf;
 
 use naga::ScalarKind;
 
-use crate::desc::{Dispatch, GraphDesc, Input, MaterialBinding, ParamValue, PassDesc, PipelineDesc, Uniform};
+use crate::desc::{
+    Dimension, Dispatch, GraphDesc, Input, MaterialBinding, ParamValue, PassDesc, PipelineDesc, Uniform, ViewDesc,
+    ViewUse,
+};
 use crate::diag::{Code, Diagnostic, Diagnostics};
 use crate::load::Parsed;
 use crate::names::did_you_mean;
@@ -19,8 +22,10 @@ use super::Graph;
 enum Provided {
     Frame,
     Object,
-    Texture(usize),
-    Storage(usize),
+    /// A texture and the dimension its view is seen as (`None` where the view was refused).
+    Texture(usize, Option<Dimension>),
+    /// A storage texture and its view's dimension.
+    Storage(usize, Option<Dimension>),
     Sampler(usize),
     Params,
     MaterialTexture(String),
@@ -111,8 +116,14 @@ pub(super) fn check(
         for (j, input) in pass.inputs().iter().enumerate() {
             let at = format!("passes[{i}].inputs[{j}]");
             let what = match input {
-                Input::Texture { texture, .. } => graph.textures.get(texture).map(|&t| Provided::Texture(t)),
-                Input::Storage { texture, .. } => graph.textures.get(texture).map(|&t| Provided::Storage(t)),
+                Input::Texture { texture, view, .. } => graph
+                    .textures
+                    .get(texture)
+                    .map(|&t| Provided::Texture(t, view_dimension(g, t, view, ViewUse::Sampled))),
+                Input::Storage { texture, view, .. } => graph
+                    .textures
+                    .get(texture)
+                    .map(|&t| Provided::Storage(t, view_dimension(g, t, view, ViewUse::Storage))),
                 Input::Sampler { sampler, .. } => graph.samplers.get(sampler).map(|&s| Provided::Sampler(s)),
                 Input::Params { .. } => {
                     has_params = true;
@@ -171,11 +182,11 @@ pub(super) fn check(
                 });
                 continue;
             };
-            if let Some(problem) = kind_problem(what, &decl.kind, g) {
+            if let Some((code, problem)) = kind_problem(what, &decl.kind, g) {
                 diags.push(
                     parsed
                         .error(
-                            Code::BindingKindMismatch,
+                            code,
                             at,
                             format!(
                                 "pass `{}` binds {} at group {} binding {}, but `{}` declares `{}` there as {}",
@@ -246,8 +257,12 @@ fn describe(what: &Provided, g: &GraphDesc) -> String {
     match what {
         Provided::Frame => "the frame uniforms (TgFrame)".into(),
         Provided::Object => "the object uniforms (TgObject)".into(),
-        Provided::Texture(t) => format!("texture `{}` ({:?})", g.textures[*t].name, g.textures[*t].format),
-        Provided::Storage(t) => format!("storage texture `{}` ({:?})", g.textures[*t].name, g.textures[*t].format),
+        Provided::Texture(t, d) => {
+            format!("texture `{}` ({:?}{})", g.textures[*t].name, g.textures[*t].format, dim_note(*d))
+        }
+        Provided::Storage(t, d) => {
+            format!("storage texture `{}` ({:?}{})", g.textures[*t].name, g.textures[*t].format, dim_note(*d))
+        }
         Provided::Sampler(s) | Provided::MaterialSampler(s) => format!("sampler `{}`", g.samplers[*s].name),
         Provided::Params => "its parameter block".into(),
         Provided::MaterialTexture(slot) => format!("the material's `{slot}` texture"),
@@ -257,66 +272,157 @@ fn describe(what: &Provided, g: &GraphDesc) -> String {
 }
 
 /// Why a provided resource does not fit the declaration, if it does not.
-fn kind_problem(what: &Provided, kind: &BindingKind, g: &GraphDesc) -> Option<String> {
+fn kind_problem(what: &Provided, kind: &BindingKind, g: &GraphDesc) -> Option<(Code, String)> {
     use BindingKind as K;
+    let kind_err = |s: String| Some((Code::BindingKindMismatch, s));
     match (what, kind) {
         (Provided::Frame, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgFrame") => None,
-        (Provided::Frame, _) => Some("declare it `var<uniform> frame: TgFrame`".into()),
+        (Provided::Frame, _) => kind_err("declare it `var<uniform> frame: TgFrame`".into()),
         (Provided::Object, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgObject") => None,
-        (Provided::Object, _) => Some("declare it `var<uniform> object: TgObject`".into()),
-        (Provided::Texture(t), K::Texture { sample, multisampled, dim, arrayed }) => {
+        (Provided::Object, _) => kind_err("declare it `var<uniform> object: TgObject`".into()),
+        (Provided::Texture(t, view), K::Texture { sample, multisampled, dim, arrayed }) => {
             let tex = &g.textures[*t];
             let want = if tex.format.is_depth() { SampleKind::Depth } else { SampleKind::Float };
             let ms = tex.samples > 1;
-            if *dim != naga::ImageDimension::D2 || *arrayed {
-                Some("tidegraph textures are 2D: declare a `texture_2d` or `texture_depth_2d`".into())
+            let declared = wgsl_dimension(*dim, *arrayed);
+            if let Some(view) = view.filter(|v| Some(*v) != declared) {
+                Some((
+                    Code::ViewDimensionMismatch,
+                    format!(
+                        "the view is {view:?}: declare it `{}`, or bind a view of the declared dimension with `view: (dimension: ..)`",
+                        texture_type(view, want)
+                    ),
+                ))
             } else if *sample != want || *multisampled != ms {
                 let decl = match (want, ms) {
-                    (SampleKind::Depth, false) => "texture_depth_2d",
-                    (SampleKind::Depth, true) => "texture_depth_multisampled_2d",
-                    (_, false) => "texture_2d<f32>",
-                    (_, true) => "texture_multisampled_2d<f32>",
+                    (SampleKind::Depth, true) => "texture_depth_multisampled_2d".to_string(),
+                    (_, true) => "texture_multisampled_2d<f32>".to_string(),
+                    (w, false) => texture_type(view.unwrap_or(Dimension::D2), w),
                 };
-                Some(format!("declare it `{decl}`"))
+                kind_err(format!("declare it `{decl}`"))
             } else if !tex.format.is_filterable() && !tex.format.is_depth() {
-                Some(format!("{:?} cannot be filtered; sample a filterable format", tex.format))
+                kind_err(format!("{:?} cannot be filtered; sample a filterable format", tex.format))
             } else {
                 None
             }
         }
-        (Provided::Texture(_), _) => Some("declare a texture there".into()),
-        (Provided::Storage(t), K::StorageTexture { format, .. }) => {
+        (Provided::Texture(..), _) => kind_err("declare a texture there".into()),
+        (Provided::Storage(t, view), K::StorageTexture { format, access, dim, arrayed }) => {
             let tex = &g.textures[*t];
-            match tex.format.storage_format() {
-                Some(f) if f == *format => None,
-                Some(f) => Some(format!("declare it `texture_storage_2d<{}, write>`", storage_name(f))),
-                None => Some(format!("{:?} cannot be a storage texture", tex.format)),
+            let declared = wgsl_dimension(*dim, *arrayed);
+            let Some(want) = tex.format.storage_format() else {
+                return Some((Code::StorageMismatch, format!("{:?} cannot be a storage texture", tex.format)));
+            };
+            let read_write = access.contains(naga::StorageAccess::LOAD | naga::StorageAccess::STORE);
+            if let Some(view) = view.filter(|v| Some(*v) != declared) {
+                Some((
+                    Code::ViewDimensionMismatch,
+                    format!("the view is {view:?}: declare it `{}<{}, write>`", storage_type(view), storage_name(want)),
+                ))
+            } else if want != *format {
+                Some((
+                    Code::StorageMismatch,
+                    format!(
+                        "declare it `{}<{}, write>`",
+                        storage_type(view.unwrap_or(Dimension::D2)),
+                        storage_name(want)
+                    ),
+                ))
+            } else if !access.contains(naga::StorageAccess::STORE) {
+                Some((Code::StorageMismatch, "a `Storage` input is written: declare it `write` or `read_write`".into()))
+            } else if read_write
+                && !matches!(
+                    want,
+                    naga::StorageFormat::R32Float | naga::StorageFormat::R32Uint | naga::StorageFormat::R32Sint
+                )
+            {
+                Some((
+                    Code::StorageMismatch,
+                    format!(
+                        "WebGPU allows `read_write` storage only for r32float, r32uint and r32sint, not {}",
+                        storage_name(want)
+                    ),
+                ))
+            } else {
+                None
             }
         }
-        (Provided::Storage(_), _) => Some("declare a `texture_storage_2d` there".into()),
+        (Provided::Storage(..), _) => kind_err("declare a `texture_storage_2d` there".into()),
         (Provided::Sampler(s) | Provided::MaterialSampler(s), K::Sampler { comparison }) => {
             let cmp = g.samplers[*s].compare.is_some();
             if cmp == *comparison {
                 None
             } else if cmp {
-                Some("the graph's sampler compares: declare it `sampler_comparison`".into())
+                kind_err("the graph's sampler compares: declare it `sampler_comparison`".into())
             } else {
-                Some("the graph's sampler does not compare: declare it `sampler`".into())
+                kind_err("the graph's sampler does not compare: declare it `sampler`".into())
             }
         }
-        (Provided::Sampler(_) | Provided::MaterialSampler(_), _) => Some("declare a `sampler` there".into()),
+        (Provided::Sampler(_) | Provided::MaterialSampler(_), _) => kind_err("declare a `sampler` there".into()),
         (Provided::Params, K::Uniform { type_name, .. })
             if !matches!(type_name.as_deref(), Some("TgFrame") | Some("TgObject")) =>
         {
             None
         }
-        (Provided::Params, _) => Some("declare a `var<uniform>` of your own parameter struct".into()),
+        (Provided::Params, _) => kind_err("declare a `var<uniform>` of your own parameter struct".into()),
         (Provided::MaterialTexture(_), K::Texture { sample: SampleKind::Float, multisampled: false, .. }) => None,
-        (Provided::MaterialTexture(_), _) => Some("declare it `texture_2d<f32>`".into()),
+        (Provided::MaterialTexture(_), _) => kind_err("declare it `texture_2d<f32>`".into()),
         (Provided::MaterialFactors, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgMaterial") => None,
-        (Provided::MaterialFactors, _) => Some("declare it `var<uniform> material: TgMaterial`".into()),
+        (Provided::MaterialFactors, _) => kind_err("declare it `var<uniform> material: TgMaterial`".into()),
         (Provided::SlotSampler(_), K::Sampler { comparison: false }) => None,
-        (Provided::SlotSampler(_), _) => Some("declare it `sampler`".into()),
+        (Provided::SlotSampler(_), _) => kind_err("declare it `sampler`".into()),
+    }
+}
+
+/// The dimension a view is seen as, where its description resolves (errors are reported
+/// where the graph is built).
+fn view_dimension(g: &GraphDesc, t: usize, view: &ViewDesc, usage: ViewUse) -> Option<Dimension> {
+    view.resolve(&g.textures[t], usage).ok().map(|v| v.dimension)
+}
+
+fn dim_note(d: Option<Dimension>) -> String {
+    match d {
+        Some(Dimension::D2) | None => String::new(),
+        Some(d) => format!(", a {d:?} view"),
+    }
+}
+
+/// A WGSL declaration's dimension.
+fn wgsl_dimension(dim: naga::ImageDimension, arrayed: bool) -> Option<Dimension> {
+    use naga::ImageDimension as I;
+    Some(match (dim, arrayed) {
+        (I::D2, false) => Dimension::D2,
+        (I::D2, true) => Dimension::D2Array,
+        (I::Cube, false) => Dimension::Cube,
+        (I::Cube, true) => Dimension::CubeArray,
+        (I::D3, _) => Dimension::D3,
+        (I::D1, _) => return None,
+    })
+}
+
+/// The WGSL type of a sampled texture of a view dimension.
+fn texture_type(d: Dimension, sample: SampleKind) -> String {
+    let base = match d {
+        Dimension::D2 => "2d",
+        Dimension::D2Array => "2d_array",
+        Dimension::Cube => "cube",
+        Dimension::CubeArray => "cube_array",
+        Dimension::D3 => "3d",
+    };
+    match sample {
+        SampleKind::Depth => format!("texture_depth_{base}"),
+        SampleKind::Float => format!("texture_{base}<f32>"),
+        SampleKind::Sint => format!("texture_{base}<i32>"),
+        SampleKind::Uint => format!("texture_{base}<u32>"),
+    }
+}
+
+/// The WGSL type of a storage texture of a view dimension.
+fn storage_type(d: Dimension) -> &'static str {
+    match d {
+        Dimension::D2Array => "texture_storage_2d_array",
+        Dimension::D3 => "texture_storage_3d",
+        _ => "texture_storage_2d",
     }
 }
 

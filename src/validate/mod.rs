@@ -56,7 +56,7 @@ impl Graph {
     pub fn why_culled(&self, pass: usize) -> String {
         let output = self.textures.name(self.output);
         let written: Vec<String> =
-            self.pass_nodes[pass].writes.iter().map(|&(t, _)| format!("`{}`", self.textures.name(t))).collect();
+            self.pass_nodes[pass].writes.iter().map(|&(w, _)| format!("`{}`", self.textures.name(w.texture))).collect();
         if written.is_empty() {
             format!("it writes nothing, so nothing it does reaches the output `{output}`")
         } else {

@@ -2,11 +2,13 @@
 
 use super::Names;
 
-use crate::desc::{Draw, GraphDesc, Input, LoadColor, LoadDepth, PassDesc, PipelineDesc, TextureKind};
+use crate::desc::{
+    Draw, GraphDesc, Input, LoadColor, LoadDepth, PassDesc, PipelineDesc, TextureKind, ViewDesc, ViewUse,
+};
 use crate::diag::{Code, Diagnostics};
 use crate::load::{resolve as resolve_path, Parsed};
 use crate::names::did_you_mean;
-use crate::plan::{NameOrder, PassNode, Residency, TextureNode, WriteMode};
+use crate::plan::{NameOrder, PassNode, Residency, Sub, TextureNode, Use, WriteMode};
 use crate::scene::Scene;
 
 use super::Graph;
@@ -64,14 +66,14 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         for (j, input) in pass.inputs().iter().enumerate() {
             let at = || format!("passes[{i}].inputs[{j}]");
             match input {
-                Input::Texture { texture, .. } => {
+                Input::Texture { texture, view, .. } => {
                     if let Some(t) = lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at())) {
-                        node.reads.push(t);
+                        node.reads.push(use_of(parsed, t, view, ViewUse::Sampled, &at(), diags));
                     }
                 }
-                Input::Storage { texture, .. } => {
+                Input::Storage { texture, view, .. } => {
                     if let Some(t) = lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at())) {
-                        node.writes.push((t, WriteMode::Clear));
+                        node.writes.push((use_of(parsed, t, view, ViewUse::Storage, &at(), diags), WriteMode::Clear));
                     }
                 }
                 Input::Sampler { sampler, .. } => {
@@ -84,23 +86,20 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
             PassDesc::Render(r) => {
                 for (j, c) in r.color.iter().enumerate() {
                     let mode = if c.load == LoadColor::Load { WriteMode::Load } else { WriteMode::Clear };
-                    if let Some(t) =
-                        lookup(diags, &textures, "texture", &c.texture, &|| format!("passes[{i}].color[{j}].texture"))
-                    {
-                        node.writes.push((t, mode));
+                    let here = format!("passes[{i}].color[{j}]");
+                    if let Some(t) = lookup(diags, &textures, "texture", &c.texture, &|| format!("{here}.texture")) {
+                        node.writes.push((use_of(parsed, t, &c.view, ViewUse::Attachment, &here, diags), mode));
                     }
                     if let Some(res) = &c.resolve {
-                        if let Some(t) =
-                            lookup(diags, &textures, "texture", res, &|| format!("passes[{i}].color[{j}].resolve"))
-                        {
-                            node.writes.push((t, WriteMode::Clear));
+                        if let Some(t) = lookup(diags, &textures, "texture", res, &|| format!("{here}.resolve")) {
+                            node.writes.push((t.into(), WriteMode::Clear));
                         }
                     }
                 }
                 if let Some(d) = &r.depth {
                     let mode = if d.load == LoadDepth::Load { WriteMode::Load } else { WriteMode::Clear };
                     if let Some(t) = lookup(diags, &textures, "texture", &d.texture, &|| at("depth.texture")) {
-                        node.writes.push((t, mode));
+                        node.writes.push((use_of(parsed, t, &d.view, ViewUse::Attachment, &at("depth"), diags), mode));
                     }
                 }
             }
@@ -148,6 +147,26 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         texture_nodes,
         name_order,
         pass_nodes,
+    }
+}
+
+/// The part of texture `t` a view names, for the scheduler; a view that cannot be made is
+/// reported at `at.view` and stands for the whole texture.
+fn use_of(
+    parsed: &Parsed<GraphDesc>,
+    t: usize,
+    view: &ViewDesc,
+    usage: ViewUse,
+    at: &str,
+    diags: &mut Diagnostics,
+) -> Use {
+    match view.resolve(&parsed.value.textures[t], usage) {
+        Ok(v) => Use { texture: t, sub: Sub::new(v.mips, v.layers) },
+        Err(e) => {
+            let code = if e.out_of_range { Code::ViewOutOfRange } else { Code::BadView };
+            diags.push(parsed.error(code, &format!("{at}.view.{}", e.field), e.message));
+            t.into()
+        }
     }
 }
 

@@ -2,7 +2,7 @@
 
 use crate::desc::{
     Dispatch, Draw, GraphDesc, PassDesc, PipelineDesc, RenderPipelineDesc, SizeDesc, TextureDesc, TextureKind,
-    VertexLayout,
+    VertexLayout, ViewDesc, ViewUse,
 };
 use crate::diag::{Code, Diagnostics};
 use crate::load::Parsed;
@@ -43,7 +43,15 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                         ));
                     }
                 }
-                Dispatch::Cover { workgroup, .. } => {
+                Dispatch::Cover { workgroup, mip, texture } => {
+                    let mips = graph.textures.get(texture).and_then(|&t| g.textures[t].known_mips());
+                    if let Some(n) = mips.filter(|&n| *mip >= n) {
+                        diags.push(parsed.error(
+                            Code::ViewOutOfRange,
+                            &at("dispatch.mip"),
+                            format!("`{texture}` has {n} mip level(s); the dispatch covers level {mip}"),
+                        ));
+                    }
                     if workgroup.0 == 0 || workgroup.1 == 0 {
                         diags.push(parsed.error(
                             Code::BadValue,
@@ -208,6 +216,15 @@ fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &
     }
 }
 
+/// A size description at a mip level, for messages.
+fn at_mip((size, mip): (SizeDesc, u32)) -> String {
+    if mip == 0 {
+        format!("{size:?}")
+    } else {
+        format!("{size:?} at mip {mip}")
+    }
+}
+
 fn check_render(
     parsed: &Parsed<GraphDesc>,
     graph: &Graph,
@@ -232,10 +249,12 @@ fn check_render(
             ),
         ));
     }
-    let mut sizes: Vec<(SizeDesc, String)> = Vec::new();
+    // An attachment's size is its texture's at the view's mip level.
+    let mip = |t: &TextureDesc, v: &ViewDesc| v.resolve(t, ViewUse::Attachment).map_or(0, |v| v.mips.0);
+    let mut sizes: Vec<((SizeDesc, u32), String)> = Vec::new();
     for (j, (c, target)) in r.color.iter().zip(&p.targets).enumerate() {
         let Some(t) = tex(&c.texture) else { continue };
-        sizes.push((t.size, format!("passes[{i}].color[{j}].texture")));
+        sizes.push(((t.size, mip(t, &c.view)), format!("passes[{i}].color[{j}].texture")));
         if t.format != target.format {
             diags.push(parsed.error(
                 Code::FormatMismatch,
@@ -276,7 +295,7 @@ fn check_render(
     match (&r.depth, &p.depth) {
         (Some(d), Some(state)) => {
             if let Some(t) = tex(&d.texture) {
-                sizes.push((t.size, at("depth.texture")));
+                sizes.push(((t.size, mip(t, &d.view)), at("depth.texture")));
                 if t.format != state.format {
                     diags.push(parsed.error(
                         Code::FormatMismatch,
@@ -317,7 +336,12 @@ fn check_render(
                 diags.push(parsed.error(
                     Code::WrongUse,
                     path,
-                    format!("the attachments of pass `{}` differ in size ({first:?} and {s:?})", r.name),
+                    format!(
+                        "the attachments of pass `{}` differ in size ({} and {})",
+                        r.name,
+                        at_mip(*first),
+                        at_mip(*s)
+                    ),
                 ));
             }
         }

@@ -72,11 +72,13 @@ pub(super) fn plan(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagno
                         &use_path(g, pass, texture),
                         format!("pass `{}` writes `{}`, an image loaded from a file; images are read-only", pname(pass), tname(texture)),
                     ),
-                    PlanError::ReadsOwnWrite { texture, pass } => parsed.error(
-                        Code::WrongUse,
-                        &use_path(g, pass, texture),
-                        format!("pass `{}` both reads and writes texture `{}`", pname(pass), tname(texture)),
-                    ),
+                    PlanError::ReadsOwnWrite { texture, pass } => parsed
+                        .error(
+                            Code::SameSubresource,
+                            &use_path(g, pass, texture),
+                            format!("pass `{}` both reads and writes the same part of texture `{}`", pname(pass), tname(texture)),
+                        )
+                        .with_help("read one mip level or layer and write another (name them with `view: (mip: ..)` or `view: (layer: ..)`), or read a copy"),
                     PlanError::OutputNotWritten => parsed.error(
                         Code::OutputNotWritten,
                         "output",

@@ -81,7 +81,7 @@ pub fn run(args: Args) -> u8 {
         let row: String = (0..plan.order.len())
             .map(|pos| {
                 let node = &g.pass_nodes[plan.order[pos]];
-                let used = node.reads.contains(&t) || node.writes.iter().any(|w| w.0 == t);
+                let used = node.reads.iter().any(|r| r.texture == t) || node.writes.iter().any(|w| w.0.texture == t);
                 match plan.lifetimes[t] {
                     _ if used => '#',
                     Some(l) if l.first <= pos && pos <= l.last => '-',

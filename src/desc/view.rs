@@ -1,0 +1,224 @@
+//! Views: the part of a texture a pass uses (a mip level or a range of them, a layer or a
+//! range, a cube face) and the dimension it is seen as. One description for attachments,
+//! inputs and copies, resolved by one function, so validation, scheduling and the GPU agree.
+
+use serde::Deserialize;
+
+use super::{Dimension, Mips, SizeDesc, TextureDesc};
+
+/// Which part of a texture a pass uses; everything, seen as the texture's own dimension, by
+/// default.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(rename = "View")]
+pub struct ViewDesc {
+    /// One mip level.
+    #[serde(default)]
+    pub mip: Option<u32>,
+    /// Mip levels `first` to `last`, both included.
+    #[serde(default)]
+    pub mips: Option<(u32, u32)>,
+    /// One array layer.
+    #[serde(default)]
+    pub layer: Option<u32>,
+    /// Layers `first` to `last`, both included.
+    #[serde(default)]
+    pub layers: Option<(u32, u32)>,
+    /// One face of a cube (its layer).
+    #[serde(default)]
+    pub face: Option<Face>,
+    /// The dimension the view is seen as.
+    #[serde(default)]
+    pub dimension: Option<Dimension>,
+}
+
+/// A cube face, in layer order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Deserialize)]
+#[allow(missing_docs)]
+pub enum Face {
+    PosX,
+    NegX,
+    PosY,
+    NegY,
+    PosZ,
+    NegZ,
+}
+
+/// A resolved view: mip levels and layers as (first, count), and a dimension. A count of
+/// `u32::MAX` mips means "to the end of the chain", for full chains whose length is known
+/// only at an output size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct View {
+    /// First mip level and count.
+    pub mips: (u32, u32),
+    /// First layer and count.
+    pub layers: (u32, u32),
+    /// The dimension it is seen as.
+    pub dimension: Dimension,
+}
+
+/// How a pass uses a view: what it may be.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewUse {
+    /// A colour or depth attachment: one mip of one layer.
+    Attachment,
+    /// A storage texture: one mip level.
+    Storage,
+    /// A sampled texture.
+    Sampled,
+    /// A copy's source or destination: one mip level.
+    Copy,
+}
+
+/// Why a view cannot be made: a diagnostic code's kind, the field at fault, and words.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewError {
+    /// Out of range (E0703) rather than impossible (E0704).
+    pub out_of_range: bool,
+    /// The view's field the message is about.
+    pub field: &'static str,
+    /// What is wrong.
+    pub message: String,
+}
+
+fn bad(field: &'static str, message: String) -> ViewError {
+    ViewError { out_of_range: false, field, message }
+}
+
+fn out_of_range(field: &'static str, message: String) -> ViewError {
+    ViewError { out_of_range: true, field, message }
+}
+
+impl TextureDesc {
+    /// Mip levels when known without an output size: a count, or the full chain of a fixed
+    /// size.
+    pub fn known_mips(&self) -> Option<u32> {
+        match (self.mips, self.size) {
+            (Mips::Levels(n), _) => Some(n),
+            (Mips::Full, SizeDesc::Fixed(w, h)) => Some(self.mip_count((w, h))),
+            (Mips::Full, _) => None,
+        }
+    }
+
+    /// The view of the whole texture, as its own dimension.
+    pub fn whole_view(&self) -> View {
+        View {
+            mips: (0, self.known_mips().unwrap_or(u32::MAX)),
+            layers: (0, self.array_layers()),
+            dimension: self.dimension,
+        }
+    }
+}
+
+impl ViewDesc {
+    /// The view of `tex` this describes, for a use; checks ranges against what is known
+    /// without an output size (full chains of relative sizes are checked on the device).
+    pub fn resolve(&self, tex: &TextureDesc, usage: ViewUse) -> Result<View, ViewError> {
+        let mips_total = tex.known_mips();
+        let layers_total = tex.array_layers();
+        let mips = match (self.mip, self.mips) {
+            (Some(_), Some(_)) => return Err(bad("mips", "give `mip` or `mips`, not both".into())),
+            (Some(m), None) => (m, 1),
+            (None, Some((a, b))) if b < a => {
+                return Err(bad("mips", format!("mips ({a}, {b}) run backwards; give (first, last)")))
+            }
+            (None, Some((a, b))) => (a, b - a + 1),
+            (None, None) => (0, mips_total.unwrap_or(u32::MAX)),
+        };
+        if let (Some(total), true) = (mips_total, mips.1 != u32::MAX) {
+            let last = mips.0 + mips.1 - 1;
+            if last >= total {
+                let field = if self.mip.is_some() { "mip" } else { "mips" };
+                return Err(out_of_range(
+                    field,
+                    format!(
+                        "`{}` has {total} mip level(s) (0 to {}); the view reaches level {last}",
+                        tex.name,
+                        total - 1
+                    ),
+                ));
+            }
+        }
+        let is_cube = matches!(tex.dimension, Dimension::Cube | Dimension::CubeArray);
+        let picks = [self.layer.is_some(), self.layers.is_some(), self.face.is_some()];
+        if picks.iter().filter(|&&p| p).count() > 1 {
+            return Err(bad("layers", "give one of `layer`, `layers` and `face`".into()));
+        }
+        if tex.dimension == Dimension::D3 && picks.iter().any(|&p| p) {
+            return Err(bad("layers", format!("`{}` is 3D: a view sees its whole depth, it has no layers", tex.name)));
+        }
+        if self.face.is_some() && tex.dimension != Dimension::Cube {
+            let hint = if is_cube { "; for a cube array, name `layer: 6 * cube + face`" } else { "" };
+            return Err(bad("face", format!("`{}` is {:?}, not a Cube{hint}", tex.name, tex.dimension)));
+        }
+        let layers = match (self.layer, self.layers, self.face) {
+            (Some(l), _, _) => (l, 1),
+            (_, Some((a, b)), _) if b < a => {
+                return Err(bad("layers", format!("layers ({a}, {b}) run backwards; give (first, last)")))
+            }
+            (_, Some((a, b)), _) => (a, b - a + 1),
+            (_, _, Some(f)) => (f as u32, 1),
+            _ => (0, layers_total),
+        };
+        if layers.0 + layers.1 > layers_total {
+            let field = if self.layer.is_some() { "layer" } else { "layers" };
+            return Err(out_of_range(
+                field,
+                format!(
+                    "`{}` has {layers_total} layer(s) (0 to {}); the view reaches layer {}",
+                    tex.name,
+                    layers_total - 1,
+                    layers.0 + layers.1 - 1
+                ),
+            ));
+        }
+        let whole_layers = layers == (0, layers_total);
+        let dimension = match self.dimension {
+            Some(d) => d,
+            None if tex.dimension == Dimension::D3 => Dimension::D3,
+            None if whole_layers && self.layer.is_none() && self.face.is_none() => tex.dimension,
+            None if layers.1 == 1 && self.layers.is_none() => Dimension::D2,
+            None => Dimension::D2Array,
+        };
+        let fits = match dimension {
+            Dimension::D2 => layers.1 == 1 && tex.dimension != Dimension::D3,
+            Dimension::D2Array => tex.dimension != Dimension::D3,
+            Dimension::Cube => layers.1 == 6 && square(tex),
+            Dimension::CubeArray => layers.1 % 6 == 0 && square(tex),
+            Dimension::D3 => tex.dimension == Dimension::D3,
+        };
+        if !fits {
+            return Err(bad(
+                "dimension",
+                format!(
+                    "a {dimension:?} view cannot be made of {} layer(s) of `{}` ({:?})",
+                    layers.1, tex.name, tex.dimension
+                ),
+            ));
+        }
+        let one_mip = mips.1 == 1 || mips_total == Some(1) && mips.1 == u32::MAX;
+        let mips = if one_mip { (mips.0, 1) } else { mips };
+        match usage {
+            ViewUse::Attachment if !one_mip || layers.1 != 1 || dimension == Dimension::D3 => Err(bad(
+                "mip",
+                format!(
+                    "an attachment is one mip level of one layer of a 2D texture, array or cube; name one with `view: (mip: M, layer: L)` (`{}` is {:?} with {} mip level(s) and {layers_total} layer(s))",
+                    tex.name,
+                    tex.dimension,
+                    mips_total.map_or("a full chain of".into(), |m| m.to_string())
+                ),
+            )),
+            ViewUse::Storage | ViewUse::Copy if !one_mip => Err(bad(
+                "mip",
+                format!("a storage or copy view is one mip level; name it with `view: (mip: M)` (`{}` has several)", tex.name),
+            )),
+            _ => Ok(View { mips, layers, dimension }),
+        }
+    }
+}
+
+/// Whether a texture's layers are square (cubes are, and so are `Fixed(n, n)` sizes).
+fn square(tex: &TextureDesc) -> bool {
+    matches!(tex.dimension, Dimension::Cube | Dimension::CubeArray)
+        || matches!(tex.size, SizeDesc::Fixed(w, h) if w == h)
+}

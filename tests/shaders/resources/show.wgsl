@@ -1,0 +1,12 @@
+// Copies a one-level 2D view texel for texel.
+@group(0) @binding(1) var src: texture_2d<f32>;
+
+@vertex
+fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f {
+    return tg_fullscreen(i);
+}
+
+@fragment
+fn fs_main(@builtin(position) pos: vec4f) -> @location(0) vec4f {
+    return textureLoad(src, vec2i(pos.xy), 0);
+}
