@@ -69,7 +69,7 @@ fn an_image_in_a_depth_format_is_a_located_error() {
     );
     let e = tidegraph::compile(&g.path, None).expect_err("a depth image must not validate").to_string();
     assert!(e.contains(":18:") && e.contains("error[E0304]"), "{e}");
-    assert!(e.contains("an image file can be uploaded to a colour format only"), "{e}");
+    assert!(e.contains("which no image file converts to"), "{e}");
 }
 
 /// An sRGB render target and a later linear storage texture of the same size share memory,

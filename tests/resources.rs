@@ -168,3 +168,47 @@ fn views_order_passes_by_the_parts_they_use() {
     let order: Vec<&str> = c.plan.order.iter().map(|&p| c.graph.desc.passes[p].name()).collect();
     assert_eq!(order, ["d_base", "c_down1", "b_down2", "a_show"]);
 }
+
+/// sRGB encoding of a linear value, as readback shows float formats.
+fn srgb(v: f32) -> u8 {
+    let s = if v <= 0.003_130_8 { v * 12.92 } else { 1.055 * v.powf(1.0 / 2.4) - 0.055 };
+    unorm(s)
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn integer_packed_and_depth_stencil_formats_render_sample_and_read_back() {
+    let ctx = gpu_or_skip!();
+    let (r, img) = common::render(ctx, &common::repo().join("tests/graphs/resources/formats.ron"), None, (4, 4), 0.0);
+    for y in 0..4u32 {
+        for x in 0..4u32 {
+            let v = x + 4 * y;
+            let f = v as f32 / 15.0;
+            // int_show.wgsl: red and green v / 15 from the integer textures, blue v / 15 from
+            // R32Float (through a Nearest sampler) and Rgb10a2Unorm, alpha the depth 0.25.
+            let got = img.get_pixel(x, y).0;
+            let want = [unorm(f), unorm(f), unorm(f), unorm(0.25)];
+            assert!(close(got, want, 1), "pixel ({x}, {y}): {got:?}, expected {want:?}");
+            // Readback stretches integer channels over the values present: 0 to 15 (or 30,
+            // 45, or -8 to 7) become 0 to 255, so v shows as 17 v in every channel drawn.
+            let grey = (17 * v) as u8;
+            for (name, want) in [
+                ("counts", [grey, grey, grey, 255]),
+                ("pairs", [grey, grey, 0, 255]),
+                ("quads", [grey, grey, grey, 255]),
+                ("shorts", [grey, grey, grey, 255]),
+                ("signed", [grey, grey, grey, 255]),
+                ("heights", [srgb(f), srgb(f), srgb(f), 255]),
+            ] {
+                let got = common::texture(ctx, &r, name).get_pixel(x, y).0;
+                assert_eq!(got, want, "{name} texel ({x}, {y})");
+            }
+            // 10 bits per colour channel, 2 for alpha (3 steps of 85).
+            let packed = common::texture(ctx, &r, "packed").get_pixel(x, y).0;
+            let two = ((f * 3.0).round() * 85.0) as u8;
+            assert!(close(packed, [grey, grey, grey, two], 1), "packed texel ({x}, {y}): {packed:?}");
+        }
+    }
+    let depth = tidegraph::gpu::read_depth(&ctx.device, &ctx.queue, r.texture("depth").unwrap()).unwrap();
+    assert!(depth.iter().all(|d| (d - 0.25).abs() < 1e-4), "{depth:?}");
+}

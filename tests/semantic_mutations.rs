@@ -65,6 +65,10 @@ const FORMATS: &[&str] = &[
     "Depth16Unorm",
     "Depth24Plus",
     "Depth32Float",
+    // A sample of the later formats (integer, packed, depth-stencil), to keep the run short.
+    "R32Uint",
+    "Rgb10a2Unorm",
+    "Depth24PlusStencil8",
 ];
 const COMPARES: &[&str] = &["Never", "Less", "LessEqual", "Equal", "Greater", "GreaterEqual", "NotEqual", "Always"];
 const BOOLS: &[&str] = &["true", "false"];
@@ -73,6 +77,8 @@ const KINDS: &[Kind] = &[
     kind("format", Whole, FORMATS, None),
     kind("size", Whole, &["Output", "Scale(0.5)", "Fixed(20, 12)"], Some("Output")),
     kind("samples", Whole, &["1", "2", "4", "8"], Some("1")),
+    kind("dimension", Whole, &["D2", "D2Array", "Cube"], Some("D2")),
+    kind("mips", Whole, &["Levels(1)", "Full"], Some("Levels(1)")),
     kind(
         "kind",
         Whole,
@@ -107,7 +113,7 @@ const KINDS: &[Kind] = &[
 /// Fields given each non-default value where an element of a list leaves them out: the list
 /// field, the element's variant (`""` for a plain struct), the fields.
 const ABSENT: &[(&str, &str, &[&str])] = &[
-    ("textures", "", &["size", "samples", "kind"]),
+    ("textures", "", &["size", "samples", "kind", "dimension", "mips"]),
     ("samplers", "", &["filter", "address", "compare"]),
     ("pipelines", "Render", &["samples", "cull", "front_face", "topology", "vertex_layout"]),
     ("targets", "", &["blend"]),

@@ -11,7 +11,7 @@ mod scene;
 mod texture;
 mod view;
 
-pub use format::Format;
+pub use format::{Format, SampleType};
 pub use graph::*;
 pub use pass::*;
 pub use pipeline::*;

@@ -5,7 +5,9 @@
 //! the file's 8-bit values as they are (so an sRGB format reads them as sRGB-encoded), and
 //! float formats get the file's values in 0..1, at the file's own precision (16-bit PNGs keep
 //! their 16 bits), not decoded from sRGB: an image used as data (a normal map, a height map)
-//! keeps its numbers.
+//! keeps its numbers. Rgb10a2Unorm gets the file's values at 10 (and 2) bits. Integer
+//! formats and Rg11b10Ufloat hold no images: an image texture declared in one is refused when
+//! the graph is validated.
 
 use crate::desc::Format;
 
@@ -37,7 +39,24 @@ pub fn image_texels(img: &image::DynamicImage, format: Format) -> Option<Vec<u8>
         F::Rgba16Float => halves(float(), 4),
         F::R32Float => floats(float(), &[0]),
         F::Rgba32Float => floats(float(), &[0, 1, 2, 3]),
-        F::Depth16Unorm | F::Depth24Plus | F::Depth32Float => return None,
+        // 10 bits for red, green and blue and 2 for alpha, red in the low bits.
+        F::Rgb10a2Unorm => float()
+            .chunks_exact(4)
+            .flat_map(|px| {
+                let q = |v: f32, bits: u32| (v.clamp(0.0, 1.0) * ((1 << bits) - 1) as f32).round() as u32;
+                (q(px[0], 10) | q(px[1], 10) << 10 | q(px[2], 10) << 20 | q(px[3], 2) << 30).to_le_bytes()
+            })
+            .collect(),
+        F::R32Uint
+        | F::Rg32Uint
+        | F::Rgba32Uint
+        | F::R32Sint
+        | F::Rgba16Uint
+        | F::Rg11b10Ufloat
+        | F::Depth16Unorm
+        | F::Depth24Plus
+        | F::Depth32Float
+        | F::Depth24PlusStencil8 => return None,
     })
 }
 
@@ -64,12 +83,24 @@ mod tests {
             Format::Rgba16Float,
             Format::R32Float,
             Format::Rgba32Float,
+            Format::Rgb10a2Unorm,
         ] {
             let bytes = image_texels(&img, f).unwrap();
             assert_eq!(bytes.len() as u64, 6 * f.bytes_per_texel(), "{f:?}");
             assert!(f.holds_images());
         }
-        for f in [Format::Depth16Unorm, Format::Depth24Plus, Format::Depth32Float] {
+        for f in [
+            Format::Depth16Unorm,
+            Format::Depth24Plus,
+            Format::Depth32Float,
+            Format::Depth24PlusStencil8,
+            Format::R32Uint,
+            Format::Rg32Uint,
+            Format::Rgba32Uint,
+            Format::R32Sint,
+            Format::Rgba16Uint,
+            Format::Rg11b10Ufloat,
+        ] {
             assert!(image_texels(&img, f).is_none() && !f.holds_images());
         }
     }
@@ -87,5 +118,8 @@ mod tests {
         let v: Vec<f32> = h.chunks_exact(2).map(|b| half::f16::from_le_bytes([b[0], b[1]]).to_f32()).collect();
         assert_eq!(v[0], 1.0);
         assert!((v[1] - 128.0 / 255.0).abs() < 1e-3);
+        // 1023, 514 (128/255 of 1023, rounded), 0, 1 (64/255 of 3, rounded).
+        let p = u32::from_le_bytes(image_texels(&img, Format::Rgb10a2Unorm).unwrap().try_into().unwrap());
+        assert_eq!((p & 1023, p >> 10 & 1023, p >> 20 & 1023, p >> 30), (1023, 514, 0, 1));
     }
 }

@@ -9,7 +9,7 @@ use super::pipelines::{group_layout, render_pipeline};
 use super::renderer::PassPipeline;
 use super::GpuError;
 use crate::compile::Compiled;
-use crate::desc::{PassDesc, PipelineDesc, StateOverrides};
+use crate::desc::{Input, PassDesc, PipelineDesc, SampleType, StateOverrides};
 
 /// Everything a pipeline is built from.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -17,6 +17,9 @@ pub(super) struct PipelineKey {
     desc: PipelineDesc,
     overrides: StateOverrides,
     source: String,
+    /// Group 0 bindings where the pass binds a float texture that cannot be filtered: their
+    /// layout entries (and the samplers that sample them) are non-filtering.
+    unfilterable: Vec<u32>,
 }
 
 /// Pipelines by what they are built from.
@@ -47,7 +50,21 @@ pub(super) fn build_pipelines(
             PassDesc::Render(r) => r.overrides,
             PassDesc::Compute(_) => StateOverrides::default(),
         };
-        let key = PipelineKey { desc: g.desc.pipelines[pi].clone(), overrides, source: shader.gpu_source(defines) };
+        let mut unfilterable = Vec::new();
+        for input in pass.inputs() {
+            if let Input::Texture { binding, texture, .. } = input {
+                let t = lookup(&g.textures, "texture", texture)?;
+                if g.desc.textures[t].format.sample_type() == SampleType::Unfilterable {
+                    unfilterable.push(*binding);
+                }
+            }
+        }
+        let key = PipelineKey {
+            desc: g.desc.pipelines[pi].clone(),
+            overrides,
+            source: shader.gpu_source(defines),
+            unfilterable,
+        };
         if let Some(found) = cache.get(&key) {
             pipelines.push(found.clone());
             continue;
@@ -62,7 +79,7 @@ pub(super) fn build_pipelines(
                         source: wgpu::ShaderSource::Wgsl(key.source.as_str().into()),
                     })
                 });
-                build(device, module, shader, &key.desc, overrides)
+                build(device, module, shader, &key.desc, overrides, &key.unfilterable)
             }
         };
         pipelines.push(pipeline.clone());
@@ -78,12 +95,13 @@ fn build(
     shader: &crate::shader::ShaderInfo,
     desc: &PipelineDesc,
     overrides: StateOverrides,
+    unfilterable: &[u32],
 ) -> PassPipeline {
     match desc {
         PipelineDesc::Render(desc) => {
             let vis = wgpu::ShaderStages::VERTEX_FRAGMENT;
-            let group0 = group_layout(device, shader, 0, vis);
-            let group1 = group_layout(device, shader, 1, vis);
+            let group0 = group_layout(device, shader, 0, vis, unfilterable);
+            let group1 = group_layout(device, shader, 1, vis, &[]);
             let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(&desc.name),
                 bind_group_layouts: &[Some(&group0), Some(&group1)],
@@ -93,7 +111,7 @@ fn build(
             PassPipeline::Render { pipeline, group0, group1 }
         }
         PipelineDesc::Compute(desc) => {
-            let group0 = group_layout(device, shader, 0, wgpu::ShaderStages::COMPUTE);
+            let group0 = group_layout(device, shader, 0, wgpu::ShaderStages::COMPUTE, unfilterable);
             let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                 label: Some(&desc.name),
                 bind_group_layouts: &[Some(&group0)],

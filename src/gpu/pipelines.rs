@@ -6,13 +6,21 @@ use crate::desc::{Blend, Cull, FrontFace, RenderPipelineDesc, StateOverrides, To
 use crate::shader::{BindingKind, SampleKind, ShaderInfo};
 
 /// The layout of one bind group, as the shader declares it. Binding 0 of group 1 (the object
-/// uniforms) takes a dynamic offset.
+/// uniforms) takes a dynamic offset. Float textures at the `unfilterable` bindings, and the
+/// samplers that sample them, are non-filtering (validation made those samplers `Nearest`).
 pub fn group_layout(
     device: &wgpu::Device,
     shader: &ShaderInfo,
     group: u32,
     visibility: wgpu::ShaderStages,
+    unfilterable: &[u32],
 ) -> wgpu::BindGroupLayout {
+    let non_filtering = |b: u32| {
+        shader
+            .sampled_with
+            .iter()
+            .any(|&((tg, tb), (sg, sb))| tg == group && sg == group && sb == b && unfilterable.contains(&tb))
+    };
     let entries: Vec<wgpu::BindGroupLayoutEntry> = shader
         .bindings
         .iter()
@@ -27,7 +35,9 @@ pub fn group_layout(
                 BindingKind::StorageBuffer => return None,
                 BindingKind::Texture { sample, multisampled, dim, arrayed } => wgpu::BindingType::Texture {
                     sample_type: match sample {
-                        SampleKind::Float => wgpu::TextureSampleType::Float { filterable: !multisampled },
+                        SampleKind::Float => {
+                            wgpu::TextureSampleType::Float { filterable: !multisampled && !unfilterable.contains(&b) }
+                        }
                         SampleKind::Depth => wgpu::TextureSampleType::Depth,
                         SampleKind::Sint => wgpu::TextureSampleType::Sint,
                         SampleKind::Uint => wgpu::TextureSampleType::Uint,
@@ -48,6 +58,9 @@ pub fn group_layout(
                 },
                 BindingKind::Sampler { comparison: true } => {
                     wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison)
+                }
+                BindingKind::Sampler { comparison: false } if non_filtering(b) => {
+                    wgpu::BindingType::Sampler(wgpu::SamplerBindingType::NonFiltering)
                 }
                 BindingKind::Sampler { comparison: false } => {
                     wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)
@@ -80,6 +93,11 @@ fn storage_format(f: naga::StorageFormat) -> Option<wgpu::TextureFormat> {
         S::Rgba16Float => wgpu::TextureFormat::Rgba16Float,
         S::R32Float => wgpu::TextureFormat::R32Float,
         S::Rgba32Float => wgpu::TextureFormat::Rgba32Float,
+        S::R32Uint => wgpu::TextureFormat::R32Uint,
+        S::Rg32Uint => wgpu::TextureFormat::Rg32Uint,
+        S::Rgba32Uint => wgpu::TextureFormat::Rgba32Uint,
+        S::R32Sint => wgpu::TextureFormat::R32Sint,
+        S::Rgba16Uint => wgpu::TextureFormat::Rgba16Uint,
         _ => return None,
     })
 }

@@ -8,6 +8,8 @@ pub type Image = image::RgbaImage;
 /// Copies a single-sampled texture to the CPU and converts it to RGBA8: colour formats keep
 /// their stored bytes (sRGB formats stay sRGB-encoded), float formats are clamped and
 /// sRGB-encoded, depth becomes greyscale stretched over the depths present (near is dark).
+/// Integer formats show each channel stretched over the values present in it (its smallest
+/// black, its largest full; one channel as greyscale, two as red and green), alpha opaque.
 pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Image, GpuError> {
     use wgpu::TextureFormat as F;
     let format = texture.format();
@@ -31,6 +33,9 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
     let raw = read_raw(device, queue, texture)?;
     let (w, h, format) = (raw.width, raw.height, raw.format);
     let name = format!("{format:?}");
+    if let Some(pixels) = integer_pixels(&raw) {
+        return Image::from_raw(w, h, pixels).ok_or_else(|| GpuError::Readback(name, "size mismatch".into()));
+    }
     let texels: Vec<&[u8]> = raw.bytes.chunks_exact(raw.bpp).collect();
     let f32_at = |t: &[u8], i: usize| f32::from_le_bytes([t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]]);
     let f16_at = |t: &[u8], i: usize| half_to_f32(u16::from_le_bytes([t[2 * i], t[2 * i + 1]]));
@@ -45,6 +50,20 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
             F::R16Float => grey(f16_at(t, 0)),
             F::Rg16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), 0, 255],
             F::Rgba16Float => [srgb(f16_at(t, 0)), srgb(f16_at(t, 1)), srgb(f16_at(t, 2)), unorm(f16_at(t, 3))],
+            F::Rgb10a2Unorm => {
+                let p = u32::from_le_bytes([t[0], t[1], t[2], t[3]]);
+                let ten = |shift: u32| ((p >> shift & 1023) * 255 + 511) / 1023;
+                [ten(0) as u8, ten(10) as u8, ten(20) as u8, ((p >> 30) * 85) as u8]
+            }
+            F::Rg11b10Ufloat => {
+                let p = u32::from_le_bytes([t[0], t[1], t[2], t[3]]);
+                [
+                    srgb(small_float(p & 0x7ff, 6)),
+                    srgb(small_float(p >> 11 & 0x7ff, 6)),
+                    srgb(small_float(p >> 22, 5)),
+                    255,
+                ]
+            }
             _ => [srgb(f32_at(t, 0)), srgb(f32_at(t, 1)), srgb(f32_at(t, 2)), unorm(f32_at(t, 3))],
         };
         out.extend_from_slice(&px);
@@ -99,8 +118,9 @@ fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture)
         | F::R32Float
         | F::Rg16Float
         | F::Depth32Float => 4,
-        F::Rgba16Float => 8,
-        F::Rgba32Float => 16,
+        F::R32Uint | F::R32Sint | F::Rg11b10Ufloat | F::Rgb10a2Unorm => 4,
+        F::Rgba16Float | F::Rg32Uint | F::Rgba16Uint => 8,
+        F::Rgba32Float | F::Rgba32Uint => 16,
         other => return Err(GpuError::Readback(name, format!("{other:?} cannot be copied out"))),
     };
     let row = (w * bpp).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
@@ -173,6 +193,63 @@ fn srgb(v: f32) -> u8 {
     let v = v.clamp(0.0, 1.0);
     let s = if v <= 0.003_130_8 { v * 12.92 } else { 1.055 * v.powf(1.0 / 2.4) - 0.055 };
     unorm(s)
+}
+
+/// Integer texels as RGBA8, each channel stretched over the values present in it; `None` for
+/// other formats.
+fn integer_pixels(raw: &Raw) -> Option<Vec<u8>> {
+    use wgpu::TextureFormat as F;
+    let (channels, width, signed) = match raw.format {
+        F::R32Uint => (1, 4, false),
+        F::R32Sint => (1, 4, true),
+        F::Rg32Uint => (2, 4, false),
+        F::Rgba32Uint => (4, 4, false),
+        F::Rgba16Uint => (4, 2, false),
+        _ => return None,
+    };
+    let value = |t: &[u8], c: usize| -> i64 {
+        let b = &t[c * width..(c + 1) * width];
+        match (width, signed) {
+            (2, _) => i64::from(u16::from_le_bytes([b[0], b[1]])),
+            (_, false) => i64::from(u32::from_le_bytes([b[0], b[1], b[2], b[3]])),
+            (_, true) => i64::from(i32::from_le_bytes([b[0], b[1], b[2], b[3]])),
+        }
+    };
+    let texels: Vec<&[u8]> = raw.bytes.chunks_exact(raw.bpp).collect();
+    // Alpha of four-channel integers is data like the rest, but a PNG needs it opaque.
+    let shown = channels.min(3);
+    let mut range = [(i64::MAX, i64::MIN); 3];
+    for t in &texels {
+        for (c, r) in range.iter_mut().enumerate().take(shown) {
+            let v = value(t, c);
+            *r = (r.0.min(v), r.1.max(v));
+        }
+    }
+    let stretch = |v: i64, (lo, hi): (i64, i64)| if hi <= lo { 0 } else { ((v - lo) * 255 / (hi - lo)) as u8 };
+    let mut out = Vec::with_capacity(texels.len() * 4);
+    for t in &texels {
+        let px: [u8; 4] = match shown {
+            1 => {
+                let g = stretch(value(t, 0), range[0]);
+                [g, g, g, 255]
+            }
+            2 => [stretch(value(t, 0), range[0]), stretch(value(t, 1), range[1]), 0, 255],
+            _ => [stretch(value(t, 0), range[0]), stretch(value(t, 1), range[1]), stretch(value(t, 2), range[2]), 255],
+        };
+        out.extend_from_slice(&px);
+    }
+    Some(out)
+}
+
+/// An unsigned float of Rg11b10Ufloat: 5 exponent bits above `mantissa` mantissa bits.
+fn small_float(bits: u32, mantissa: u32) -> f32 {
+    let exp = bits >> mantissa;
+    let frac = (bits & ((1 << mantissa) - 1)) as f32 / (1 << mantissa) as f32;
+    match exp {
+        0 => frac * 2f32.powi(-14),
+        31 => f32::INFINITY,
+        e => (1.0 + frac) * 2f32.powi(e as i32 - 15),
+    }
 }
 
 fn half_to_f32(h: u16) -> f32 {

@@ -72,8 +72,9 @@ pub struct Renderer {
     pub(super) images: Vec<Option<GpuTexture>>,
     /// Views of parts of textures (mips, layers, other dimensions): the texture and the view.
     pub(super) sub_views: Vec<(usize, wgpu::TextureView)>,
-    /// The index (texture count + position in `sub_views`) of each (texture, view).
-    pub(super) sub_view_index: std::collections::HashMap<(usize, crate::desc::View), usize>,
+    /// The index (texture count + position in `sub_views`) of each (texture, view, depth
+    /// aspect only).
+    pub(super) sub_view_index: std::collections::HashMap<(usize, crate::desc::View, bool), usize>,
     pub(super) samplers: Vec<wgpu::Sampler>,
     pub(super) meshes: Vec<GpuMesh>,
     pub(super) materials: MaterialImages,

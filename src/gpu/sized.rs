@@ -110,7 +110,7 @@ impl Renderer {
                 // A view may use only what its own format allows (no storage through sRGB).
                 view_usage[t] = mixed.then_some(usage[t] & !wgpu::TextureUsages::COPY_SRC);
                 let whole = g.textures[t].whole_view();
-                let view = create_view(&physical, &g.textures[t], whole, view_usage[t]);
+                let view = create_view(&physical, &g.textures[t], whole, view_usage[t], false);
                 textures[t] = Some(GpuTexture { texture: physical.clone(), view });
             }
         }
@@ -132,7 +132,8 @@ impl Renderer {
                 let t = lookup(&g.textures, "texture", name)?;
                 let tex = &g.desc.textures[t];
                 let Ok(view) = desc.resolve(tex, usage) else { continue };
-                if view == tex.whole_view() || index.contains_key(&(t, view)) {
+                let depth_only = depth_only(tex, usage);
+                if (view == tex.whole_view() && !depth_only) || index.contains_key(&(t, view, depth_only)) {
                     continue;
                 }
                 let physical = match (&self.textures[t], &self.images[t]) {
@@ -149,8 +150,8 @@ impl Renderer {
                         ),
                     });
                 }
-                index.insert((t, view), g.desc.textures.len() + sub_views.len());
-                sub_views.push((t, create_view(physical, tex, view, view_usage[t])));
+                index.insert((t, view, depth_only), g.desc.textures.len() + sub_views.len());
+                sub_views.push((t, create_view(physical, tex, view, view_usage[t], depth_only)));
             }
         }
         self.sub_views = sub_views;
@@ -163,7 +164,7 @@ impl Renderer {
     pub(super) fn view_index(&self, t: usize, desc: &ViewDesc, usage: ViewUse) -> usize {
         let tex = &self.compiled.graph.desc.textures[t];
         match desc.resolve(tex, usage) {
-            Ok(view) => self.sub_view_index.get(&(t, view)).copied().unwrap_or(t),
+            Ok(view) => self.sub_view_index.get(&(t, view, depth_only(tex, usage))).copied().unwrap_or(t),
             Err(_) => t,
         }
     }
@@ -215,18 +216,25 @@ fn view_uses(pass: &PassDesc) -> Vec<(&str, &ViewDesc, ViewUse)> {
     out
 }
 
-/// A view of a physical texture: the logical texture's format, the view's mips, layers and
-/// dimension.
+/// Whether a use needs a depth-only view: shaders sample the depth of a depth-stencil format.
+fn depth_only(tex: &TextureDesc, usage: ViewUse) -> bool {
+    usage == ViewUse::Sampled && tex.format.to_wgpu().has_stencil_aspect()
+}
+
+/// A view of a physical texture: the logical texture's format (its depth aspect alone where
+/// `depth_only`), the view's mips, layers and dimension.
 fn create_view(
     physical: &wgpu::Texture,
     tex: &TextureDesc,
     view: View,
     usage: Option<wgpu::TextureUsages>,
+    depth_only: bool,
 ) -> wgpu::TextureView {
     use wgpu::TextureViewDimension as V;
     physical.create_view(&wgpu::TextureViewDescriptor {
         label: Some(&tex.name),
-        format: Some(tex.format.to_wgpu()),
+        format: (!depth_only).then(|| tex.format.to_wgpu()),
+        aspect: if depth_only { wgpu::TextureAspect::DepthOnly } else { wgpu::TextureAspect::All },
         dimension: Some(match view.dimension {
             Dimension::D2 => V::D2,
             Dimension::D2Array => V::D2Array,
@@ -239,6 +247,5 @@ fn create_view(
         mip_level_count: (view.mips.1 != u32::MAX).then_some(view.mips.1),
         base_array_layer: view.layers.0,
         array_layer_count: Some(view.layers.1),
-        ..Default::default()
     })
 }

@@ -31,6 +31,9 @@ pub struct ShaderInfo {
     pub bindings: BTreeMap<(u32, u32), ShaderBinding>,
     /// Its entry points.
     pub entry_points: Vec<EntryPoint>,
+    /// (texture binding, sampler binding) of every `textureSample*` call: which samplers
+    /// sample which textures, for the filtering checks and layouts.
+    pub sampled_with: Vec<((u32, u32), (u32, u32))>,
 }
 
 impl ShaderInfo {
@@ -71,7 +74,8 @@ impl ShaderInfo {
             compile(&source, &defines)?;
         }
         let (bindings, entry_points) = reflect::reflect(&plain, &source.text);
-        Ok(ShaderInfo { source, bindings, entry_points })
+        let sampled_with = reflect::sampled_with(&plain);
+        Ok(ShaderInfo { source, bindings, entry_points, sampled_with })
     }
 
     /// The full WGSL handed to the device: preprocessed for `defines`, with the prelude.

@@ -296,3 +296,28 @@ fn members(module: &Module, inner: &TypeInner) -> Vec<Member> {
         })
         .collect()
 }
+
+/// (texture, sampler) bindings of every sampling call in the module's functions, where both
+/// are global variables used directly (as WGSL requires of handles passed nowhere else).
+pub fn sampled_with(module: &Module) -> Vec<((u32, u32), (u32, u32))> {
+    let binding = |f: &naga::Function, e: naga::Handle<naga::Expression>| match f.expressions[e] {
+        naga::Expression::GlobalVariable(g) => {
+            module.global_variables[g].binding.as_ref().map(|b| (b.group, b.binding))
+        }
+        _ => None,
+    };
+    let functions = module.functions.iter().map(|(_, f)| f).chain(module.entry_points.iter().map(|e| &e.function));
+    let mut pairs = Vec::new();
+    for f in functions {
+        for (_, e) in f.expressions.iter() {
+            if let naga::Expression::ImageSample { image, sampler, .. } = *e {
+                if let (Some(t), Some(s)) = (binding(f, image), binding(f, sampler)) {
+                    pairs.push((t, s));
+                }
+            }
+        }
+    }
+    pairs.sort_unstable();
+    pairs.dedup();
+    pairs
+}

@@ -7,8 +7,8 @@ use std::path::PathBuf;
 use naga::ScalarKind;
 
 use crate::desc::{
-    Dimension, Dispatch, GraphDesc, Input, MaterialBinding, ParamValue, PassDesc, PipelineDesc, Uniform, ViewDesc,
-    ViewUse,
+    Dimension, Dispatch, Filter, GraphDesc, Input, MaterialBinding, ParamValue, PassDesc, PipelineDesc, SampleType,
+    Uniform, ViewDesc, ViewUse,
 };
 use crate::diag::{Code, Diagnostic, Diagnostics};
 use crate::load::Parsed;
@@ -206,6 +206,7 @@ pub(super) fn check(
                 check_params(parsed, i, pass, members, type_name.as_deref().unwrap_or("?"), diags);
             }
         }
+        filtering_samplers(parsed, pass, shader, &provided, g, diags);
         for (slot, decl) in &shader.bindings {
             if !seen.contains_key(slot) {
                 let hint = match slot {
@@ -253,6 +254,47 @@ pub(super) fn check(
     }
 }
 
+/// A filtering sampler must not sample a texture that cannot be filtered (R32Float,
+/// Rgba32Float): found from the shader's sampling calls, located at the sampler's input.
+fn filtering_samplers(
+    parsed: &Parsed<GraphDesc>,
+    pass: &PassDesc,
+    shader: &ShaderInfo,
+    provided: &[((u32, u32), Provided, String)],
+    g: &GraphDesc,
+    diags: &mut Diagnostics,
+) {
+    let at = |slot: (u32, u32)| provided.iter().find(|p| p.0 == slot);
+    for &(ts, ss) in &shader.sampled_with {
+        let (Some((_, Provided::Texture(t, _), _)), Some((_, Provided::Sampler(s), sampler_at))) = (at(ts), at(ss))
+        else {
+            continue;
+        };
+        let (tex, sampler) = (&g.textures[*t], &g.samplers[*s]);
+        if tex.format.sample_type() == SampleType::Unfilterable
+            && sampler.filter == Filter::Linear
+            && sampler.compare.is_none()
+        {
+            diags.push(
+                parsed
+                    .error(
+                        Code::FilteringSampler,
+                        sampler_at,
+                        format!(
+                            "pass `{}` samples texture `{}` ({:?}) with filtering sampler `{}`, but {:?} cannot be filtered",
+                            pass.name(),
+                            tex.name,
+                            tex.format,
+                            sampler.name,
+                            tex.format
+                        ),
+                    )
+                    .with_help("give the sampler `filter: Nearest`, or read the texture with `textureLoad`"),
+            );
+        }
+    }
+}
+
 fn describe(what: &Provided, g: &GraphDesc) -> String {
     match what {
         Provided::Frame => "the frame uniforms (TgFrame)".into(),
@@ -282,7 +324,12 @@ fn kind_problem(what: &Provided, kind: &BindingKind, g: &GraphDesc) -> Option<(C
         (Provided::Object, _) => kind_err("declare it `var<uniform> object: TgObject`".into()),
         (Provided::Texture(t, view), K::Texture { sample, multisampled, dim, arrayed }) => {
             let tex = &g.textures[*t];
-            let want = if tex.format.is_depth() { SampleKind::Depth } else { SampleKind::Float };
+            let want = match tex.format.sample_type() {
+                SampleType::Depth => SampleKind::Depth,
+                SampleType::Uint => SampleKind::Uint,
+                SampleType::Sint => SampleKind::Sint,
+                SampleType::Filterable | SampleType::Unfilterable => SampleKind::Float,
+            };
             let ms = tex.samples > 1;
             let declared = wgsl_dimension(*dim, *arrayed);
             if let Some(view) = view.filter(|v| Some(*v) != declared) {
@@ -296,12 +343,18 @@ fn kind_problem(what: &Provided, kind: &BindingKind, g: &GraphDesc) -> Option<(C
             } else if *sample != want || *multisampled != ms {
                 let decl = match (want, ms) {
                     (SampleKind::Depth, true) => "texture_depth_multisampled_2d".to_string(),
-                    (_, true) => "texture_multisampled_2d<f32>".to_string(),
+                    (w, true) => format!("texture_multisampled_2d<{}>", scalar_name(w)),
                     (w, false) => texture_type(view.unwrap_or(Dimension::D2), w),
                 };
-                kind_err(format!("declare it `{decl}`"))
-            } else if !tex.format.is_filterable() && !tex.format.is_depth() {
-                kind_err(format!("{:?} cannot be filtered; sample a filterable format", tex.format))
+                if *sample != want {
+                    let words = sample_words(want);
+                    Some((
+                        Code::SampleTypeMismatch,
+                        format!("{:?} samples as {words}: declare it `{decl}`", tex.format),
+                    ))
+                } else {
+                    kind_err(format!("declare it `{decl}`"))
+                }
             } else {
                 None
             }
@@ -400,6 +453,23 @@ fn wgsl_dimension(dim: naga::ImageDimension, arrayed: bool) -> Option<Dimension>
     })
 }
 
+fn scalar_name(k: SampleKind) -> &'static str {
+    match k {
+        SampleKind::Uint => "u32",
+        SampleKind::Sint => "i32",
+        _ => "f32",
+    }
+}
+
+fn sample_words(k: SampleKind) -> &'static str {
+    match k {
+        SampleKind::Float => "floats",
+        SampleKind::Uint => "unsigned integers",
+        SampleKind::Sint => "signed integers",
+        SampleKind::Depth => "depth",
+    }
+}
+
 /// The WGSL type of a sampled texture of a view dimension.
 fn texture_type(d: Dimension, sample: SampleKind) -> String {
     let base = match d {
@@ -432,6 +502,11 @@ fn storage_name(f: naga::StorageFormat) -> &'static str {
         naga::StorageFormat::Rgba16Float => "rgba16float",
         naga::StorageFormat::R32Float => "r32float",
         naga::StorageFormat::Rgba32Float => "rgba32float",
+        naga::StorageFormat::R32Uint => "r32uint",
+        naga::StorageFormat::Rg32Uint => "rg32uint",
+        naga::StorageFormat::Rgba32Uint => "rgba32uint",
+        naga::StorageFormat::R32Sint => "r32sint",
+        naga::StorageFormat::Rgba16Uint => "rgba16uint",
         _ => "?",
     }
 }

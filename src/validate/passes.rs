@@ -1,7 +1,7 @@
 //! Passes against their pipelines and textures: formats, sample counts, depth, sizes, values.
 
 use crate::desc::{
-    Dispatch, Draw, GraphDesc, PassDesc, PipelineDesc, RenderPipelineDesc, SizeDesc, TextureDesc, TextureKind,
+    Blend, Dispatch, Draw, GraphDesc, PassDesc, PipelineDesc, RenderPipelineDesc, SizeDesc, TextureDesc, TextureKind,
     VertexLayout, ViewDesc, ViewUse,
 };
 use crate::diag::{Code, Diagnostics};
@@ -91,7 +91,7 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                         diags.push(parsed.error(
                             Code::WrongUse,
                             &format!("passes[{i}].inputs[{j}].texture"),
-                            format!("`{}` ({:?}, {} samples) cannot be a storage texture; use Rgba8Unorm, Rgba16Float, R32Float or Rgba32Float with 1 sample", tex.name, tex.format, tex.samples),
+                            format!("`{}` ({:?}, {} samples) cannot be a storage texture; use Rgba8Unorm, Rgba16Float, R32Float, Rgba32Float, R32Uint, Rg32Uint, Rgba32Uint, R32Sint or Rgba16Uint with 1 sample", tex.name, tex.format, tex.samples),
                         ));
                     }
                 }
@@ -118,6 +118,20 @@ fn check_targets(parsed: &Parsed<GraphDesc>, i: usize, p: &RenderPipelineDesc, d
             ),
         ));
         return;
+    }
+    for (j, t) in p.targets.iter().enumerate() {
+        if t.blend != Blend::Replace
+            && !t.format.guaranteed().flags.contains(wgpu::TextureFormatFeatureFlags::BLENDABLE)
+        {
+            diags.push(parsed.error(
+                Code::WrongUse,
+                &format!("pipelines[{i}].targets[{j}].blend"),
+                format!(
+                    "pipeline `{}` blends into {:?}, which cannot be blended; use `blend: Replace`",
+                    p.name, t.format
+                ),
+            ));
+        }
     }
     let mut bytes = 0u32;
     for t in &p.targets {
@@ -194,7 +208,7 @@ fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &
                 Code::WrongUse,
                 &format!("textures[{i}].format"),
                 format!(
-                    "image texture `{}` is {:?}: an image file can be uploaded to a colour format only",
+                    "image texture `{}` is {:?}, which no image file converts to; use a colour format that is not an integer format or Rg11b10Ufloat",
                     t.name, t.format
                 ),
             ));
@@ -207,7 +221,7 @@ fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &
             ));
         }
     }
-    if t.samples > 1 && t.format == crate::desc::Format::Rgba32Float {
+    if [2, 4, 8].contains(&t.samples) && !t.format.guaranteed().flags.sample_count_supported(t.samples) {
         diags.push(parsed.error(
             Code::BadValue,
             &format!("textures[{i}].samples"),
@@ -289,6 +303,15 @@ fn check_render(
                 Code::FormatMismatch,
                 &format!("passes[{i}].color[{j}].texture"),
                 format!("`{}` is a depth format; put it in `depth`", t.name),
+            ));
+        } else if !t.format.guaranteed().allowed_usages.contains(wgpu::TextureUsages::RENDER_ATTACHMENT) {
+            diags.push(parsed.error(
+                Code::WrongUse,
+                &format!("passes[{i}].color[{j}].texture"),
+                format!(
+                    "`{}` is {:?}, which not every device can draw into; draw into another format",
+                    t.name, t.format
+                ),
             ));
         }
     }
