@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::compile::Compiled;
-use crate::gpu::{read_texture, Frame, GpuContext, GpuError, Image, RenderOptions, Renderer};
+use crate::gpu::{read_texture, read_texture_at, Frame, GpuContext, GpuError, Image, Level, RenderOptions, Renderer};
 
 /// Realizes `compiled` at `size`, renders one frame and reads the output back.
 pub fn render_image(
@@ -51,9 +51,12 @@ pub struct Dump {
     pub skipped: Vec<(String, String)>,
 }
 
-/// Writes every allocated texture of the graph as `DIR/<name>.png` (depth as greyscale).
-/// A texture that cannot be read is listed in [`Dump::skipped`] and the others still written;
-/// only a file that cannot be written is an error.
+/// Writes every allocated texture of the graph as `DIR/<name>.png` (depth as greyscale); a
+/// texture of several mip levels or layers as one file per level and layer,
+/// `<name>.mip<M>.png`, `<name>.layer<L>.png`, or `<name>.mip<M>.layer<L>.png` when it has
+/// both (cube faces and the depth slices of a 3D texture count as layers). A texture that
+/// cannot be read is listed in [`Dump::skipped`] and the others still written; only a file
+/// that cannot be written is an error.
 pub fn dump_textures(ctx: &GpuContext, renderer: &Renderer, dir: &Path) -> Result<Dump, DumpError> {
     std::fs::create_dir_all(dir).map_err(|source| DumpError::Io { path: dir.to_path_buf(), source })?;
     let mut dump = Dump::default();
@@ -66,18 +69,42 @@ pub fn dump_textures(ctx: &GpuContext, renderer: &Renderer, dir: &Path) -> Resul
             dump.skipped.push((t.name.clone(), "multisampled: dump its resolve target".into()));
             continue;
         }
-        let image = match read_texture(&ctx.device, &ctx.queue, texture) {
-            Ok(i) => i,
-            Err(e) => {
-                dump.skipped.push((t.name.clone(), e.to_string()));
-                continue;
-            }
-        };
-        let path = dir.join(format!("{}.png", t.name));
-        write_png(&path, &image).map_err(|source| DumpError::Io { path: path.clone(), source })?;
-        dump.written.push(path);
+        for (level, suffix) in levels(texture) {
+            let image = match read_texture_at(&ctx.device, &ctx.queue, texture, level) {
+                Ok(i) => i,
+                Err(e) => {
+                    dump.skipped.push((format!("{}{suffix}", t.name), e.to_string()));
+                    continue;
+                }
+            };
+            let path = dir.join(format!("{}{suffix}.png", t.name));
+            write_png(&path, &image).map_err(|source| DumpError::Io { path: path.clone(), source })?;
+            dump.written.push(path);
+        }
     }
     Ok(dump)
+}
+
+/// Every mip level of every layer of a texture, with its file name suffix.
+pub fn levels(texture: &wgpu::Texture) -> Vec<(Level, String)> {
+    let mips = texture.mip_level_count();
+    let is_3d = texture.dimension() == wgpu::TextureDimension::D3;
+    let mut out = Vec::new();
+    for mip in 0..mips {
+        let layers =
+            if is_3d { (texture.depth_or_array_layers() >> mip).max(1) } else { texture.depth_or_array_layers() };
+        let layered = texture.depth_or_array_layers() > 1;
+        for layer in 0..layers {
+            let suffix = match (mips > 1, layered) {
+                (false, false) => String::new(),
+                (true, false) => format!(".mip{mip}"),
+                (false, true) => format!(".layer{layer}"),
+                (true, true) => format!(".mip{mip}.layer{layer}"),
+            };
+            out.push((Level { mip, layer }, suffix));
+        }
+    }
+    out
 }
 
 /// A failed dump.

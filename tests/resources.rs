@@ -212,3 +212,43 @@ fn integer_packed_and_depth_stencil_formats_render_sample_and_read_back() {
     let depth = tidegraph::gpu::read_depth(&ctx.device, &ctx.queue, r.texture("depth").unwrap()).unwrap();
     assert!(depth.iter().all(|d| (d - 0.25).abs() < 1e-4), "{depth:?}");
 }
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn dumps_write_one_png_per_mip_and_layer_at_their_sizes() {
+    let ctx = gpu_or_skip!();
+    let dir = tempfile::tempdir().unwrap();
+    let dump = |graph: &str, size| {
+        let (r, img) = common::render(ctx, &common::repo().join("tests/graphs/resources").join(graph), None, size, 0.0);
+        let out = dir.path().join(graph);
+        tidegraph::headless::dump_textures(ctx, &r, &out).unwrap();
+        (out, img)
+    };
+    let open = |p: std::path::PathBuf| image::open(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display())).to_rgba8();
+    let (out, frame) = dump("mips.ron", (4, 4));
+    for (m, edge) in [(0, 16), (1, 8), (2, 4)] {
+        let img = open(out.join(format!("pyramid.mip{m}.png")));
+        assert_eq!(img.dimensions(), (edge, edge), "mip {m}");
+    }
+    // The output copies mip 2 texel for texel.
+    assert_eq!(open(out.join("pyramid.mip2.png")).into_raw(), frame.into_raw());
+    assert!(!out.join("pyramid.png").exists());
+    let (out, _) = dump("cube.ron", (6, 1));
+    let faces = [
+        [255, 0, 0, 255],
+        [0, 255, 0, 255],
+        [0, 0, 255, 255],
+        [255, 255, 0, 255],
+        [0, 255, 255, 255],
+        [255, 0, 255, 255],
+    ];
+    for (l, want) in faces.iter().enumerate() {
+        let img = open(out.join(format!("sky.layer{l}.png")));
+        assert!(img.pixels().all(|p| &p.0 == want), "face {l}");
+    }
+    let (out, _) = dump("volume.ron", (4, 4));
+    for z in 0..4u32 {
+        let img = open(out.join(format!("vol.layer{z}.png")));
+        assert_eq!(img.get_pixel(3, 0).0, [255, 0, unorm(z as f32 / 3.0), 255], "slice {z}");
+    }
+}

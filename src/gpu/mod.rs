@@ -27,7 +27,7 @@ pub use blit::Blitter;
 pub use context::GpuContext;
 pub use error::{describe as describe_error, scoped, GpuError};
 pub use frame::Frame;
-pub use readback::{read_depth, read_texture, Image};
+pub use readback::{read_depth, read_texture, read_texture_at, Image, Level};
 pub use renderer::PassTiming;
 pub use renderer::{RenderOptions, Renderer};
 pub(crate) use timing::GpuTimer;

@@ -11,11 +11,34 @@ pub type Image = image::RgbaImage;
 /// Integer formats show each channel stretched over the values present in it (its smallest
 /// black, its largest full; one channel as greyscale, two as red and green), alpha opaque.
 pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Image, GpuError> {
+    read_texture_at(device, queue, texture, Level::default())
+}
+
+/// One mip level of one layer (a cube face, or a depth slice of a 3D texture).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Level {
+    /// The mip level.
+    pub mip: u32,
+    /// The layer, or the depth slice.
+    pub layer: u32,
+}
+
+/// [`read_texture`] for one mip level of one layer.
+pub fn read_texture_at(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    level: Level,
+) -> Result<Image, GpuError> {
     use wgpu::TextureFormat as F;
     let format = texture.format();
     if format.is_depth_stencil_format() {
-        let (w, h) = (texture.width(), texture.height());
-        let depths = read_depth(device, queue, texture)?;
+        let (w, h) = level_size(texture, level.mip);
+        let depths = if level == Level::default() {
+            read_depth(device, queue, texture)?
+        } else {
+            depth_values(&read_raw(device, queue, texture, level)?)
+        };
         let (lo, hi) =
             depths.iter().filter(|d| **d < 1.0).fold((f32::MAX, f32::MIN), |(a, b), &d| (a.min(d), b.max(d)));
         let mut out = Vec::with_capacity(depths.len() * 4);
@@ -30,7 +53,7 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
         return Image::from_raw(w, h, out)
             .ok_or_else(|| GpuError::Readback(format!("{format:?}"), "size mismatch".into()));
     }
-    let raw = read_raw(device, queue, texture)?;
+    let raw = read_raw(device, queue, texture, level)?;
     let (w, h, format) = (raw.width, raw.height, raw.format);
     let name = format!("{format:?}");
     if let Some(pixels) = integer_pixels(&raw) {
@@ -79,7 +102,7 @@ pub fn read_depth(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Te
     let format = texture.format();
     let name = format!("{format:?}");
     let raw = match format {
-        F::Depth32Float | F::Depth16Unorm => read_raw(device, queue, texture)?,
+        F::Depth32Float | F::Depth16Unorm => read_raw(device, queue, texture, Level::default())?,
         F::Depth24Plus | F::Depth24PlusStencil8 | F::Depth32FloatStencil8 => {
             if !texture.usage().contains(wgpu::TextureUsages::TEXTURE_BINDING) || texture.sample_count() != 1 {
                 return Err(GpuError::Readback(
@@ -90,19 +113,44 @@ pub fn read_depth(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Te
             let float = super::scoped(device, "reading depth", || {
                 Ok(super::depth_copy::depth_as_float(device, queue, texture))
             })?;
-            read_raw(device, queue, &float)?
+            read_raw(device, queue, &float, Level::default())?
         }
         other => return Err(GpuError::Readback(name, format!("{other:?} is not a depth format"))),
     };
-    Ok(match raw.bpp {
-        2 => raw.bytes.chunks_exact(2).map(|b| f32::from(u16::from_le_bytes([b[0], b[1]])) / 65535.0).collect(),
-        _ => raw.bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect(),
-    })
+    Ok(depth_values(&raw))
 }
 
-fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Raw, GpuError> {
+/// Depth texels (16-bit unorm or 32-bit float) as numbers in 0..1.
+fn depth_values(raw: &Raw) -> Vec<f32> {
+    match raw.bpp {
+        2 => raw.bytes.chunks_exact(2).map(|b| f32::from(u16::from_le_bytes([b[0], b[1]])) / 65535.0).collect(),
+        _ => raw.bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect(),
+    }
+}
+
+/// The size of a texture's mip level.
+fn level_size(texture: &wgpu::Texture, mip: u32) -> (u32, u32) {
+    ((texture.width() >> mip).max(1), (texture.height() >> mip).max(1))
+}
+
+fn read_raw(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    level: Level,
+) -> Result<Raw, GpuError> {
     use wgpu::TextureFormat as F;
-    let (w, h) = (texture.width(), texture.height());
+    let layers = match texture.dimension() {
+        wgpu::TextureDimension::D3 => (texture.depth_or_array_layers() >> level.mip).max(1),
+        _ => texture.depth_or_array_layers(),
+    };
+    if level.mip >= texture.mip_level_count() || level.layer >= layers {
+        return Err(GpuError::Readback(
+            format!("{:?}", texture.format()),
+            format!("it has no mip {} of layer {}", level.mip, level.layer),
+        ));
+    }
+    let (w, h) = level_size(texture, level.mip);
     let format = texture.format();
     let name = format!("{format:?}");
     if texture.sample_count() != 1 {
@@ -134,8 +182,8 @@ fn read_raw(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture)
     encoder.copy_texture_to_buffer(
         wgpu::TexelCopyTextureInfo {
             texture,
-            mip_level: 0,
-            origin: wgpu::Origin3d::ZERO,
+            mip_level: level.mip,
+            origin: wgpu::Origin3d { x: 0, y: 0, z: level.layer },
             aspect: if format.is_depth_stencil_format() {
                 wgpu::TextureAspect::DepthOnly
             } else {
