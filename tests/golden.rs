@@ -126,7 +126,7 @@ fn water_frame_reflection_and_refraction() {
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn postprocess_frame_and_glow() {
-    graph_goldens("postprocess.ron", &["blur_v"]);
+    graph_goldens("postprocess.ron", &["glow"]);
 }
 
 #[test]

@@ -362,7 +362,7 @@ fn small_random_graphs_match_the_brute_force_optimum() {
 /// description: what each pass touches (attachments, resolves, depth, inputs), each texture's
 /// class and bytes at `size`, and whether it may share.
 fn shipped_search(c: &tidegraph::Compiled, size: (u32, u32)) -> (u64, Vec<Item>, Vec<Option<Life>>) {
-    use tidegraph::desc::{Input, PassDesc, SizeDesc, TextureKind};
+    use tidegraph::desc::{Input, Mips, PassDesc, SizeDesc, TextureKind};
     let g = &c.graph.desc;
     let index = |name: &str| g.textures.iter().position(|t| t.name == name).unwrap();
     let touches: Vec<Vec<usize>> = g
@@ -398,11 +398,17 @@ fn shipped_search(c: &tidegraph::Compiled, size: (u32, u32)) -> (u64, Vec<Item>,
             (_, SizeDesc::Scale(f)) => ((size.0 as f32 * f).ceil() as u32, (size.1 as f32 * f).ceil() as u32),
             (_, SizeDesc::Fixed(w, h)) => (w, h),
         };
-        let bytes = u64::from(w) * u64::from(h) * texel_bytes(d.format) * u64::from(d.samples);
+        // Every mip level counts: each halves the edges, rounding down, down to 1.
+        let mips = match d.mips {
+            Mips::Levels(n) => n,
+            Mips::Full => 32 - w.max(h).leading_zeros(),
+        };
+        let texels: u64 = (0..mips).map(|m| u64::from((w >> m).max(1)) * u64::from((h >> m).max(1))).sum();
+        let bytes = texels * texel_bytes(d.format) * u64::from(d.samples);
         let image = matches!(d.kind, TextureKind::Image(_));
         match life[t] {
             Some(l) if d.kind == TextureKind::Transient && t != output => {
-                items.push((format!("{w}x{h}x{} {}", d.samples, own_class(d.format)), bytes, l))
+                items.push((format!("{w}x{h}x{} {} {mips} mips", d.samples, own_class(d.format)), bytes, l))
             }
             Some(_) => fixed += bytes,
             None if t == output || image => fixed += bytes,

@@ -87,7 +87,9 @@ fn deleted_and_duplicated_lines_of_every_shipped_file() {
 fn deleted_lines_of_every_shipped_shader() {
     // Copies of the shipped tree, so that the graph finds the mutated shader by its path.
     let dir = common::project_copy();
-    for (graph, shader) in [("water.ron", "water.wgsl"), ("water.ron", "lit.wgsl"), ("postprocess.ron", "blur.wgsl")] {
+    for (graph, shader) in
+        [("water.ron", "water.wgsl"), ("water.ron", "lit.wgsl"), ("postprocess.ron", "upsample.wgsl")]
+    {
         let shader_path = dir.path().join("shaders").join(shader);
         let original = std::fs::read_to_string(common::repo().join("shaders").join(shader)).unwrap();
         let lines: Vec<&str> = original.lines().collect();

@@ -88,39 +88,39 @@ fn graph_edits_reschedule_and_cycles_are_refused() {
         let c = l.renderer().compiled();
         c.plan.order.iter().map(|&p| c.graph.desc.passes[p].name().to_owned()).collect::<Vec<_>>()
     };
-    assert_eq!(order(&live), ["scene", "bright", "blur_h", "blur_v", "composite"]);
+    let chain = ["scene", "bright", "down0", "down1", "down2", "down3", "up2", "up1", "up0", "glow"];
+    assert_eq!(order(&live), [&chain[..], &["composite"]].concat());
 
-    // Add a pass: a second vertical blur between blur_v and the composite.
+    // Add a pass: the glow spread once more, between `glow` and the composite.
     edit(
         &graph,
-        r#"(name: "blur_v", format: Rgba16Float, size: Scale(0.5)),"#,
-        r#"(name: "blur_v", format: Rgba16Float, size: Scale(0.5)),
-        (name: "blur_v2", format: Rgba16Float, size: Scale(0.5)),"#,
+        r#"(name: "glow", format: Rgba16Float, size: Scale(0.5)),"#,
+        r#"(name: "glow", format: Rgba16Float, size: Scale(0.5)),
+        (name: "glow2", format: Rgba16Float, size: Scale(0.5)),"#,
     );
     edit(
         &graph,
         "        Render(\n            name: \"composite\",\n            pipeline: \"composite\",",
-        r#"        Compute(
+        r#"        Render(
             name: "again",
-            pipeline: "blur",
-            inputs: [Texture(binding: 1, texture: "blur_v"), Storage(binding: 2, texture: "blur_v2"), Params(binding: 3)],
-            dispatch: Cover(texture: "blur_v2", workgroup: (8, 8)),
-            params: {"direction": (0.0, 2.0)},
+            pipeline: "tent",
+            color: [(texture: "glow2")],
+            inputs: [Texture(binding: 1, texture: "glow"), Sampler(binding: 2, sampler: "linear")],
         ),
         Render(
             name: "composite",
             pipeline: "composite","#,
     );
-    edit(&graph, r#"Texture(binding: 2, texture: "blur_v"),"#, r#"Texture(binding: 2, texture: "blur_v2"),"#);
+    edit(&graph, r#"Texture(binding: 2, texture: "glow"),"#, r#"Texture(binding: 2, texture: "glow2"),"#);
     assert!(matches!(live.reload(ctx), ReloadOutcome::Reloaded { pipelines_built: 0, .. }), "{:?}", live.error());
-    assert_eq!(order(&live), ["scene", "bright", "blur_h", "blur_v", "again", "composite"]);
+    assert_eq!(order(&live), [&chain[..], &["again", "composite"]].concat());
     let good = frame(&mut live);
 
     // A cycle: refused, with its path; the old graph keeps rendering.
     edit(
         &graph,
         r#"inputs: [Texture(binding: 1, texture: "hdr"), Storage(binding: 2, texture: "bright")"#,
-        r#"inputs: [Texture(binding: 1, texture: "blur_v2"), Storage(binding: 2, texture: "bright")"#,
+        r#"inputs: [Texture(binding: 1, texture: "glow2"), Storage(binding: 2, texture: "bright")"#,
     );
     match live.reload(ctx) {
         ReloadOutcome::Failed { message, .. } => {
@@ -129,7 +129,7 @@ fn graph_edits_reschedule_and_cycles_are_refused() {
         other => panic!("{other:?}"),
     }
     assert!(frame(&mut live) == good);
-    assert_eq!(order(&live).len(), 6);
+    assert_eq!(order(&live).len(), 12);
 }
 
 #[test]
