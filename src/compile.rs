@@ -55,9 +55,11 @@ impl Compiled {
         }
     }
 
-    /// Bytes a texture takes at an output size: every mip level, layer and sample.
+    /// Bytes a texture takes at an output size: every mip level, layer and sample, and both
+    /// copies of a history texture.
     pub fn texture_bytes(&self, t: usize, output: (u32, u32)) -> u64 {
-        self.graph.desc.textures[t].bytes_at(self.texture_extent(t, output))
+        let desc = &self.graph.desc.textures[t];
+        desc.bytes_at(self.texture_extent(t, output)) * if desc.kind.is_history() { 2 } else { 1 }
     }
 
     /// Which textures share memory at an output size. Transient textures other than the
@@ -86,7 +88,8 @@ impl Compiled {
                         format: if srgb_views { FormatClass::of(desc.format) } else { FormatClass::exact(desc.format) },
                         shape: desc.shape((w, h)),
                     }),
-                    bytes: desc.bytes_at((w, h)),
+                    // A history texture is two copies.
+                    bytes: desc.bytes_at((w, h)) * if desc.kind.is_history() { 2 } else { 1 },
                     lifetime: self.plan.lifetimes[t],
                     always: t == self.graph.output || self.graph.image_paths[t].is_some(),
                 }

@@ -104,6 +104,10 @@ pub enum Code {
     StorageMismatch,
     /// A pass reads and writes the same sub-resource.
     SameSubresource,
+    /// A history texture used in a way two swapped copies cannot serve: `Previous` of a
+    /// texture that is not history, history never written, the output as history, a view of
+    /// part of one.
+    HistoryMisuse,
     /// Warning: a texture is written and never read.
     UnreadTexture,
 }
@@ -159,6 +163,7 @@ impl Code {
             FilteringSampler => "E0707",
             StorageMismatch => "E0708",
             SameSubresource => "E0709",
+            HistoryMisuse => "E0710",
             UnreadTexture => "W0001",
         }
     }

@@ -40,6 +40,13 @@ pub struct FrameUniforms {
     pub light_count: [u32; 4],
     /// The lights.
     pub lights: [LightUniform; MAX_LIGHTS],
+    /// The previous frame's world to clip, without jitter.
+    pub prev_view_proj: [[f32; 4]; 4],
+    /// xy: this frame's jitter as a clip-space offset; zw: the previous frame's.
+    pub jitter: [f32; 4],
+    /// x: frames since the history was reset; y: 1 if history holds the previous frame;
+    /// z: frames rendered.
+    pub frame: [u32; 4],
 }
 
 /// `TgObject`: one per drawn object and pass.
@@ -54,6 +61,8 @@ pub struct ObjectUniforms {
     pub color: [f32; 4],
     /// x: shininess; y: specular strength; z: uv scale; w: emissive.
     pub material: [f32; 4],
+    /// The previous frame's `world`.
+    pub prev_world: [[f32; 4]; 4],
 }
 
 /// `TgTextureRef`: a material texture's coordinate transform rows; `u[3]` is its set.
@@ -121,6 +130,40 @@ mod tests {
         layouter.update(module.to_ctx()).unwrap();
         let (handle, _) = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).unwrap();
         layouter[handle].size
+    }
+
+    /// Member offsets of a prelude struct, by name.
+    fn wgsl_offsets(name: &str) -> Vec<(String, u32)> {
+        let module = naga::front::wgsl::parse_str(crate::shader::PRELUDE).unwrap();
+        let (_, t) = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).unwrap();
+        let naga::TypeInner::Struct { members, .. } = &t.inner else { panic!("{name} is not a struct") };
+        members.iter().map(|m| (m.name.clone().unwrap(), m.offset)).collect()
+    }
+
+    #[test]
+    fn every_member_sits_where_the_wgsl_puts_it() {
+        use std::mem::offset_of;
+        let frame = wgsl_offsets("TgFrame");
+        let at = |list: &[(String, u32)], n: &str| list.iter().find(|m| m.0 == n).unwrap().1 as usize;
+        for (n, o) in [
+            ("view", offset_of!(FrameUniforms, view)),
+            ("view_proj", offset_of!(FrameUniforms, view_proj)),
+            ("time", offset_of!(FrameUniforms, time)),
+            ("lights", offset_of!(FrameUniforms, lights)),
+            ("prev_view_proj", offset_of!(FrameUniforms, prev_view_proj)),
+            ("jitter", offset_of!(FrameUniforms, jitter)),
+            ("frame", offset_of!(FrameUniforms, frame)),
+        ] {
+            assert_eq!(at(&frame, n), o, "TgFrame.{n}");
+        }
+        let object = wgsl_offsets("TgObject");
+        for (n, o) in [
+            ("world", offset_of!(ObjectUniforms, world)),
+            ("material", offset_of!(ObjectUniforms, material)),
+            ("prev_world", offset_of!(ObjectUniforms, prev_world)),
+        ] {
+            assert_eq!(at(&object, n), o, "TgObject.{n}");
+        }
     }
 
     #[test]

@@ -404,7 +404,9 @@ fn shipped_search(c: &tidegraph::Compiled, size: (u32, u32)) -> (u64, Vec<Item>,
             Mips::Full => 32 - w.max(h).leading_zeros(),
         };
         let texels: u64 = (0..mips).map(|m| u64::from((w >> m).max(1)) * u64::from((h >> m).max(1))).sum();
-        let bytes = texels * texel_bytes(d.format) * u64::from(d.samples);
+        // A history texture is two copies.
+        let copies = if matches!(d.kind, TextureKind::History { .. }) { 2 } else { 1 };
+        let bytes = texels * texel_bytes(d.format) * u64::from(d.samples) * copies;
         let image = matches!(d.kind, TextureKind::Image(_));
         match life[t] {
             Some(l) if d.kind == TextureKind::Transient && t != output => {

@@ -40,6 +40,7 @@ fn camera(eye: (f32, f32, f32), target: (f32, f32, f32)) -> Camera {
         fov_y: 50.0,
         near: 0.1,
         far: 60.0,
+        jitter: 0,
     }
 }
 

@@ -233,6 +233,13 @@ pub enum Input {
         #[serde(default)]
         view: ViewDesc,
     },
+    /// Last frame's contents of a history texture (ordering nothing: it is another copy).
+    Previous {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The history texture's name.
+        texture: String,
+    },
     /// The pass's named parameters, as a uniform struct.
     Params {
         /// The WGSL binding in group 0.
@@ -247,6 +254,7 @@ impl Input {
             Input::Texture { binding, .. }
             | Input::Sampler { binding, .. }
             | Input::Storage { binding, .. }
+            | Input::Previous { binding, .. }
             | Input::Params { binding } => *binding,
         }
     }

@@ -210,6 +210,9 @@ pub struct ObjectDesc {
     /// Tags that passes select by.
     #[serde(default)]
     pub tags: Vec<String>,
+    /// Turns about its own origin, in degrees per second about x, y and z.
+    #[serde(default)]
+    pub spin: [f32; 3],
 }
 
 fn ones() -> [f32; 3] {
@@ -277,6 +280,10 @@ pub struct CameraDesc {
     /// Far plane distance.
     #[serde(default = "far")]
     pub far: f32,
+    /// Sub-pixel jitter for temporal anti-aliasing: the length of the Halton (2, 3) sequence
+    /// its offsets cycle through; 0 for none.
+    #[serde(default)]
+    pub jitter: u32,
 }
 
 fn up() -> [f32; 3] {

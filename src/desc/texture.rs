@@ -184,6 +184,21 @@ pub enum TextureKind {
     Persistent,
     /// An image file loaded once (path relative to the graph file); never written by passes.
     Image(String),
+    /// Two copies, swapped every frame: passes write this frame's and read last frame's
+    /// through `Previous` inputs. Never shared.
+    History {
+        /// What the previous copy holds where there is no previous frame (the first frame,
+        /// after a resize or a camera cut): a linear RGBA colour (depth formats take the
+        /// first value).
+        clear: (f64, f64, f64, f64),
+    },
+}
+
+impl TextureKind {
+    /// Whether it is a history texture.
+    pub fn is_history(&self) -> bool {
+        matches!(self, TextureKind::History { .. })
+    }
 }
 
 /// A sampler.

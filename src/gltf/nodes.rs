@@ -66,6 +66,7 @@ pub fn instantiate(doc: &gltf::Document, meshes: &Meshes, model: &mut Model) -> 
                         fov_y: fov,
                         near,
                         far,
+                        jitter: 0,
                     });
                 }
             }

@@ -17,6 +17,33 @@ pub struct Frame {
     pub camera: Option<Camera>,
 }
 
+/// What a renderer remembers from frame to frame, for history textures, motion vectors and
+/// jitter.
+#[derive(Clone, Debug, Default)]
+pub struct FrameClock {
+    /// Frames since the history was reset (the first frame, a resize, a camera cut).
+    pub since_reset: u64,
+    /// Frames rendered in all.
+    pub total: u64,
+    /// The previous frame, where there is one since the reset.
+    pub previous: Option<Frame>,
+}
+
+impl FrameClock {
+    /// Forgets the previous frame: history textures start again from their clear value.
+    pub fn reset(&mut self) {
+        self.since_reset = 0;
+        self.previous = None;
+    }
+
+    /// Moves on after `frame` was rendered.
+    pub fn advance(&mut self, frame: &Frame) {
+        self.since_reset += 1;
+        self.total += 1;
+        self.previous = Some(frame.clone());
+    }
+}
+
 /// A pass's transforms, resolved once from its description and the scene.
 #[derive(Clone, Debug)]
 pub struct PassTransforms {
@@ -54,15 +81,39 @@ impl PassTransforms {
         PassTransforms { camera, world, camera_mirror, lights, clip, camera_mirror_inverse: camera_mirror.inverse() }
     }
 
-    /// The pass's frame uniforms.
-    pub fn frame_uniforms(&self, scene: &Scene, frame: &Frame, target: (u32, u32)) -> FrameUniforms {
-        let cam = match (&frame.camera, self.camera) {
+    /// The camera this pass renders `frame` from.
+    fn camera_of<'a>(&self, scene: &'a Scene, frame: &'a Frame) -> &'a crate::scene::Camera {
+        match (&frame.camera, self.camera) {
             (Some(c), 0) => c,
             _ => &scene.cameras[self.camera],
-        };
+        }
+    }
+
+    /// The pass's frame uniforms; `clock` gives the previous frame (for its matrices), the
+    /// jitter's place in its sequence and the frame counts.
+    pub fn frame_uniforms(
+        &self,
+        scene: &Scene,
+        frame: &Frame,
+        target: (u32, u32),
+        clock: &FrameClock,
+    ) -> FrameUniforms {
+        let cam = self.camera_of(scene, frame);
+        let aspect = target.0 as f32 / target.1.max(1) as f32;
         let view = cam.view() * self.camera_mirror;
-        let proj = cam.projection(target.0 as f32 / target.1.max(1) as f32);
+        let jitter = cam.jitter_at(clock.since_reset, target);
+        let before = clock.since_reset.checked_sub(1).map_or(glam::Vec2::ZERO, |i| cam.jitter_at(i, target));
+        // The jitter moves clip positions by `jitter * w`: a translation applied after the
+        // projection.
+        let proj = Mat4::from_translation(jitter.extend(0.0)) * cam.projection(aspect);
         let view_proj = proj * view;
+        let prev_view_proj = match &clock.previous {
+            Some(p) => {
+                let c = self.camera_of(scene, p);
+                c.projection(aspect) * c.view() * self.camera_mirror
+            }
+            None => cam.projection(aspect) * view,
+        };
         let eye = self.camera_mirror_inverse.transform_point3(cam.eye);
         let mut lights = [LightUniform::default(); MAX_LIGHTS];
         for (slot, light) in lights.iter_mut().zip(&scene.lights) {
@@ -79,19 +130,23 @@ impl PassTransforms {
             time: [frame.time, cam.near, cam.far, 0.0],
             light_count: [scene.lights.len().min(MAX_LIGHTS) as u32, 0, 0, 0],
             lights,
+            prev_view_proj: prev_view_proj.to_cols_array_2d(),
+            jitter: [jitter.x, jitter.y, before.x, before.y],
+            frame: [clock.since_reset as u32, u32::from(clock.since_reset > 0), clock.total as u32, 0],
         }
     }
 
-    /// An object's uniforms in this pass.
-    pub fn object_uniforms(&self, scene: &Scene, object: usize) -> ObjectUniforms {
+    /// An object's uniforms in this pass, at `time` and (for `prev_world`) `prev_time`.
+    pub fn object_uniforms(&self, scene: &Scene, object: usize, time: f32, prev_time: f32) -> ObjectUniforms {
         let o = &scene.objects[object];
         let m = scene.materials.get(o.material);
-        let world = self.world * o.world;
+        let world = self.world * o.world_at(time);
         ObjectUniforms {
             world: world.to_cols_array_2d(),
             normal_world: world.inverse().transpose().to_cols_array_2d(),
             color: m.map_or([1.0; 4], |m| m.color),
             material: m.map_or([32.0, 0.5, 1.0, 0.0], |m| [m.shininess, m.specular, m.uv_scale, m.emissive]),
+            prev_world: (self.world * o.world_at(prev_time)).to_cols_array_2d(),
         }
     }
 }

@@ -115,6 +115,10 @@ impl Renderer {
                 Input::Storage { texture, view: v, .. } => {
                     wgpu::BindingResource::TextureView(view(texture, v, ViewUse::Storage)?)
                 }
+                Input::Previous { texture, .. } => {
+                    let t = lookup(&g.textures, "texture", texture)?;
+                    wgpu::BindingResource::TextureView(self.view_of(self.previous_view(t)))
+                }
                 Input::Sampler { sampler, .. } => {
                     wgpu::BindingResource::Sampler(&self.samplers[lookup(&g.samplers, "sampler", sampler)?])
                 }

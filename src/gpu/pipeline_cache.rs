@@ -52,7 +52,7 @@ pub(super) fn build_pipelines(
         };
         let mut unfilterable = Vec::new();
         for input in pass.inputs() {
-            if let Input::Texture { binding, texture, .. } = input {
+            if let Input::Texture { binding, texture, .. } | Input::Previous { binding, texture } = input {
                 let t = lookup(&g.textures, "texture", texture)?;
                 if g.desc.textures[t].format.sample_type() == SampleType::Unfilterable {
                     unfilterable.push(*binding);

@@ -4,6 +4,7 @@
 use super::frame::Frame;
 use super::renderer::{GpuPass, PassPipeline, Renderer};
 use super::resources::GpuTexture;
+use crate::desc::TextureKind;
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
 /// The most colour attachments a pass can have: WebGPU's limit, which validation enforces
@@ -22,9 +23,10 @@ impl Renderer {
     ) {
         let frame_start = std::time::Instant::now();
         let scene = &self.compiled.scene;
+        let prev_time = self.clock.previous.as_ref().map_or(frame.time, |p| p.time);
         for (k, slots) in self.slots.iter().enumerate() {
             let tr = &self.transforms[k];
-            let f = tr.frame_uniforms(scene, frame, self.passes[k].target);
+            let f = tr.frame_uniforms(scene, frame, self.passes[k].target, &self.clock);
             let at = slots.frame as usize;
             self.arena_cpu[at..at + std::mem::size_of::<FrameUniforms>()].copy_from_slice(bytemuck::bytes_of(&f));
             // Blended objects farthest first, seen from this frame's camera (sorted in place:
@@ -36,26 +38,36 @@ impl Renderer {
                 gp.draws[gp.blend_from..].sort_unstable_by(|a, b| depth(a.centre).total_cmp(&depth(b.centre)));
             }
             for &(o, offset) in &slots.objects {
-                let u = tr.object_uniforms(scene, o);
+                let u = tr.object_uniforms(scene, o, frame.time, prev_time);
                 let at = offset as usize;
                 self.arena_cpu[at..at + std::mem::size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));
             }
         }
         queue.write_buffer(&self.arena, 0, &self.arena_cpu);
 
+        if self.clock.since_reset == 0 {
+            self.clear_previous_copies(encoder);
+        }
         let output = self.compiled.graph.output;
-        let (textures, images, white, subs) =
-            (&self.textures, &self.images, &self.materials.white.view, &self.sub_views);
+        let table = ViewTable {
+            textures: &self.textures,
+            images: &self.images,
+            white: &self.materials.white.view,
+            subs: &self.sub_views,
+            history: &self.history,
+            parity: self.parity,
+        };
         let view = |v: usize| -> &wgpu::TextureView {
             match (v == output, target) {
                 (true, Some(target)) => target,
-                _ => view_in(textures, images, white, subs, v),
+                _ => table.get(v),
             }
         };
         let timer = self.timer.as_ref();
+        let passes = if self.parity == 1 && !self.passes_odd.is_empty() { &self.passes_odd } else { &self.passes };
         // One clock reading per pass boundary: a pass's end is the next one's start.
         let mut started = std::time::Instant::now();
-        for (k, gp) in self.passes.iter().enumerate() {
+        for (k, gp) in passes.iter().enumerate() {
             match &self.pipelines[k] {
                 PassPipeline::Render { pipeline, .. } => {
                     let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
@@ -97,6 +109,48 @@ impl Renderer {
             started = std::time::Instant::now();
         }
         self.frame_cpu_us = (started - frame_start).as_secs_f64() * 1e6;
+        // This frame's copies become the next frame's previous ones.
+        self.clock.advance(frame);
+        if !self.passes_odd.is_empty() {
+            self.parity ^= 1;
+        }
+    }
+
+    /// Where there is no previous frame, the copies that passes read as last frame's hold
+    /// their texture's declared clear value.
+    fn clear_previous_copies(&self, encoder: &mut wgpu::CommandEncoder) {
+        for (t, copies) in self.history.iter().enumerate() {
+            let Some(copies) = copies else { continue };
+            let TextureKind::History { clear: (r, g, b, a) } = self.compiled.graph.desc.textures[t].kind else {
+                continue;
+            };
+            let view = &copies[1 - self.parity].view;
+            let depth = self.compiled.graph.desc.textures[t].format.is_depth();
+            let color = [Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })];
+            encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("history clear"),
+                color_attachments: if depth { &[] } else { &color },
+                depth_stencil_attachment: depth.then_some(wgpu::RenderPassDepthStencilAttachment {
+                    view,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(r as f32),
+                        store: wgpu::StoreOp::Store,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+        }
     }
 
     /// Records scheduled pass `k`'s attachments with their own load and store operations and
@@ -138,14 +192,35 @@ impl Renderer {
         Some((colors, depth, samples))
     }
 
-    /// View `v` (see [`Renderer::view_index`]).
+    /// View `v` (see [`Renderer::view_index`]), at the current parity.
     pub(super) fn view_of(&self, v: usize) -> &wgpu::TextureView {
-        view_in(&self.textures, &self.images, &self.materials.white.view, &self.sub_views, v)
+        self.view_table().get(v)
+    }
+
+    /// The view index of history texture `t`'s previous copy.
+    pub(super) fn previous_view(&self, t: usize) -> usize {
+        self.textures.len() + self.sub_views.len() + t
     }
 
     /// The logical texture view `v` shows.
     pub(super) fn texture_of_view(&self, v: usize) -> usize {
-        v.checked_sub(self.textures.len()).map_or(v, |s| self.sub_views[s].0)
+        let n = self.textures.len();
+        match v.checked_sub(n) {
+            None => v,
+            Some(s) if s < self.sub_views.len() => self.sub_views[s].0,
+            Some(s) => s - self.sub_views.len(),
+        }
+    }
+
+    fn view_table(&self) -> ViewTable<'_> {
+        ViewTable {
+            textures: &self.textures,
+            images: &self.images,
+            white: &self.materials.white.view,
+            subs: &self.sub_views,
+            history: &self.history,
+            parity: self.parity,
+        }
     }
 
     /// Microseconds the last [`Renderer::render`] took on the CPU, uniforms and upload
@@ -187,18 +262,44 @@ fn begin_attachments<'e, 'v>(
     })
 }
 
-/// View `v`: a sub-resource view, or logical texture `v`'s own, an image's, or white where
-/// neither exists.
-fn view_in<'a>(
+/// Every view a pass may name, by index: logical textures' own (a history texture's copy of
+/// this parity), then sub-resource views, then history textures' previous copies.
+struct ViewTable<'a> {
     textures: &'a [Option<GpuTexture>],
     images: &'a [Option<GpuTexture>],
     white: &'a wgpu::TextureView,
     subs: &'a [(usize, wgpu::TextureView)],
+    history: &'a [Option<[GpuTexture; 2]>],
+    parity: usize,
+}
+
+impl<'a> ViewTable<'a> {
+    fn get(&self, v: usize) -> &'a wgpu::TextureView {
+        let n = self.textures.len();
+        if let Some(s) = v.checked_sub(n) {
+            return match self.subs.get(s) {
+                Some(sub) => &sub.1,
+                None => self
+                    .history
+                    .get(s - self.subs.len())
+                    .and_then(Option::as_ref)
+                    .map_or(self.white, |c| &c[1 - self.parity].view),
+            };
+        }
+        if let Some(copies) = &self.history[v] {
+            return &copies[self.parity].view;
+        }
+        view_in(self.textures, self.images, self.white, v)
+    }
+}
+
+/// Logical texture `t`'s own view, an image's, or white where neither exists.
+fn view_in<'a>(
+    textures: &'a [Option<GpuTexture>],
+    images: &'a [Option<GpuTexture>],
+    white: &'a wgpu::TextureView,
     t: usize,
 ) -> &'a wgpu::TextureView {
-    if let Some(s) = t.checked_sub(textures.len()) {
-        return &subs[s].1;
-    }
     match (&textures[t], &images[t]) {
         (Some(x), _) | (None, Some(x)) => &x.view,
         (None, None) => white,

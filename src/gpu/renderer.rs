@@ -70,6 +70,15 @@ pub struct Renderer {
     /// Per logical texture: a transient attachment, whose store op must discard.
     pub(super) transient: Vec<bool>,
     pub(super) images: Vec<Option<GpuTexture>>,
+    /// Per logical texture: both copies of a history texture, indexed by parity.
+    pub(super) history: Vec<Option<[GpuTexture; 2]>>,
+    /// Which copy of each history texture this frame writes (the other holds last frame's).
+    pub(super) parity: usize,
+    /// Every pass's GPU side for parity 1, where the graph has history textures (their bind
+    /// groups and attachments name the other copies); parity 0 uses `passes`.
+    pub(super) passes_odd: Vec<GpuPass>,
+    /// Frame counts and the previous frame, for history, motion and jitter.
+    pub(super) clock: super::frame::FrameClock,
     /// Views of parts of textures (mips, layers, other dimensions): the texture and the view.
     pub(super) sub_views: Vec<(usize, wgpu::TextureView)>,
     /// The index (texture count + position in `sub_views`) of each (texture, view, depth
@@ -251,6 +260,10 @@ impl Renderer {
             transient: Vec::new(),
             images,
             sub_views: Vec::new(),
+            history: Vec::new(),
+            parity: 0,
+            passes_odd: Vec::new(),
+            clock: Default::default(),
             sub_view_index: Default::default(),
             samplers,
             meshes,
@@ -278,6 +291,13 @@ impl Renderer {
         check_size(device, size)?;
         self.size = size;
         super::error::scoped(device, "resizing the graph's textures", || self.build_sized(device, None))
+    }
+
+    /// Forgets the previous frame, as after a camera cut: history textures read as their
+    /// declared clear value in the next frame, `TgFrame.frame` counts from 0 again and the
+    /// previous matrices are this frame's.
+    pub fn reset_history(&mut self) {
+        self.clock.reset();
     }
 
     /// Turns on per-pass GPU timing; `false` where the device has no timestamp queries.
@@ -333,6 +353,11 @@ impl Renderer {
         let t = *self.compiled.graph.textures.get(name)?;
         if self.shared.get(t).copied().unwrap_or(false) || self.transient.get(t).copied().unwrap_or(false) {
             return None;
+        }
+        // A history texture: the copy the last frame wrote.
+        if let Some(copies) = self.history.get(t).and_then(Option::as_ref) {
+            let last = if self.clock.total > 0 { 1 - self.parity } else { self.parity };
+            return Some(&copies[last].texture);
         }
         self.textures[t].as_ref().or(self.images[t].as_ref()).map(|x| &x.texture)
     }

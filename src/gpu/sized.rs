@@ -14,15 +14,25 @@ impl Renderer {
     /// Creates the size-dependent textures and every pass's bind groups.
     pub(super) fn build_sized(&mut self, device: &wgpu::Device, previous: Option<&Renderer>) -> Result<(), GpuError> {
         self.create_textures(device, previous)?;
-        let mut passes = Vec::with_capacity(self.pipelines.len());
+        // New textures hold no previous frame.
+        self.clock.reset();
+        self.parity = 0;
         // A material's group 1 depends on the pipeline description and the material only, so
         // passes drawing with one pipeline (its state overrides aside) share it: fewer objects
         // for the device to track, as a hand-written program would have.
         let mut material_groups = HashMap::new();
-        for k in 0..self.compiled.plan.order.len() {
-            passes.push(self.gpu_pass(device, k, &mut material_groups)?);
+        let has_history = self.history.iter().any(Option::is_some);
+        let mut sets = [Vec::new(), Vec::new()];
+        for (parity, set) in sets.iter_mut().enumerate().take(if has_history { 2 } else { 1 }) {
+            self.parity = parity;
+            for k in 0..self.compiled.plan.order.len() {
+                set.push(self.gpu_pass(device, k, &mut material_groups)?);
+            }
         }
-        self.passes = passes;
+        self.parity = 0;
+        let [even, odd] = sets;
+        self.passes = even;
+        self.passes_odd = odd;
         Ok(())
     }
 
@@ -80,11 +90,12 @@ impl Renderer {
             }
         }
         let mut textures: Vec<Option<GpuTexture>> = (0..g.textures.len()).map(|_| None).collect();
+        let mut history: Vec<Option<[GpuTexture; 2]>> = (0..g.textures.len()).map(|_| None).collect();
         let mut view_usage = vec![None; g.textures.len()];
         let mut shared = vec![false; g.textures.len()];
         for members in memory.slots() {
             let first = members[0];
-            if g.textures[first].kind != TextureKind::Transient && g.textures[first].kind != TextureKind::Persistent {
+            if matches!(g.textures[first].kind, TextureKind::Image(_)) {
                 continue; // images are loaded once, in `images`
             }
             let slot_usage = members.iter().fold(wgpu::TextureUsages::empty(), |u, &t| u | usage[t]);
@@ -101,10 +112,22 @@ impl Renderer {
             let kept = (g.textures[first].kind == TextureKind::Persistent)
                 .then(|| previous.and_then(|p| p.persistent_texture(&g.textures[first], size, slot_usage)))
                 .flatten();
+            let is_history = g.textures[first].kind.is_history();
+            // History copies are cleared as attachments where there is no previous frame.
+            let slot_usage = if is_history { slot_usage | wgpu::TextureUsages::RENDER_ATTACHMENT } else { slot_usage };
             let physical = match kept {
                 Some(texture) => texture,
                 None => create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?,
             };
+            if is_history {
+                let other = create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?;
+                let whole = g.textures[first].whole_view();
+                let copy = |t: wgpu::Texture| {
+                    let view = create_view(&t, &g.textures[first], whole, None, false);
+                    GpuTexture { texture: t, view }
+                };
+                history[first] = Some([copy(physical.clone()), copy(other)]);
+            }
             for &t in members {
                 shared[t] = members.len() > 1;
                 // A view may use only what its own format allows (no storage through sRGB).
@@ -115,6 +138,7 @@ impl Renderer {
             }
         }
         self.textures = textures;
+        self.history = history;
         self.shared = shared;
         self.transient = transient;
         self.create_sub_views(&view_usage)?;

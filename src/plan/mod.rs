@@ -27,6 +27,9 @@ pub enum Residency {
     Persistent,
     /// Loaded from a file; never written.
     Image,
+    /// Written every frame and read the next (two copies): its writers are kept like the
+    /// output's, and it is never reported unread.
+    History,
 }
 
 /// A texture as the scheduler sees it. Names stay in the description: the plan speaks of

@@ -93,7 +93,7 @@ pub fn schedule(
         for l in ws.iter().filter(|l| l.load) {
             any_loads = true;
             let cleared = ws.iter().any(|c| !c.load && c.pass != l.pass && c.sub.overlaps(&l.sub));
-            if !cleared && residency == Residency::Transient {
+            if !cleared && matches!(residency, Residency::Transient | Residency::History) {
                 errors.push(PlanError::LoadWithoutClear { texture: t, pass: l.pass as usize });
             }
         }
@@ -105,7 +105,8 @@ pub fn schedule(
             }
         }
         let cleared = ws.iter().any(|w| !w.load);
-        if cleared && t != output && readers.of(t).is_empty() && ws.iter().all(|w| !w.load) {
+        let next_frame = residency == Residency::History;
+        if cleared && t != output && !next_frame && readers.of(t).is_empty() && ws.iter().all(|w| !w.load) {
             unread.push(t);
         }
     }
@@ -150,13 +151,21 @@ pub fn schedule(
         ambiguous_loads(&graph, &order, &writers, textures.len(), &mut errors);
     }
 
-    // Culling, in reverse order: a pass is kept if it writes the output or precedes a kept
-    // pass. Kahn's order left every indegree at zero: the array serves as the flags.
+    // Culling, in reverse order: a pass is kept if it writes the output or a history
+    // texture (the next frame reads it), or precedes a kept pass. Kahn's order left every
+    // indegree at zero: the array serves as the flags.
     let keep = &mut indegree;
     let mut any = false;
     for w in writers.of(output) {
         keep[w.pass as usize] = 1;
         any = true;
+    }
+    for (t, node) in textures.iter().enumerate() {
+        if node.residency == Residency::History {
+            for w in writers.of(t) {
+                keep[w.pass as usize] = 1;
+            }
+        }
     }
     if !any {
         errors.push(PlanError::OutputNotWritten);

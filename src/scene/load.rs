@@ -70,6 +70,7 @@ pub fn frame_bounds(lo: Vec3, hi: Vec3) -> Camera {
         fov_y,
         near: (distance - radius).max(distance * 0.01),
         far: distance + radius * 2.0,
+        jitter: 0,
     }
 }
 
@@ -87,6 +88,7 @@ fn add_model(scene: &mut Scene, model: Model, prefix: &str, transform: Mat4, tag
             mesh: mesh0 + obj.mesh,
             material: material0 + obj.material,
             world,
+            spin: Vec3::ZERO,
             tags: tags.to_vec(),
             bounds: world_bounds(&world, model.meshes[obj.mesh].bounds()),
         });
@@ -249,6 +251,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
                 mesh,
                 material: materials[o.material.as_str()],
                 world,
+                spin: Vec3::from(o.spin),
                 tags: o.tags.clone(),
                 bounds: world_bounds(&world, meshes_data[mesh].bounds()),
             }
@@ -301,6 +304,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
                 fov_y: c.fov_y,
                 near: c.near,
                 far: c.far,
+                jitter: c.jitter,
             })
             .collect(),
         planes: desc

@@ -149,8 +149,10 @@ pub struct Object {
     pub mesh: usize,
     /// Index into `Scene::materials`.
     pub material: usize,
-    /// Object to world.
+    /// Object to world, at rest (time 0).
     pub world: Mat4,
+    /// Degrees per second about its own x, y and z axes.
+    pub spin: Vec3,
     /// Its tags.
     pub tags: Vec<String>,
     /// World-space bounds: min and max corner.
@@ -158,6 +160,16 @@ pub struct Object {
 }
 
 impl Object {
+    /// Object to world at `time` seconds: its spin turns it about its own origin (selections
+    /// by plane side use the rest pose).
+    pub fn world_at(&self, time: f32) -> Mat4 {
+        if self.spin == Vec3::ZERO {
+            return self.world;
+        }
+        let a = self.spin * time.to_radians();
+        self.world * Mat4::from_euler(glam::EulerRot::ZYX, a.z, a.y, a.x)
+    }
+
     /// Whether its bounds reach at least partly to `side` of `plane`.
     pub fn touches(&self, plane: &Plane, side: Side) -> bool {
         let (lo, hi) = self.bounds;

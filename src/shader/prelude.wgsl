@@ -27,6 +27,16 @@ struct TgFrame {
     // x: how many of `lights` are set.
     light_count: vec4u,
     lights: array<TgLight, 8>,
+    // The previous frame's view_proj for this pass, without jitter (this frame's where there
+    // was none), for motion vectors.
+    prev_view_proj: mat4x4f,
+    // xy: this frame's jitter, a clip-space offset already in `proj` and `view_proj`
+    // (subtract xy * w from a clip position to undo it); zw: the previous frame's.
+    jitter: vec4f,
+    // x: frames since the history was reset (0 on the first frame, after a resize or a
+    // camera cut); y: 1 when history textures hold the previous frame, 0 when they hold
+    // their declared clear value; z: frames rendered in all.
+    frame: vec4u,
 }
 
 // Per object and pass: `@group(1) @binding(0) var<uniform> object: TgObject;`
@@ -39,6 +49,8 @@ struct TgObject {
     color: vec4f,
     // x: shininess; y: specular strength; z: texture coordinate scale; w: emissive.
     material: vec4f,
+    // The previous frame's `world` (this frame's on the first).
+    prev_world: mat4x4f,
 }
 
 // How one material texture is read: uv' = (dot(u.xyz, (uv, 1)), dot(v.xyz, (uv, 1))), the

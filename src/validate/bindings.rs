@@ -124,6 +124,10 @@ pub(super) fn check(
                     .textures
                     .get(texture)
                     .map(|&t| Provided::Storage(t, view_dimension(g, t, view, ViewUse::Storage))),
+                Input::Previous { texture, .. } => graph
+                    .textures
+                    .get(texture)
+                    .map(|&t| Provided::Texture(t, Some(g.textures[t].whole_view().dimension))),
                 Input::Sampler { sampler, .. } => graph.samplers.get(sampler).map(|&s| Provided::Sampler(s)),
                 Input::Params { .. } => {
                     has_params = true;

@@ -2,6 +2,7 @@
 //! each located in the file it concerns. Nothing here needs a GPU.
 
 mod bindings;
+mod history;
 mod name_index;
 mod names;
 mod passes;
@@ -90,6 +91,7 @@ pub fn validate(
         names::check_scene_names(&parsed, scene, &mut diags);
     }
     passes::check(&parsed, &graph, &mut diags);
+    history::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);
     if diags.has_errors() {

@@ -79,6 +79,10 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 Input::Sampler { sampler, .. } => {
                     lookup(diags, &samplers, "sampler", sampler, &|| format!("{}.sampler", at()));
                 }
+                // Last frame's copy: it orders nothing this frame.
+                Input::Previous { texture, .. } => {
+                    lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at()));
+                }
                 Input::Params { .. } => {}
             }
         }
@@ -120,6 +124,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 TextureKind::Transient => Residency::Transient,
                 TextureKind::Persistent => Residency::Persistent,
                 TextureKind::Image(_) => Residency::Image,
+                TextureKind::History { .. } => Residency::History,
             },
         })
         .collect();

@@ -41,7 +41,7 @@ pub fn run(args: Args) -> u8 {
                     "dimension": format!("{:?}", desc.dimension),
                     "layers": desc.layer_count(),
                     "mip_levels": desc.mip_count((w, h)),
-                    "history": false,
+                    "history": desc.kind.is_history(),
                     "kind": format!("{:?}", desc.kind),
                     "bytes": c.texture_bytes(t, args.size),
                     "lifetime": plan.lifetimes[t].map(|l| serde_json::json!({"first": l.first, "last": l.last})),

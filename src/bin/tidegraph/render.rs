@@ -39,6 +39,20 @@ pub struct Args {
     /// Print each pass's GPU time (where the adapter has timestamp queries) and CPU time.
     #[arg(long)]
     timings: bool,
+    /// Render this many frames in a row (history textures carry from each to the next) and
+    /// write the last.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    frames: u32,
+    /// Frames per second: frame i is at `--time` + i / fps.
+    #[arg(long, default_value_t = 30.0, conflicts_with = "dt")]
+    fps: f32,
+    /// Seconds between frames (instead of `--fps`).
+    #[arg(long)]
+    dt: Option<f32>,
+    /// Also write every frame before the last, as OUT with its number before the extension
+    /// (`frame.0.png`, `frame.1.png`, ...).
+    #[arg(long)]
+    every: bool,
 }
 
 pub fn run(args: Args) -> u8 {
@@ -90,6 +104,25 @@ pub fn run(args: Args) -> u8 {
     if !options.depth_load {
         println!("shaders: no depth-texture reads on this backend (DEPTH_LOAD undefined)");
     }
+    let step = args.dt.unwrap_or(1.0 / args.fps.max(1e-3));
+    for i in 0..args.frames - 1 {
+        let f = Frame { time: args.time + i as f32 * step, camera: None };
+        match render_frame(&ctx, &mut renderer, &f) {
+            Ok(img) if args.every => {
+                let path = numbered(&args.out, i);
+                if let Err(e) = write_png(&path, &img) {
+                    eprintln!("error: cannot write `{}`: {e}", path.display());
+                    return EXIT_USAGE;
+                }
+            }
+            Ok(_) => {}
+            Err(e) => {
+                eprintln!("error: {e}");
+                return EXIT_GPU;
+            }
+        }
+    }
+    let frame = Frame { time: args.time + (args.frames - 1) as f32 * step, ..frame };
     let code = match outputs.render(&ctx, &mut renderer, &frame) {
         Ok(()) => 0,
         Err((code, e)) => {
@@ -101,6 +134,13 @@ pub fn run(args: Args) -> u8 {
         eprintln!("warning: wgpu reported: {e}");
     }
     code
+}
+
+/// `frame.png` as `frame.<i>.png`.
+fn numbered(out: &std::path::Path, i: u32) -> PathBuf {
+    let stem = out.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+    let ext = out.extension().map(|e| format!(".{}", e.to_string_lossy())).unwrap_or_default();
+    out.with_file_name(format!("{stem}.{i}{ext}"))
 }
 
 /// What `render` writes after each frame: the PNG, the dump, the timings.
