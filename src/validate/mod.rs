@@ -7,8 +7,8 @@ mod name_index;
 mod names;
 mod passes;
 mod schedule;
-mod vertex;
 mod shapes;
+mod vertex;
 
 pub use name_index::Names;
 
