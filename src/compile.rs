@@ -3,9 +3,10 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use crate::desc::{GraphDesc, TextureKind};
+use crate::compose::{compose, Composition, Settings};
+use crate::desc::TextureKind;
 use crate::diag::{Code, Diagnostic, Diagnostics, Source};
-use crate::load::{parse_str, read_source, resolve};
+use crate::load::{read_source, resolve};
 use crate::plan::{plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan, Plan};
 use crate::scene::{load_scene, load_scene_source, Scene};
 use crate::shader::ShaderInfo;
@@ -24,12 +25,18 @@ pub struct Compiled {
     pub shaders: BTreeMap<PathBuf, ShaderInfo>,
     /// Warnings (never errors).
     pub warnings: Diagnostics,
+    /// What includes, templates and options made of the file: the options' values, the
+    /// passes they disabled, where each pass was written.
+    pub composition: Composition,
+    /// The settings it was compiled with, kept for rebuilds.
+    pub settings: Settings,
 }
 
 impl Compiled {
     /// Every file this graph depends on: the graph, its scene, shaders, images and textures.
     pub fn files(&self) -> Vec<PathBuf> {
         let mut files = vec![self.graph.path.clone()];
+        files.extend(self.composition.files.iter().cloned());
         if !self.scene.path.as_os_str().is_empty() {
             files.push(self.scene.path.clone());
         }
@@ -99,18 +106,43 @@ impl Compiled {
     }
 }
 
-/// Loads, validates and plans `graph_path`, drawing `scene` (or the scene the graph names).
-/// Returns every error found, each located in its file.
+/// Loads, validates and plans `graph_path`, drawing `scene` (or the scene the graph names),
+/// with every option at its default. Returns every error found, each located in its file.
 pub fn compile(graph_path: &Path, scene: Option<&Path>) -> Result<Compiled, Diagnostics> {
-    compile_source(read_source(graph_path, "Graph")?, scene)
+    compile_with(graph_path, scene, &Settings::none())
+}
+
+/// [`compile`] with options set (`Settings::none().set("fresnel", false)`).
+pub fn compile_with(graph_path: &Path, scene: Option<&Path>, settings: &Settings) -> Result<Compiled, Diagnostics> {
+    compile_source_with(read_source(graph_path, "Graph")?, scene, settings)
 }
 
 /// [`compile`] for graph text already in memory; `source.path` still resolves the files it
 /// names and is printed in messages.
 pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, Diagnostics> {
+    compile_source_with(source, scene, &Settings::none())
+}
+
+/// [`compile_source`] with options set.
+pub fn compile_source_with(source: Source, scene: Option<&Path>, settings: &Settings) -> Result<Compiled, Diagnostics> {
+    compile_cached(source, scene, settings, &mut ShaderCache::default())
+}
+
+/// Shaders already loaded, by file and defines: every configuration of one graph shares them.
+#[derive(Default)]
+pub struct ShaderCache(BTreeMap<(PathBuf, Vec<String>), Result<ShaderInfo, Diagnostics>>);
+
+fn compile_cached(
+    source: Source,
+    scene: Option<&Path>,
+    settings: &Settings,
+    cache: &mut ShaderCache,
+) -> Result<Compiled, Diagnostics> {
     let graph_path = source.path.clone();
     let graph_path = graph_path.as_path();
-    let parsed = parse_str::<GraphDesc>(source, "Graph")?;
+    let composed = compose(source, settings)?;
+    let (parsed, composition) = (composed.parsed, composed.composition);
+    let defines: Vec<&str> = composition.defines.iter().map(String::as_str).collect();
     let mut diags = Diagnostics::default();
 
     let scene_path = match scene {
@@ -134,8 +166,13 @@ pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, 
         if shaders.contains_key(path) {
             continue;
         }
-        let result = if path.is_file() {
-            ShaderInfo::load(path)
+        let key = (path.clone(), composition.defines.clone());
+        let result = if let Some(r) = cache.0.get(&key) {
+            r.clone()
+        } else if path.is_file() {
+            let r = ShaderInfo::load_with(path, &defines);
+            cache.0.insert(key, r.clone());
+            r
         } else {
             let why = if path.is_dir() { "is a directory, expected a WGSL file" } else { "does not exist" };
             Err(Diagnostics(vec![parsed.error(
@@ -159,9 +196,57 @@ pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, 
             scene,
             shaders: shaders.into_iter().filter_map(|(k, v)| v.ok().map(|v| (k, v))).collect(),
             warnings: diags,
+            composition,
+            settings: settings.clone(),
         }),
         _ => Err(diags),
     }
+}
+
+/// What [`check_all_configurations`] checked.
+#[derive(Clone, Debug)]
+pub struct ConfigurationReport {
+    /// How many configurations.
+    pub checked: usize,
+    /// Every combination, or every pair of values.
+    pub coverage: crate::compose::configs::Coverage,
+    /// How many options the graph declares.
+    pub options: usize,
+    /// Warnings of the default configuration.
+    pub warnings: Diagnostics,
+}
+
+/// Validates every configuration of a graph's options (every combination where there are
+/// few, else a covering set with every pair of values), each with its shaders compiled for
+/// every combination of the capability defines they test. A failure's errors carry a note
+/// naming the configuration's option values.
+pub fn check_all_configurations(path: impl AsRef<Path>) -> Result<ConfigurationReport, Diagnostics> {
+    let path = path.as_ref();
+    let source = read_source(path, "Graph")?;
+    let mut cache = ShaderCache::default();
+    let first = compile_cached(source.clone(), None, &Settings::none(), &mut cache)?;
+    let options = first.composition.options.clone();
+    let (rows, coverage) = crate::compose::configs::configurations(&options);
+    let mut failures = Diagnostics::default();
+    for row in &rows {
+        let settings = crate::compose::configs::settings(&options, row);
+        if let Err(errors) = compile_cached(source.clone(), None, &settings, &mut cache) {
+            let states: Vec<_> = options
+                .iter()
+                .zip(row)
+                .map(|(o, v)| crate::compose::OptionState { decl: o.decl.clone(), value: v.clone() })
+                .collect();
+            let name = crate::compose::options::describe(&states);
+            for mut d in errors.0 {
+                d.notes.push(format!("in the configuration {name}"));
+                failures.push(d);
+            }
+        }
+    }
+    if failures.has_errors() {
+        return Err(failures);
+    }
+    Ok(ConfigurationReport { checked: rows.len(), coverage, options: options.len(), warnings: first.warnings })
 }
 
 /// Checks a graph file and everything it uses, as `tidegraph validate` does, and returns its
@@ -173,6 +258,11 @@ pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, 
 /// ```
 pub fn check(path: impl AsRef<Path>) -> Result<Diagnostics, Diagnostics> {
     compile(path.as_ref(), None).map(|c| c.warnings)
+}
+
+/// [`check`] with options set.
+pub fn check_with(path: impl AsRef<Path>, settings: &Settings) -> Result<Diagnostics, Diagnostics> {
+    compile_with(path.as_ref(), None, settings).map(|c| c.warnings)
 }
 
 /// What a `.ron` file holds, judged from its top-level struct name or its fields.
@@ -204,6 +294,11 @@ pub fn check_source(source: Source) -> Result<Diagnostics, Diagnostics> {
         FileKind::Scene => load_scene_source(source).map(|_| Diagnostics::default()),
         FileKind::Graph => compile_source(source, None).map(|c| c.warnings),
     }
+}
+
+/// What a file holds, read from its text; `None` when it cannot be read.
+pub fn sniff_file(path: &Path) -> Option<FileKind> {
+    std::fs::read(path).ok().map(|t| sniff(&String::from_utf8_lossy(&t)))
 }
 
 fn sniff(text: &str) -> FileKind {

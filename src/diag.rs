@@ -110,6 +110,20 @@ pub enum Code {
     HistoryMisuse,
     /// Warning: a texture is written and never read.
     UnreadTexture,
+    /// A graph file includes itself, directly or through others.
+    IncludeCycle,
+    /// An instance names a template that no file declares.
+    UnknownTemplate,
+    /// An instance gives a parameter its template does not declare, or omits one.
+    UnknownParameter,
+    /// A template argument of the wrong type.
+    ParameterType,
+    /// An option set (or defaulted) to a value outside its type.
+    OptionValue,
+    /// An expression, a `$` reference or a setting names no option.
+    UnknownOption,
+    /// An expression that does not parse or whose types do not fit.
+    ExpressionSyntax,
 }
 
 impl Code {
@@ -165,6 +179,13 @@ impl Code {
             SameSubresource => "E0709",
             HistoryMisuse => "E0710",
             UnreadTexture => "W0001",
+            IncludeCycle => "E0700",
+            UnknownTemplate => "E0701",
+            UnknownParameter => "E0702",
+            ParameterType => "E0703",
+            OptionValue => "E0704",
+            UnknownOption => "E0705",
+            ExpressionSyntax => "E0706",
         }
     }
 

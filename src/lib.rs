@@ -7,7 +7,8 @@
 //!
 //! The data's way through, one module each:
 //!
-//! 1. [`load`]: files to [`desc`] types, keeping where every value stands;
+//! 1. [`load`]: files to [`desc`] types, keeping where every value stands; [`compose`]
+//!    resolves includes, templates and options into plain descriptions;
 //! 2. [`shader`]: WGSL parsed and validated by naga, bindings reflected;
 //! 3. [`validate`]: every check, all errors collected as located [`diag`]nostics;
 //! 4. [`plan`]: the schedule (petgraph), culling, texture lifetimes;
@@ -22,6 +23,7 @@
 
 pub mod bench;
 pub mod compile;
+pub mod compose;
 pub mod desc;
 pub mod diag;
 pub mod dot;
@@ -37,7 +39,11 @@ pub mod shader;
 pub mod uniforms;
 pub mod validate;
 
-pub use compile::{check, check_file, check_source, compile, compile_source, Compiled};
+pub use compile::{
+    check, check_all_configurations, check_file, check_source, check_with, compile, compile_source,
+    compile_source_with, compile_with, Compiled, ConfigurationReport,
+};
+pub use compose::Settings;
 pub use diag::{Code, Diagnostic, Diagnostics};
 
 pub use gpu::{Frame, GpuContext, GpuError, Renderer};

@@ -10,7 +10,8 @@ const SIZE: (u32, u32) = (160, 90);
 
 /// The graph's text with its pass entries in reverse order.
 fn reverse_passes(text: &str) -> String {
-    let start = text.find("    passes: [\n").expect("passes") + "    passes: [\n".len();
+    // The graph's own passes, not a template's (indented further).
+    let start = text.find("\n    passes: [\n").expect("passes") + "\n    passes: [\n".len();
     let end = text[start..].find("\n    ],\n)").expect("end of passes") + start + 1;
     let mut entries: Vec<String> = Vec::new();
     let mut pending = String::new();
@@ -23,7 +24,7 @@ fn reverse_passes(text: &str) -> String {
         pending.push('\n');
     }
     entries.push(pending);
-    assert!(entries.len() >= 3, "expected several passes, got {}", entries.len());
+    assert!(entries.len() >= 2, "expected several passes, got {}", entries.len());
     entries.reverse();
     format!("{}{}{}", &text[..start], entries.concat(), &text[end..])
 }

@@ -163,7 +163,7 @@ fn mirrored_lights_light_the_reflected_top() {
     let objects = r#"(name: "ball", mesh: "ball", material: "white", translation: (0.0, 1.6, 0.0), tags: ["solid"]),"#;
     let text = scene(objects, "Directional(direction: (0.0, -1.0, 0.0), intensity: 1.0)", eye, target);
     let mirrored = common::shipped_variant("water.ron", &[]);
-    let unmirrored = common::shipped_variant("water.ron", &[("mirror_lights: \"water\",", "")]);
+    let unmirrored = common::shipped_variant("water.ron", &[("mirror_lights: \"$plane\",", "")]);
     let (a, _) = render(&mirrored, &text);
     let (b, _) = render(&unmirrored, &text);
     // Upside down in the reflection, the sunlit top of the ball is at the bottom of its image.

@@ -10,9 +10,13 @@ pub const GRAPH: (&str, &str) = ("graphs/water.ron", include_str!("../../graphs/
 /// Its scene.
 pub const SCENE: (&str, &str) = ("assets/scenes/pool.ron", include_str!("../../assets/scenes/pool.ron"));
 
-/// The shaders it names, by file name.
-pub const SHADERS: [(&str, &str); 2] =
-    [("lit.wgsl", include_str!("../../shaders/lit.wgsl")), ("water.wgsl", include_str!("../../shaders/water.wgsl"))];
+/// The shaders it names, by file name (`fill.wgsl` draws only where an option disables the
+/// reflection, which the baseline does not follow).
+pub const SHADERS: [(&str, &str); 3] = [
+    ("lit.wgsl", include_str!("../../shaders/lit.wgsl")),
+    ("water.wgsl", include_str!("../../shaders/water.wgsl")),
+    ("fill.wgsl", include_str!("../../shaders/fill.wgsl")),
+];
 
 /// The images the graph and the scene name, by file name (the same bytes the baseline
 /// uploads).

@@ -55,6 +55,13 @@ impl PassDesc {
             PassDesc::Compute(p) => &p.params,
         }
     }
+    /// The expression that enables it, if it has one.
+    pub fn enabled(&self) -> Option<&str> {
+        match self {
+            PassDesc::Render(p) => p.enabled.as_deref(),
+            PassDesc::Compute(p) => p.enabled.as_deref(),
+        }
+    }
     /// The camera it renders from, if named.
     pub fn camera(&self) -> Option<&str> {
         match self {
@@ -109,6 +116,9 @@ pub struct RenderPassDesc {
     /// Passes that must run before this one (to order several loads of one texture).
     #[serde(default)]
     pub after: Vec<String>,
+    /// An expression over the graph's options; the pass exists only where it is true.
+    #[serde(default)]
+    pub enabled: Option<String>,
 }
 
 /// A compute pass.
@@ -134,6 +144,9 @@ pub struct ComputePassDesc {
     /// Passes that must run before this one.
     #[serde(default)]
     pub after: Vec<String>,
+    /// An expression over the graph's options; the pass exists only where it is true.
+    #[serde(default)]
+    pub enabled: Option<String>,
 }
 
 /// A colour attachment.

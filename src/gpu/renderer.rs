@@ -200,6 +200,8 @@ impl Renderer {
         if options.depth_load {
             defines.push(DEPTH_LOAD);
         }
+        // The defines the graph's options make.
+        defines.extend(compiled.composition.defines.iter().map(String::as_str));
         let defines = defines.as_slice();
         let (pipelines, pipeline_cache, pipelines_built) =
             build_pipelines(device, &compiled, defines, previous.map(|p| &p.pipeline_cache))?;

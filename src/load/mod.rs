@@ -1,9 +1,11 @@
 //! Files to descriptions: reading, RON parsing with located errors, and the value spans that
 //! later checks point at.
 
+mod origin;
 mod ron_file;
 mod spans;
 
+pub use origin::{ItemOrigin, Origins, Unit};
 pub use ron_file::{parse_file, parse_str, read_source, Parsed};
 pub use spans::SpanMap;
 

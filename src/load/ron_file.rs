@@ -23,6 +23,8 @@ pub struct Parsed<T> {
     pub duplicate_keys: Vec<String>,
     /// Where each value stands: scanned when the first message needs a place.
     spans: OnceLock<SpanMap>,
+    /// For a composed graph (includes, templates, options): where each item was written.
+    pub origins: Option<std::sync::Arc<super::Origins>>,
 }
 
 /// Reads and parses a RON file. `what` names the expected top-level value in messages.
@@ -169,7 +171,17 @@ impl<T> Parsed<T> {
         } else {
             Vec::new()
         };
-        Parsed { value, source, duplicate_keys, spans }
+        Parsed { value, source, duplicate_keys, spans, origins: None }
+    }
+
+    /// [`Parsed::new`] with the spans scanned from `scan`, the text with what the scanner
+    /// would misread masked at the same offsets.
+    pub fn with_scan_text(value: T, source: Source, scan: &str) -> Parsed<T> {
+        let map = SpanMap::scan(scan);
+        let duplicate_keys = map.duplicate_keys.clone();
+        let spans = OnceLock::new();
+        let _ = spans.set(map);
+        Parsed { value, source, duplicate_keys, spans, origins: None }
     }
 
     /// Where each value stands in the text.
@@ -179,6 +191,10 @@ impl<T> Parsed<T> {
 
     /// A diagnostic at the value stored under `path` (or its nearest recorded ancestor).
     pub fn error(&self, code: Code, path: &str, message: impl Into<String>) -> Diagnostic {
+        let message = message.into();
+        if let Some(d) = self.origins.as_ref().and_then(|o| o.error(code, path, message.clone())) {
+            return d;
+        }
         let location = match self.spans().find(path) {
             Some(span) => self.source.locate(span.offset, span.len),
             None => Location { line: 1, col: 1, len: 1 },

@@ -41,6 +41,12 @@ impl ShaderInfo {
     /// capability names it tests (`CLIP_DISTANCES`, `DEPTH_LOAD`), so that every variant is
     /// known to compile.
     pub fn load(path: &Path) -> Result<ShaderInfo, Diagnostics> {
+        Self::load_with(path, &[])
+    }
+
+    /// [`ShaderInfo::load`] with `extra` defined in every variant (the defines a graph's
+    /// options make).
+    pub fn load_with(path: &Path, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
         let text = match std::fs::read(path) {
             Ok(bytes) => match String::from_utf8(bytes) {
                 Ok(t) => t,
@@ -60,17 +66,22 @@ impl ShaderInfo {
                 )]))
             }
         };
-        Self::from_source(Source::new(path, text))
+        Self::from_source_with(Source::new(path, text), extra)
     }
 
     /// [`ShaderInfo::load`] for WGSL text in memory.
     pub fn from_source(source: Source) -> Result<ShaderInfo, Diagnostics> {
+        Self::from_source_with(source, &[])
+    }
+
+    /// [`ShaderInfo::load_with`] for WGSL text in memory.
+    pub fn from_source_with(source: Source, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
         // Every combination of the capability names the shader tests must compile.
         let used: Vec<&str> = [CLIP_DISTANCES, DEPTH_LOAD].into_iter().filter(|d| source.text.contains(d)).collect();
-        let plain = compile(&source, &[])?;
+        let plain = compile(&source, extra)?;
         for mask in 1..(1u32 << used.len()) {
-            let defines: Vec<&str> =
-                used.iter().enumerate().filter(|(i, _)| mask & (1 << i) != 0).map(|(_, d)| *d).collect();
+            let mut defines: Vec<&str> = extra.to_vec();
+            defines.extend(used.iter().enumerate().filter(|(i, _)| mask & (1 << i) != 0).map(|(_, d)| *d));
             compile(&source, &defines)?;
         }
         let (bindings, entry_points) = reflect::reflect(&plain, &source.text);

@@ -133,6 +133,13 @@ fn drawn_from_shipped_files(compiled: &tidegraph::Compiled) -> Result<(), String
     if !same(scene, SCENE.1.as_bytes()) {
         return Err(differs(scene, SCENE.0));
     }
+    // The baseline draws the graph's default configuration only.
+    if let Some(o) = compiled.composition.options.iter().find(|o| o.value != o.decl.default) {
+        return Err(format!(
+            "option `{}` is set to {}; the hand-written baseline draws the default configuration ({})",
+            o.decl.name, o.value, o.decl.default
+        ));
+    }
     // With the graph and scene unchanged, the files they name are known by name.
     let shipped: Vec<(&str, &[u8])> = SHADERS
         .iter()

@@ -42,6 +42,13 @@ enum Command {
         /// Graph or scene files.
         #[arg(required = true)]
         files: Vec<PathBuf>,
+        /// Set a graph option (repeatable).
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        set: Vec<String>,
+        /// Check every configuration of the graphs' options (every combination where there
+        /// are few, else every pair of values).
+        #[arg(long)]
+        all_configurations: bool,
     },
     /// Show the schedule: pass order, culled passes and texture lifetimes.
     Plan(plan::Args),
@@ -60,7 +67,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let code = match cli.command {
         Command::Render(args) => render::run(args),
-        Command::Validate { files } => validate::run(&files),
+        Command::Validate { files, set, all_configurations } => validate::run(&files, &set, all_configurations),
         Command::Plan(args) => plan::run(args),
         Command::Dot { input } => dot::run(&input),
         Command::View(args) => view::run(args),
@@ -93,6 +100,9 @@ pub struct GraphArgs {
     /// The scene file (default: the one the graph names).
     #[arg(long)]
     pub scene: Option<std::path::PathBuf>,
+    /// Set a graph option, over the project file's (repeatable).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
 }
 
 impl GraphArgs {
@@ -103,9 +113,26 @@ impl GraphArgs {
             eprintln!("error: {e}");
             EXIT_USAGE
         })?;
-        let compiled = compile_or_report(&graph, self.scene.as_deref())?;
+        let settings = settings_or_report(&self.set)?;
+        let compiled = compile_or_report(&graph, self.scene.as_deref(), &settings)?;
         Ok((graph, compiled))
     }
+}
+
+/// The project file's option settings with `--set NAME=VALUE` over them; `Err` is the exit
+/// status after printing why.
+pub fn settings_or_report(set: &[String]) -> Result<tidegraph::Settings, u8> {
+    let mut settings = project::settings().map_err(|e| {
+        eprint!("{e}");
+        EXIT_USAGE
+    })?;
+    for s in set {
+        settings.parse_assignment(s).map_err(|e| {
+            eprintln!("error: --set {e}");
+            EXIT_USAGE
+        })?;
+    }
+    Ok(settings)
 }
 
 /// The default adapter's device, or the exit status after printing why there is none.
@@ -117,7 +144,11 @@ pub fn open_gpu() -> Result<tidegraph::GpuContext, u8> {
 }
 
 /// Compiles a graph, printing its diagnostics; `Err` is the exit status.
-pub fn compile_or_report(graph: &std::path::Path, scene: Option<&std::path::Path>) -> Result<tidegraph::Compiled, u8> {
+pub fn compile_or_report(
+    graph: &std::path::Path,
+    scene: Option<&std::path::Path>,
+    settings: &tidegraph::Settings,
+) -> Result<tidegraph::Compiled, u8> {
     if !graph.is_file() {
         eprintln!("error: cannot read graph file `{}`", graph.display());
         return Err(EXIT_USAGE);
@@ -128,7 +159,7 @@ pub fn compile_or_report(graph: &std::path::Path, scene: Option<&std::path::Path
             return Err(EXIT_USAGE);
         }
     }
-    match tidegraph::compile(graph, scene) {
+    match tidegraph::compile_with(graph, scene, settings) {
         Ok(c) => {
             if !c.warnings.is_empty() {
                 eprint!("{}", c.warnings);
@@ -137,7 +168,21 @@ pub fn compile_or_report(graph: &std::path::Path, scene: Option<&std::path::Path
         }
         Err(d) => {
             eprint!("{d}");
-            Err(EXIT_INVALID)
+            Err(invalid_or_usage(&d))
         }
+    }
+}
+
+/// Exit status for failed compilation: usage (2) when only the settings were wrong (an
+/// unknown option, a value outside its type), else invalid input (1).
+pub fn invalid_or_usage(d: &tidegraph::Diagnostics) -> u8 {
+    use tidegraph::Code;
+    let setting = |e: &tidegraph::Diagnostic| {
+        matches!(e.code, Code::UnknownOption | Code::OptionValue) && e.source_line.is_none()
+    };
+    if d.errors().all(setting) {
+        EXIT_USAGE
+    } else {
+        EXIT_INVALID
     }
 }

@@ -24,7 +24,29 @@ pub fn run(args: Args) -> u8 {
     let plan = &c.plan;
     let memory = c.memory_plan(args.size, !args.no_reuse);
     let pass_name = |p: usize| g.desc.passes[p].name().to_owned();
+    let comp = &c.composition;
+    let origin = |name: &str| comp.origins.get(name).cloned().unwrap_or_default();
     if args.json {
+        let options: Vec<serde_json::Value> = comp
+            .options
+            .iter()
+            .map(|o| {
+                serde_json::json!({
+                    "name": o.decl.name,
+                    "type": o.decl.kind.describe(),
+                    "default": o.decl.default.to_string(),
+                    "value": o.value.to_string(),
+                    "doc": o.decl.doc,
+                })
+            })
+            .collect();
+        let disabled: Vec<serde_json::Value> = comp
+            .disabled
+            .iter()
+            .map(|d| serde_json::json!({"pass": d.name, "origin": d.origin, "enabled": d.enabled, "disabled_by": d.disabled_by}))
+            .collect();
+        let origins: Vec<serde_json::Value> =
+            g.desc.passes.iter().map(|p| serde_json::json!({"pass": p.name(), "origin": origin(p.name())})).collect();
         let textures: Vec<serde_json::Value> = g
             .desc
             .textures
@@ -55,6 +77,10 @@ pub fn run(args: Args) -> u8 {
             "reuse": !args.no_reuse,
             "passes": plan.order.iter().map(|&p| pass_name(p)).collect::<Vec<_>>(),
             "culled": plan.culled.iter().map(|&c| serde_json::json!({"pass": pass_name(c), "reason": g.why_culled(c)})).collect::<Vec<_>>(),
+            "options": options,
+            "pass_origins": origins,
+            "disabled": disabled,
+            "instances": comp.instances.iter().map(|(i, t)| serde_json::json!({"name": i, "template": t})).collect::<Vec<_>>(),
             "textures": textures,
             "slots": memory.slots().map(|m| m.iter().map(|&t| g.desc.textures[t].name.clone()).collect::<Vec<_>>()).collect::<Vec<_>>(),
             "naive_bytes": memory.naive_bytes,
@@ -65,9 +91,24 @@ pub fn run(args: Args) -> u8 {
         return 0;
     }
     println!("{} at {}x{}", g.path.display(), args.size.0, args.size.1);
+    if !comp.options.is_empty() {
+        println!("\noptions:");
+        for o in &comp.options {
+            let set = if o.value == o.decl.default { String::new() } else { format!(" (default {})", o.decl.default) };
+            println!("  {}={}{set}  [{}] {}", o.decl.name, o.value, o.decl.kind.describe(), o.decl.doc);
+        }
+    }
     println!("\npasses, in order:");
     for (i, &p) in plan.order.iter().enumerate() {
-        println!("  {:>2}. {}", i + 1, pass_name(p));
+        // Passes from a template or an included file say so.
+        let from = origin(&pass_name(p)).split_once("; ").map(|(_, n)| format!("  ({n})")).unwrap_or_default();
+        println!("  {:>2}. {}{from}", i + 1, pass_name(p));
+    }
+    if !comp.disabled.is_empty() {
+        println!("\ndisabled by options:");
+        for d in &comp.disabled {
+            println!("  {}: disabled by {} (enabled: \"{}\")", d.name, d.disabled_by.join(", "), d.enabled);
+        }
     }
     if !plan.culled.is_empty() {
         println!("\nculled:");

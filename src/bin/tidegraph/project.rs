@@ -11,6 +11,19 @@ pub const PROJECT_FILE: &str = "tidegraph.ron";
 #[serde(rename = "Project", deny_unknown_fields)]
 struct Project {
     default_graph: String,
+    /// Option values for every graph the project runs; `--set` overrides them.
+    #[serde(default)]
+    options: std::collections::BTreeMap<String, tidegraph::compose::Value>,
+}
+
+/// The project file's option settings (none without a project file); `Err` holds the message.
+pub fn settings() -> Result<tidegraph::Settings, String> {
+    let path = Path::new(PROJECT_FILE);
+    if !path.is_file() {
+        return Ok(tidegraph::Settings::none());
+    }
+    let parsed = tidegraph::load::parse_file::<Project>(path, "Project").map_err(|d| d.to_string())?;
+    Ok(parsed.value.options.iter().fold(tidegraph::Settings::none(), |s, (k, v)| s.set(k, v)))
 }
 
 /// The graph to use: the one given, else the project's default. `Err` holds the message.

@@ -1,10 +1,14 @@
-//! `tidegraph validate FILE...`
+//! `tidegraph validate FILE... [--set NAME=VALUE]... [--all-configurations]`
 
 use std::path::PathBuf;
 
 use crate::{EXIT_INVALID, EXIT_USAGE};
 
-pub fn run(files: &[PathBuf]) -> u8 {
+pub fn run(files: &[PathBuf], set: &[String], all_configurations: bool) -> u8 {
+    let settings = match crate::settings_or_report(set) {
+        Ok(s) => s,
+        Err(code) => return code,
+    };
     let mut status = 0;
     for f in files {
         if !f.exists() {
@@ -12,15 +16,34 @@ pub fn run(files: &[PathBuf]) -> u8 {
             status = EXIT_USAGE;
             continue;
         }
-        match tidegraph::check_file(f) {
-            Ok(warnings) => {
+        let scene = tidegraph::compile::sniff_file(f) == Some(tidegraph::compile::FileKind::Scene);
+        let result = if scene {
+            tidegraph::check_file(f).map(|w| (w, String::new()))
+        } else if all_configurations {
+            tidegraph::check_all_configurations(f).map(|r| {
+                let how = match r.coverage {
+                    tidegraph::compose::configs::Coverage::Every => "every combination",
+                    tidegraph::compose::configs::Coverage::Pairs => "every pair of values of any two options",
+                };
+                let detail = format!(
+                    " ({} configuration(s) checked: {how} of {} option(s), each with its shaders compiled for every combination of the capability defines they test)",
+                    r.checked, r.options
+                );
+                (r.warnings, detail)
+            })
+        } else {
+            tidegraph::check_with(f, &settings).map(|w| (w, String::new()))
+        };
+        match result {
+            Ok((warnings, detail)) => {
                 eprint!("{warnings}");
-                println!("{}: ok", f.display());
+                println!("{}: ok{detail}", f.display());
             }
             Err(errors) => {
                 eprint!("{errors}");
-                if status == 0 {
-                    status = EXIT_INVALID;
+                let code = crate::invalid_or_usage(&errors);
+                if status == 0 || code == EXIT_USAGE {
+                    status = if code == EXIT_USAGE { EXIT_USAGE } else { EXIT_INVALID };
                 }
             }
         }

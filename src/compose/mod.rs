@@ -1,0 +1,628 @@
+//! Composition: includes, templates and options, resolved at load into the plain
+//! [`GraphDesc`] that validation, planning and the GPU code understand. Each generated item
+//! remembers where it was written (the file, the template instance, the include chain), so
+//! every later message points at the user's own text; a pass disabled by an option is kept
+//! in [`Composition::disabled`] with the options that disabled it, never culled silently.
+//!
+//! The steps, in order: read the root and what it includes ([`units`]); parse the options
+//! and take their values from the settings ([`options`]); in each file, replace `$name`,
+//! `${name}` and `$(expression)` ([`subst`], [`expr`]) and parse what is left as a graph;
+//! expand each template instance ([`templates`]); evaluate each pass's `enabled`.
+
+pub mod configs;
+pub mod expr;
+pub mod options;
+mod part;
+mod skim;
+pub mod subst;
+pub mod templates;
+mod units;
+
+pub use options::{Kind, OptionDecl, OptionState, Settings, Value};
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use serde::Deserialize;
+
+use crate::desc::{GraphDesc, PassDesc, PipelineDesc, SamplerDesc, TextureDesc, TextureKind};
+use crate::diag::{Code, Diagnostic, Diagnostics, Source};
+use crate::load::{ItemOrigin, Origins, Parsed, Unit};
+use crate::names::did_you_mean;
+use subst::{substitute, Reference, Substituted};
+use templates::{ParamKind, TemplateDef};
+use units::FileUnit;
+
+/// What composition made of a graph file, beside the plain description.
+#[derive(Clone, Debug, Default)]
+pub struct Composition {
+    /// Every declared option with its value in this configuration.
+    pub options: Vec<OptionState>,
+    /// Passes whose `enabled` is false in this configuration.
+    pub disabled: Vec<DisabledPass>,
+    /// Where each pass of the composed graph was written, by pass name.
+    pub origins: BTreeMap<String, String>,
+    /// Every graph file read: the root first, then what it includes.
+    pub files: Vec<PathBuf>,
+    /// The shader defines the options' values make.
+    pub defines: Vec<String>,
+    /// The template instances: (instance, template).
+    pub instances: Vec<(String, String)>,
+}
+
+/// A pass left out of this configuration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DisabledPass {
+    /// Its name.
+    pub name: String,
+    /// Where it was written.
+    pub origin: String,
+    /// Its `enabled` expression.
+    pub enabled: String,
+    /// The options the expression reads, with their values (`fresnel=false`).
+    pub disabled_by: Vec<String>,
+}
+
+/// A composed graph: the plain description, located, and what composition made of it.
+#[derive(Debug)]
+pub struct Composed {
+    /// The description, with origins for messages.
+    pub parsed: Parsed<GraphDesc>,
+    /// Options, disabled passes, origins.
+    pub composition: Composition,
+}
+
+/// An included file's graph: like a graph file, with every field optional.
+#[derive(Deserialize)]
+#[serde(rename = "Graph", deny_unknown_fields)]
+struct Fragment {
+    #[serde(default)]
+    scene: Option<String>,
+    #[serde(default)]
+    output: Option<String>,
+    #[serde(default)]
+    textures: Vec<TextureDesc>,
+    #[serde(default)]
+    samplers: Vec<SamplerDesc>,
+    #[serde(default)]
+    pipelines: Vec<PipelineDesc>,
+    #[serde(default)]
+    passes: Vec<PassDesc>,
+}
+
+/// A template's body, once its parameters are replaced.
+#[derive(Deserialize)]
+#[serde(rename = "Template", deny_unknown_fields)]
+struct TemplateBody {
+    #[serde(default)]
+    textures: Vec<TextureDesc>,
+    #[serde(default)]
+    samplers: Vec<SamplerDesc>,
+    #[serde(default)]
+    pipelines: Vec<PipelineDesc>,
+    #[serde(default)]
+    passes: Vec<PassDesc>,
+}
+
+/// The items gathered so far, each with its origin.
+#[derive(Default)]
+struct Items {
+    textures: Vec<(TextureDesc, ItemOrigin)>,
+    samplers: Vec<(SamplerDesc, ItemOrigin)>,
+    pipelines: Vec<(PipelineDesc, ItemOrigin)>,
+    passes: Vec<(PassDesc, ItemOrigin)>,
+}
+
+/// A parameter's value in one instance: in a value position, and inside a string.
+struct Arg {
+    name: String,
+    kind: ParamKind,
+    value: String,
+    plain: String,
+}
+
+/// What `$` references can name in one piece of text.
+struct Scope<'a> {
+    options: &'a [OptionState],
+    args: &'a [Arg],
+    prefix: &'a str,
+}
+
+impl Scope<'_> {
+    fn option(&self, name: &str) -> Option<&OptionState> {
+        self.options.iter().find(|o| o.decl.name == name)
+    }
+
+    fn kind(&self, name: &str) -> Option<Kind> {
+        if let Some(a) = self.args.iter().find(|a| a.name == name) {
+            return match a.kind {
+                ParamKind::Bool => Some(Kind::Bool),
+                ParamKind::Number => Some(Kind::Number { min: f64::MIN, max: f64::MAX }),
+                _ => None,
+            };
+        }
+        self.option(name).map(|o| o.decl.kind.clone())
+    }
+
+    fn value(&self, name: &str) -> Value {
+        if let Some(a) = self.args.iter().find(|a| a.name == name) {
+            return match a.kind {
+                ParamKind::Bool => Value::Bool(a.plain == "true"),
+                _ => Value::Number(a.plain.parse().unwrap_or(0.0)),
+            };
+        }
+        self.option(name).map_or(Value::Bool(false), |o| o.value.clone())
+    }
+
+    fn names(&self) -> Vec<&str> {
+        let mut n: Vec<&str> = self.args.iter().map(|a| a.name.as_str()).collect();
+        n.extend(self.options.iter().map(|o| o.decl.name.as_str()));
+        n.push("prefix");
+        n
+    }
+
+    fn resolve(&self, r: Reference<'_>) -> Result<String, (Code, String)> {
+        if r.is_expr {
+            let names = self.names();
+            let (e, _) = expr::parse(r.text, &|n| self.kind(n), &names)
+                .map_err(|e| (if e.unknown_name { Code::UnknownOption } else { Code::ExpressionSyntax }, e.message))?;
+            let v = expr::eval(&e, &|n| self.value(n));
+            return Ok(if r.in_string { v.to_string() } else { v.ron() });
+        }
+        if let Some(a) = self.args.iter().find(|a| a.name == r.text) {
+            return Ok(if r.in_string { a.plain.clone() } else { a.value.clone() });
+        }
+        if r.text == "prefix" {
+            return Ok(if r.in_string { self.prefix.to_owned() } else { format!("{:?}", self.prefix) });
+        }
+        if let Some(o) = self.option(r.text) {
+            return Ok(if r.in_string { o.value.to_string() } else { o.value.ron() });
+        }
+        let names = self.names();
+        let hint =
+            did_you_mean(r.text, names.iter().copied()).map_or(String::new(), |n| format!("; did you mean `{n}`?"));
+        Err((Code::UnknownOption, format!("`${}` names no option or template parameter{hint}", r.text)))
+    }
+
+    fn substitute(&self, unit: &Unit, text: &str) -> Result<Substituted, Diagnostics> {
+        substitute(text, &mut |r| self.resolve(r)).map_err(|errors| {
+            Diagnostics(errors.into_iter().map(|e| part::error_at(unit, e.code, e.at, e.message)).collect())
+        })
+    }
+}
+
+/// Composes the graph file `source` for `settings`: every include read, every template
+/// instance expanded, every `$` reference replaced and every pass's `enabled` evaluated.
+pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnostics> {
+    let root = unit(source);
+    let mut diags = Diagnostics::default();
+    let units = units::collect(root.clone(), &mut diags);
+    let options = declared_options(&units, &mut diags);
+    let options = match set_options(&root, options, settings) {
+        Ok(o) => o,
+        Err(e) => {
+            diags.extend(e);
+            return Err(diags);
+        }
+    };
+
+    let mut items = Items::default();
+    let mut head: Option<GraphDesc> = None;
+    let mut templates: Vec<TemplateDef> = Vec::new();
+    for (ui, u) in units.iter().enumerate() {
+        for t in templates::templates_of(u, ui, &mut diags) {
+            if let Some(first) = templates.iter().find(|f| f.name == t.name) {
+                diags.push(
+                    u.unit
+                        .error(
+                            Code::DuplicateName,
+                            &format!("templates[{}].name", t.index),
+                            format!("template `{}` is declared twice", t.name),
+                        )
+                        .with_note(format!(
+                            "first declared at {}",
+                            units[first.unit].unit.place(&format!("templates[{}].name", first.index))
+                        )),
+                );
+                continue;
+            }
+            templates.push(t);
+        }
+    }
+    let mut instances = Vec::new();
+    for (ui, u) in units.iter().enumerate() {
+        if u.templates_only {
+            continue;
+        }
+        let scope = Scope { options: &options, args: &[], prefix: &u.prefix };
+        match expand_file(u, ui == 0, &scope, &root, &mut items) {
+            Ok(Some(desc)) => head = Some(desc),
+            Ok(None) => {}
+            Err(e) => diags.extend(e),
+        }
+        for inst in templates::instances_of(u, ui, &mut diags) {
+            match instantiate(&units, &templates, &inst, &options, &root, &mut items) {
+                Ok(()) => instances.push((inst.name.clone(), inst.template.clone())),
+                Err(e) => diags.extend(e),
+            }
+        }
+    }
+    let disabled = apply_enabled(&mut items, &options, &mut diags);
+    let Some(mut desc) = head else {
+        return Err(diags);
+    };
+    if diags.has_errors() {
+        return Err(diags);
+    }
+
+    let mut origins = Origins::default();
+    let mut trivial = true;
+    let mut record = |kind: &str, i: usize, o: ItemOrigin| {
+        let key = format!("{kind}[{i}]");
+        trivial &= Arc::ptr_eq(&o.unit, &root) && o.path == key && o.notes.is_empty();
+        origins.items.insert(key, o);
+    };
+    let mut pass_origins = BTreeMap::new();
+    desc.textures = items.textures.into_iter().enumerate().map(|(i, (t, o))| (record("textures", i, o), t).1).collect();
+    desc.samplers = items.samplers.into_iter().enumerate().map(|(i, (s, o))| (record("samplers", i, o), s).1).collect();
+    desc.pipelines =
+        items.pipelines.into_iter().enumerate().map(|(i, (p, o))| (record("pipelines", i, o), p).1).collect();
+    desc.passes = items
+        .passes
+        .into_iter()
+        .enumerate()
+        .map(|(i, (p, o))| {
+            pass_origins.insert(p.name().to_owned(), describe_origin(&o));
+            record("passes", i, o);
+            p
+        })
+        .collect();
+    let mut parsed = Parsed::with_scan_text(desc, root.source.clone(), root.scan_text());
+    // References change the text: spans of the written text would be read wrongly.
+    trivial &= !root.source.text.contains('$');
+    if !trivial {
+        parsed.origins = Some(Arc::new(origins));
+    }
+    let defines = options.iter().filter_map(|o| o.decl.define_for(&o.value)).collect();
+    let composition = Composition {
+        options,
+        disabled,
+        origins: pass_origins,
+        files: units.iter().map(|u| u.unit.source.path.clone()).collect(),
+        defines,
+        instances,
+    };
+    Ok(Composed { parsed, composition })
+}
+
+/// A file's unit, its expressions masked for the span scanner.
+fn unit(source: Source) -> Arc<Unit> {
+    let scan = subst::mask(&source.text);
+    Unit::new(source, scan)
+}
+
+/// `file:line:col` of an item, with its instance and include notes.
+fn describe_origin(o: &ItemOrigin) -> String {
+    let mut s = o.unit.place(&o.path);
+    for n in &o.notes {
+        s.push_str("; ");
+        s.push_str(n);
+    }
+    s
+}
+
+/// Every option the files declare, each checked: unique names, defaults of their own type.
+fn declared_options(units: &[FileUnit], diags: &mut Diagnostics) -> Vec<(OptionDecl, usize, usize)> {
+    let mut out: Vec<(OptionDecl, usize, usize)> = Vec::new();
+    for (ui, u) in units.iter().enumerate() {
+        let Some(f) = u.section("options").filter(|_| !u.templates_only) else { continue };
+        let text = part::cut(&u.unit, f.value.clone(), &[]);
+        let decls: Vec<OptionDecl> = match part::parse(&u.unit, text, None, "list of options") {
+            Ok(d) => d,
+            Err(e) => {
+                diags.extend(e);
+                continue;
+            }
+        };
+        for (i, d) in decls.into_iter().enumerate() {
+            if out.iter().any(|(o, _, _)| o.name == d.name) {
+                diags.push(u.unit.error(
+                    Code::DuplicateName,
+                    &format!("options[{i}].name"),
+                    format!("option `{}` is declared twice", d.name),
+                ));
+                continue;
+            }
+            if let Err(e) = d.kind.check(&d.default) {
+                diags.push(u.unit.error(
+                    Code::OptionValue,
+                    &format!("options[{i}].default"),
+                    format!("the default of option `{}`: {e}", d.name),
+                ));
+                continue;
+            }
+            out.push((d, ui, i));
+        }
+    }
+    out
+}
+
+/// The options' values: the settings' where given, else the defaults. A setting naming no
+/// option, or of the wrong type, is an error about the graph file.
+fn set_options(
+    root: &Unit,
+    decls: Vec<(OptionDecl, usize, usize)>,
+    settings: &Settings,
+) -> Result<Vec<OptionState>, Diagnostics> {
+    let plain: Vec<OptionDecl> = decls.iter().map(|d| d.0.clone()).collect();
+    let mut errors: Vec<Diagnostic> = options::unknown_settings(&plain, settings)
+        .into_iter()
+        .map(|m| Diagnostic::file(Code::UnknownOption, &root.source.path, m))
+        .collect();
+    let mut out = Vec::new();
+    for decl in plain {
+        let value = match settings.0.get(&decl.name) {
+            Some(text) => match decl.kind.parse(text) {
+                Ok(v) => v,
+                Err(e) => {
+                    errors.push(Diagnostic::file(
+                        Code::OptionValue,
+                        &root.source.path,
+                        format!("option `{}` ({}) set to `{text}`: {e}", decl.name, decl.kind.describe()),
+                    ));
+                    continue;
+                }
+            },
+            None => decl.default.clone(),
+        };
+        out.push(OptionState { decl, value });
+    }
+    if errors.is_empty() {
+        Ok(out)
+    } else {
+        Err(Diagnostics(errors))
+    }
+}
+
+/// Parses one file's own items (everything but its composition sections) into `items`;
+/// returns the root's description.
+fn expand_file(
+    u: &FileUnit,
+    is_root: bool,
+    scope: &Scope<'_>,
+    root: &Arc<Unit>,
+    items: &mut Items,
+) -> Result<Option<GraphDesc>, Diagnostics> {
+    let text = part::cut(&u.unit, 0..u.unit.source.text.len(), &u.section_extents());
+    let subst = scope.substitute(&u.unit, &text)?;
+    let origin = |path: String| ItemOrigin { unit: u.unit.clone(), path, notes: u.notes.clone() };
+    let changed = subst.changed();
+    let text = subst.text.clone();
+    let sub = changed.then_some(&subst);
+    if is_root {
+        let mut g: GraphDesc = part::parse(&u.unit, text, sub, "Graph")?;
+        push_all(
+            items,
+            std::mem::take(&mut g.textures),
+            std::mem::take(&mut g.samplers),
+            std::mem::take(&mut g.pipelines),
+            std::mem::take(&mut g.passes),
+            "",
+            &origin,
+        );
+        return Ok(Some(g));
+    }
+    let f: Fragment = part::parse(&u.unit, text, sub, "Graph")?;
+    let _ = (f.scene, f.output);
+    let (mut textures, mut pipelines) = (f.textures, f.pipelines);
+    rebase_paths(&u.unit.source.path, &root.source.path, &mut textures, &mut pipelines);
+    push_all(items, textures, f.samplers, pipelines, f.passes, "", &origin);
+    Ok(None)
+}
+
+fn push_all(
+    items: &mut Items,
+    textures: Vec<TextureDesc>,
+    samplers: Vec<SamplerDesc>,
+    pipelines: Vec<PipelineDesc>,
+    passes: Vec<PassDesc>,
+    at: &str,
+    origin: &dyn Fn(String) -> ItemOrigin,
+) {
+    items.textures.extend(textures.into_iter().enumerate().map(|(i, t)| (t, origin(format!("{at}textures[{i}]")))));
+    items.samplers.extend(samplers.into_iter().enumerate().map(|(i, s)| (s, origin(format!("{at}samplers[{i}]")))));
+    items.pipelines.extend(pipelines.into_iter().enumerate().map(|(i, p)| (p, origin(format!("{at}pipelines[{i}]")))));
+    items.passes.extend(passes.into_iter().enumerate().map(|(i, p)| (p, origin(format!("{at}passes[{i}]")))));
+}
+
+/// Paths written in an included file, rewritten as the root would write them.
+fn rebase_paths(
+    from: &std::path::Path,
+    root: &std::path::Path,
+    textures: &mut [TextureDesc],
+    pipelines: &mut [PipelineDesc],
+) {
+    if from == root {
+        return;
+    }
+    for t in textures {
+        if let TextureKind::Image(file) = &mut t.kind {
+            *file = units::rebase(from, root, file);
+        }
+    }
+    for p in pipelines {
+        let shader = match p {
+            PipelineDesc::Render(r) => &mut r.shader,
+            PipelineDesc::Compute(c) => &mut c.shader,
+        };
+        *shader = units::rebase(from, root, shader);
+    }
+}
+
+/// Expands one instance into `items`.
+fn instantiate(
+    units: &[FileUnit],
+    templates: &[TemplateDef],
+    inst: &templates::InstanceDef,
+    options: &[OptionState],
+    root: &Arc<Unit>,
+    items: &mut Items,
+) -> Result<(), Diagnostics> {
+    let here = &units[inst.unit];
+    let path = |field: &str| format!("instances[{}].{field}", inst.index);
+    let Some(def) = templates.iter().find(|t| t.name == inst.template) else {
+        let mut d =
+            here.unit.error(Code::UnknownTemplate, &path("template"), format!("unknown template `{}`", inst.template));
+        d.help = Some(match did_you_mean(&inst.template, templates.iter().map(|t| t.name.as_str())) {
+            Some(n) => format!("did you mean `{n}`?"),
+            None if templates.is_empty() => "no file of this graph declares a template".into(),
+            None => format!(
+                "the templates are {}",
+                templates.iter().map(|t| t.name.as_str()).collect::<Vec<_>>().join(", ")
+            ),
+        });
+        return Err(Diagnostics(vec![d]));
+    };
+    let mut errors = Vec::new();
+    let option_scope = Scope { options, args: &[], prefix: &here.prefix };
+    let mut args = vec![Arg {
+        name: "name".into(),
+        kind: ParamKind::Name,
+        value: format!("{:?}", inst.name),
+        plain: inst.name.clone(),
+    }];
+    for (key, key_at, value_at) in &inst.args {
+        let Some(param) = def.params.iter().find(|p| &p.name == key && p.name != "name") else {
+            let names: Vec<&str> = def.params.iter().skip(1).map(|p| p.name.as_str()).collect();
+            let hint = match did_you_mean(key, names.iter().copied()) {
+                Some(n) => format!("did you mean `{n}`?"),
+                None => format!("its parameters are {}", names.join(", ")),
+            };
+            errors.push(
+                part::error_at(
+                    &here.unit,
+                    Code::UnknownParameter,
+                    key_at.clone(),
+                    format!("template `{}` has no parameter `{key}`", def.name),
+                )
+                .with_help(hint),
+            );
+            continue;
+        };
+        let raw = part::text(&here.unit, value_at);
+        let raw = match option_scope.substitute(&here.unit, &raw) {
+            Ok(s) => s.text,
+            Err(_) => {
+                errors.push(part::error_at(
+                    &here.unit,
+                    Code::UnknownOption,
+                    value_at.clone(),
+                    format!("`{}` names no option", raw.trim()),
+                ));
+                continue;
+            }
+        };
+        match param.kind.check(&raw) {
+            Ok((value, plain)) => args.push(Arg { name: key.clone(), kind: param.kind, value, plain }),
+            Err(e) => errors.push(part::error_at(
+                &here.unit,
+                Code::ParameterType,
+                value_at.clone(),
+                format!("parameter `{key}` of template `{}`: {e}", def.name),
+            )),
+        }
+    }
+    for p in def.params.iter().skip(1) {
+        if args.iter().any(|a| a.name == p.name) || inst.args.iter().any(|(k, _, _)| *k == p.name) {
+            continue;
+        }
+        match &p.default {
+            Some(d) => match p.kind.check(d) {
+                Ok((value, plain)) => args.push(Arg { name: p.name.clone(), kind: p.kind, value, plain }),
+                Err(e) => errors.push(here.unit.error(Code::ParameterType, &path("template"), e)),
+            },
+            None => errors.push(here.unit.error(
+                Code::UnknownParameter,
+                &path("name"),
+                format!("instance `{}` does not give parameter `{}` of template `{}`", inst.name, p.name, def.name),
+            )),
+        }
+    }
+    if !errors.is_empty() {
+        return Err(Diagnostics(errors));
+    }
+    let home = &units[def.unit];
+    let scope = Scope { options, args: &args, prefix: &home.prefix };
+    let text = part::cut(&home.unit, def.item.clone(), &def.head);
+    let subst = scope.substitute(&home.unit, &text)?;
+    let body: TemplateBody = part::parse(&home.unit, subst.text.clone(), Some(&subst), "Template")?;
+    let mut notes = vec![format!(
+        "in `{}`, an instance of template `{}` at {}",
+        inst.name,
+        def.name,
+        here.unit.place(&path("name"))
+    )];
+    notes.extend(home.notes.iter().cloned());
+    let origin = |p: String| ItemOrigin { unit: home.unit.clone(), path: p, notes: notes.clone() };
+    let (mut textures, mut pipelines) = (body.textures, body.pipelines);
+    rebase_paths(&home.unit.source.path, &root.source.path, &mut textures, &mut pipelines);
+    push_all(items, textures, body.samplers, pipelines, body.passes, &format!("templates[{}].", def.index), &origin);
+    Ok(())
+}
+
+/// Removes the passes whose `enabled` is false, and says which options did it.
+fn apply_enabled(items: &mut Items, options: &[OptionState], diags: &mut Diagnostics) -> Vec<DisabledPass> {
+    let scope = Scope { options, args: &[], prefix: "" };
+    let names: Vec<&str> = options.iter().map(|o| o.decl.name.as_str()).collect();
+    let mut disabled = Vec::new();
+    items.passes.retain(|(pass, origin)| {
+        let Some(text) = pass.enabled() else { return true };
+        let at = format!("{}.enabled", origin.path);
+        let locate = |code: Code, r: std::ops::Range<usize>, message: String| {
+            let mut d = origin.unit.error(code, &at, message);
+            // Inside the string: one past its opening quote.
+            if let Some(span) = origin
+                .unit
+                .spans()
+                .find(&at)
+                .filter(|s| origin.unit.source.text.get(s.offset..s.offset + 1) == Some("\""))
+            {
+                let loc = origin.unit.source.locate(span.offset + 1 + r.start, (r.end - r.start).max(1));
+                d.location = loc;
+            }
+            d.notes.extend(origin.notes.iter().cloned());
+            d
+        };
+        match expr::parse(text, &|n| scope.kind(n), &names) {
+            Ok((e, "a boolean")) => {
+                if expr::eval(&e, &|n| scope.value(n)).truthy() {
+                    return true;
+                }
+                let mut read = Vec::new();
+                expr::names(&e, &mut read);
+                disabled.push(DisabledPass {
+                    name: pass.name().to_owned(),
+                    origin: describe_origin(origin),
+                    enabled: text.to_owned(),
+                    disabled_by: read.iter().map(|n| format!("{n}={}", scope.value(n))).collect(),
+                });
+                false
+            }
+            Ok((_, ty)) => {
+                diags.push(locate(
+                    Code::ExpressionSyntax,
+                    0..text.len(),
+                    format!("`enabled` must be true or false; this is {ty}"),
+                ));
+                true
+            }
+            Err(e) => {
+                let code = if e.unknown_name { Code::UnknownOption } else { Code::ExpressionSyntax };
+                diags.push(locate(code, e.at, format!("in `enabled` of pass `{}`: {}", pass.name(), e.message)));
+                true
+            }
+        }
+    });
+    disabled
+}
