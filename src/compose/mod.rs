@@ -334,13 +334,13 @@ fn declared_options(units: &[FileUnit], diags: &mut Diagnostics) -> Vec<(OptionD
                 ));
                 continue;
             }
+            // Kept even when wrong, so that its uses are not reported as naming nothing.
             if let Err(e) = d.kind.check(&d.default) {
                 diags.push(u.unit.error(
                     Code::OptionValue,
                     &format!("options[{i}].default"),
                     format!("the default of option `{}`: {e}", d.name),
                 ));
-                continue;
             }
             out.push((d, ui, i));
         }
