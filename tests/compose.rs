@@ -279,3 +279,84 @@ fn disabled_passes_change_the_composed_graph_only() {
     assert_eq!(c.composition.disabled[0].name, "sky_reflection");
     assert_eq!(c.composition.disabled[0].disabled_by, ["reflection=true"]);
 }
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn set_param_changes_the_next_frame_without_a_rebuild() {
+    use tidegraph::desc::ParamValue;
+    use tidegraph::headless::render_frame;
+    let ctx = gpu_or_skip!();
+    let water = common::repo().join("graphs/water.ron");
+    let options = RenderOptions { reuse: false, ..Default::default() };
+    let (mut r, before) = common::render_with(ctx, common::compile(&water, None), SIZE, 1.0, options);
+    let frame = tidegraph::Frame { time: 1.0, camera: None };
+    r.set_param("water", "ripple_scale", ParamValue::Number(0.0)).unwrap();
+    r.set_param("water", "tint", ParamValue::Vector(vec![0.3, 0.0, 0.0])).unwrap();
+    let after = render_frame(ctx, &mut r, &frame).unwrap();
+    assert!(before != after, "set_param changed nothing");
+    // The same as a graph with those values written in.
+    let written = common::shipped_variant(
+        "water.ron",
+        &[
+            ("\"ripple_scale\": 0.02", "\"ripple_scale\": 0.0"),
+            ("\"tint\": (0.0, 0.03, 0.08)", "\"tint\": (0.3, 0.0, 0.0)"),
+        ],
+    );
+    let (_, expected) = common::render_with(ctx, common::compile(&written.path, None), SIZE, 1.0, options);
+    assert!(after == expected, "set_param's frame differs from the graph with the values written in");
+    // Checked against the shader's struct: names, kinds and sizes.
+    let e = r.set_param("water", "ripple_scal", ParamValue::Number(0.1)).unwrap_err().to_string();
+    assert!(e.contains("did you mean `ripple_scale`?"), "{e}");
+    let e = r.set_param("water", "tint", ParamValue::Number(0.1)).unwrap_err().to_string();
+    assert!(e.contains("does not fit member `tint`"), "{e}");
+    let e = r.set_param("water", "fresnel", ParamValue::Number(0.5)).unwrap_err().to_string();
+    assert!(e.contains("does not fit member `fresnel`"), "{e}");
+    let e = r.set_param("watr", "tint", ParamValue::Number(0.1)).unwrap_err().to_string();
+    assert!(e.contains("did you mean `water`?"), "{e}");
+    assert!(render_frame(ctx, &mut r, &frame).unwrap() == after, "a refused change changed the frame");
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn reconfigure_rebuilds_with_other_options_and_reuses_pipelines() {
+    let ctx = gpu_or_skip!();
+    let water = common::repo().join("graphs/water.ron");
+    let options = RenderOptions { reuse: false, ..Default::default() };
+    let (r, _) = common::render_with(ctx, common::compile(&water, None), SIZE, 1.0, options);
+    let off = Settings::none().set("reflection", "false");
+    let mut r2 = r.reconfigure(&ctx.device, &ctx.queue, &off).unwrap();
+    // Only the sky's fill is new; the lit and water pipelines are reused.
+    assert!(r2.pipelines_built() <= 1, "{} pipelines built", r2.pipelines_built());
+    let img = tidegraph::headless::render_frame(ctx, &mut r2, &tidegraph::Frame { time: 1.0, camera: None }).unwrap();
+    assert!(img == render_set(ctx, &water, &off), "reconfigured frame differs from a fresh build");
+    let Err(e) = r.reconfigure(&ctx.device, &ctx.queue, &Settings::none().set("reflection", "maybe")) else {
+        panic!("reflection=maybe accepted");
+    };
+    assert!(e.to_string().contains("error[E0704]"), "{e}");
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn options_set_between_frames_keep_persistent_textures() {
+    use tidegraph::reload::{LiveGraph, ReloadOutcome};
+    let ctx = gpu_or_skip!();
+    let g = common::shipped_variant(
+        "water.ron",
+        &[(r#"(name: "depth", format: Depth32Float),"#, r#"(name: "depth", format: Depth32Float, kind: Persistent),"#)],
+    );
+    let mut live =
+        LiveGraph::with_settings(ctx, &g.path, None, SIZE, RenderOptions::default(), &Settings::none()).unwrap();
+    tidegraph::headless::render_frame(ctx, live.renderer_mut(), &tidegraph::Frame::default()).unwrap();
+    let before = live.renderer().texture("depth").unwrap().clone();
+    let off = Settings::none().set("reflection", "false");
+    assert!(matches!(live.set_options(ctx, &off), ReloadOutcome::Reloaded { .. }));
+    assert!(live.renderer().texture("depth").unwrap() == &before, "the persistent texture was recreated");
+    assert_eq!(live.renderer().compiled().settings, off);
+    // A reload keeps the options set.
+    assert!(matches!(live.reload(ctx), ReloadOutcome::Reloaded { .. }));
+    assert!(live.renderer().compiled().composition.disabled.iter().any(|d| d.name == "reflection"));
+    // A bad value keeps the running state.
+    let bad = live.set_options(ctx, &Settings::none().set("reflection", "perhaps"));
+    assert!(matches!(&bad, ReloadOutcome::Failed { message, .. } if message.contains("E0704")), "{bad:?}");
+    assert_eq!(live.renderer().compiled().settings, off);
+}

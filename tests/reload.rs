@@ -162,19 +162,19 @@ fn persistent_textures_keep_their_contents_across_a_reload() {
     let graph = dir.path().join("graphs/mirror_floor.ron");
     edit(
         &graph,
-        r#"(name: "reflection", format: Rgba8UnormSrgb),"#,
-        r#"(name: "reflection", format: Rgba8UnormSrgb, kind: Persistent),"#,
+        r#"(name: "depth", format: Depth32Float),"#,
+        r#"(name: "depth", format: Depth32Float, kind: Persistent),"#,
     );
     let mut live = live(dir.path(), "mirror_floor.ron");
     frame(&mut live);
-    let before = live.renderer().texture("reflection").unwrap().clone();
+    let before = live.renderer().texture("depth").unwrap().clone();
     edit(
         &dir.path().join("shaders/mirror.wgsl"),
         "mix(lit, reflection, params.reflectivity)",
         "mix(lit, reflection, params.reflectivity * 0.5)",
     );
     assert!(matches!(live.reload(ctx), ReloadOutcome::Reloaded { .. }));
-    assert!(live.renderer().texture("reflection").unwrap() == &before, "the persistent texture was recreated");
+    assert!(live.renderer().texture("depth").unwrap() == &before, "the persistent texture was recreated");
 }
 
 #[test]

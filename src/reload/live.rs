@@ -4,7 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::compile::compile;
+use crate::compile::compile_with;
+use crate::compose::Settings;
 use crate::gpu::{GpuContext, RenderOptions, Renderer};
 
 /// What a reload did.
@@ -44,7 +45,19 @@ impl LiveGraph {
         size: (u32, u32),
         options: RenderOptions,
     ) -> Result<LiveGraph, String> {
-        let compiled = compile(graph, scene).map_err(|d| d.to_string())?;
+        Self::with_settings(ctx, graph, scene, size, options, &Settings::none())
+    }
+
+    /// [`LiveGraph::new`] with the graph's options set; reloads keep them.
+    pub fn with_settings(
+        ctx: &GpuContext,
+        graph: &Path,
+        scene: Option<&Path>,
+        size: (u32, u32),
+        options: RenderOptions,
+        settings: &Settings,
+    ) -> Result<LiveGraph, String> {
+        let compiled = compile_with(graph, scene, settings).map_err(|d| d.to_string())?;
         let files = compiled.files();
         let renderer =
             Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, options).map_err(|e| e.to_string())?;
@@ -60,11 +73,19 @@ impl LiveGraph {
     /// Compiles and builds the files' current state beside the running one, and swaps it in
     /// if everything succeeded. On failure the running state is untouched.
     pub fn reload(&mut self, ctx: &GpuContext) -> ReloadOutcome {
+        let settings = self.renderer.compiled().settings.clone();
+        self.set_options(ctx, &settings)
+    }
+
+    /// Rebuilds the running graph with other option values, as a reload does: unchanged
+    /// pipelines and persistent textures are kept, and a failure keeps the running state.
+    pub fn set_options(&mut self, ctx: &GpuContext, settings: &Settings) -> ReloadOutcome {
         let start = Instant::now();
-        let result = compile(&self.graph, self.scene.as_deref()).map_err(|d| d.to_string()).and_then(|c| {
-            let files = c.files();
-            self.renderer.rebuild(&ctx.device, &ctx.queue, c).map(|r| (r, files)).map_err(|e| e.to_string())
-        });
+        let result =
+            compile_with(&self.graph, self.scene.as_deref(), settings).map_err(|d| d.to_string()).and_then(|c| {
+                let files = c.files();
+                self.renderer.rebuild(&ctx.device, &ctx.queue, c).map(|r| (r, files)).map_err(|e| e.to_string())
+            });
         match result {
             Ok((renderer, files)) => {
                 self.renderer = renderer;

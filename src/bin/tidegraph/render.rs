@@ -89,7 +89,8 @@ pub fn run(args: Args) -> u8 {
     let outputs = Outputs { png: args.out.clone(), dump: args.dump.clone(), timings: args.timings };
     let frame = Frame { time: args.time, camera: None };
     if args.watch {
-        return crate::watch::run(&ctx, &graph, args.input.scene.as_deref(), args.size, &frame, &outputs, options);
+        let input = (graph.as_path(), args.input.scene.as_deref(), &compiled.settings);
+        return crate::watch::run(&ctx, input, args.size, &frame, &outputs, options);
     }
     let mut renderer = match Renderer::with_options(&ctx.device, &ctx.queue, compiled, args.size, options) {
         Ok(r) => r,

@@ -32,8 +32,8 @@ pub struct Args {
 
 pub fn run(args: Args) -> u8 {
     // Checked before a window opens, so a broken graph is reported in the terminal.
-    let graph = match args.input.open() {
-        Ok((g, _)) => g,
+    let (graph, settings) = match args.input.open() {
+        Ok((g, c)) => (g, c.settings),
         Err(code) => return code,
     };
     let headless_hint = format!(
@@ -56,7 +56,7 @@ pub fn run(args: Args) -> u8 {
             return EXIT_USAGE;
         }
     };
-    let mut app = App { graph, scene: args.input.scene, state: None, failure: None };
+    let mut app = App { graph, scene: args.input.scene, settings, state: None, failure: None };
     if let Err(e) = event_loop.run_app(&mut app) {
         eprintln!("error: the window's event loop failed: {e}");
         return EXIT_GPU;
@@ -73,6 +73,8 @@ pub fn run(args: Args) -> u8 {
 struct App {
     graph: PathBuf,
     scene: Option<PathBuf>,
+    /// The graph's options, from the project file and `--set`.
+    settings: tidegraph::Settings,
     state: Option<State>,
     failure: Option<String>,
 }
@@ -112,7 +114,7 @@ impl ApplicationHandler for App {
         if self.state.is_some() {
             return;
         }
-        match State::new(event_loop, &self.graph, self.scene.as_deref()) {
+        match State::new(event_loop, &self.graph, self.scene.as_deref(), &self.settings) {
             Ok(s) => self.state = Some(s),
             Err(e) => {
                 self.failure = Some(e);
@@ -172,6 +174,7 @@ impl State {
         event_loop: &ActiveEventLoop,
         graph: &std::path::Path,
         scene: Option<&std::path::Path>,
+        settings: &tidegraph::Settings,
     ) -> Result<State, String> {
         let attrs = Window::default_attributes()
             .with_title("tidegraph")
@@ -207,7 +210,7 @@ impl State {
         surface.configure(&ctx.device, &config);
         // Every texture keeps its own memory, so that any of them can be shown.
         let options = RenderOptions { reuse: false, inspectable: true, ..RenderOptions::for_adapter(&ctx.info) };
-        let mut live = LiveGraph::new(&ctx, graph, scene, (w, h), options)?;
+        let mut live = LiveGraph::with_settings(&ctx, graph, scene, (w, h), options, settings)?;
         let gpu_timed = live.renderer_mut().enable_gpu_timing(&ctx.device, &ctx.queue);
         let overlay = Overlay::new(&window, &ctx.device, format);
         let mut watcher = Watcher::new(DEFAULT_DEBOUNCE)?;

@@ -11,16 +11,17 @@ use crate::render::Outputs;
 
 use crate::{EXIT_GPU, EXIT_INVALID, EXIT_USAGE};
 
+/// `input`: the graph, the scene given, and the graph's option settings.
 pub fn run(
     ctx: &GpuContext,
-    graph: &Path,
-    scene: Option<&Path>,
+    input: (&Path, Option<&Path>, &tidegraph::Settings),
     size: (u32, u32),
     frame: &Frame,
     outputs: &Outputs,
     options: RenderOptions,
 ) -> u8 {
-    let mut live = match LiveGraph::new(ctx, graph, scene, size, options) {
+    let (graph, scene, settings) = input;
+    let mut live = match LiveGraph::with_settings(ctx, graph, scene, size, options, settings) {
         Ok(l) => l,
         Err(e) => {
             eprint!("{e}");
