@@ -360,3 +360,63 @@ fn options_set_between_frames_keep_persistent_textures() {
     assert!(matches!(&bad, ReloadOutcome::Failed { message, .. } if message.contains("E0704")), "{bad:?}");
     assert_eq!(live.renderer().compiled().settings, off);
 }
+
+const TINT_GRAPH: &str = r#"Graph(
+    output: "frame",
+    options: [
+        (name: "warm", type: Bool, default: false, define: "WARM"),
+        (name: "encoding", type: Choice(["Rgba8Unorm", "Rgba8UnormSrgb"]), default: "Rgba8Unorm"),
+    ],
+    textures: [(name: "frame", format: ${encoding})],
+    pipelines: [Render(name: "tint", shader: "tint.wgsl", vertex_layout: None, cull: None, targets: [(format: ${encoding})])],
+    passes: [Render(name: "tint", pipeline: "tint", color: [(texture: "frame")])],
+)"#;
+
+const TINT_SHADER: &str = "@vertex
+fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f {
+    return tg_fullscreen(i);
+}
+
+@fragment
+fn fs_main() -> @location(0) vec4f {
+#ifdef WARM
+    return vec4f(0.5, 0.2, 0.1, 1.0);
+#else
+    return vec4f(0.1, 0.2, 0.5, 1.0);
+#endif
+}
+";
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn options_pick_shader_defines_and_formats() {
+    let ctx = gpu_or_skip!();
+    let t = common::temp_files(&[("tint.ron", TINT_GRAPH), ("tint.wgsl", TINT_SHADER)]);
+    let pixel = |settings: Settings| {
+        let img = render_set(ctx, &t.path, &settings);
+        let p = img.get_pixel(SIZE.0 / 2, SIZE.1 / 2);
+        [p[0], p[1], p[2]]
+    };
+    // 0.5 is 128 in a linear format and 187.5 once sRGB-encoded; 0.1 is 26 and 89.
+    let close = |a: [u8; 3], b: [u8; 3]| a.iter().zip(b).all(|(x, y)| x.abs_diff(y) <= 1);
+    let cases = [
+        (Settings::none(), [26, 51, 128]),
+        (Settings::none().set("warm", true), [128, 51, 26]),
+        (Settings::none().set("warm", true).set("encoding", "Rgba8UnormSrgb"), [188, 124, 89]),
+    ];
+    for (settings, want) in cases {
+        let got = pixel(settings.clone());
+        assert!(close(got, want), "{settings:?}: {got:?}, expected {want:?}");
+    }
+}
+
+#[test]
+fn a_shader_error_only_under_an_options_define_is_found_by_every_configuration() {
+    let broken = TINT_SHADER.replace("return vec4f(0.5, 0.2, 0.1, 1.0);", "return vec3f(0.5, 0.2, 0.1);");
+    let t = common::temp_files(&[("tint.ron", TINT_GRAPH), ("tint.wgsl", &broken)]);
+    assert!(tidegraph::check(&t.path).is_ok(), "the default configuration does not define WARM");
+    let e = tidegraph::check_all_configurations(&t.path).unwrap_err().to_string();
+    assert!(e.contains("tint.wgsl:") && e.contains("WARM defined"), "{e}");
+    assert!(e.contains("in the configuration warm=true, encoding=Rgba8Unorm"), "{e}");
+    assert!(!e.contains("warm=false"), "{e}");
+}

@@ -163,6 +163,8 @@ impl Scope<'_> {
     }
 
     fn resolve(&self, r: Reference<'_>) -> Result<String, (Code, String)> {
+        // `${name}` is the plain text wherever it stands.
+        let r = Reference { in_string: r.in_string || r.braced, ..r };
         if r.is_expr {
             let names = self.names();
             let (e, _) = expr::parse(r.text, &|n| self.kind(n), &names)

@@ -22,6 +22,9 @@ pub struct Reference<'t> {
     pub is_expr: bool,
     /// Whether it stands inside a string literal.
     pub in_string: bool,
+    /// Whether it is written `${name}`: plain text even in a value position (a format's
+    /// name from a choice option).
+    pub braced: bool,
     /// Where the reference's text (`text`) starts in the original.
     pub at: usize,
 }
@@ -146,6 +149,7 @@ pub fn substitute(text: &str, lookup: &mut Lookup<'_>) -> Result<Substituted, Ve
             pos += 1;
             continue;
         }
+        let braced = src.get(pos + 1) == Some(&b'{');
         let (inner, end, is_expr) = match src.get(pos + 1) {
             Some(b'(') => {
                 let mut depth = 0;
@@ -198,7 +202,7 @@ pub fn substitute(text: &str, lookup: &mut Lookup<'_>) -> Result<Substituted, Ve
                 (pos + 1..pos + 1 + n, pos + 1 + n, false)
             }
         };
-        let reference = Reference { text: &text[inner.clone()], is_expr, in_string, at: inner.start };
+        let reference = Reference { text: &text[inner.clone()], is_expr, in_string, braced, at: inner.start };
         match lookup(reference) {
             Ok(new) => {
                 out.text.push_str(&text[copied..pos]);
