@@ -217,6 +217,22 @@ impl<'a> Reader<'a> {
                 self.nodes[id].open = Some(self.pos);
                 self.items(id, "", b')');
             }
+            // A reference to an option or template parameter: `$name`, `${name}`, `$(expr)`.
+            b'$' => {
+                self.pos += 1;
+                if let Some(close) = match self.peek() {
+                    b'(' => Some(b')'),
+                    b'{' => Some(b'}'),
+                    _ => None,
+                } {
+                    while self.pos < self.text.len() && self.peek() != close {
+                        self.pos += 1;
+                    }
+                    self.pos += 1;
+                } else {
+                    self.token();
+                }
+            }
             _ => {
                 let head = self.token();
                 assert!(!head.is_empty(), "unexpected `{}` at byte {}", self.peek() as char, self.pos);
