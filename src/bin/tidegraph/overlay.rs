@@ -1,9 +1,12 @@
 //! The viewer's overlay, drawn with egui over the frame: each pass's GPU and CPU time and the
-//! frame's, and the full text of a failed reload (the frame underneath keeps running).
+//! frame's, the graph's options as controls, and the full text of a failed reload (the frame
+//! underneath keeps running).
 
 use std::sync::Arc;
 
+use tidegraph::compose::{Kind, OptionState, Value};
 use tidegraph::gpu::PassTiming;
+use tidegraph::Settings;
 use winit::window::Window;
 
 /// What the overlay shows.
@@ -16,6 +19,8 @@ pub struct Readout<'a> {
     pub gpu_timed: bool,
     /// The last failed reload's message, if the current state is not the latest edit.
     pub error: Option<&'a str>,
+    /// The graph's options with their current values.
+    pub options: &'a [OptionState],
 }
 
 pub struct Overlay {
@@ -24,6 +29,8 @@ pub struct Overlay {
     renderer: egui_wgpu::Renderer,
     /// Toggled with F1.
     pub visible: bool,
+    /// Option values a control asked for, until the viewer applies them.
+    pub requested: Option<Settings>,
 }
 
 impl Overlay {
@@ -31,7 +38,7 @@ impl Overlay {
         let ctx = egui::Context::default();
         let input = egui_winit::State::new(ctx.clone(), egui::ViewportId::ROOT, window, None, None, None);
         let renderer = egui_wgpu::Renderer::new(device, format, egui_wgpu::RendererOptions::default());
-        Overlay { ctx, input, renderer, visible: true }
+        Overlay { ctx, input, renderer, visible: true, requested: None }
     }
 
     /// Passes a window event to egui; true if egui used it (a drag on the overlay).
@@ -54,14 +61,19 @@ impl Overlay {
         }
         let raw = self.input.take_egui_input(window);
         let visible = self.visible;
+        let mut requested = None;
         let out = self.ctx.run_pass(raw, |ctx| {
             if visible {
                 timings_window(ctx, readout);
+                requested = options_window(ctx, readout.options);
             }
             if let Some(message) = readout.error {
                 error_window(ctx, message);
             }
         });
+        if requested.is_some() {
+            self.requested = requested;
+        }
         self.input.handle_platform_output(window, out.platform_output);
         let jobs = self.ctx.tessellate(out.shapes, out.pixels_per_point);
         let size = window.inner_size();
@@ -127,6 +139,55 @@ fn timings_window(ctx: &egui::Context, r: &Readout<'_>) {
         }
         ui.small("F1 hides this; Tab cycles the texture shown");
     });
+}
+
+/// A control per option; the settings with the one changed, if one was.
+fn options_window(ctx: &egui::Context, options: &[OptionState]) -> Option<Settings> {
+    if options.is_empty() {
+        return None;
+    }
+    let mut changed: Option<(usize, Value)> = None;
+    egui::Window::new("options").default_pos([12.0, 420.0]).resizable(false).show(ctx, |ui| {
+        for (i, o) in options.iter().enumerate() {
+            let name = o.decl.name.as_str();
+            match (&o.decl.kind, &o.value) {
+                (Kind::Bool, Value::Bool(b)) => {
+                    let mut v = *b;
+                    if ui.checkbox(&mut v, name).on_hover_text(&o.decl.doc).changed() {
+                        changed = Some((i, Value::Bool(v)));
+                    }
+                }
+                (Kind::Choice(values), Value::Text(t)) => {
+                    let mut v = t.clone();
+                    egui::ComboBox::from_label(name).selected_text(v.clone()).show_ui(ui, |ui| {
+                        for c in values {
+                            ui.selectable_value(&mut v, c.clone(), c.as_str());
+                        }
+                    });
+                    if &v != t {
+                        changed = Some((i, Value::Text(v)));
+                    }
+                }
+                (Kind::Number { min, max }, Value::Number(n)) => {
+                    let mut v = *n;
+                    let slider = ui.add(egui::Slider::new(&mut v, *min..=*max).text(name));
+                    // Applied when the drag ends: each value is a rebuild.
+                    if slider.drag_stopped() || (slider.changed() && !slider.dragged()) {
+                        changed = Some((i, Value::Number(v)));
+                    }
+                }
+                _ => {}
+            }
+        }
+        ui.small("each change rebuilds the graph, keeping pipelines and persistent textures");
+    });
+    let (i, v) = changed?;
+    Some(
+        options
+            .iter()
+            .enumerate()
+            .fold(Settings::none(), |s, (j, o)| s.set(&o.decl.name, if i == j { &v } else { &o.value })),
+    )
 }
 
 fn error_window(ctx: &egui::Context, message: &str) {

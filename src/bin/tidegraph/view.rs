@@ -306,6 +306,25 @@ impl State {
         }
     }
 
+    /// Rebuilds with the option values the overlay asked for; a failure keeps the running
+    /// state and prints why.
+    fn set_options(&mut self, settings: &tidegraph::Settings) {
+        match self.live.set_options(&self.ctx, settings) {
+            ReloadOutcome::Reloaded { ms, .. } => {
+                println!(
+                    "options set in {ms:.1} ms: {}",
+                    tidegraph::compose::options::describe(&self.live.renderer().compiled().composition.options)
+                );
+                self.gpu_timed = self.live.renderer_mut().enable_gpu_timing(&self.ctx.device, &self.ctx.queue);
+                self.timings.clear();
+            }
+            ReloadOutcome::Failed { message, .. } => {
+                eprintln!("the options could not be set; still showing the last good frame:\n{message}");
+            }
+        }
+        self.rebind();
+    }
+
     fn redraw(&mut self) {
         if let Some(changes) = self.watcher.wait(Duration::ZERO) {
             match self.live.reload(&self.ctx) {
@@ -349,6 +368,7 @@ impl State {
         if let Some(bind) = &self.bind {
             self.blit.draw(&mut encoder, &view, bind);
         }
+        let options = self.live.renderer().compiled().composition.options.clone();
         let readout = Readout {
             status: format!(
                 "showing {} | t = {:.1} s{} | {:.0} fps",
@@ -360,10 +380,14 @@ impl State {
             timings: &self.timings,
             gpu_timed: self.gpu_timed,
             error: self.live.error(),
+            options: &options,
         };
         self.overlay.draw(&self.window, &self.ctx.device, &self.ctx.queue, &mut encoder, &view, &readout);
         self.ctx.queue.submit([encoder.finish()]);
         self.ctx.queue.present(surface);
+        if let Some(settings) = self.overlay.requested.take() {
+            self.set_options(&settings);
+        }
         for e in self.ctx.take_uncaptured() {
             // Said once: a broken state would otherwise repeat it every frame.
             if self.reported.insert(e.clone()) {
