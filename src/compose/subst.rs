@@ -2,7 +2,7 @@
 //! offsets back to the written ones, so that a parse error in the result points at what the
 //! user wrote.
 //!
-//! In a value position a reference becomes RON (`"water"`, `0.5`, `Scale(0.5)`); inside a
+//! In a value position a reference becomes RON (`"pond"`, `0.5`, `Scale(0.5)`); inside a
 //! string it becomes the plain text (`"${name}_depth"` is `"pond_depth"`). Comments are left
 //! alone.
 

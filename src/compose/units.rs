@@ -179,7 +179,7 @@ mod tests {
     #[test]
     fn rebases_relative_to_the_root() {
         let root = Path::new("graphs/ponds.ron");
-        assert_eq!(rebase(Path::new("graphs/water.ron"), root, "../shaders/lit.wgsl"), "../shaders/lit.wgsl");
+        assert_eq!(rebase(Path::new("graphs/lake.ron"), root, "../shaders/lit.wgsl"), "../shaders/lit.wgsl");
         assert_eq!(rebase(Path::new("graphs/lib/x.ron"), root, "../../shaders/a.wgsl"), "../shaders/a.wgsl");
         assert_eq!(rebase(Path::new("other/x.ron"), Path::new("g.ron"), "a.wgsl"), "other/a.wgsl");
     }
