@@ -276,6 +276,11 @@ pub enum FileKind {
 
 /// Checks a graph or a scene file, whichever it is.
 pub fn check_file(path: &Path) -> Result<Diagnostics, Diagnostics> {
+    check_file_with(path, &Settings::none())
+}
+
+/// [`check_file`] with a graph's options set.
+pub fn check_file_with(path: &Path, settings: &Settings) -> Result<Diagnostics, Diagnostics> {
     let text = std::fs::read(path).map_err(|e| {
         Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
     })?;
@@ -284,7 +289,7 @@ pub fn check_file(path: &Path) -> Result<Diagnostics, Diagnostics> {
     }
     match sniff(&String::from_utf8_lossy(&text)) {
         FileKind::Scene => load_scene(path).map(|_| Diagnostics::default()),
-        FileKind::Graph => check(path),
+        FileKind::Graph => check_with(path, settings),
     }
 }
 
@@ -298,6 +303,9 @@ pub fn check_source(source: Source) -> Result<Diagnostics, Diagnostics> {
 
 /// What a file holds, read from its text; `None` when it cannot be read.
 pub fn sniff_file(path: &Path) -> Option<FileKind> {
+    if crate::scene::is_gltf(path) {
+        return Some(FileKind::Scene);
+    }
     std::fs::read(path).ok().map(|t| sniff(&String::from_utf8_lossy(&t)))
 }
 

@@ -16,10 +16,8 @@ pub fn run(files: &[PathBuf], set: &[String], all_configurations: bool) -> u8 {
             status = EXIT_USAGE;
             continue;
         }
-        let scene = tidegraph::compile::sniff_file(f) == Some(tidegraph::compile::FileKind::Scene);
-        let result = if scene {
-            tidegraph::check_file(f).map(|w| (w, String::new()))
-        } else if all_configurations {
+        let graph = tidegraph::compile::sniff_file(f) == Some(tidegraph::compile::FileKind::Graph);
+        let result = if graph && all_configurations {
             tidegraph::check_all_configurations(f).map(|r| {
                 let how = match r.coverage {
                     tidegraph::compose::configs::Coverage::Every => "every combination",
@@ -32,7 +30,7 @@ pub fn run(files: &[PathBuf], set: &[String], all_configurations: bool) -> u8 {
                 (r.warnings, detail)
             })
         } else {
-            tidegraph::check_with(f, &settings).map(|w| (w, String::new()))
+            tidegraph::compile::check_file_with(f, &settings).map(|w| (w, String::new()))
         };
         match result {
             Ok((warnings, detail)) => {
