@@ -179,13 +179,13 @@ impl Code {
             SameSubresource => "E0709",
             HistoryMisuse => "E0710",
             UnreadTexture => "W0001",
-            IncludeCycle => "E0700",
-            UnknownTemplate => "E0701",
-            UnknownParameter => "E0702",
-            ParameterType => "E0703",
-            OptionValue => "E0704",
-            UnknownOption => "E0705",
-            ExpressionSyntax => "E0706",
+            IncludeCycle => "E0800",
+            UnknownTemplate => "E0801",
+            UnknownParameter => "E0802",
+            ParameterType => "E0803",
+            OptionValue => "E0804",
+            UnknownOption => "E0805",
+            ExpressionSyntax => "E0806",
         }
     }
 

@@ -31,6 +31,7 @@ fn project(p: Vec3) -> (f32, f32) {
         fov_y: 50.0,
         near: 0.1,
         far: 60.0,
+        jitter: 0,
     };
     let clip = cam.projection(SIZE.0 as f32 / SIZE.1 as f32) * cam.view() * p.extend(1.0);
     let ndc = clip.truncate() / clip.w;
@@ -193,12 +194,12 @@ fn an_unknown_option_on_the_command_line_exits_2_with_a_suggestion() {
         let o = tidegraph(&args);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-        assert!(err.contains("error[E0705]") && err.contains("did you mean `fresnel`?"), "{err}");
+        assert!(err.contains("error[E0805]") && err.contains("did you mean `fresnel`?"), "{err}");
     }
     let o = tidegraph(&["plan", "graphs/water.ron", "--set", "technique=reprt"]);
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("error[E0704]") && err.contains("did you mean `report`?"), "{err}");
+    assert!(err.contains("error[E0804]") && err.contains("did you mean `report`?"), "{err}");
 }
 
 #[test]
@@ -332,7 +333,7 @@ fn reconfigure_rebuilds_with_other_options_and_reuses_pipelines() {
     let Err(e) = r.reconfigure(&ctx.device, &ctx.queue, &Settings::none().set("reflection", "maybe")) else {
         panic!("reflection=maybe accepted");
     };
-    assert!(e.to_string().contains("error[E0704]"), "{e}");
+    assert!(e.to_string().contains("error[E0804]"), "{e}");
 }
 
 #[test]
@@ -357,7 +358,7 @@ fn options_set_between_frames_keep_persistent_textures() {
     assert!(live.renderer().compiled().composition.disabled.iter().any(|d| d.name == "reflection"));
     // A bad value keeps the running state.
     let bad = live.set_options(ctx, &Settings::none().set("reflection", "perhaps"));
-    assert!(matches!(&bad, ReloadOutcome::Failed { message, .. } if message.contains("E0704")), "{bad:?}");
+    assert!(matches!(&bad, ReloadOutcome::Failed { message, .. } if message.contains("E0804")), "{bad:?}");
     assert_eq!(live.renderer().compiled().settings, off);
 }
 

@@ -17,7 +17,7 @@ pub struct ExprError {
     pub at: Range<usize>,
     /// What is wrong.
     pub message: String,
-    /// Whether it names nothing (E0705) rather than being malformed (E0706).
+    /// Whether it names nothing (E0805) rather than being malformed (E0806).
     pub unknown_name: bool,
 }
 
