@@ -5,7 +5,7 @@
 //! less than a full screen can take less than its fill, never less than its bare floor.
 
 use super::median;
-use crate::gpu::{GpuContext, GpuError, GpuTimer, Renderer};
+use crate::gpu::{fullscreen_pipeline, GpuContext, GpuError, GpuTimer, Renderer};
 
 /// The floors' pipelines and timer for one renderer.
 pub struct Floors {
@@ -87,31 +87,12 @@ fn fill_pipeline(device: &wgpu::Device, renderer: &Renderer, k: usize) -> Option
         source: wgpu::ShaderSource::Wgsl(source.into()),
     });
     let targets: Vec<Option<wgpu::ColorTargetState>> = colors.iter().map(|f| Some((*f).into())).collect();
-    Some(device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("fill floor"),
-        layout: None,
-        vertex: wgpu::VertexState {
-            module: &module,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[],
-        },
-        primitive: Default::default(),
-        depth_stencil: depth.map(|format| wgpu::DepthStencilState {
-            format,
-            depth_write_enabled: Some(true),
-            depth_compare: Some(wgpu::CompareFunction::Always),
-            stencil: Default::default(),
-            bias: Default::default(),
-        }),
-        multisample: wgpu::MultisampleState { count: samples, ..Default::default() },
-        fragment: (!colors.is_empty()).then(|| wgpu::FragmentState {
-            module: &module,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &targets,
-        }),
-        multiview_mask: None,
-        cache: None,
-    }))
+    let depth = depth.map(|format| wgpu::DepthStencilState {
+        format,
+        depth_write_enabled: Some(true),
+        depth_compare: Some(wgpu::CompareFunction::Always),
+        stencil: Default::default(),
+        bias: Default::default(),
+    });
+    Some(fullscreen_pipeline(device, "fill floor", &module, None, &targets, depth, samples))
 }

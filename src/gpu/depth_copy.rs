@@ -23,27 +23,15 @@ pub fn depth_as_float(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu
         label: Some("depth copy"),
         source: wgpu::ShaderSource::Wgsl(SHADER.into()),
     });
-    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("depth copy"),
-        layout: None,
-        vertex: wgpu::VertexState {
-            module: &module,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[],
-        },
-        primitive: Default::default(),
-        depth_stencil: None,
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &module,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &[Some(wgpu::TextureFormat::R32Float.into())],
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
+    let pipeline = super::pipelines::fullscreen_pipeline(
+        device,
+        "depth copy",
+        &module,
+        None,
+        &[Some(wgpu::TextureFormat::R32Float.into())],
+        None,
+        1,
+    );
     let out = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("depth copy"),
         size: texture.size(),
