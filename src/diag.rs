@@ -108,6 +108,12 @@ pub enum Code {
     /// texture that is not history, history never written, the output as history, a view of
     /// part of one.
     HistoryMisuse,
+    /// A copy between formats that cannot be copied into each other.
+    CopyFormat,
+    /// A copy whose region does not fit its ends, or whose ends differ in size or layers.
+    CopySize,
+    /// A copy of something a copy cannot take: a multisampled or 3D texture, the output.
+    CopyMisuse,
     /// Warning: a texture is written and never read.
     UnreadTexture,
     /// A graph file includes itself, directly or through others.
@@ -178,6 +184,9 @@ impl Code {
             StorageMismatch => "E0708",
             SameSubresource => "E0709",
             HistoryMisuse => "E0710",
+            CopyFormat => "E0711",
+            CopySize => "E0712",
+            CopyMisuse => "E0713",
             UnreadTexture => "W0001",
             IncludeCycle => "E0800",
             UnknownTemplate => "E0801",

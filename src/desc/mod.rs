@@ -2,6 +2,7 @@
 //!
 //! Every struct denies unknown fields; defaults are documented in `docs/graph-format.md`.
 
+mod copy;
 mod defaults;
 mod format;
 mod graph;
@@ -11,6 +12,7 @@ mod scene;
 mod texture;
 mod view;
 
+pub use copy::*;
 pub use format::{Format, SampleType};
 pub use graph::*;
 pub use pass::*;

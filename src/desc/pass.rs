@@ -17,7 +17,12 @@ pub enum PassDesc {
     Render(RenderPassDesc),
     /// Dispatches a compute shader.
     Compute(ComputePassDesc),
+    /// Copies one resource's part into another's (`copy.rs`).
+    Copy(CopyPassDesc),
 }
+
+/// What a pass without inputs or parameters returns for them.
+static NO_PARAMS: BTreeMap<String, ParamValue> = BTreeMap::new();
 
 impl PassDesc {
     /// Its name.
@@ -25,13 +30,15 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => &p.name,
             PassDesc::Compute(p) => &p.name,
+            PassDesc::Copy(p) => &p.name,
         }
     }
-    /// Its pipeline's name.
-    pub fn pipeline(&self) -> &str {
+    /// Its pipeline's name; `None` for passes the framework runs without one (copies).
+    pub fn pipeline(&self) -> Option<&str> {
         match self {
-            PassDesc::Render(p) => &p.pipeline,
-            PassDesc::Compute(p) => &p.pipeline,
+            PassDesc::Render(p) => Some(&p.pipeline),
+            PassDesc::Compute(p) => Some(&p.pipeline),
+            PassDesc::Copy(_) => None,
         }
     }
     /// The resources it binds.
@@ -39,6 +46,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => &p.inputs,
             PassDesc::Compute(p) => &p.inputs,
+            PassDesc::Copy(_) => &[],
         }
     }
     /// Passes it must follow.
@@ -46,6 +54,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => &p.after,
             PassDesc::Compute(p) => &p.after,
+            PassDesc::Copy(p) => &p.after,
         }
     }
     /// Its named parameters.
@@ -53,6 +62,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => &p.params,
             PassDesc::Compute(p) => &p.params,
+            PassDesc::Copy(_) => &NO_PARAMS,
         }
     }
     /// The expression that enables it, if it has one.
@@ -60,6 +70,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => p.enabled.as_deref(),
             PassDesc::Compute(p) => p.enabled.as_deref(),
+            PassDesc::Copy(p) => p.enabled.as_deref(),
         }
     }
     /// The camera it renders from, if named.
@@ -67,6 +78,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => p.camera.as_deref(),
             PassDesc::Compute(p) => p.camera.as_deref(),
+            PassDesc::Copy(_) => None,
         }
     }
 }

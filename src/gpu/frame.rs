@@ -76,7 +76,7 @@ impl PassTransforms {
                 mirror(&r.mirror_lights),
                 r.clip.as_ref().map_or(Vec4::new(0.0, 0.0, 0.0, 1.0), |c| clip_plane(c, scene)),
             ),
-            PassDesc::Compute(_) => (Mat4::IDENTITY, Mat4::IDENTITY, Mat4::IDENTITY, Vec4::W),
+            _ => (Mat4::IDENTITY, Mat4::IDENTITY, Mat4::IDENTITY, Vec4::W),
         };
         PassTransforms { camera, world, camera_mirror, lights, clip, camera_mirror_inverse: camera_mirror.inverse() }
     }

@@ -56,8 +56,10 @@ impl Renderer {
             Input::Params { binding } => Some(*binding),
             _ => None,
         });
-        let shader =
-            c.graph.pipelines.get(desc.pipeline()).and_then(|&pi| c.shaders.get(c.graph.shader_paths.get(pi)?));
+        let shader = desc
+            .pipeline()
+            .and_then(|n| c.graph.pipelines.get(n))
+            .and_then(|&pi| c.shaders.get(c.graph.shader_paths.get(pi)?));
         let members = match (binding, shader) {
             (Some(b), Some(s)) => match s.bindings.get(&(0, b)).map(|b| &b.kind) {
                 Some(BindingKind::Uniform { members, .. }) => members,
@@ -94,6 +96,7 @@ impl Renderer {
         let params = match &mut self.compiled.graph.desc.passes[p] {
             PassDesc::Render(r) => &mut r.params,
             PassDesc::Compute(c) => &mut c.params,
+            PassDesc::Copy(_) => return err(format!("pass `{pass}` is a copy: it has no parameters")),
         };
         params.insert(name.to_owned(), value);
         // The arena is uploaded whole with the next frame.

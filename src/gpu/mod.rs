@@ -7,6 +7,7 @@
 mod arena;
 mod blit;
 mod context;
+mod copy;
 mod depth_copy;
 mod error;
 mod frame;

@@ -7,7 +7,7 @@ use crate::shader::{BindingKind, ShaderInfo};
 
 /// The shader of a pass's pipeline, where the compiled graph has it.
 fn shader_of<'c>(c: &'c Compiled, desc: &PassDesc) -> Option<&'c ShaderInfo> {
-    let pi = *c.graph.pipelines.get(desc.pipeline())?;
+    let pi = *c.graph.pipelines.get(desc.pipeline()?)?;
     c.shaders.get(c.graph.shader_paths.get(pi)?)
 }
 

@@ -29,11 +29,28 @@ impl Renderer {
         let compiled = &self.compiled;
         let p = compiled.plan.order[k];
         let pass = &compiled.graph.desc.passes[p];
-        let pi = lookup(&compiled.graph.pipelines, "pipeline", pass.pipeline())?;
+        if let PassDesc::Copy(c) = pass {
+            return Ok(GpuPass {
+                bind0: None,
+                copy: Some(self.copy_op(c)?),
+                bind1: SmallVec::new(),
+                draws: SmallVec::new(),
+                dispatch: [0; 3],
+                target: self.size,
+                colors: SmallVec::new(),
+                depth: None,
+                dynamic: false,
+                full_screen: false,
+                blend_from: 0,
+                streams: SmallVec::new(),
+            });
+        }
+        let pi = lookup(&compiled.graph.pipelines, "pipeline", pass.pipeline().unwrap_or_default())?;
         let pipeline = &compiled.graph.desc.pipelines[pi];
         let (group0, group1) = match &self.pipelines[k] {
             PassPipeline::Render { group0, group1, .. } => (group0, Some(group1)),
             PassPipeline::Compute { group0, .. } => (group0, None),
+            PassPipeline::Builtin => return Err(GpuError::NotInGraph { kind: "pipeline", name: pass.name().into() }),
         };
         let entries = self.group0_entries(k, pass, pipeline.uniforms().contains(&Uniform::Frame))?;
         let bind0 = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -63,11 +80,12 @@ impl Renderer {
                     [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
                 }
             },
-            PassDesc::Render(_) => [0; 3],
+            _ => [0; 3],
         };
         let (colors, depth) = self.attachments(pass)?;
         Ok(GpuPass {
-            bind0,
+            bind0: Some(bind0),
+            copy: None,
             bind1,
             draws,
             dispatch,

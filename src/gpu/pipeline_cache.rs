@@ -40,7 +40,11 @@ pub(super) fn build_pipelines(
     let mut pipelines = Vec::with_capacity(compiled.plan.order.len());
     for &p in &compiled.plan.order {
         let pass = &g.desc.passes[p];
-        let pi = lookup(&g.pipelines, "pipeline", pass.pipeline())?;
+        let Some(pipeline) = pass.pipeline() else {
+            pipelines.push(PassPipeline::Builtin);
+            continue;
+        };
+        let pi = lookup(&g.pipelines, "pipeline", pipeline)?;
         let path = &g.shader_paths[pi];
         let shader = compiled
             .shaders
@@ -48,7 +52,7 @@ pub(super) fn build_pipelines(
             .ok_or_else(|| GpuError::NotInGraph { kind: "shader", name: path.display().to_string() })?;
         let overrides = match pass {
             PassDesc::Render(r) => r.overrides,
-            PassDesc::Compute(_) => StateOverrides::default(),
+            _ => StateOverrides::default(),
         };
         let mut unfilterable = Vec::new();
         for input in pass.inputs() {

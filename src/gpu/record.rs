@@ -72,7 +72,7 @@ impl Renderer {
                 PassPipeline::Render { pipeline, .. } => {
                     let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
                     rp.set_pipeline(pipeline);
-                    rp.set_bind_group(0, &gp.bind0, &[]);
+                    rp.set_bind_group(0, gp.bind0.as_ref(), &[]);
                     if gp.full_screen {
                         if let Some(b) = gp.bind1.first() {
                             rp.set_bind_group(1, b, &[]);
@@ -96,8 +96,25 @@ impl Renderer {
                         timestamp_writes: timer.map(|t| t.compute_writes(k)),
                     });
                     cp.set_pipeline(pipeline);
-                    cp.set_bind_group(0, &gp.bind0, &[]);
+                    cp.set_bind_group(0, gp.bind0.as_ref(), &[]);
                     cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]);
+                }
+                PassPipeline::Builtin => {
+                    // Copies have no pass of their own to time: empty compute passes
+                    // before and after carry the timestamps.
+                    let stamp = |encoder: &mut wgpu::CommandEncoder, i: u32| {
+                        if let Some(t) = timer {
+                            drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                                label: None,
+                                timestamp_writes: Some(t.stamp(k, i)),
+                            }));
+                        }
+                    };
+                    stamp(encoder, 0);
+                    if let Some(op) = &gp.copy {
+                        super::copy::record_copy(encoder, op);
+                    }
+                    stamp(encoder, 1);
                 }
             }
             let ended = std::time::Instant::now();

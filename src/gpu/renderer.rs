@@ -117,8 +117,17 @@ pub struct PassTiming {
 
 #[derive(Clone)]
 pub(super) enum PassPipeline {
-    Render { pipeline: wgpu::RenderPipeline, group0: wgpu::BindGroupLayout, group1: wgpu::BindGroupLayout },
-    Compute { pipeline: wgpu::ComputePipeline, group0: wgpu::BindGroupLayout },
+    Render {
+        pipeline: wgpu::RenderPipeline,
+        group0: wgpu::BindGroupLayout,
+        group1: wgpu::BindGroupLayout,
+    },
+    Compute {
+        pipeline: wgpu::ComputePipeline,
+        group0: wgpu::BindGroupLayout,
+    },
+    /// A pass the framework records without a pipeline of the graph's (a copy).
+    Builtin,
 }
 
 /// A colour attachment: view, resolve view, load and store ops. Views are numbered as
@@ -128,7 +137,10 @@ pub(super) type ColorTarget = (usize, Option<usize>, wgpu::LoadOp<wgpu::Color>, 
 /// What recording one pass needs, inline where small: a frame walks these, and when the CPU
 /// comes back cold from waiting on the GPU every separate allocation is a cache miss.
 pub(super) struct GpuPass {
-    pub(super) bind0: wgpu::BindGroup,
+    /// Group 0; `None` for built-in passes.
+    pub(super) bind0: Option<wgpu::BindGroup>,
+    /// A copy pass's copy.
+    pub(super) copy: Option<super::copy::CopyOp>,
     pub(super) bind1: SmallVec<[wgpu::BindGroup; 4]>,
     pub(super) draws: SmallVec<[DrawItem; 8]>,
     pub(super) dispatch: [u32; 3],

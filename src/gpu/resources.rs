@@ -21,12 +21,14 @@ pub struct GpuTexture {
 
 /// Usage flags from how the passes use each texture: attachments render, inputs sample,
 /// storage inputs store; every single-sampled texture can be copied out (for dumps).
-/// `storage` and `attachment` say which textures some pass writes as storage or draws into.
+/// `storage`, `attachment` and `copied` say which textures some pass writes as storage,
+/// draws into or copies into.
 pub fn usages(
     textures: &[TextureDesc],
     passes: &[PassNode],
     storage: &[bool],
     attachment: &[bool],
+    copied: &[bool],
 ) -> Vec<wgpu::TextureUsages> {
     use wgpu::TextureUsages as U;
     let mut out: Vec<U> = textures
@@ -46,7 +48,10 @@ pub fn usages(
             if storage[w] {
                 out[w] |= U::STORAGE_BINDING;
             }
-            if attachment[w] || !storage[w] {
+            if copied[w] {
+                out[w] |= U::COPY_DST;
+            }
+            if attachment[w] || !(storage[w] || copied[w]) {
                 out[w] |= U::RENDER_ATTACHMENT;
             }
         }

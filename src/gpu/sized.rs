@@ -41,11 +41,15 @@ impl Renderer {
         let g = &self.compiled.graph;
         let mut storage = vec![false; g.desc.textures.len()];
         let mut attachment = vec![false; g.desc.textures.len()];
+        let mut copied = vec![false; g.desc.textures.len()];
         for pass in &g.desc.passes {
             for i in pass.inputs() {
                 if let Input::Storage { texture, .. } = i {
                     storage[lookup(&g.textures, "texture", texture)?] = true;
                 }
+            }
+            if let PassDesc::Copy(c) = pass {
+                copied[lookup(&g.textures, "texture", c.to.texture())?] = true;
             }
             if let PassDesc::Render(r) = pass {
                 let drawn = r.color.iter().flat_map(|c| std::iter::once(&c.texture).chain(&c.resolve));
@@ -54,7 +58,7 @@ impl Renderer {
                 }
             }
         }
-        let mut usage = usages(&g.desc.textures, &g.pass_nodes, &storage, &attachment);
+        let mut usage = usages(&g.desc.textures, &g.pass_nodes, &storage, &attachment, &copied);
         if self.options.inspectable {
             for (u, t) in usage.iter_mut().zip(&g.desc.textures) {
                 if t.samples == 1 {
@@ -210,7 +214,7 @@ impl Renderer {
             PassDesc::Render(r) => {
                 r.color.first().map(|c| (&c.texture, &c.view)).or(r.depth.as_ref().map(|d| (&d.texture, &d.view)))
             }
-            PassDesc::Compute(_) => None,
+            _ => None,
         };
         match first {
             Some((name, view)) => {

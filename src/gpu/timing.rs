@@ -58,6 +58,17 @@ impl GpuTimer {
         }
     }
 
+    /// A timestamp alone: scheduled pass `k`'s start (`i` 0) or end (1), for passes that
+    /// are not render or compute passes, written by an empty compute pass.
+    pub fn stamp(&self, k: usize, i: u32) -> wgpu::ComputePassTimestampWrites<'_> {
+        let at = 2 * k as u32 + i;
+        wgpu::ComputePassTimestampWrites {
+            query_set: &self.set,
+            beginning_of_pass_write_index: Some(at),
+            end_of_pass_write_index: None,
+        }
+    }
+
     /// Records the resolve and the copy to the readback buffer, after the passes.
     pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
         encoder.resolve_query_set(&self.set, 0..self.passes * 2, &self.resolve, 0);

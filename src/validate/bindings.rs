@@ -73,7 +73,7 @@ pub(super) fn check(
     }
 
     for (i, pass) in g.passes.iter().enumerate() {
-        let Some(&pi) = graph.pipelines.get(pass.pipeline()) else { continue };
+        let Some(&pi) = pass.pipeline().and_then(|n| graph.pipelines.get(n)) else { continue };
         let Some(shader) = shader_of(pi) else { continue };
         let pipeline = &g.pipelines[pi];
         let mut provided: Vec<((u32, u32), Provided, String)> = Vec::new();
@@ -82,7 +82,7 @@ pub(super) fn check(
             match (u, pass) {
                 (Uniform::Frame, _) => provided.push(((0, 0), Provided::Frame, at)),
                 (Uniform::Object, PassDesc::Render(_)) => provided.push(((1, 0), Provided::Object, at)),
-                (Uniform::Object, PassDesc::Compute(_)) => {
+                (Uniform::Object, _) => {
                     diags.push(parsed.error(
                         Code::WrongUse,
                         &at,

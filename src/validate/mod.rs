@@ -2,6 +2,7 @@
 //! each located in the file it concerns. Nothing here needs a GPU.
 
 mod bindings;
+mod copies;
 mod history;
 mod name_index;
 mod names;
@@ -10,6 +11,7 @@ mod schedule;
 mod shapes;
 mod vertex;
 
+pub use copies::{compatible as copy_compatible, described as copy_described};
 pub use name_index::Names;
 
 use std::collections::BTreeMap;
@@ -92,6 +94,7 @@ pub fn validate(
     }
     passes::check(&parsed, &graph, &mut diags);
     history::check(&parsed, &graph, &mut diags);
+    copies::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);
     if diags.has_errors() {

@@ -57,7 +57,9 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
     for (i, pass) in g.passes.iter().enumerate() {
         let at = move |f: &str| format!("passes[{i}].{f}");
         let mut node = PassNode::default();
-        lookup(diags, &pipelines, "pipeline", pass.pipeline(), &|| at("pipeline"));
+        if let Some(pipeline) = pass.pipeline() {
+            lookup(diags, &pipelines, "pipeline", pipeline, &|| at("pipeline"));
+        }
         for (j, a) in pass.after().iter().enumerate() {
             if let Some(p) = lookup(diags, &passes, "pass", a, &|| format!("passes[{i}].after[{j}]")) {
                 node.after.push(p);
@@ -110,6 +112,24 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
             PassDesc::Compute(c) => {
                 if let crate::desc::Dispatch::Cover { texture, .. } = &c.dispatch {
                     lookup(diags, &textures, "texture", texture, &|| at("dispatch.texture"));
+                }
+            }
+            // A copy reads its source part and writes its destination part; a region leaves
+            // the rest of the destination as it was, so it loads.
+            PassDesc::Copy(c) => {
+                let mode = if c.writes_whole() { WriteMode::Clear } else { WriteMode::Load };
+                for (end, field, write) in [(&c.from, "from", false), (&c.to, "to", true)] {
+                    let here = at(field);
+                    let Some(t) = lookup(diags, &textures, "texture", end.texture(), &|| format!("{here}.texture"))
+                    else {
+                        continue;
+                    };
+                    let u = use_of(parsed, t, end.view(), ViewUse::Copy, &here, diags);
+                    if write {
+                        node.writes.push((u, mode));
+                    } else {
+                        node.reads.push(u);
+                    }
                 }
             }
         }

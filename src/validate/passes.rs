@@ -26,7 +26,7 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
         }
     }
     for (i, pass) in g.passes.iter().enumerate() {
-        let Some(&pi) = graph.pipelines.get(pass.pipeline()) else { continue };
+        let Some(&pi) = pass.pipeline().and_then(|n| graph.pipelines.get(n)) else { continue };
         let pipeline = &g.pipelines[pi];
         let at = |f: &str| format!("passes[{i}].{f}");
         match (pass, pipeline) {
@@ -71,6 +71,8 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                 &at("pipeline"),
                 format!("compute pass `{}` uses render pipeline `{}`", pass.name(), pipeline.name()),
             )),
+            // Copies have no pipeline (`copies.rs` checks them).
+            (PassDesc::Copy(_), _) => {}
         }
         if let PassDesc::Render(r) = pass {
             for (j, input) in r.inputs.iter().enumerate() {

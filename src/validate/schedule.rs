@@ -20,7 +20,7 @@ pub(super) fn plan(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagno
                     PassDesc::Render(r) => {
                         r.color.iter().any(|c| c.resolve.is_some() && graph.textures.get(&c.texture) == Some(&t))
                     }
-                    PassDesc::Compute(_) => false,
+                    _ => false,
                 })
             };
             for &t in plan.unread.iter().filter(|&&t| !g.textures[t].format.is_depth() && !resolved(t)) {
@@ -101,6 +101,14 @@ fn use_path(g: &GraphDesc, pass: usize, texture: usize) -> String {
         }
         if r.depth.as_ref().is_some_and(|d| &d.texture == name) {
             return format!("passes[{pass}].depth.texture");
+        }
+    }
+    if let PassDesc::Copy(c) = p {
+        if c.to.texture() == name {
+            return format!("passes[{pass}].to.texture");
+        }
+        if c.from.texture() == name {
+            return format!("passes[{pass}].from.texture");
         }
     }
     let found = p.inputs().iter().position(|i| match i {
