@@ -114,6 +114,10 @@ pub enum Code {
     CopySize,
     /// A copy of something a copy cannot take: a multisampled or 3D texture, the output.
     CopyMisuse,
+    /// Mip generation of a format whose texels cannot be averaged or drawn into.
+    MipsFormat,
+    /// Mip generation of a texture without levels to generate, or of a 3D texture.
+    MipsShape,
     /// Warning: a texture is written and never read.
     UnreadTexture,
     /// A graph file includes itself, directly or through others.
@@ -187,6 +191,8 @@ impl Code {
             CopyFormat => "E0711",
             CopySize => "E0712",
             CopyMisuse => "E0713",
+            MipsFormat => "E0714",
+            MipsShape => "E0715",
             UnreadTexture => "W0001",
             IncludeCycle => "E0800",
             UnknownTemplate => "E0801",

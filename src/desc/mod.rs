@@ -5,6 +5,7 @@
 mod copy;
 mod defaults;
 mod format;
+mod generate_mips;
 mod graph;
 mod pass;
 mod pipeline;
@@ -14,6 +15,7 @@ mod view;
 
 pub use copy::*;
 pub use format::{Format, SampleType};
+pub use generate_mips::*;
 pub use graph::*;
 pub use pass::*;
 pub use pipeline::*;

@@ -19,6 +19,8 @@ pub enum PassDesc {
     Compute(ComputePassDesc),
     /// Copies one resource's part into another's (`copy.rs`).
     Copy(CopyPassDesc),
+    /// Fills a texture's mip levels from level 0 (`generate_mips.rs`).
+    GenerateMips(GenerateMipsDesc),
 }
 
 /// What a pass without inputs or parameters returns for them.
@@ -31,14 +33,16 @@ impl PassDesc {
             PassDesc::Render(p) => &p.name,
             PassDesc::Compute(p) => &p.name,
             PassDesc::Copy(p) => &p.name,
+            PassDesc::GenerateMips(p) => &p.name,
         }
     }
-    /// Its pipeline's name; `None` for passes the framework runs without one (copies).
+    /// Its pipeline's name; `None` for passes the framework runs without one (copies, mip
+    /// generation).
     pub fn pipeline(&self) -> Option<&str> {
         match self {
             PassDesc::Render(p) => Some(&p.pipeline),
             PassDesc::Compute(p) => Some(&p.pipeline),
-            PassDesc::Copy(_) => None,
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
         }
     }
     /// The resources it binds.
@@ -46,7 +50,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => &p.inputs,
             PassDesc::Compute(p) => &p.inputs,
-            PassDesc::Copy(_) => &[],
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => &[],
         }
     }
     /// Passes it must follow.
@@ -55,6 +59,7 @@ impl PassDesc {
             PassDesc::Render(p) => &p.after,
             PassDesc::Compute(p) => &p.after,
             PassDesc::Copy(p) => &p.after,
+            PassDesc::GenerateMips(p) => &p.after,
         }
     }
     /// Its named parameters.
@@ -62,7 +67,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => &p.params,
             PassDesc::Compute(p) => &p.params,
-            PassDesc::Copy(_) => &NO_PARAMS,
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => &NO_PARAMS,
         }
     }
     /// The expression that enables it, if it has one.
@@ -71,6 +76,7 @@ impl PassDesc {
             PassDesc::Render(p) => p.enabled.as_deref(),
             PassDesc::Compute(p) => p.enabled.as_deref(),
             PassDesc::Copy(p) => p.enabled.as_deref(),
+            PassDesc::GenerateMips(p) => p.enabled.as_deref(),
         }
     }
     /// The camera it renders from, if named.
@@ -78,7 +84,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => p.camera.as_deref(),
             PassDesc::Compute(p) => p.camera.as_deref(),
-            PassDesc::Copy(_) => None,
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
         }
     }
 }

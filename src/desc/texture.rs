@@ -217,6 +217,13 @@ pub struct SamplerDesc {
     /// Makes it a comparison sampler (for shadow maps).
     #[serde(default)]
     pub compare: Option<Compare>,
+    /// Between mip levels: the nearest level, or a blend of the two nearest.
+    #[serde(default = "nearest")]
+    pub mipmap: Filter,
+}
+
+fn nearest() -> Filter {
+    Filter::Nearest
 }
 
 /// A texture filter.

@@ -114,6 +114,12 @@ fn texture_info(t: &gltf::Texture, texcoord: u32, transform: Option<gltf::textur
             _ => Filter::Linear,
         },
         wrap: [wrap(s.wrap_s()), wrap(s.wrap_t())],
+        // glTF's default (no filter given) is the implementation's: blend levels.
+        mipmap: match s.min_filter() {
+            Some(MinFilter::Nearest | MinFilter::Linear) => None,
+            Some(MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest) => Some(Filter::Nearest),
+            _ => Some(Filter::Linear),
+        },
     };
     let mut info = TextureInfo { texcoord, sampler, ..Default::default() };
     if let Some(tt) = transform {

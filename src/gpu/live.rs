@@ -96,7 +96,9 @@ impl Renderer {
         let params = match &mut self.compiled.graph.desc.passes[p] {
             PassDesc::Render(r) => &mut r.params,
             PassDesc::Compute(c) => &mut c.params,
-            PassDesc::Copy(_) => return err(format!("pass `{pass}` is a copy: it has no parameters")),
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => {
+                return err(format!("pass `{pass}` is built in: it has no parameters"))
+            }
         };
         params.insert(name.to_owned(), value);
         // The arena is uploaded whole with the next frame.

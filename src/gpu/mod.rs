@@ -13,6 +13,7 @@ mod error;
 mod frame;
 mod image_texels;
 mod live;
+mod mipgen;
 mod params;
 mod pass_binding;
 mod pipeline_cache;

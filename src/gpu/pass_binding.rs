@@ -29,10 +29,16 @@ impl Renderer {
         let compiled = &self.compiled;
         let p = compiled.plan.order[k];
         let pass = &compiled.graph.desc.passes[p];
-        if let PassDesc::Copy(c) = pass {
+        let builtin = match pass {
+            PassDesc::Copy(c) => Some((Some(self.copy_op(c)?), None)),
+            PassDesc::GenerateMips(m) => Some((None, Some(self.mip_steps(device, m)?))),
+            _ => None,
+        };
+        if let Some((copy, mips)) = builtin {
             return Ok(GpuPass {
                 bind0: None,
-                copy: Some(self.copy_op(c)?),
+                copy,
+                mips,
                 bind1: SmallVec::new(),
                 draws: SmallVec::new(),
                 dispatch: [0; 3],
@@ -86,6 +92,7 @@ impl Renderer {
         Ok(GpuPass {
             bind0: Some(bind0),
             copy: None,
+            mips: None,
             bind1,
             draws,
             dispatch,
@@ -100,6 +107,22 @@ impl Renderer {
                 PipelineDesc::Compute(_) => SmallVec::new(),
             },
         })
+    }
+
+    /// A mip generation pass's levels: every level below 0 of every layer of its texture,
+    /// seen in the texture's own format.
+    fn mip_steps(
+        &self,
+        device: &wgpu::Device,
+        m: &crate::desc::GenerateMipsDesc,
+    ) -> Result<super::mipgen::MipSteps, GpuError> {
+        let g = &self.compiled.graph;
+        let t = lookup(&g.textures, "texture", &m.texture)?;
+        let tex = &g.desc.textures[t];
+        let physical = self.textures[t]
+            .as_ref()
+            .ok_or_else(|| GpuError::NotInGraph { kind: "texture", name: tex.name.clone() })?;
+        Ok(self.mipgen.steps(device, &physical.texture, tex.format.to_wgpu(), 0..tex.array_layers()))
     }
 
     /// Group 0: the pass's frame uniforms (if the pipeline binds them), then its inputs.

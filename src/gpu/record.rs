@@ -114,6 +114,9 @@ impl Renderer {
                     if let Some(op) = &gp.copy {
                         super::copy::record_copy(encoder, op);
                     }
+                    if let Some(steps) = &gp.mips {
+                        steps.record(encoder);
+                    }
                     stamp(encoder, 1);
                 }
             }

@@ -87,6 +87,8 @@ pub struct Renderer {
     pub(super) samplers: Vec<wgpu::Sampler>,
     pub(super) meshes: Vec<GpuMesh>,
     pub(super) materials: MaterialImages,
+    /// Fills mip levels: `GenerateMips` passes and images with levels.
+    pub(super) mipgen: super::mipgen::MipGenerator,
     pub(super) pipelines: Vec<PassPipeline>,
     pub(super) passes: Vec<GpuPass>,
     pub(super) transforms: Vec<PassTransforms>,
@@ -141,6 +143,8 @@ pub(super) struct GpuPass {
     pub(super) bind0: Option<wgpu::BindGroup>,
     /// A copy pass's copy.
     pub(super) copy: Option<super::copy::CopyOp>,
+    /// A mip generation pass's levels.
+    pub(super) mips: Option<super::mipgen::MipSteps>,
     pub(super) bind1: SmallVec<[wgpu::BindGroup; 4]>,
     pub(super) draws: SmallVec<[DrawItem; 8]>,
     pub(super) dispatch: [u32; 3],
@@ -221,19 +225,25 @@ impl Renderer {
         let scene = &compiled.scene;
         let meshes = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
         let samplers = g.samplers.iter().map(|s| create_sampler(device, s)).collect();
+        let mipgen = super::mipgen::MipGenerator::new(device);
         let mut images = Vec::new();
         for (t, path) in g.textures.iter().zip(&compiled.graph.image_paths) {
             images.push(match path {
-                Some(p) => Some(upload_image(
-                    device,
-                    queue,
-                    &t.name,
-                    &decode_image(p)?,
-                    t.format,
-                    wgpu::TextureUsages::TEXTURE_BINDING
-                        | wgpu::TextureUsages::COPY_DST
-                        | wgpu::TextureUsages::COPY_SRC,
-                )?),
+                Some(p) => {
+                    let img = decode_image(p)?;
+                    let mips = t.mip_count((img.width(), img.height()));
+                    Some(upload_image(
+                        device,
+                        queue,
+                        &t.name,
+                        &img,
+                        t.format,
+                        wgpu::TextureUsages::TEXTURE_BINDING
+                            | wgpu::TextureUsages::COPY_DST
+                            | wgpu::TextureUsages::COPY_SRC,
+                        (mips > 1).then_some((mips, &mipgen)),
+                    )?)
+                }
                 None => None,
             });
         }
@@ -257,13 +267,14 @@ impl Renderer {
                 let srgb = srgb.unwrap_or(crate::desc::srgb_slot(slot));
                 for mat in &scene.materials {
                     if let Some(path) = mat.textures.get(slot) {
-                        materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i))?;
+                        materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i), &mipgen)?;
                     }
                 }
             }
         }
         materials.prepare(device, &scene.materials);
         let mut r = Renderer {
+            mipgen,
             materials,
             compiled,
             size,

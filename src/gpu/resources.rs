@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use wgpu::util::DeviceExt;
 
 use super::image_texels::image_texels;
+use super::mipgen::MipGenerator;
 use super::GpuError;
 use crate::desc::{full_chain, Address, Compare, Dimension, Filter, Format, SamplerDesc, TextureDesc, TextureKind};
 use crate::plan::PassNode;
@@ -115,7 +116,8 @@ pub fn decode_image(path: &Path) -> Result<image::DynamicImage, GpuError> {
 }
 
 /// Uploads a decoded image as a texture of `format`, converted to it (see
-/// [`image_texels`](super::image_texels::image_texels)).
+/// [`image_texels`](super::image_texels::image_texels)). With `mips`, it has that many
+/// levels, generated from the file's.
 pub fn upload_image(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -123,26 +125,50 @@ pub fn upload_image(
     img: &image::DynamicImage,
     format: Format,
     usage: wgpu::TextureUsages,
+    mips: Option<(u32, &MipGenerator)>,
 ) -> Result<GpuTexture, GpuError> {
     let texels = image_texels(img, format).ok_or_else(|| GpuError::Image {
         path: label.to_owned(),
         message: format!("an image cannot be uploaded as {format:?}"),
     })?;
-    let texture = device.create_texture_with_data(
-        queue,
-        &wgpu::TextureDescriptor {
-            label: Some(label),
-            size: wgpu::Extent3d { width: img.width(), height: img.height(), depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: format.to_wgpu(),
-            usage,
-            view_formats: &[],
-        },
-        wgpu::util::TextureDataOrder::LayerMajor,
+    let levels = mips.map_or(1, |m| m.0);
+    let chain = full_chain(img.width().max(img.height()));
+    if levels > chain {
+        return Err(GpuError::Shape {
+            texture: label.to_owned(),
+            message: format!(
+                "{levels} mip levels were asked for, but its {}x{} file has {chain}",
+                img.width(),
+                img.height()
+            ),
+        });
+    }
+    // Levels are drawn from the ones above them.
+    let usage = if levels > 1 { usage | wgpu::TextureUsages::RENDER_ATTACHMENT } else { usage };
+    let size = wgpu::Extent3d { width: img.width(), height: img.height(), depth_or_array_layers: 1 };
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size,
+        mip_level_count: levels,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: format.to_wgpu(),
+        usage: usage | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    queue.write_texture(
+        texture.as_image_copy(),
         &texels,
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(texels.len() as u32 / img.height().max(1)),
+            rows_per_image: None,
+        },
+        size,
     );
+    if let Some((_, generator)) = mips {
+        generator.generate(device, queue, &texture);
+    }
     let view = texture.create_view(&Default::default());
     Ok(GpuTexture { texture, view })
 }
@@ -164,7 +190,7 @@ impl MaterialImages {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Self, GpuError> {
         let img = image::DynamicImage::ImageRgba8(image::RgbaImage::from_pixel(1, 1, image::Rgba([255; 4])));
         let white =
-            upload_image(device, queue, "white", &img, Format::Rgba8Unorm, wgpu::TextureUsages::TEXTURE_BINDING)?;
+            upload_image(device, queue, "white", &img, Format::Rgba8Unorm, wgpu::TextureUsages::TEXTURE_BINDING, None)?;
         Ok(MaterialImages { by_path: HashMap::new(), white, factors: Vec::new(), samplers: HashMap::new() })
     }
 
@@ -183,10 +209,20 @@ impl MaterialImages {
         let infos = materials.iter().flat_map(|m| m.texture_info.values().map(|i| i.sampler));
         for info in infos.chain([crate::scene::SamplerInfo::default()]) {
             self.samplers.entry(info).or_insert_with(|| {
-                let desc =
-                    SamplerDesc { name: "material".into(), filter: info.mag, address: info.wrap[0], compare: None };
+                let desc = SamplerDesc {
+                    name: "material".into(),
+                    filter: info.mag,
+                    address: info.wrap[0],
+                    compare: None,
+                    mipmap: Filter::Nearest,
+                };
                 let mut s = sampler_descriptor(&desc);
                 s.min_filter = filter_mode(info.min);
+                match info.mipmap {
+                    Some(f) => s.mipmap_filter = mipmap_mode(f),
+                    // Level 0 only, as the file asks.
+                    None => s.lod_max_clamp = 0.0,
+                }
                 s.address_mode_v = address_mode(info.wrap[1]);
                 device.create_sampler(&s)
             });
@@ -200,7 +236,8 @@ impl MaterialImages {
     }
 
     /// Loads an image file once; `decoded` is its image where the scene has decoded it
-    /// already (glTF textures).
+    /// already (glTF textures), which gets its full mip chain. RON materials' images keep
+    /// one level, as the showcase's pictures (and its hand-written baseline) were made.
     pub fn load(
         &mut self,
         device: &wgpu::Device,
@@ -208,6 +245,7 @@ impl MaterialImages {
         path: &Path,
         srgb: bool,
         decoded: Option<&image::DynamicImage>,
+        mipgen: &MipGenerator,
     ) -> Result<(), GpuError> {
         if let std::collections::hash_map::Entry::Vacant(slot) = self.by_path.entry((path.to_path_buf(), srgb)) {
             let owned;
@@ -219,6 +257,7 @@ impl MaterialImages {
                 }
             };
             let format = if srgb { Format::Rgba8UnormSrgb } else { Format::Rgba8Unorm };
+            let mips = decoded.map(|i| (full_chain(i.width().max(i.height())), mipgen));
             let t = upload_image(
                 device,
                 queue,
@@ -226,6 +265,7 @@ impl MaterialImages {
                 img,
                 format,
                 wgpu::TextureUsages::TEXTURE_BINDING,
+                mips,
             )?;
             slot.insert(t);
         }
@@ -250,6 +290,13 @@ fn filter_mode(f: Filter) -> wgpu::FilterMode {
     }
 }
 
+fn mipmap_mode(f: Filter) -> wgpu::MipmapFilterMode {
+    match f {
+        Filter::Linear => wgpu::MipmapFilterMode::Linear,
+        Filter::Nearest => wgpu::MipmapFilterMode::Nearest,
+    }
+}
+
 fn address_mode(a: Address) -> wgpu::AddressMode {
     match a {
         Address::ClampToEdge => wgpu::AddressMode::ClampToEdge,
@@ -267,6 +314,7 @@ fn sampler_descriptor(s: &SamplerDesc) -> wgpu::SamplerDescriptor<'_> {
         address_mode_w: address,
         mag_filter: filter,
         min_filter: filter,
+        mipmap_filter: mipmap_mode(s.mipmap),
         compare: s.compare.map(compare),
         ..Default::default()
     }

@@ -131,12 +131,19 @@ pub struct SamplerInfo {
     pub min: crate::desc::Filter,
     /// Addressing in u and v.
     pub wrap: [crate::desc::Address; 2],
+    /// Between mip levels; `None` samples level 0 only.
+    pub mipmap: Option<crate::desc::Filter>,
 }
 
 impl Default for SamplerInfo {
     fn default() -> Self {
         use crate::desc::{Address, Filter};
-        SamplerInfo { mag: Filter::Linear, min: Filter::Linear, wrap: [Address::Repeat; 2] }
+        SamplerInfo {
+            mag: Filter::Linear,
+            min: Filter::Linear,
+            wrap: [Address::Repeat; 2],
+            mipmap: Some(Filter::Linear),
+        }
     }
 }
 

@@ -3,6 +3,7 @@
 
 mod bindings;
 mod copies;
+mod generate_mips;
 mod history;
 mod name_index;
 mod names;
@@ -95,6 +96,7 @@ pub fn validate(
     passes::check(&parsed, &graph, &mut diags);
     history::check(&parsed, &graph, &mut diags);
     copies::check(&parsed, &graph, &mut diags);
+    generate_mips::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);
     if diags.has_errors() {

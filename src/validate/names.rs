@@ -132,6 +132,14 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                     }
                 }
             }
+            // Mip generation reads level 0 of every layer and defines every level below.
+            PassDesc::GenerateMips(m) => {
+                if let Some(t) = lookup(diags, &textures, "texture", &m.texture, &|| at("texture")) {
+                    let layers = (0, g.textures[t].array_layers());
+                    node.reads.push(Use { texture: t, sub: Sub::new((0, 1), layers) });
+                    node.writes.push((Use { texture: t, sub: Sub::new((1, u32::MAX), layers) }, WriteMode::Clear));
+                }
+            }
         }
         pass_nodes.push(node);
     }

@@ -71,8 +71,8 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                 &at("pipeline"),
                 format!("compute pass `{}` uses render pipeline `{}`", pass.name(), pipeline.name()),
             )),
-            // Copies have no pipeline (`copies.rs` checks them).
-            (PassDesc::Copy(_), _) => {}
+            // Built-in passes have no pipeline (`copies.rs` and `generate_mips.rs` check them).
+            (PassDesc::Copy(_) | PassDesc::GenerateMips(_), _) => {}
         }
         if let PassDesc::Render(r) = pass {
             for (j, input) in r.inputs.iter().enumerate() {

@@ -103,6 +103,11 @@ fn use_path(g: &GraphDesc, pass: usize, texture: usize) -> String {
             return format!("passes[{pass}].depth.texture");
         }
     }
+    if let PassDesc::GenerateMips(m) = p {
+        if &m.texture == name {
+            return format!("passes[{pass}].texture");
+        }
+    }
     if let PassDesc::Copy(c) = p {
         if c.to.texture() == name {
             return format!("passes[{pass}].to.texture");

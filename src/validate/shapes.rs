@@ -42,11 +42,12 @@ pub(super) fn check_shape(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc,
             format!("texture `{name}` has {} samples; multisampled textures are 2D, with one mip level", t.samples),
         ));
     }
-    if shaped && matches!(t.kind, TextureKind::Image(_)) {
+    // An image's mip levels are generated from its file on upload.
+    if t.dimension != Dimension::D2 && matches!(t.kind, TextureKind::Image(_)) {
         diags.push(parsed.error(
             Code::TextureShape,
-            &at(if t.dimension != Dimension::D2 { "dimension" } else { "mips" }),
-            format!("image texture `{name}` is one 2D image of one mip level, as its file is"),
+            &at("dimension"),
+            format!("image texture `{name}` is one 2D image (with its mip levels), as its file is"),
         ));
     }
     if matches!(t.dimension, Dimension::Cube | Dimension::CubeArray) {
