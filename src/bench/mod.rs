@@ -198,6 +198,14 @@ pub fn pass_bytes(c: &Compiled, size: (u32, u32)) -> Vec<(u64, u64)> {
                     }
                 }
             }
+            // Built-in passes count whole textures too, as attachments do.
+            let (from, to) = match pass {
+                PassDesc::Copy(c) => (c.from.texture(), c.to.texture()),
+                PassDesc::GenerateMips(m) => (m.texture.as_str(), m.texture.as_str()),
+                _ => ("", ""),
+            };
+            read += b(from);
+            written += b(to);
             (read, written)
         })
         .collect()
