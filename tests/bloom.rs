@@ -43,6 +43,28 @@ fn plan_shows_the_pyramid_and_dump_writes_each_mip_at_its_size() {
     }
 }
 
+#[test]
+fn each_step_of_the_pyramid_is_an_instance_of_its_template_in_level_order() {
+    let c = common::compile(&common::repo().join("graphs/postprocess.ron"), None);
+    let instances: Vec<(&str, &str)> = c.composition.instances.iter().map(|(i, t)| (i.as_str(), t.as_str())).collect();
+    let want = [
+        ("down0", "bloom_down"),
+        ("down1", "bloom_down"),
+        ("down2", "bloom_down"),
+        ("down3", "bloom_down"),
+        ("up2", "bloom_up"),
+        ("up1", "bloom_up"),
+        ("up0", "bloom_up"),
+    ];
+    assert_eq!(instances, want);
+    // The schedule follows the levels: down the chain, then back up.
+    let order: Vec<&str> = c.plan.order.iter().map(|&p| c.graph.desc.passes[p].name()).collect();
+    let at = |n: &str| order.iter().position(|&p| p == n).unwrap_or_else(|| panic!("{n} runs"));
+    for pair in ["bright", "down0", "down1", "down2", "down3", "up2", "up1", "up0", "glow"].windows(2) {
+        assert!(at(pair[0]) < at(pair[1]), "{order:?}");
+    }
+}
+
 /// The texels of one mip level of an Rgba16Float texture, as floats.
 fn texels(ctx: &GpuContext, texture: &wgpu::Texture, mip: u32) -> Vec<[f32; 4]> {
     let (w, h) = ((texture.width() >> mip).max(1), (texture.height() >> mip).max(1));
