@@ -1,4 +1,5 @@
-//! The graph in Graphviz DOT: passes as boxes, textures as ellipses, culled passes dashed.
+//! The graph in Graphviz DOT: passes as boxes, textures as ellipses, culled and disabled
+//! passes dashed.
 
 use std::fmt::Write;
 
@@ -30,6 +31,18 @@ pub fn to_dot(c: &Compiled) -> String {
         for &a in &node.after {
             let _ = writeln!(out, "  \"pass:{}\" -> \"pass:{}\" [style=dotted];", pass(a), pass(p));
         }
+    }
+    // Passes the options disabled are gone from the graph, and with them what they use: they
+    // stand alone, dashed, with the option values that disabled them.
+    for d in &c.composition.disabled {
+        let by = d.disabled_by.join(", ");
+        let _ = writeln!(
+            out,
+            "  \"pass:{}\" [label=\"{}\\ndisabled: {}\", shape=box, style=dashed, color=gray, fontcolor=gray];",
+            d.name,
+            d.name,
+            by.replace('"', "\\\"")
+        );
     }
     out.push_str("}\n");
     out

@@ -245,6 +245,17 @@ fn instances_appear_by_name_in_plan_and_dot() {
 }
 
 #[test]
+fn dot_draws_disabled_passes_dashed_with_the_options_that_disabled_them() {
+    let dot = |args: &[&str]| String::from_utf8_lossy(&tidegraph(args).stdout).into_owned();
+    let off = dot(&["dot", "graphs/water.ron", "--set", "reflection=false"]);
+    let line = off.lines().find(|l| l.starts_with("  \"pass:reflection\"")).unwrap_or_else(|| panic!("{off}"));
+    assert!(line.contains("style=dashed") && line.contains("disabled: reflection=false"), "{line}");
+    let on = dot(&["dot", "graphs/water.ron", "--set", "reflection=true"]);
+    let line = on.lines().find(|l| l.starts_with("  \"pass:reflection\"")).unwrap_or_else(|| panic!("{on}"));
+    assert!(!line.contains("disabled:"), "{line}");
+}
+
+#[test]
 fn an_error_in_a_template_points_at_the_template_and_names_the_instance() {
     let g =
         common::shipped_variant("ponds.ron", &[("args: {\"plane\": \"mirror\", ", "args: {\"plane\": \"mirorr\", ")]);
