@@ -151,7 +151,10 @@ fn compile_cached(
     };
     let scene = match &scene_path {
         Some(p) => match load_scene(p) {
-            Ok(s) => Some(s),
+            Ok(s) => {
+                diags.extend(s.warnings.clone());
+                Some(s)
+            }
             Err(e) => {
                 diags.extend(e);
                 None

@@ -130,6 +130,28 @@ pub enum Code {
     UnknownOption,
     /// An expression that does not parse or whose types do not fit.
     ExpressionSyntax,
+    /// Keyframe times that are not increasing (or negative, or not finite).
+    KeyframeOrder,
+    /// A track whose times and values differ in number, or that has no keys.
+    KeyframeCount,
+    /// A camera whose near and far planes are not 0 < near < far.
+    CameraDepthRange,
+    /// An orthographic camera whose box has no area.
+    OrthographicBox,
+    /// A camera that does not say where it looks: neither or both of target and direction, a
+    /// target at its eye, or a view direction along its up.
+    CameraAim,
+    /// A viewport or scissor rectangle that reaches outside its pass's target.
+    RegionOutside,
+    /// A viewport or scissor rectangle of no pixels.
+    RegionEmpty,
+    /// An animation of something that does not exist, animated twice, or with a track its
+    /// target cannot take.
+    AnimationTarget,
+    /// A glTF animation whose sampler or accessors are wrong, at its JSON path.
+    GltfAnimation,
+    /// Warning: a glTF animation channel that is skipped (morph target weights).
+    GltfAnimationSkipped,
 }
 
 impl Code {
@@ -195,6 +217,16 @@ impl Code {
             OptionValue => "E0804",
             UnknownOption => "E0805",
             ExpressionSyntax => "E0806",
+            KeyframeOrder => "E1030",
+            KeyframeCount => "E1031",
+            CameraDepthRange => "E1032",
+            OrthographicBox => "E1033",
+            CameraAim => "E1034",
+            RegionOutside => "E1035",
+            RegionEmpty => "E1036",
+            AnimationTarget => "E1037",
+            GltfAnimation => "E1038",
+            GltfAnimationSkipped => "W1039",
         }
     }
 

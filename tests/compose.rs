@@ -32,6 +32,7 @@ fn project(p: Vec3) -> (f32, f32) {
         near: 0.1,
         far: 60.0,
         jitter: 0,
+        projection: Default::default(),
     };
     let clip = cam.projection(SIZE.0 as f32 / SIZE.1 as f32) * cam.view() * p.extend(1.0);
     let ndc = clip.truncate() / clip.w;

@@ -41,6 +41,7 @@ fn camera(eye: (f32, f32, f32), target: (f32, f32, f32)) -> Camera {
         near: 0.1,
         far: 60.0,
         jitter: 0,
+        projection: Default::default(),
     }
 }
 

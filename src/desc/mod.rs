@@ -2,6 +2,8 @@
 //!
 //! Every struct denies unknown fields; defaults are documented in `docs/graph-format.md`.
 
+mod animation;
+mod camera;
 mod copy;
 mod defaults;
 mod format;
@@ -11,7 +13,10 @@ mod pipeline;
 mod scene;
 mod texture;
 mod view;
+mod viewport;
 
+pub use animation::*;
+pub use camera::Projection;
 pub use copy::*;
 pub use format::{Format, SampleType};
 pub use graph::*;
@@ -20,3 +25,4 @@ pub use pipeline::*;
 pub use scene::*;
 pub use texture::*;
 pub use view::*;
+pub use viewport::Region;

@@ -122,6 +122,12 @@ pub struct RenderPassDesc {
     /// Pipeline state changed for this pass only.
     #[serde(default)]
     pub overrides: StateOverrides,
+    /// The part of the target drawn into (clip space maps onto it); all of it by default.
+    #[serde(default)]
+    pub viewport: Option<Region>,
+    /// The part of the target kept; fragments outside it are dropped.
+    #[serde(default)]
+    pub scissor: Option<Region>,
     /// Named parameters, written into the shader's parameter block by member name.
     #[serde(default)]
     pub params: BTreeMap<String, ParamValue>,

@@ -29,6 +29,9 @@ pub struct SceneDesc {
     /// glTF files placed as objects.
     #[serde(default)]
     pub models: Vec<ModelDesc>,
+    /// Keyframed motion of objects, cameras and lights.
+    #[serde(default)]
+    pub animations: Vec<super::AnimationDesc>,
 }
 
 /// A glTF file placed in the scene: each of its primitives becomes an object named
@@ -266,8 +269,15 @@ pub struct CameraDesc {
     pub name: String,
     /// Where it is.
     pub eye: [f32; 3],
-    /// What it looks at.
-    pub target: [f32; 3],
+    /// What it looks at (or give `direction`).
+    #[serde(default)]
+    pub target: Option<[f32; 3]>,
+    /// The direction it looks along, instead of a `target`.
+    #[serde(default)]
+    pub direction: Option<[f32; 3]>,
+    /// Perspective (with `fov_y`) or orthographic.
+    #[serde(default)]
+    pub projection: super::Projection,
     /// Up direction.
     #[serde(default = "up")]
     pub up: [f32; 3],

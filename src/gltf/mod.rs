@@ -7,6 +7,7 @@
 //! give a located error and never a panic.
 
 mod accessors;
+mod animation;
 mod json_path;
 mod material;
 mod mesh;
@@ -19,6 +20,7 @@ use std::sync::Arc;
 use glam::Mat4;
 
 use crate::diag::{Code, Diagnostic, Diagnostics, Source};
+use crate::scene::animation::Rig;
 use crate::scene::{Camera, Light, Material, MeshData};
 
 pub use json_path::locate;
@@ -48,6 +50,8 @@ pub struct ModelObject {
     pub material: usize,
     /// Model to world (the node's world matrix).
     pub world: Mat4,
+    /// Its node in [`Model::rig`], where it or an ancestor is animated.
+    pub node: Option<usize>,
 }
 
 /// What a glTF file holds, in the scene model's types.
@@ -67,6 +71,14 @@ pub struct Model {
     pub images: Vec<(PathBuf, Arc<image::DynamicImage>)>,
     /// Other files it reads (external buffers and images), for the reload watcher.
     pub files: Vec<PathBuf>,
+    /// Every node with its animation channels, where the file has animations.
+    pub rig: Rig,
+    /// Per camera: its node in `rig`, where it moves.
+    pub camera_nodes: Vec<Option<usize>>,
+    /// Per light: its node in `rig`, where it moves.
+    pub light_nodes: Vec<Option<usize>>,
+    /// Warnings: animation channels skipped.
+    pub warnings: Diagnostics,
 }
 
 /// Loads a `.gltf` or `.glb` file.
@@ -92,6 +104,23 @@ pub fn load_model_bytes(path: &Path, bytes: &[u8]) -> Result<Model, Diagnostics>
     model.materials = material::materials(&doc, path);
     let meshes = mesh::meshes(&doc, &buffers).map_err(|f| Diagnostics(vec![located(f)]))?;
     nodes::instantiate(&doc, &meshes, &mut model).map_err(|f| Diagnostics(vec![located(f)]))?;
+    let mut skipped = Vec::new();
+    match animation::rig(&doc, &buffers, &mut skipped).map_err(|f| Diagnostics(vec![located(f)]))? {
+        // Only what moves follows its node; the rest keeps its world matrix.
+        Some((rig, moving)) => {
+            let keep = |n: &mut Option<usize>| *n = n.filter(|&n| moving[n]);
+            model.objects.iter_mut().for_each(|o| keep(&mut o.node));
+            model.camera_nodes.iter_mut().for_each(keep);
+            model.light_nodes.iter_mut().for_each(keep);
+            model.rig = rig;
+        }
+        None => {
+            model.objects.iter_mut().for_each(|o| o.node = None);
+            model.camera_nodes.iter_mut().for_each(|n| *n = None);
+            model.light_nodes.iter_mut().for_each(|n| *n = None);
+        }
+    }
+    model.warnings = Diagnostics(skipped.into_iter().map(located).collect());
     model.meshes = meshes.into_iter().flatten().map(|(m, _)| m).collect();
     model.images = images.into_iter().enumerate().map(|(i, img)| (material::image_key(path, i), img)).collect();
     Ok(model)

@@ -5,6 +5,7 @@ use glam::{Mat4, Vec3};
 
 use super::mesh::Meshes;
 use super::{Fault, Model, ModelObject};
+use crate::desc::Projection;
 use crate::diag::Code;
 use crate::scene::{Camera, Light};
 
@@ -47,31 +48,18 @@ pub fn instantiate(doc: &gltf::Document, meshes: &Meshes, model: &mut Model) -> 
                     mesh: first + k,
                     material: material.unwrap_or(default_material),
                     world,
+                    node: Some(node.index()),
                 });
             }
         }
         if let Some(cam) = node.camera() {
-            if let gltf::camera::Projection::Perspective(p) = cam.projection() {
-                let near = p.znear();
-                let far = p.zfar().unwrap_or(near * 10_000.0);
-                let eye = world.transform_point3(Vec3::ZERO);
-                let forward = world.transform_vector3(Vec3::NEG_Z).normalize_or(Vec3::NEG_Z);
-                let fov = p.yfov().to_degrees();
-                if near > 0.0 && far > near && fov > 0.0 && fov < 180.0 && eye.is_finite() {
-                    model.cameras.push(Camera {
-                        name: cam.name().map_or_else(|| format!("camera{}", cam.index()), str::to_owned),
-                        eye,
-                        target: eye + forward,
-                        up: world.transform_vector3(Vec3::Y).normalize_or(Vec3::Y),
-                        fov_y: fov,
-                        near,
-                        far,
-                        jitter: 0,
-                    });
-                }
+            if let Some(c) = camera(&cam, &world) {
+                model.cameras.push(c);
+                model.camera_nodes.push(Some(node.index()));
             }
         }
         if let Some(light) = node.light() {
+            model.light_nodes.push(Some(node.index()));
             let color = Vec3::from(light.color()) * light.intensity();
             model.lights.push(match light.kind() {
                 gltf::khr_lights_punctual::Kind::Directional => Light::Directional {
@@ -92,4 +80,41 @@ pub fn instantiate(doc: &gltf::Document, meshes: &Meshes, model: &mut Model) -> 
         }
     }
     Ok(())
+}
+
+/// A node's camera at its world matrix: perspective, or orthographic with glTF's half
+/// extents (`xmag`, `ymag`) as the box. `None` for one that cannot project (skipped, as
+/// viewers do).
+fn camera(cam: &gltf::Camera, world: &Mat4) -> Option<Camera> {
+    let eye = world.transform_point3(Vec3::ZERO);
+    let forward = world.transform_vector3(Vec3::NEG_Z).normalize_or(Vec3::NEG_Z);
+    let (near, far, fov_y, projection) = match cam.projection() {
+        gltf::camera::Projection::Perspective(p) => {
+            let near = p.znear();
+            (near, p.zfar().unwrap_or(near * 10_000.0), p.yfov().to_degrees(), Projection::Perspective)
+        }
+        gltf::camera::Projection::Orthographic(o) => {
+            let (x, y) = (o.xmag(), o.ymag());
+            (o.znear(), o.zfar(), 60.0, Projection::OrthographicBox { left: -x, right: x, bottom: -y, top: y })
+        }
+    };
+    // An orthographic camera may start at its eye (near 0); a perspective one may not.
+    let near_ok = if projection.is_orthographic() { near >= 0.0 } else { near > 0.0 };
+    let ok = near_ok
+        && far > near
+        && fov_y > 0.0
+        && fov_y < 180.0
+        && eye.is_finite()
+        && crate::scene::projection::problem(&projection).is_none();
+    ok.then(|| Camera {
+        name: cam.name().map_or_else(|| format!("camera{}", cam.index()), str::to_owned),
+        eye,
+        target: eye + forward,
+        up: world.transform_vector3(Vec3::Y).normalize_or(Vec3::Y),
+        fov_y,
+        near,
+        far,
+        jitter: 0,
+        projection,
+    })
 }

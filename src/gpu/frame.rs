@@ -81,43 +81,50 @@ impl PassTransforms {
         PassTransforms { camera, world, camera_mirror, lights, clip, camera_mirror_inverse: camera_mirror.inverse() }
     }
 
-    /// The camera this pass renders `frame` from.
-    fn camera_of<'a>(&self, scene: &'a Scene, frame: &'a Frame) -> &'a crate::scene::Camera {
+    /// The camera this pass renders `frame` from, where it is at the frame's time, and its
+    /// view matrix (before the pass's camera transform).
+    fn camera_of<'a>(&self, scene: &'a Scene, frame: &'a Frame) -> (&'a Camera, glam::Vec3, Mat4) {
         match (&frame.camera, self.camera) {
-            (Some(c), 0) => c,
-            _ => &scene.cameras[self.camera],
+            (Some(c), 0) => (c, c.eye, c.view()),
+            _ => {
+                let c = &scene.cameras[self.camera];
+                let (eye, view) = scene.camera_pose(self.camera, c, frame.time);
+                (c, eye, view)
+            }
         }
     }
 
     /// The pass's frame uniforms; `clock` gives the previous frame (for its matrices), the
-    /// jitter's place in its sequence and the frame counts.
+    /// jitter's place in its sequence and the frame counts. `target` is the attachments'
+    /// size, `view_size` the viewport's (the projection's aspect and pixel size).
     pub fn frame_uniforms(
         &self,
         scene: &Scene,
         frame: &Frame,
         target: (u32, u32),
+        view_size: (u32, u32),
         clock: &FrameClock,
     ) -> FrameUniforms {
-        let cam = self.camera_of(scene, frame);
-        let aspect = target.0 as f32 / target.1.max(1) as f32;
-        let view = cam.view() * self.camera_mirror;
-        let jitter = cam.jitter_at(clock.since_reset, target);
-        let before = clock.since_reset.checked_sub(1).map_or(glam::Vec2::ZERO, |i| cam.jitter_at(i, target));
+        let (cam, eye, cam_view) = self.camera_of(scene, frame);
+        let aspect = view_size.0 as f32 / view_size.1.max(1) as f32;
+        let view = cam_view * self.camera_mirror;
+        let jitter = cam.jitter_at(clock.since_reset, view_size);
+        let before = clock.since_reset.checked_sub(1).map_or(glam::Vec2::ZERO, |i| cam.jitter_at(i, view_size));
         // The jitter moves clip positions by `jitter * w`: a translation applied after the
-        // projection.
+        // projection (w is 1 under an orthographic one).
         let proj = Mat4::from_translation(jitter.extend(0.0)) * cam.projection(aspect);
         let view_proj = proj * view;
         let prev_view_proj = match &clock.previous {
             Some(p) => {
-                let c = self.camera_of(scene, p);
-                c.projection(aspect) * c.view() * self.camera_mirror
+                let (c, _, v) = self.camera_of(scene, p);
+                c.projection(aspect) * v * self.camera_mirror
             }
             None => cam.projection(aspect) * view,
         };
-        let eye = self.camera_mirror_inverse.transform_point3(cam.eye);
+        let eye = self.camera_mirror_inverse.transform_point3(eye);
         let mut lights = [LightUniform::default(); MAX_LIGHTS];
-        for (slot, light) in lights.iter_mut().zip(&scene.lights) {
-            *slot = light_uniform(&light.transformed(&self.lights));
+        for (l, slot) in lights.iter_mut().enumerate().take(scene.lights.len()) {
+            *slot = light_uniform(&scene.light_at(l, frame.time).transformed(&self.lights));
         }
         FrameUniforms {
             view: view.to_cols_array_2d(),
@@ -127,7 +134,7 @@ impl PassTransforms {
             camera_pos: eye.extend(1.0).into(),
             clip_plane: self.clip.into(),
             target_size: [target.0 as f32, target.1 as f32, 1.0 / target.0 as f32, 1.0 / target.1 as f32],
-            time: [frame.time, cam.near, cam.far, 0.0],
+            time: [frame.time, cam.near, cam.far, if cam.projection.is_orthographic() { 1.0 } else { 0.0 }],
             light_count: [scene.lights.len().min(MAX_LIGHTS) as u32, 0, 0, 0],
             lights,
             prev_view_proj: prev_view_proj.to_cols_array_2d(),
@@ -140,13 +147,13 @@ impl PassTransforms {
     pub fn object_uniforms(&self, scene: &Scene, object: usize, time: f32, prev_time: f32) -> ObjectUniforms {
         let o = &scene.objects[object];
         let m = scene.materials.get(o.material);
-        let world = self.world * o.world_at(time);
+        let world = self.world * scene.world_at(object, time);
         ObjectUniforms {
             world: world.to_cols_array_2d(),
             normal_world: world.inverse().transpose().to_cols_array_2d(),
             color: m.map_or([1.0; 4], |m| m.color),
             material: m.map_or([32.0, 0.5, 1.0, 0.0], |m| [m.shininess, m.specular, m.uv_scale, m.emissive]),
-            prev_world: (self.world * o.world_at(prev_time)).to_cols_array_2d(),
+            prev_world: (self.world * scene.world_at(object, prev_time)).to_cols_array_2d(),
         }
     }
 }
@@ -171,4 +178,31 @@ fn light_uniform(l: &Light) -> LightUniform {
             LightUniform { position: position.extend(1.0).into(), color: color.extend(range).into() }
         }
     }
+}
+
+/// Writes the `TgObject` blocks of the objects that never move, once: their world matrices
+/// (and so their previous ones) are the same every frame.
+pub(super) fn write_static_objects(
+    scene: &Scene,
+    transforms: &[PassTransforms],
+    slots: &[super::arena::PassSlots],
+    arena: &mut [u8],
+) {
+    for (tr, slots) in transforms.iter().zip(slots) {
+        for &(o, offset) in slots.objects.iter().filter(|(o, _)| !scene.moves(*o)) {
+            let u = tr.object_uniforms(scene, o, 0.0, 0.0);
+            let at = offset as usize;
+            arena[at..at + std::mem::size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));
+        }
+    }
+}
+
+/// A pass's viewport or scissor in pixels on a target of `size`, clipped to it (validation
+/// refuses regions outside targets of known size; one that follows the output's size is
+/// clipped at each size), at least one pixel.
+pub(super) fn region_in(region: &crate::desc::Region, size: (u32, u32)) -> [u32; 4] {
+    let [x, y, w, h] = region.pixels(size);
+    let x = x.min(size.0.saturating_sub(1));
+    let y = y.min(size.1.saturating_sub(1));
+    [x, y, w.min(size.0 - x).max(1), h.min(size.1 - y).max(1)]
 }

@@ -43,6 +43,8 @@ impl Renderer {
                 full_screen: false,
                 blend_from: 0,
                 streams: SmallVec::new(),
+                viewport: None,
+                scissor: None,
             });
         }
         let pi = lookup(&compiled.graph.pipelines, "pipeline", pass.pipeline().unwrap_or_default())?;
@@ -83,13 +85,23 @@ impl Renderer {
             _ => [0; 3],
         };
         let (colors, depth) = self.attachments(pass)?;
+        let target = self.pass_target(p)?;
+        let (viewport, scissor) = match pass {
+            PassDesc::Render(r) => (
+                r.viewport.map(|v| super::frame::region_in(&v, target)),
+                r.scissor.map(|v| super::frame::region_in(&v, target)),
+            ),
+            _ => (None, None),
+        };
         Ok(GpuPass {
             bind0: Some(bind0),
             copy: None,
             bind1,
             draws,
             dispatch,
-            target: self.pass_target(p)?,
+            target,
+            viewport,
+            scissor,
             colors,
             depth,
             dynamic: pipeline.uniforms().contains(&Uniform::Object),

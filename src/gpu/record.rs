@@ -24,9 +24,12 @@ impl Renderer {
         let frame_start = std::time::Instant::now();
         let scene = &self.compiled.scene;
         let prev_time = self.clock.previous.as_ref().map_or(frame.time, |p| p.time);
+        let mut objects = 0;
         for (k, slots) in self.slots.iter().enumerate() {
             let tr = &self.transforms[k];
-            let f = tr.frame_uniforms(scene, frame, self.passes[k].target, &self.clock);
+            let gp = &self.passes[k];
+            let view_size = gp.viewport.map_or(gp.target, |v| (v[2], v[3]));
+            let f = tr.frame_uniforms(scene, frame, gp.target, view_size, &self.clock);
             let at = slots.frame as usize;
             self.arena_cpu[at..at + std::mem::size_of::<FrameUniforms>()].copy_from_slice(bytemuck::bytes_of(&f));
             // Blended objects farthest first, seen from this frame's camera (sorted in place:
@@ -37,13 +40,16 @@ impl Renderer {
                 let depth = |c: glam::Vec3| view.transform_point3(c).z;
                 gp.draws[gp.blend_from..].sort_unstable_by(|a, b| depth(a.centre).total_cmp(&depth(b.centre)));
             }
-            for &(o, offset) in &slots.objects {
+            // Only moving objects: the others' blocks were written when the renderer was built.
+            objects += slots.moving.len();
+            for &(o, offset) in &slots.moving {
                 let u = tr.object_uniforms(scene, o, frame.time, prev_time);
                 let at = offset as usize;
                 self.arena_cpu[at..at + std::mem::size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));
             }
         }
-        queue.write_buffer(&self.arena, 0, &self.arena_cpu);
+        queue.write_buffer(&self.arena, 0, &self.arena_cpu[..self.per_frame]);
+        self.uploads = super::renderer::Uploads { objects, bytes: self.per_frame, arena_bytes: self.arena_cpu.len() };
 
         if self.clock.since_reset == 0 {
             self.clear_previous_copies(encoder);
@@ -72,6 +78,12 @@ impl Renderer {
                 PassPipeline::Render { pipeline, .. } => {
                     let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
                     rp.set_pipeline(pipeline);
+                    if let Some([x, y, w, h]) = gp.viewport {
+                        rp.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+                    }
+                    if let Some([x, y, w, h]) = gp.scissor {
+                        rp.set_scissor_rect(x, y, w, h);
+                    }
                     rp.set_bind_group(0, gp.bind0.as_ref(), &[]);
                     if gp.full_screen {
                         if let Some(b) = gp.bind1.first() {

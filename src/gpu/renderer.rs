@@ -93,6 +93,10 @@ pub struct Renderer {
     pub(super) slots: Vec<PassSlots>,
     pub(super) arena: wgpu::Buffer,
     pub(super) arena_cpu: Vec<u8>,
+    /// How many bytes from the arena's start change from frame to frame.
+    pub(super) per_frame: usize,
+    /// What the last frame wrote and uploaded.
+    pub(super) uploads: Uploads,
     /// Pipelines by everything they are built from, kept for the next rebuild.
     pipeline_cache: PipelineCache,
     /// How many pipelines this renderer compiled (the rest came from its predecessor).
@@ -102,6 +106,18 @@ pub struct Renderer {
     pub(super) cpu_us: Vec<f64>,
     /// Microseconds of the whole last `render` call: uniforms, upload and recording.
     pub(super) frame_cpu_us: f64,
+}
+
+/// What a frame wrote into the uniform arena and uploaded: objects that do not move cost
+/// nothing per frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Uploads {
+    /// `TgObject` blocks computed and written.
+    pub objects: usize,
+    /// Bytes uploaded (one `write_buffer`).
+    pub bytes: usize,
+    /// Bytes of the whole arena; the rest was uploaded when the renderer was built.
+    pub arena_bytes: usize,
 }
 
 /// One pass's time in the last frame.
@@ -158,13 +174,17 @@ pub(super) struct GpuPass {
     /// Where the draws of blended objects start: they come last, sorted farthest first
     /// each frame.
     pub(super) blend_from: usize,
+    /// The viewport (x, y, width, height in pixels), where the pass declares one.
+    pub(super) viewport: Option<[u32; 4]>,
+    /// The scissor rectangle, where the pass declares one.
+    pub(super) scissor: Option<[u32; 4]>,
 }
 
 pub(super) struct DrawItem {
     pub(super) mesh: usize,
     pub(super) bind1: usize,
     pub(super) offset: u32,
-    /// The centre of the object's world bounds, to sort blended objects by.
+    /// The centre of the object's world bounds at time 0, to sort blended objects by.
     pub(super) centre: glam::Vec3,
 }
 
@@ -238,15 +258,19 @@ impl Renderer {
             });
         }
 
-        let transforms = compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
+        let transforms: Vec<PassTransforms> =
+            compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
         let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
-        let (slots, arena_cpu) = super::arena::layout(&compiled, align);
+        let super::arena::Layout { slots, bytes: mut arena_cpu, per_frame } = super::arena::layout(&compiled, align);
+        super::frame::write_static_objects(&compiled.scene, &transforms, &slots, &mut arena_cpu);
         let arena = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("tidegraph uniforms"),
             size: arena_cpu.len() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        // Frames upload only the part before `per_frame`; the static objects' blocks go now.
+        queue.write_buffer(&arena, 0, &arena_cpu);
 
         let compiled_passes = compiled.plan.order.len();
         let mut materials = MaterialImages::new(device, queue)?;
@@ -287,6 +311,8 @@ impl Renderer {
             slots,
             arena,
             arena_cpu,
+            per_frame,
+            uploads: Uploads::default(),
             pipeline_cache,
             pipelines_built,
             timer: None,
@@ -407,6 +433,11 @@ impl Renderer {
         super::error::scoped(device, "rebuilding the graph", || {
             Self::build(device, queue, compiled, self.size, self.clip_distances, self.options, Some(self))
         })
+    }
+
+    /// What the last frame wrote into the uniform arena and uploaded.
+    pub fn uploads(&self) -> Uploads {
+        self.uploads
     }
 
     /// How many pipelines building this renderer compiled; the others were reused.

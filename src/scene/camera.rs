@@ -2,7 +2,7 @@
 
 use glam::{Mat4, Vec3};
 
-/// A perspective camera.
+/// A camera: perspective or orthographic.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Camera {
     /// Its name.
@@ -21,6 +21,8 @@ pub struct Camera {
     pub far: f32,
     /// Halton sequence length of its sub-pixel jitter; 0 for none.
     pub jitter: u32,
+    /// Perspective (with `fov_y`) or orthographic.
+    pub projection: crate::desc::Projection,
 }
 
 impl Default for Camera {
@@ -35,6 +37,7 @@ impl Default for Camera {
             near: 0.1,
             far: 100.0,
             jitter: 0,
+            projection: crate::desc::Projection::Perspective,
         }
     }
 }
@@ -60,7 +63,7 @@ impl Camera {
 
     /// View to clip for a target of this aspect ratio (depth 0..1).
     pub fn projection(&self, aspect: f32) -> Mat4 {
-        Mat4::perspective_rh(self.fov_y.to_radians(), aspect.max(1e-4), self.near, self.far)
+        super::projection::matrix(&self.projection, self.fov_y, self.near, self.far, aspect)
     }
 }
 

@@ -36,6 +36,7 @@ pub fn scene_from_model(path: &Path, model: Model) -> Scene {
     scene.path = path.to_path_buf();
     scene.cameras.clear();
     add_model(&mut scene, model, "", Mat4::IDENTITY, &["gltf".to_owned()]);
+    pose_at_zero(&mut scene);
     if scene.lights.is_empty() {
         scene
             .lights
@@ -71,6 +72,7 @@ pub fn frame_bounds(lo: Vec3, hi: Vec3) -> Camera {
         near: (distance - radius).max(distance * 0.01),
         far: distance + radius * 2.0,
         jitter: 0,
+        projection: crate::desc::Projection::Perspective,
     }
 }
 
@@ -78,6 +80,32 @@ pub fn frame_bounds(lo: Vec3, hi: Vec3) -> Camera {
 /// `transform` times their own), lights and cameras to a scene.
 fn add_model(scene: &mut Scene, model: Model, prefix: &str, transform: Mat4, tags: &[String]) {
     let (mesh0, material0) = (scene.meshes.len(), scene.materials.len());
+    // The model's animated nodes join the scene's rig; what hangs from them follows.
+    let anim = &mut scene.animation;
+    let node0 = anim.rig.nodes.len();
+    anim.rig.nodes.extend(model.rig.nodes.iter().cloned().map(|mut n| {
+        n.parent = n.parent.map(|p| p + node0);
+        n
+    }));
+    let motion = |anim: &super::animation::Animation, node: Option<usize>| {
+        node.map(|n| super::animation::Motion::new(&anim.rig, node0 + n, transform))
+    };
+    anim.objects.resize(scene.objects.len(), None);
+    anim.cameras.resize(scene.cameras.len(), None);
+    anim.lights.resize(scene.lights.len(), None);
+    for obj in &model.objects {
+        let m = motion(anim, obj.node);
+        anim.objects.push(m);
+    }
+    for &n in &model.camera_nodes {
+        let m = motion(anim, n);
+        anim.cameras.push(m);
+    }
+    for &n in &model.light_nodes {
+        let m = motion(anim, n);
+        anim.lights.push(m);
+    }
+    scene.warnings.extend(model.warnings.clone());
     for (o, obj) in model.objects.iter().enumerate() {
         let world = transform * obj.world;
         let name = if prefix.is_empty() { obj.name.clone() } else { format!("{prefix}/{}", obj.name) };
@@ -96,12 +124,15 @@ fn add_model(scene: &mut Scene, model: Model, prefix: &str, transform: Mat4, tag
     scene.meshes.extend(model.meshes);
     scene.materials.extend(model.materials);
     scene.lights.extend(model.lights.iter().map(|l| l.transformed(&transform)));
+    let anim = &mut scene.animation;
+    anim.lights.truncate(scene.lights.len());
     for mut c in model.cameras {
         c.eye = transform.transform_point3(c.eye);
         c.target = transform.transform_point3(c.target);
         c.up = transform.transform_vector3(c.up).normalize_or(Vec3::Y);
         scene.cameras.push(c);
     }
+    scene.animation.cameras.truncate(scene.cameras.len());
     scene.images.extend(model.images);
     scene.files.extend(model.files);
 }
@@ -190,14 +221,9 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
         diags.push(parsed.error(Code::BadValue, "cameras", "a scene needs at least one camera"));
     }
     for (i, c) in desc.cameras.iter().enumerate() {
-        if !(c.near > 0.0 && c.far > c.near && c.fov_y > 0.0 && c.fov_y < 180.0) || c.eye == c.target {
-            diags.push(parsed.error(
-                Code::BadValue,
-                &format!("cameras[{i}]"),
-                format!("camera `{}` needs 0 < near < far, 0 < fov_y < 180, and eye != target", c.name),
-            ));
-        }
+        super::cameras::check(&parsed, i, c, &mut diags);
     }
+    super::keys::check(&parsed, &mut diags);
     for (i, p) in desc.planes.iter().enumerate() {
         if Vec3::from(p.normal).length() < 1e-6 {
             diags.push(parsed.error(
@@ -293,20 +319,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
             .collect(),
         objects,
         lights: desc.lights.iter().map(light).collect(),
-        cameras: desc
-            .cameras
-            .iter()
-            .map(|c| Camera {
-                name: c.name.clone(),
-                eye: c.eye.into(),
-                target: c.target.into(),
-                up: c.up.into(),
-                fov_y: c.fov_y,
-                near: c.near,
-                far: c.far,
-                jitter: c.jitter,
-            })
-            .collect(),
+        cameras: desc.cameras.iter().map(super::cameras::camera).collect(),
         planes: desc
             .planes
             .iter()
@@ -314,7 +327,10 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
             .collect::<BTreeMap<_, _>>(),
         images: BTreeMap::new(),
         files: Vec::new(),
+        animation: Default::default(),
+        warnings: Default::default(),
     };
+    super::keys::build(desc, &mut scene.animation);
     for (m, file, model) in models {
         let r = m.rotation.map(f32::to_radians);
         let transform = Mat4::from_scale_rotation_translation(
@@ -330,7 +346,21 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
         scene.cameras.truncate(cameras);
         scene.files.push(file);
     }
+    pose_at_zero(&mut scene);
     Ok(scene)
+}
+
+/// Animated objects take their pose (and bounds) at time 0, which selections by plane side
+/// judge.
+fn pose_at_zero(scene: &mut Scene) {
+    for o in 0..scene.objects.len() {
+        if let Some(m) = scene.animation.object(o) {
+            let world = m.world(&scene.animation.rig, 0.0);
+            let obj = &mut scene.objects[o];
+            obj.world = world;
+            obj.bounds = world_bounds(&world, scene.meshes[obj.mesh].bounds());
+        }
+    }
 }
 
 /// `x > 0`, false for NaN.

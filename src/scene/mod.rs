@@ -1,9 +1,13 @@
 //! The scene, resolved: meshes generated, transforms and bounds computed, names checked.
 
+pub mod animation;
 mod camera;
+mod cameras;
+mod keys;
 mod load;
 mod mesh;
 mod plane;
+pub mod projection;
 mod tangents;
 
 pub use camera::Camera;
@@ -40,6 +44,10 @@ pub struct Scene {
     pub images: BTreeMap<PathBuf, Arc<image::DynamicImage>>,
     /// Other files the scene reads (glTF files, their buffers and images), for watching.
     pub files: Vec<PathBuf>,
+    /// What moves, and how.
+    pub animation: animation::Animation,
+    /// Warnings from loading it (glTF animation channels skipped).
+    pub warnings: crate::diag::Diagnostics,
 }
 
 /// A material.
@@ -149,7 +157,7 @@ pub struct Object {
     pub mesh: usize,
     /// Index into `Scene::materials`.
     pub material: usize,
-    /// Object to world, at rest (time 0).
+    /// Object to world at time 0 (without spin).
     pub world: Mat4,
     /// Degrees per second about its own x, y and z axes.
     pub spin: Vec3,
@@ -160,16 +168,6 @@ pub struct Object {
 }
 
 impl Object {
-    /// Object to world at `time` seconds: its spin turns it about its own origin (selections
-    /// by plane side use the rest pose).
-    pub fn world_at(&self, time: f32) -> Mat4 {
-        if self.spin == Vec3::ZERO {
-            return self.world;
-        }
-        let a = self.spin * time.to_radians();
-        self.world * Mat4::from_euler(glam::EulerRot::ZYX, a.z, a.y, a.x)
-    }
-
     /// Whether its bounds reach at least partly to `side` of `plane`.
     pub fn touches(&self, plane: &Plane, side: Side) -> bool {
         let (lo, hi) = self.bounds;
@@ -247,6 +245,45 @@ impl Scene {
     pub fn camera(&self, name: &str) -> Option<&Camera> {
         self.cameras.iter().find(|c| c.name == name)
     }
+
+    /// Object `o`'s world matrix at `time` seconds: its animation, then its spin about its
+    /// own origin (selections by plane side use its pose at time 0).
+    pub fn world_at(&self, o: usize, time: f32) -> Mat4 {
+        let obj = &self.objects[o];
+        let world = self.animation.object(o).map_or(obj.world, |m| m.world(&self.animation.rig, time));
+        if obj.spin == Vec3::ZERO {
+            return world;
+        }
+        let a = obj.spin * time.to_radians();
+        world * Mat4::from_euler(glam::EulerRot::ZYX, a.z, a.y, a.x)
+    }
+
+    /// Whether object `o` moves over time (else its uniforms never change).
+    pub fn moves(&self, o: usize) -> bool {
+        self.objects[o].spin != Vec3::ZERO || self.animation.object(o).is_some()
+    }
+
+    /// Light `l` at `time` seconds.
+    pub fn light_at(&self, l: usize, time: f32) -> Light {
+        match self.animation.light(l) {
+            Some(m) => self.lights[l].transformed(&m.delta(&self.animation.rig, time)),
+            None => self.lights[l],
+        }
+    }
+
+    /// Where scene camera `c` (whose description is `cam`) is at `time` seconds, and its view
+    /// matrix.
+    pub fn camera_pose(&self, c: usize, cam: &Camera, time: f32) -> (Vec3, Mat4) {
+        let Some(m) = self.animation.camera(c) else { return (cam.eye, cam.view()) };
+        let d = m.delta(&self.animation.rig, time);
+        let eye = d.transform_point3(cam.eye);
+        let (target, up) = if m.keep_target {
+            (cam.target, cam.up)
+        } else {
+            (d.transform_point3(cam.target), d.transform_vector3(cam.up).normalize_or(cam.up))
+        };
+        (eye, Mat4::look_at_rh(eye, target, up))
+    }
 }
 
 impl Scene {
@@ -262,6 +299,8 @@ impl Scene {
             planes: BTreeMap::new(),
             images: BTreeMap::new(),
             files: Vec::new(),
+            animation: Default::default(),
+            warnings: Default::default(),
         }
     }
 }

@@ -10,6 +10,7 @@ mod passes;
 mod schedule;
 mod shapes;
 mod vertex;
+mod viewport;
 
 pub use copies::{compatible as copy_compatible, described as copy_described};
 pub use name_index::Names;
@@ -93,6 +94,7 @@ pub fn validate(
         names::check_scene_names(&parsed, scene, &mut diags);
     }
     passes::check(&parsed, &graph, &mut diags);
+    viewport::check(&parsed, &graph, &mut diags);
     history::check(&parsed, &graph, &mut diags);
     copies::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, &mut diags);
