@@ -3,8 +3,9 @@
 //!
 //! The JSON is written by hand (serde_json values), independently of the loader it tests:
 //! `tests/gltf/` (a hierarchy with non-uniform scale, u16 and u32 indices, a normal-mapped
-//! quad, alpha mask and blend, a file without normals or tangents, embedded and `.glb`),
-//! broken variants under `tests/bad/`, and `assets/models/spheres.glb`.
+//! quad, alpha mask and blend, a file without normals or tangents, embedded and `.glb`,
+//! node animations with linear, cubic and step channels and an orthographic camera), broken
+//! variants under `tests/bad/`, and `assets/models/spheres.glb`.
 
 use std::f32::consts::{PI, TAU};
 use std::path::Path;
@@ -367,6 +368,69 @@ fn needs_uv1() -> Value {
     b.root(root, Some(uri))
 }
 
+/// Animated nodes (one animation, period 2 s): `carrier` moves linearly through (-1, 0, 0),
+/// (1, 0, 0) and (0, 1, 0) at 0, 1 and 2 s, carrying its child `box` (a red cube of edge 0.5,
+/// 0.5 above it); `slider` moves by a cubic spline with zero tangents from the origin to
+/// (1, 0, 0) over 1 s, and `stepper` jumps from (0, -1, 0) to (0, -2, 0) at 1 s; a weights
+/// channel (skipped with a warning). An orthographic camera (xmag = ymag = 3) at (0, 0, 10)
+/// looks down -z. `bad_times` writes the carrier's key times out of order.
+fn animated(bad_times: bool) -> Value {
+    let mut b = Builder::default();
+    let prim = primitive(&mut b, &cube(), false, 0);
+    let times = if bad_times { [[0.0], [1.5], [1.0]] } else { [[0.0], [1.0], [2.0]] };
+    let t3 = b.floats(&times, true);
+    let carrier = b.floats(&[[-1.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], false);
+    let t2 = b.floats(&[[0.0], [1.0]], true);
+    // CUBICSPLINE: in-tangent, value, out-tangent per key.
+    let zero = [0.0, 0.0, 0.0];
+    let slider = b.floats(&[zero, zero, zero, zero, [1.0, 0.0, 0.0], zero], false);
+    let stepper = b.floats(&[[0.0, -1.0, 0.0], [0.0, -2.0, 0.0]], false);
+    let weights = b.floats(&[[0.0], [1.0]], false);
+    let root = json!({
+        "scene": 0,
+        "scenes": [{"nodes": [0, 2, 3, 4]}],
+        "nodes": [
+            {"name": "carrier", "translation": [-1.0, 0.0, 0.0], "children": [1]},
+            {"name": "box", "translation": [0.0, 0.5, 0.0], "scale": [0.5, 0.5, 0.5], "mesh": 0},
+            {"name": "slider"},
+            {"name": "stepper", "translation": [0.0, -1.0, 0.0]},
+            {"name": "eye", "translation": [0.0, 0.0, 10.0], "camera": 0}
+        ],
+        "meshes": [{"name": "cube", "primitives": [prim]}],
+        "materials": [{"name": "red", "pbrMetallicRoughness": {"baseColorFactor": [1.0, 0.0, 0.0, 1.0], "metallicFactor": 0.0}}],
+        "cameras": [{"type": "orthographic", "orthographic": {"xmag": 3.0, "ymag": 3.0, "znear": 0.1, "zfar": 20.0}}],
+        "animations": [{
+            "name": "move",
+            "samplers": [
+                {"input": t3, "output": carrier, "interpolation": "LINEAR"},
+                {"input": t2, "output": slider, "interpolation": "CUBICSPLINE"},
+                {"input": t2, "output": stepper, "interpolation": "STEP"},
+                {"input": t2, "output": weights}
+            ],
+            "channels": [
+                {"sampler": 0, "target": {"node": 0, "path": "translation"}},
+                {"sampler": 1, "target": {"node": 2, "path": "translation"}},
+                {"sampler": 2, "target": {"node": 3, "path": "translation"}},
+                {"sampler": 3, "target": {"node": 1, "path": "weights"}}
+            ]
+        }]
+    });
+    let uri = format!("data:application/octet-stream;base64,{}", base64(&b.bin));
+    b.root(root, Some(uri))
+}
+
+/// Broken animations for `tests/bad/`.
+fn bad_animations(dir: &Path, good: &Value) {
+    let mut v = good.clone();
+    // The carrier's three times with the slider's six values.
+    v["animations"][0]["samplers"][0]["output"] = good["animations"][0]["samplers"][1]["output"].clone();
+    write(&dir.join("gltf_animation_counts.gltf"), &pretty(&v));
+    let mut v = good.clone();
+    v["animations"][0]["channels"][1]["sampler"] = json!(7);
+    write(&dir.join("gltf_animation_sampler.gltf"), &pretty(&v));
+    write(&dir.join("gltf_animation_times.gltf"), &pretty(&animated(true)));
+}
+
 /// Broken files for `tests/bad/`, each derived from a good one by one change.
 fn bad(dir: &Path, good: &Value) {
     let text = String::from_utf8(pretty(good)).unwrap();
@@ -414,8 +478,11 @@ fn main() {
     let a = alpha(&tests);
     write(&tests.join("alpha.gltf"), &pretty(&a));
     write(&tests.join("needs_uv1.gltf"), &pretty(&needs_uv1()));
+    let anim = animated(false);
+    write(&tests.join("animated.gltf"), &pretty(&anim));
     write(&root.join("assets/models/spheres.glb"), &spheres());
     let bad_dir = root.join("tests/bad");
     bad(&bad_dir, &h);
+    bad_animations(&bad_dir, &anim);
     write(&bad_dir.join("gltf_truncated.glb"), &quad[..quad.len() - 100]);
 }
