@@ -24,8 +24,10 @@ pub fn check(parsed: &Parsed<SceneDesc>, diags: &mut Diagnostics) {
                 format!("{} is animated twice (first by animations[{first}])", describe(&a.target)),
             ));
         }
-        // What each target can take: (translation, rotation, scale).
-        let (allowed, why) = match &a.target {
+        // Why each track (translation, rotation, scale) cannot move this target, where it
+        // cannot.
+        const NO_SCALE: &str = "only objects scale";
+        let refused: [Option<&str>; 3] = match &a.target {
             AnimationTarget::Object(name) => {
                 if !desc.objects.iter().any(|o| &o.name == name) {
                     let d = parsed.error(Code::UnknownName, &at("target"), format!("unknown object `{name}`"));
@@ -35,7 +37,7 @@ pub fn check(parsed: &Parsed<SceneDesc>, diags: &mut Diagnostics) {
                         None => d,
                     });
                 }
-                ([true, true, true], "")
+                [None; 3]
             }
             AnimationTarget::Camera(name) => match desc.cameras.iter().find(|c| &c.name == name) {
                 None => {
@@ -45,12 +47,14 @@ pub fn check(parsed: &Parsed<SceneDesc>, diags: &mut Diagnostics) {
                         Some(b) => d.with_help(format!("did you mean `{b}`?")),
                         None => d,
                     });
-                    ([true, true, false], "")
+                    [None; 3]
                 }
-                Some(c) if c.direction.is_none() => {
-                    ([true, false, false], "a camera that looks at a target turns to it (give it a `direction` to turn it by keys); cameras do not scale")
-                }
-                Some(_) => ([true, true, false], "cameras do not scale"),
+                Some(c) if c.direction.is_none() => [
+                    None,
+                    Some("a camera that looks at a target turns to it by itself; give it a `direction` instead to turn it by keys"),
+                    Some(NO_SCALE),
+                ],
+                Some(_) => [None, None, Some(NO_SCALE)],
             },
             AnimationTarget::Light(l) => match desc.lights.get(*l as usize) {
                 None => {
@@ -59,20 +63,16 @@ pub fn check(parsed: &Parsed<SceneDesc>, diags: &mut Diagnostics) {
                         &at("target"),
                         format!("there is no light {l}: the scene has {}", desc.lights.len()),
                     ));
-                    ([true, true, false], "")
+                    [None; 3]
                 }
-                Some(LightDesc::Directional { .. }) => {
-                    ([false, true, false], "a directional light has no position, and lights do not scale")
-                }
-                Some(LightDesc::Point { .. }) => {
-                    ([true, false, false], "a point light has no direction to turn, and lights do not scale")
-                }
+                Some(LightDesc::Directional { .. }) => [Some("a directional light has no position"), None, Some(NO_SCALE)],
+                Some(LightDesc::Point { .. }) => [None, Some("a point light has no direction to turn"), Some(NO_SCALE)],
             },
         };
         let tracks = [("translation", &a.translation), ("rotation", &a.rotation), ("scale", &a.scale)];
-        for ((name, track), ok) in tracks.into_iter().zip(allowed) {
+        for ((name, track), refused) in tracks.into_iter().zip(refused) {
             let Some(keys) = track else { continue };
-            if !ok {
+            if let Some(why) = refused {
                 diags.push(parsed.error(
                     Code::AnimationTarget,
                     &at(name),
