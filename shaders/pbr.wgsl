@@ -110,7 +110,7 @@ fn fs_main(in: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4f 
         let s = vec3f((nt.xy * 2.0 - 1.0) * material.params.z, nt.z * 2.0 - 1.0);
         n = normalize(tg * s.x + b * s.y + n * s.z);
     }
-    let v = normalize(frame.camera_pos.xyz - in.world);
+    let v = tg_view_dir(frame, in.world);
     let n_v = max(dot(n, v), 1e-4);
     let f0 = mix(vec3f(0.04), base.rgb, metallic);
     let a = roughness * roughness;

@@ -34,7 +34,7 @@ pub struct FrameUniforms {
     pub clip_plane: [f32; 4],
     /// Target size and its reciprocal.
     pub target_size: [f32; 4],
-    /// x: seconds; y: near; z: far.
+    /// x: seconds; y: near; z: far; w: 1 for an orthographic projection.
     pub time: [f32; 4],
     /// x: light count.
     pub light_count: [u32; 4],

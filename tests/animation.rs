@@ -221,16 +221,14 @@ fn lights_move_by_their_keys() {
         (target: Light(1), rotation: (times: [0.0, 1.0], values: [(0.0, 0.0, 0.0), (0.0, 0.0, 90.0)]), looping: false),
     ],
 )"#;
-    let graph = format!(
-        r#"Graph(
+    let graph = r#"Graph(
     scene: "scene.ron",
     output: "frame",
     textures: [(name: "frame", format: Rgba8Unorm, size: Fixed(4, 4))],
     pipelines: [Render(name: "p", shader: "light.wgsl", vertex_layout: None, targets: [(format: Rgba8Unorm)], uniforms: [Frame])],
     passes: [Render(name: "show", pipeline: "p", color: [(texture: "frame")])],
-)"#
-    );
-    let g = common::temp_files(&[("graph.ron", &graph), ("scene.ron", scene), ("light.wgsl", LIGHT)]);
+)"#;
+    let g = common::temp_files(&[("graph.ron", graph), ("scene.ron", scene), ("light.wgsl", LIGHT)]);
     let check = |t: f32, point: Vec3, towards: Vec3| {
         let img = common::render(ctx, &g.path, None, (4, 4), t).1;
         for (x, v) in [(1, point), (3, towards)] {
@@ -244,7 +242,7 @@ fn lights_move_by_their_keys() {
     // (sin a, -cos a, 0).
     for t in [0.0, 0.5, 1.0, 1.5] {
         let point = Vec3::new(-2.0, 0.0, 1.0) + Vec3::new(4.0, 2.0, 0.0) * (t / 2.0);
-        let a = (90.0 * t.min(1.0) as f32).to_radians();
+        let a = (90.0 * t.min(1.0f32)).to_radians();
         check(t, point, -Vec3::new(a.sin(), -a.cos(), 0.0));
     }
 }

@@ -22,7 +22,7 @@ struct TgFrame {
     clip_plane: vec4f,
     // xy: target size in pixels; zw: its reciprocal.
     target_size: vec4f,
-    // x: seconds; y: near plane; z: far plane.
+    // x: seconds; y: near plane; z: far plane; w: 1 under an orthographic projection, else 0.
     time: vec4f,
     // x: how many of `lights` are set.
     light_count: vec4u,
@@ -110,9 +110,17 @@ fn tg_screen_uv(clip: vec4f) -> vec2f {
     return vec2f(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
 }
 
-// View-space distance of a depth-buffer value, for the frame's perspective projection.
+// View-space distance of a depth-buffer value, for the frame's projection (perspective, or
+// orthographic where time.w is 1, whose depth is linear).
 fn tg_linear_depth(frame: TgFrame, depth: f32) -> f32 {
     let near = frame.time.y;
     let far = frame.time.z;
-    return near * far / (far - depth * (far - near));
+    return select(near * far / (far - depth * (far - near)), near + depth * (far - near), frame.time.w > 0.5);
+}
+
+// Unit vector from a world position towards the viewer: towards the eye under perspective,
+// against the view direction (the same everywhere) under an orthographic projection.
+fn tg_view_dir(frame: TgFrame, p: vec3f) -> vec3f {
+    let back = vec3f(frame.view[0].z, frame.view[1].z, frame.view[2].z);
+    return normalize(select(frame.camera_pos.xyz - p, back, frame.time.w > 0.5));
 }
