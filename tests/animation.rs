@@ -361,3 +361,43 @@ fn objects_that_do_not_move_cost_nothing_per_frame() {
     let (still, _, _) = frames(&unanimated);
     assert_eq!(still.objects, 0, "{still:?}");
 }
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn blended_objects_that_move_are_sorted_where_they_are() {
+    let _ = gpu_or_skip!();
+    // Two half-transparent squares facing the camera: blue still at z = 0, red keyed from
+    // z = -2 (behind) to z = 2 (in front). Drawn farthest first, the one in front tints most.
+    let scene = r#"Scene(
+    meshes: [(name: "cube", shape: Cube(size: 1.0))],
+    materials: [(name: "red", color: (1.0, 0.0, 0.0, 0.5), alpha: Blend), (name: "blue", color: (0.0, 0.0, 1.0, 0.5), alpha: Blend)],
+    objects: [
+        (name: "red", mesh: "cube", material: "red", scale: (2.0, 2.0, 0.01)),
+        (name: "blue", mesh: "cube", material: "blue", scale: (2.0, 2.0, 0.01)),
+    ],
+    cameras: [(name: "main", eye: (0.0, 0.0, 8.0), target: (0.0, 0.0, 0.0), projection: Orthographic(4.0), near: 1.0, far: 20.0)],
+    animations: [(target: Object("red"), translation: (times: [0.0, 1.0], values: [(0.0, 0.0, -2.0), (0.0, 0.0, 2.0)]), looping: false)],
+)"#;
+    let graph = format!(
+        r#"Graph(
+    scene: "scene.ron",
+    output: "frame",
+    textures: [(name: "frame", format: Rgba8Unorm, size: Fixed({w}, {h}))],
+    pipelines: [Render(name: "p", shader: "flat.wgsl",
+        vertex_layout: Attributes([(semantic: Position, location: 0)]),
+        targets: [(format: Rgba8Unorm, blend: Alpha)], uniforms: [Frame, Object])],
+    passes: [Render(name: "draw", pipeline: "p", color: [(texture: "frame", load: Clear(0.0, 0.0, 0.0, 1.0))], draw: Objects())],
+)"#,
+        w = SIZE.0,
+        h = SIZE.1
+    );
+    let g = common::temp_files(&[("graph.ron", &graph), ("scene.ron", scene), ("flat.wgsl", FLAT)]);
+    // Over black: the far one at half, then the near one over it: near 0.5, far 0.25.
+    for (t, red, blue) in [(0.0, 64, 128), (1.0, 128, 64)] {
+        let p = common::render(common::gpu().unwrap(), &g.path, None, SIZE, t).1.get_pixel(32, 32).0;
+        assert!(
+            p[0].abs_diff(red) <= 2 && p[2].abs_diff(blue) <= 2,
+            "t = {t}: {p:?}, expected red {red} and blue {blue}"
+        );
+    }
+}

@@ -201,6 +201,10 @@ impl Renderer {
                 bind1: index,
                 offset: if wants_object { offset as u32 } else { 0 },
                 centre: (obj.bounds.0 + obj.bounds.1) * 0.5,
+                moving: self.compiled.scene.moves(o).then(|| {
+                    let (lo, hi) = self.compiled.scene.meshes[obj.mesh].bounds();
+                    (o, (lo + hi) * 0.5)
+                }),
             };
             let blend =
                 self.compiled.scene.materials.get(obj.material).is_some_and(|m| m.pbr.alpha == AlphaMode::Blend);

@@ -36,6 +36,11 @@ impl Renderer {
             // an unstable sort allocates nothing).
             let gp = &mut self.passes[k];
             if gp.blend_from + 1 < gp.draws.len() {
+                for d in &mut gp.draws[gp.blend_from..] {
+                    if let Some((o, c)) = d.moving {
+                        d.centre = scene.world_at(o, frame.time).transform_point3(c);
+                    }
+                }
                 let view = glam::Mat4::from_cols_array_2d(&f.view) * tr.world;
                 let depth = |c: glam::Vec3| view.transform_point3(c).z;
                 gp.draws[gp.blend_from..].sort_unstable_by(|a, b| depth(a.centre).total_cmp(&depth(b.centre)));

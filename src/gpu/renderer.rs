@@ -184,8 +184,11 @@ pub(super) struct DrawItem {
     pub(super) mesh: usize,
     pub(super) bind1: usize,
     pub(super) offset: u32,
-    /// The centre of the object's world bounds at time 0, to sort blended objects by.
+    /// The centre of the object's world bounds (at time 0; each frame's for moving objects),
+    /// to sort blended objects by.
     pub(super) centre: glam::Vec3,
+    /// For a moving object: its index and its mesh's centre, to find `centre` each frame.
+    pub(super) moving: Option<(usize, glam::Vec3)>,
 }
 
 impl Renderer {
