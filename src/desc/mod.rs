@@ -2,6 +2,8 @@
 //!
 //! Every struct denies unknown fields; defaults are documented in `docs/graph-format.md`.
 
+mod animation;
+mod camera;
 mod copy;
 mod defaults;
 mod format;
@@ -12,7 +14,10 @@ mod pipeline;
 mod scene;
 mod texture;
 mod view;
+mod viewport;
 
+pub use animation::*;
+pub use camera::Projection;
 pub use copy::*;
 pub use format::{Format, SampleType};
 pub use generate_mips::*;
@@ -22,3 +27,4 @@ pub use pipeline::*;
 pub use scene::*;
 pub use texture::*;
 pub use view::*;
+pub use viewport::Region;

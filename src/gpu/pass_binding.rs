@@ -49,6 +49,8 @@ impl Renderer {
                 full_screen: false,
                 blend_from: 0,
                 streams: SmallVec::new(),
+                viewport: None,
+                scissor: None,
             });
         }
         let pi = lookup(&compiled.graph.pipelines, "pipeline", pass.pipeline().unwrap_or_default())?;
@@ -89,6 +91,14 @@ impl Renderer {
             _ => [0; 3],
         };
         let (colors, depth) = self.attachments(pass)?;
+        let target = self.pass_target(p)?;
+        let (viewport, scissor) = match pass {
+            PassDesc::Render(r) => (
+                r.viewport.map(|v| super::frame::region_in(&v, target)),
+                r.scissor.map(|v| super::frame::region_in(&v, target)),
+            ),
+            _ => (None, None),
+        };
         Ok(GpuPass {
             bind0: Some(bind0),
             copy: None,
@@ -96,7 +106,9 @@ impl Renderer {
             bind1,
             draws,
             dispatch,
-            target: self.pass_target(p)?,
+            target,
+            viewport,
+            scissor,
             colors,
             depth,
             dynamic: pipeline.uniforms().contains(&Uniform::Object),
@@ -212,6 +224,10 @@ impl Renderer {
                 bind1: index,
                 offset: if wants_object { offset as u32 } else { 0 },
                 centre: (obj.bounds.0 + obj.bounds.1) * 0.5,
+                moving: self.compiled.scene.moves(o).then(|| {
+                    let (lo, hi) = self.compiled.scene.meshes[obj.mesh].bounds();
+                    (o, (lo + hi) * 0.5)
+                }),
             };
             let blend =
                 self.compiled.scene.materials.get(obj.material).is_some_and(|m| m.pbr.alpha == AlphaMode::Blend);
