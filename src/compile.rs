@@ -57,7 +57,7 @@ impl Compiled {
     /// A texture's size at an output size: an image's own size, else its size description's.
     pub fn texture_extent(&self, t: usize, output: (u32, u32)) -> (u32, u32) {
         match &self.graph.image_paths[t] {
-            Some(p) => image::image_dimensions(p).unwrap_or((1, 1)),
+            Some(p) => crate::source::image_dimensions(p).unwrap_or((1, 1)),
             None => self.graph.desc.textures[t].size.resolve(output),
         }
     }
@@ -172,12 +172,12 @@ fn compile_cached(
         let key = (path.clone(), composition.defines.clone());
         let result = if let Some(r) = cache.0.get(&key) {
             r.clone()
-        } else if path.is_file() {
+        } else if crate::source::is_file(path) {
             let r = ShaderInfo::load_with(path, &defines);
             cache.0.insert(key, r.clone());
             r
         } else {
-            let why = if path.is_dir() { "is a directory, expected a WGSL file" } else { "does not exist" };
+            let why = if crate::source::is_dir(path) { "is a directory, expected a WGSL file" } else { "does not exist" };
             Err(Diagnostics(vec![parsed.error(
                 Code::MissingFile,
                 &format!("pipelines[{i}].shader"),
@@ -284,7 +284,7 @@ pub fn check_file(path: &Path) -> Result<Diagnostics, Diagnostics> {
 
 /// [`check_file`] with a graph's options set.
 pub fn check_file_with(path: &Path, settings: &Settings) -> Result<Diagnostics, Diagnostics> {
-    let text = std::fs::read(path).map_err(|e| {
+    let text = crate::source::read(path).map_err(|e| {
         Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
     })?;
     if crate::scene::is_gltf(path) {
@@ -309,7 +309,7 @@ pub fn sniff_file(path: &Path) -> Option<FileKind> {
     if crate::scene::is_gltf(path) {
         return Some(FileKind::Scene);
     }
-    std::fs::read(path).ok().map(|t| sniff(&String::from_utf8_lossy(&t)))
+    crate::source::read(path).ok().map(|t| sniff(&String::from_utf8_lossy(&t)))
 }
 
 fn sniff(text: &str) -> FileKind {

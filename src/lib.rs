@@ -36,8 +36,11 @@ pub mod plan;
 pub mod reload;
 pub mod scene;
 pub mod shader;
+pub mod source;
 pub mod uniforms;
 pub mod validate;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 pub use compile::{
     check, check_all_configurations, check_file, check_source, check_with, compile, compile_source,

@@ -83,7 +83,7 @@ pub struct Model {
 
 /// Loads a `.gltf` or `.glb` file.
 pub fn load_model(path: &Path) -> Result<Model, Diagnostics> {
-    let bytes = std::fs::read(path).map_err(|e| {
+    let bytes = crate::source::read(path).map_err(|e| {
         Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
     })?;
     load_model_bytes(path, &bytes)

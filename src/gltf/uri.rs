@@ -111,7 +111,7 @@ fn read_uri(path: &Path, uri: &str, at: &str, files: &mut Vec<PathBuf>) -> Resul
     let decoded = percent_decode(rel)
         .ok_or_else(|| Fault::new(Code::GltfInvalid, at, "the URI is not valid percent-encoded UTF-8"))?;
     let file = crate::load::resolve(path, &decoded);
-    let bytes = std::fs::read(&file)
+    let bytes = crate::source::read(&file)
         .map_err(|e| Fault::new(Code::MissingFile, at, format!("cannot read `{}`: {e}", file.display())))?;
     files.push(file);
     Ok(bytes)

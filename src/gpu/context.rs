@@ -23,6 +23,7 @@ impl GpuContext {
     /// Opens the default adapter (`WGPU_BACKEND`, `WGPU_ADAPTER_NAME` and
     /// `WGPU_POWER_PREF` choose another), with the optional features tidegraph uses when the
     /// adapter has them: clip distances and timestamp queries.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn headless() -> Result<GpuContext, GpuError> {
         // Vulkan, Metal or DX12 first; GL (Mesa's llvmpipe where nothing else is installed)
         // only when none of them has an adapter. WGPU_BACKEND overrides both.
@@ -44,17 +45,25 @@ impl GpuContext {
     }
 
     /// Opens a device on a given adapter.
+    #[cfg(not(target_arch = "wasm32"))]
     pub fn from_adapter(adapter: wgpu::Adapter) -> Result<GpuContext, GpuError> {
+        pollster::block_on(Self::open(adapter))
+    }
+
+    /// [`GpuContext::from_adapter`], awaited: the browser cannot block on the device.
+    pub async fn open(adapter: wgpu::Adapter) -> Result<GpuContext, GpuError> {
         let info = adapter.get_info();
         let wanted = wgpu::Features::CLIP_DISTANCES | wgpu::Features::TIMESTAMP_QUERY;
         let features = adapter.features() & wanted;
-        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            label: Some("tidegraph"),
-            required_features: features,
-            required_limits: adapter.limits(),
-            ..Default::default()
-        }))
-        .map_err(|e| GpuError::Device { adapter: info.name.clone(), message: e.to_string() })?;
+        let (device, queue) = adapter
+            .request_device(&wgpu::DeviceDescriptor {
+                label: Some("tidegraph"),
+                required_features: features,
+                required_limits: adapter.limits(),
+                ..Default::default()
+            })
+            .await
+            .map_err(|e| GpuError::Device { adapter: info.name.clone(), message: e.to_string() })?;
         let uncaptured = Arc::new(Mutex::new(Vec::new()));
         let sink = uncaptured.clone();
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {

@@ -120,6 +120,7 @@ pub fn describe(e: &wgpu::Error) -> String {
 
 /// Runs `f` inside error scopes for validation, internal (a backend's shader compiler, such as
 /// GL's) and out-of-memory errors; any error caught becomes a `GpuError` naming `what`.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn scoped<T>(device: &wgpu::Device, what: &str, f: impl FnOnce() -> Result<T, GpuError>) -> Result<T, GpuError> {
     let validation = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let internal = device.push_error_scope(wgpu::ErrorFilter::Internal);
@@ -133,4 +134,12 @@ pub fn scoped<T>(device: &wgpu::Device, what: &str, f: impl FnOnce() -> Result<T
         Some(source) => Err(GpuError::Wgpu { what: what.into(), source }),
         None => Ok(result),
     }
+}
+
+/// In the browser a scope's result arrives only after control returns to the page, so `f`
+/// runs unscoped: its errors reach the device's uncaptured-error handler, which
+/// [`GpuContext::take_uncaptured`](super::GpuContext::take_uncaptured) reads.
+#[cfg(target_arch = "wasm32")]
+pub fn scoped<T>(_device: &wgpu::Device, _what: &str, f: impl FnOnce() -> Result<T, GpuError>) -> Result<T, GpuError> {
+    f()
 }

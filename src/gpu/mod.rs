@@ -32,7 +32,7 @@ pub use error::{describe as describe_error, scoped, GpuError};
 pub use frame::Frame;
 pub use live::LiveError;
 pub(crate) use pipelines::fullscreen_pipeline;
-pub use readback::{read_depth, read_texture, read_texture_at, Image, Level};
+pub use readback::{read_colour_texture, read_depth, read_texture, read_texture_at, Image, Level};
 pub use renderer::{PassTiming, Uploads};
 pub use renderer::{RenderOptions, Renderer};
 pub(crate) use timing::GpuTimer;

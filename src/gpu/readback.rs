@@ -30,7 +30,6 @@ pub fn read_texture_at(
     texture: &wgpu::Texture,
     level: Level,
 ) -> Result<Image, GpuError> {
-    use wgpu::TextureFormat as F;
     let format = texture.format();
     if format.is_depth_stencil_format() {
         let (w, h) = level_size(texture, level.mip);
@@ -53,7 +52,51 @@ pub fn read_texture_at(
         return Image::from_raw(w, h, out)
             .ok_or_else(|| GpuError::Readback(format!("{format:?}"), "size mismatch".into()));
     }
-    let raw = read_raw(device, queue, texture, level)?;
+    colour_image(read_raw(device, queue, texture, level)?)
+}
+
+/// [`read_texture`] for a colour texture, awaiting the copy instead of blocking on the device:
+/// the browser delivers the mapping only once control is back in its event loop. Natively, the
+/// caller polls the device while awaiting.
+pub async fn read_colour_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Image, GpuError> {
+    let (buffer, shape) = start_copy(device, queue, texture, Level::default())?;
+    let (tx, rx) = oneshot();
+    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| tx(r));
+    rx.await.map_err(|e| GpuError::Wait { what: "mapping the readback buffer".into(), source: Box::new(e) })?;
+    colour_image(unpack(&buffer, &shape)?)
+}
+
+/// A one-shot callback and the future of the value it receives.
+fn oneshot<T: 'static>() -> (impl FnOnce(T), impl std::future::Future<Output = T>) {
+    use std::sync::{Arc, Mutex};
+    use std::task::{Poll, Waker};
+    type Slot<T> = Arc<Mutex<(Option<T>, Option<Waker>)>>;
+    let slot: Slot<T> = Arc::new(Mutex::new((None, None)));
+    let sender = slot.clone();
+    let send = move |value: T| {
+        if let Ok(mut s) = sender.lock() {
+            s.0 = Some(value);
+            if let Some(w) = s.1.take() {
+                w.wake();
+            }
+        }
+    };
+    let receive = std::future::poll_fn(move |cx| {
+        let mut s = slot.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        match s.0.take() {
+            Some(v) => Poll::Ready(v),
+            None => {
+                s.1 = Some(cx.waker().clone());
+                Poll::Pending
+            }
+        }
+    });
+    (send, receive)
+}
+
+/// A colour texture's texels as 8-bit RGBA.
+fn colour_image(raw: Raw) -> Result<Image, GpuError> {
+    use wgpu::TextureFormat as F;
     let (w, h, format) = (raw.width, raw.height, raw.format);
     let name = format!("{format:?}");
     if let Some(pixels) = integer_pixels(&raw) {
@@ -139,6 +182,36 @@ fn read_raw(
     texture: &wgpu::Texture,
     level: Level,
 ) -> Result<Raw, GpuError> {
+    let (buffer, shape) = start_copy(device, queue, texture, level)?;
+    let name = format!("{:?}", shape.format);
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    device.poll(wgpu::PollType::wait_indefinitely()).map_err(super::error::wait_failed("waiting for the readback"))?;
+    rx.recv()
+        .map_err(|e| GpuError::Readback(name.clone(), e.to_string()))?
+        .map_err(|e| GpuError::Wait { what: "mapping the readback buffer".into(), source: Box::new(e) })?;
+    unpack(&buffer, &shape)
+}
+
+/// The size, format and row layout of a copy in a readback buffer.
+#[derive(Clone, Copy)]
+struct CopyShape {
+    width: u32,
+    height: u32,
+    format: wgpu::TextureFormat,
+    bpp: u32,
+    row: u32,
+}
+
+/// Submits a copy of one level of `texture` into a new mappable buffer.
+fn start_copy(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    level: Level,
+) -> Result<(wgpu::Buffer, CopyShape), GpuError> {
     use wgpu::TextureFormat as F;
     let layers = match texture.dimension() {
         wgpu::TextureDimension::D3 => (texture.depth_or_array_layers() >> level.mip).max(1),
@@ -197,14 +270,12 @@ fn read_raw(
         wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
     );
     queue.submit([encoder.finish()]);
-    let (tx, rx) = std::sync::mpsc::channel();
-    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
-        let _ = tx.send(r);
-    });
-    device.poll(wgpu::PollType::wait_indefinitely()).map_err(super::error::wait_failed("waiting for the readback"))?;
-    rx.recv()
-        .map_err(|e| GpuError::Readback(name.clone(), e.to_string()))?
-        .map_err(|e| GpuError::Wait { what: "mapping the readback buffer".into(), source: Box::new(e) })?;
+    Ok((buffer, CopyShape { width: w, height: h, format, bpp, row }))
+}
+
+/// The texels of a mapped readback buffer, rows packed; unmaps it.
+fn unpack(buffer: &wgpu::Buffer, shape: &CopyShape) -> Result<Raw, GpuError> {
+    let CopyShape { width: w, height: h, format, bpp, row } = *shape;
     let data = buffer
         .slice(..)
         .get_mapped_range()

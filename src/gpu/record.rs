@@ -21,7 +21,7 @@ impl Renderer {
         frame: &Frame,
         target: Option<&wgpu::TextureView>,
     ) {
-        let frame_start = std::time::Instant::now();
+        let frame_start = web_time::Instant::now();
         let scene = &self.compiled.scene;
         let prev_time = self.clock.previous.as_ref().map_or(frame.time, |p| p.time);
         let mut objects = 0;
@@ -77,7 +77,7 @@ impl Renderer {
         let timer = self.timer.as_ref();
         let passes = if self.parity == 1 && !self.passes_odd.is_empty() { &self.passes_odd } else { &self.passes };
         // One clock reading per pass boundary: a pass's end is the next one's start.
-        let mut started = std::time::Instant::now();
+        let mut started = web_time::Instant::now();
         for (k, gp) in passes.iter().enumerate() {
             match &self.pipelines[k] {
                 PassPipeline::Render { pipeline, .. } => {
@@ -137,13 +137,13 @@ impl Renderer {
                     stamp(encoder, 1);
                 }
             }
-            let ended = std::time::Instant::now();
+            let ended = web_time::Instant::now();
             self.cpu_us[k] = (ended - started).as_secs_f64() * 1e6;
             started = ended;
         }
         if let Some(t) = timer {
             t.resolve(encoder);
-            started = std::time::Instant::now();
+            started = web_time::Instant::now();
         }
         self.frame_cpu_us = (started - frame_start).as_secs_f64() * 1e6;
         // This frame's copies become the next frame's previous ones.

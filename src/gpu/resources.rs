@@ -112,7 +112,7 @@ pub fn create_texture(
 
 /// Decodes an image file.
 pub fn decode_image(path: &Path) -> Result<image::DynamicImage, GpuError> {
-    image::open(path).map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })
+    crate::source::read_image(path).map_err(|message| GpuError::Image { path: path.display().to_string(), message })
 }
 
 /// Uploads a decoded image as a texture of `format`, converted to it (see

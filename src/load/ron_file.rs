@@ -35,10 +35,10 @@ pub fn parse_file<T: DeserializeOwned>(path: &Path, what: &str) -> Result<Parsed
 /// Reads a text file into a [`Source`], with located errors for missing, directory and
 /// non-UTF-8 files.
 pub fn read_source(path: &Path, what: &str) -> Result<Source, Diagnostics> {
-    let bytes = match std::fs::read(path) {
+    let bytes = match crate::source::read(path) {
         Ok(b) => b,
         Err(e) => {
-            let msg = if path.is_dir() {
+            let msg = if crate::source::is_dir(path) {
                 format!("`{}` is a directory, expected a {what} file", path.display())
             } else {
                 format!("cannot read {what} file `{}`: {e}", path.display())

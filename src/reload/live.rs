@@ -2,7 +2,7 @@
 //! only when every step succeeded.
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
+use web_time::Instant;
 
 use crate::compile::compile_with;
 use crate::compose::Settings;

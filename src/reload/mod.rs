@@ -2,7 +2,9 @@
 //! everything succeeded, and keep rendering the last good state otherwise.
 
 mod live;
+#[cfg(feature = "native")]
 mod watch;
 
 pub use live::{LiveGraph, ReloadOutcome};
+#[cfg(feature = "native")]
 pub use watch::{Changes, Watcher, DEFAULT_DEBOUNCE};

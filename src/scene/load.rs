@@ -180,7 +180,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
     for (i, m) in desc.materials.iter().enumerate() {
         for (slot, file) in &m.textures {
             let p = resolve(path, file);
-            if !p.is_file() {
+            if !crate::source::is_file(&p) {
                 diags.push(parsed.error(
                     Code::MissingFile,
                     &format!("materials[{i}].textures.{slot}"),
@@ -236,7 +236,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
     let mut models = Vec::new();
     for (i, m) in desc.models.iter().enumerate() {
         let file = resolve(path, &m.file);
-        if !file.is_file() {
+        if !crate::source::is_file(&file) {
             diags.push(parsed.error(
                 Code::MissingFile,
                 &format!("models[{i}].file"),

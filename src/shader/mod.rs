@@ -47,7 +47,7 @@ impl ShaderInfo {
     /// [`ShaderInfo::load`] with `extra` defined in every variant (the defines a graph's
     /// options make).
     pub fn load_with(path: &Path, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
-        let text = match std::fs::read(path) {
+        let text = match crate::source::read(path) {
             Ok(bytes) => match String::from_utf8(bytes) {
                 Ok(t) => t,
                 Err(_) => {

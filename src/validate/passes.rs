@@ -198,7 +198,7 @@ fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &
     }
     if let TextureKind::Image(file) = &t.kind {
         let p = crate::load::resolve(&parsed.source.path, file);
-        if !p.is_file() {
+        if !crate::source::is_file(&p) {
             diags.push(parsed.error(
                 Code::MissingFile,
                 &format!("textures[{i}].kind"),
