@@ -177,7 +177,8 @@ fn compile_cached(
             cache.0.insert(key, r.clone());
             r
         } else {
-            let why = if crate::source::is_dir(path) { "is a directory, expected a WGSL file" } else { "does not exist" };
+            let why =
+                if crate::source::is_dir(path) { "is a directory, expected a WGSL file" } else { "does not exist" };
             Err(Diagnostics(vec![parsed.error(
                 Code::MissingFile,
                 &format!("pipelines[{i}].shader"),

@@ -126,7 +126,12 @@ fn overlay() -> &'static Mutex<HashMap<String, Vec<u8>>> {
     OVERLAY.get_or_init(Default::default)
 }
 
-fn answer(mut stream: TcpStream, root: &Path, pkg: &Path, posted: &Mutex<HashMap<String, String>>) -> std::io::Result<()> {
+fn answer(
+    mut stream: TcpStream,
+    root: &Path,
+    pkg: &Path,
+    posted: &Mutex<HashMap<String, String>>,
+) -> std::io::Result<()> {
     let mut reader = BufReader::new(stream.try_clone()?);
     let mut line = String::new();
     reader.read_line(&mut line)?;
@@ -173,7 +178,10 @@ fn answer(mut stream: TcpStream, root: &Path, pkg: &Path, posted: &Mutex<HashMap
                 _ if path.is_empty() || path.ends_with('/') || path.ends_with(".html") => "text/html",
                 _ => "text/plain; charset=utf-8",
             };
-            let head = format!("HTTP/1.1 200 OK\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n", body.len());
+            let head = format!(
+                "HTTP/1.1 200 OK\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+                body.len()
+            );
             stream.write_all(head.as_bytes())?;
             stream.write_all(&body)
         }
@@ -251,7 +259,9 @@ fn run_page(query: &str) -> Report {
         );
     };
     eprintln!("{query}: page reported in {:.1} s", start.elapsed().as_secs_f64());
-    Report { json: serde_json::from_str(&body).unwrap_or_else(|e| panic!("{url}: the report is not JSON ({e}): {body}")) }
+    Report {
+        json: serde_json::from_str(&body).unwrap_or_else(|e| panic!("{url}: the report is not JSON ({e}): {body}")),
+    }
 }
 
 /// Mean FLIP error between two images of one size.
@@ -352,7 +362,11 @@ fn a_missing_graph_url_is_named_in_the_page_and_the_console() {
     // the server's answer.
     for part in ["graphs/no_such_graph.ron:1:1: error[E0500]", "HTTP 404", url.as_str()] {
         assert!(shown.contains(part), "the page shows {shown:?}, without {part:?}");
-        assert!(report.console("error").iter().any(|l| l.contains(part)), "the console lacks {part:?}: {:?}", report.json["console"]);
+        assert!(
+            report.console("error").iter().any(|l| l.contains(part)),
+            "the console lacks {part:?}: {:?}",
+            report.json["console"]
+        );
     }
 }
 
@@ -382,7 +396,10 @@ fn a_wgsl_error_is_shown_located_in_the_page_and_the_console() {
         .to_string();
     {
         let mut files = overlay().lock().unwrap();
-        files.insert("graphs/browser_wgsl_error.ron".into(), graph.replace(shader_name, "browser_wgsl_error.wgsl").into_bytes());
+        files.insert(
+            "graphs/browser_wgsl_error.ron".into(),
+            graph.replace(shader_name, "browser_wgsl_error.wgsl").into_bytes(),
+        );
         files.insert(path.into(), broken.into_bytes());
     }
     let report = run_page("graph=graphs/browser_wgsl_error.ron&size=32x32");
@@ -393,5 +410,9 @@ fn a_wgsl_error_is_shown_located_in_the_page_and_the_console() {
     assert!(shown.contains("error[E"), "no error code in {shown:?}");
     assert!(shown.contains("f23"), "the source line is not shown: {shown:?}");
     assert!(shown.contains(native.trim()), "the page shows {shown:?}, not the native diagnostics {native:?}");
-    assert!(report.console("error").iter().any(|l| l.contains(&at)), "the console lacks {at}: {:?}", report.json["console"]);
+    assert!(
+        report.console("error").iter().any(|l| l.contains(&at)),
+        "the console lacks {at}: {:?}",
+        report.json["console"]
+    );
 }

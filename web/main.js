@@ -72,7 +72,8 @@ function sizeCanvas() {
 async function main() {
   sizeCanvas();
   await init();
-  const viewer = await start(canvas, graph, base);
+  // A reporting page only reads frames back: headless Chromium cannot present a WebGPU canvas.
+  const viewer = await start(canvas, graph, base, !report);
   console.log(`tidegraph: ${viewer.adapter()}`);
   show(viewer.error());
   const time = params.get('time');
@@ -88,6 +89,8 @@ async function main() {
     }
     viewer.frame(0);
     const out = await viewer.read_output();
+    // Shown in the canvas too, for screenshots.
+    canvas.getContext('2d').putImageData(new ImageData(new Uint8ClampedArray(out.rgba), out.width, out.height), 0, 0);
     const gpu = viewer.take_gpu_errors();
     gpu.forEach((e) => console.error(`wgpu reported: ${e}`));
     await post({ ok: gpu.length === 0, adapter: viewer.adapter(), width: out.width, height: out.height,

@@ -58,7 +58,11 @@ pub fn read_texture_at(
 /// [`read_texture`] for a colour texture, awaiting the copy instead of blocking on the device:
 /// the browser delivers the mapping only once control is back in its event loop. Natively, the
 /// caller polls the device while awaiting.
-pub async fn read_colour_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<Image, GpuError> {
+pub async fn read_colour_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+) -> Result<Image, GpuError> {
     let (buffer, shape) = start_copy(device, queue, texture, Level::default())?;
     let (tx, rx) = oneshot();
     buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| tx(r));

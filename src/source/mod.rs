@@ -101,7 +101,8 @@ pub fn image_dimensions(path: &Path) -> Result<(u32, u32), String> {
 }
 
 fn image_reader<'a>(path: &Path, bytes: &'a [u8]) -> Result<image::ImageReader<io::Cursor<&'a [u8]>>, String> {
-    let mut reader = image::ImageReader::new(io::Cursor::new(bytes)).with_guessed_format().map_err(|e| e.to_string())?;
+    let mut reader =
+        image::ImageReader::new(io::Cursor::new(bytes)).with_guessed_format().map_err(|e| e.to_string())?;
     if reader.format().is_none() {
         reader.set_format(image::ImageFormat::from_path(path).map_err(|e| e.to_string())?);
     }
@@ -117,7 +118,8 @@ mod tests {
         let memory = MemorySource::default();
         memory.insert("graphs/a.ron", b"Graph()".to_vec());
         let memory = Rc::new(memory);
-        let inside = with_source(memory.clone(), || (read(Path::new("graphs/a.ron")).ok(), is_file(Path::new("graphs/b.ron"))));
+        let inside =
+            with_source(memory.clone(), || (read(Path::new("graphs/a.ron")).ok(), is_file(Path::new("graphs/b.ron"))));
         assert_eq!(inside, (Some(b"Graph()".to_vec()), false));
         assert_eq!(memory.misses(), vec![std::path::PathBuf::from("graphs/b.ron")]);
         // Outside the scope, the file system answers again.

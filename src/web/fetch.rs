@@ -66,7 +66,8 @@ fn start(base: &str, path: &Path) -> Started {
 
 async fn finish(started: Started) -> Result<Vec<u8>, String> {
     let url = &started.url;
-    let response = JsFuture::from(started.response?).await.map_err(|e| format!("fetching {url} failed: {}", js_text(&e)))?;
+    let response =
+        JsFuture::from(started.response?).await.map_err(|e| format!("fetching {url} failed: {}", js_text(&e)))?;
     let response: web_sys::Response = response.dyn_into().map_err(|_| format!("fetching {url} gave no response"))?;
     if !response.ok() {
         return Err(format!("HTTP {} {} from {url}", response.status(), response.status_text()));

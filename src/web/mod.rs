@@ -23,8 +23,12 @@ use orbit::Orbit;
 pub struct Viewer(Rc<RefCell<State>>);
 
 struct State {
+    /// Kept: in the browser, the device is lost when its instance goes.
+    _instance: wgpu::Instance,
     ctx: GpuContext,
-    surface: wgpu::Surface<'static>,
+    /// `None` for a page that only reads frames back: headless Chromium without a GPU
+    /// cannot present a WebGPU canvas (its swap chain's shared images are missing).
+    surface: Option<wgpu::Surface<'static>>,
     config: wgpu::SurfaceConfiguration,
     /// The canvas is configured in a plain format and drawn through an sRGB view of it.
     view_format: wgpu::TextureFormat,
@@ -50,10 +54,17 @@ struct State {
 }
 
 /// Opens WebGPU on `canvas` and loads `graph` (a path relative to `base`, the URL the graph's
-/// paths resolve against). Fails only when there is no WebGPU or no device; a graph that does
-/// not load gives a viewer whose [`Viewer::error`] holds the diagnostics.
+/// paths resolve against). With `present` false nothing is drawn into the canvas (its size is
+/// still the output's), for pages that only read frames back. Fails only when there is no
+/// WebGPU or no device; a graph that does not load gives a viewer whose [`Viewer::error`]
+/// holds the diagnostics.
 #[wasm_bindgen]
-pub async fn start(canvas: web_sys::HtmlCanvasElement, graph: String, base: String) -> Result<Viewer, JsValue> {
+pub async fn start(
+    canvas: web_sys::HtmlCanvasElement,
+    graph: String,
+    base: String,
+    present: bool,
+) -> Result<Viewer, JsValue> {
     if !wgpu::util::is_browser_webgpu_supported().await {
         return Err(JsValue::from_str(
             "this browser has no WebGPU (navigator.gpu is missing or gives no adapter); Chromium needs --enable-unsafe-webgpu on Linux",
@@ -63,16 +74,24 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, graph: String, base: Stri
     desc.backends = wgpu::Backends::BROWSER_WEBGPU;
     let instance = wgpu::Instance::new(desc);
     let (width, height) = (canvas.width().max(1), canvas.height().max(1));
-    let surface = instance
-        .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
-        .map_err(|e| JsValue::from_str(&format!("cannot draw into the canvas: {e}")))?;
+    let surface = match present {
+        true => Some(
+            instance
+                .create_surface(wgpu::SurfaceTarget::Canvas(canvas))
+                .map_err(|e| JsValue::from_str(&format!("cannot draw into the canvas: {e}")))?,
+        ),
+        false => None,
+    };
     let adapter = instance
-        .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
+        .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: surface.as_ref(), ..Default::default() })
         .await
         .map_err(|e| JsValue::from_str(&format!("no WebGPU adapter: {e}")))?;
     let ctx = GpuContext::open(adapter).await.map_err(|e| JsValue::from_str(&e.to_string()))?;
-    let caps = surface.get_capabilities(&ctx.adapter);
-    let format = caps.formats.first().copied().ok_or_else(|| JsValue::from_str("the canvas offers no format"))?;
+    let caps = surface.as_ref().map(|s| s.get_capabilities(&ctx.adapter)).unwrap_or_default();
+    let format = match &surface {
+        Some(_) => caps.formats.first().copied().ok_or_else(|| JsValue::from_str("the canvas offers no format"))?,
+        None => wgpu::TextureFormat::Rgba8Unorm,
+    };
     let view_format = format.add_srgb_suffix();
     let config = wgpu::SurfaceConfiguration {
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
@@ -85,10 +104,13 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement, graph: String, base: Stri
         view_formats: if view_format == format { vec![] } else { vec![view_format] },
         color_space: Default::default(),
     };
-    surface.configure(&ctx.device, &config);
+    if let Some(surface) = &surface {
+        surface.configure(&ctx.device, &config);
+    }
     web_sys::console::log_1(&format!("tidegraph: adapter {}", ctx.describe()).into());
     let blit = Blitter::new(&ctx.device, view_format);
     let state = State {
+        _instance: instance,
         ctx,
         surface,
         config,
@@ -189,7 +211,9 @@ impl Viewer {
         let (w, h) = (width.max(1), height.max(1));
         s.config.width = w;
         s.config.height = h;
-        s.surface.configure(&s.ctx.device, &s.config);
+        if let Some(surface) = &s.surface {
+            surface.configure(&s.ctx.device, &s.config);
+        }
         let State { renderer, ctx, error, .. } = &mut *s;
         if let Some(r) = renderer {
             if let Err(e) = r.resize(&ctx.device, (w, h)) {
@@ -258,9 +282,11 @@ impl Viewer {
             let texture = r.texture(output).ok_or_else(|| JsValue::from_str("the output texture is not allocated"))?;
             (s.ctx.device.clone(), s.ctx.queue.clone(), texture.clone())
         };
-        let image = crate::gpu::read_colour_texture(&device, &queue, &texture)
-            .await
-            .map_err(|e| JsValue::from_str(&e.to_string()))?;
+        let image = crate::gpu::read_colour_texture(&device, &queue, &texture).await.map_err(|e| {
+            // The device's own account of why, where it gave one.
+            let said = self.0.borrow().ctx.take_uncaptured();
+            JsValue::from_str(&std::iter::once(e.to_string()).chain(said).collect::<Vec<_>>().join("; wgpu reported: "))
+        })?;
         let out = js_sys::Object::new();
         js_sys::Reflect::set(&out, &"width".into(), &image.width().into())?;
         js_sys::Reflect::set(&out, &"height".into(), &image.height().into())?;
@@ -287,7 +313,8 @@ impl Viewer {
                 None => {
                     let size = (s.config.width, s.config.height);
                     // Every texture keeps its own memory and is sampleable, so any can be shown.
-                    let options = RenderOptions { reuse: false, inspectable: true, ..RenderOptions::for_adapter(&s.ctx.info) };
+                    let options =
+                        RenderOptions { reuse: false, inspectable: true, ..RenderOptions::for_adapter(&s.ctx.info) };
                     Renderer::with_options(&s.ctx.device, &s.ctx.queue, compiled, size, options)
                 }
             }
@@ -321,14 +348,20 @@ fn missing_features(compiled: &Compiled, ctx: &GpuContext) -> Result<(), String>
     for t in &compiled.graph.desc.textures {
         let need = t.format.to_wgpu().required_features();
         if !have.contains(need) {
-            let names: Vec<String> = (need - have).iter_names().map(|(n, _)| n.to_lowercase().replace('_', "-")).collect();
+            let names: Vec<String> =
+                (need - have).iter_names().map(|(n, _)| n.to_lowercase().replace('_', "-")).collect();
             lacking.push(format!("texture `{}` ({:?}) needs `{}`", t.name, t.format, names.join("`, `")));
         }
     }
     if lacking.is_empty() {
         return Ok(());
     }
-    Err(format!("{}: error: the adapter `{}` lacks features the graph needs: {}", compiled.graph.path.display(), ctx.info.name, lacking.join("; ")))
+    Err(format!(
+        "{}: error: the adapter `{}` lacks features the graph needs: {}",
+        compiled.graph.path.display(),
+        ctx.info.name,
+        lacking.join("; ")
+    ))
 }
 
 impl State {
@@ -353,24 +386,26 @@ impl State {
         self.shown_name = names.get(self.shown).cloned().unwrap_or_default();
         let alarm = self.error.is_some();
         self.bind = match &self.renderer {
-            Some(r) => names.get(self.shown).and_then(|n| r.texture(n)).map(|t| self.blit.bind(&self.ctx.device, t, alarm)),
+            Some(r) => {
+                names.get(self.shown).and_then(|n| r.texture(n)).map(|t| self.blit.bind(&self.ctx.device, t, alarm))
+            }
             None => None,
         };
     }
 
     fn draw(&mut self) {
         let Some(renderer) = self.renderer.as_mut() else { return };
-        let surface = match self.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.surface.configure(&self.ctx.device, &self.config);
-                return;
-            }
-            _ => return,
+        let target = match &self.surface {
+            Some(surface) => match surface.get_current_texture() {
+                wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => Some(t),
+                wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                    surface.configure(&self.ctx.device, &self.config);
+                    return;
+                }
+                _ => return,
+            },
+            None => None,
         };
-        let view = surface
-            .texture
-            .create_view(&wgpu::TextureViewDescriptor { format: Some(self.view_format), ..Default::default() });
         let camera = self.orbit.as_ref().map(|o| {
             let base = renderer.compiled().scene.cameras.first().cloned().unwrap_or_default();
             o.camera(&base)
@@ -378,11 +413,16 @@ impl State {
         let frame = Frame { time: self.time, camera };
         let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
         renderer.render(&self.ctx.queue, &mut encoder, &frame, None);
-        if let Some(bind) = &self.bind {
-            self.blit.draw(&mut encoder, &view, bind);
+        let view = target.as_ref().map(|t| {
+            t.texture.create_view(&wgpu::TextureViewDescriptor { format: Some(self.view_format), ..Default::default() })
+        });
+        if let (Some(bind), Some(view)) = (&self.bind, &view) {
+            self.blit.draw(&mut encoder, view, bind);
         }
         self.ctx.queue.submit([encoder.finish()]);
-        self.ctx.queue.present(surface);
+        if let Some(t) = target {
+            self.ctx.queue.present(t);
+        }
         for e in self.ctx.take_uncaptured() {
             if !self.gpu_seen.contains(&e) {
                 web_sys::console::error_1(&format!("wgpu reported: {e}").into());
