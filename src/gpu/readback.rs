@@ -65,7 +65,7 @@ pub async fn read_colour_texture(
 ) -> Result<Image, GpuError> {
     let (buffer, shape) = start_copy(device, queue, texture, Level::default())?;
     let (tx, rx) = oneshot();
-    buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| tx(r));
+    buffer.slice(..).map_async(wgpu::MapMode::Read, tx);
     rx.await.map_err(|e| GpuError::Wait { what: "mapping the readback buffer".into(), source: Box::new(e) })?;
     colour_image(unpack(&buffer, &shape)?)
 }
