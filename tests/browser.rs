@@ -99,6 +99,8 @@ fn web_build() -> &'static Path {
 struct Server {
     port: u16,
     reports: Arc<Mutex<HashMap<String, String>>>,
+    /// Pages waiting at `/__report/<id>/continue` are answered once their id is here.
+    released: Arc<Mutex<Vec<String>>>,
 }
 
 fn server() -> &'static Server {
@@ -107,16 +109,18 @@ fn server() -> &'static Server {
         let listener = TcpListener::bind("127.0.0.1:0").expect("bind a loopback port");
         let port = listener.local_addr().unwrap().port();
         let reports = Arc::new(Mutex::new(HashMap::new()));
-        let (root, pkg, posted) = (common::repo(), web_build().to_path_buf(), reports.clone());
+        let released = Arc::new(Mutex::new(Vec::new()));
+        let (root, pkg) = (common::repo(), web_build().to_path_buf());
+        let (posted, go) = (reports.clone(), released.clone());
         std::thread::spawn(move || {
             for stream in listener.incoming().flatten() {
-                let (root, pkg, posted) = (root.clone(), pkg.clone(), posted.clone());
+                let (root, pkg, posted, go) = (root.clone(), pkg.clone(), posted.clone(), go.clone());
                 std::thread::spawn(move || {
-                    let _ = answer(stream, &root, &pkg, &posted);
+                    let _ = answer(stream, &root, &pkg, &posted, &go);
                 });
             }
         });
-        Server { port, reports }
+        Server { port, reports, released }
     })
 }
 
@@ -131,6 +135,7 @@ fn answer(
     root: &Path,
     pkg: &Path,
     posted: &Mutex<HashMap<String, String>>,
+    released: &Mutex<Vec<String>>,
 ) -> std::io::Result<()> {
     let mut reader = BufReader::new(stream.try_clone()?);
     let mut line = String::new();
@@ -156,6 +161,13 @@ fn answer(
         let id = path.strip_prefix("__report/").unwrap_or(&path).to_owned();
         posted.lock().unwrap().insert(id, String::from_utf8_lossy(&body).into_owned());
         return stream.write_all(b"HTTP/1.1 204 No Content\r\nConnection: close\r\n\r\n");
+    }
+    if let Some(id) = path.strip_prefix("__report/").and_then(|p| p.strip_suffix("/continue")) {
+        let start = Instant::now();
+        while !released.lock().unwrap().iter().any(|r| r == id) && start.elapsed() < PAGE_TIMEOUT {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        return stream.write_all(b"HTTP/1.1 200 OK\r\nContent-Length: 0\r\nConnection: close\r\n\r\n");
     }
     let served = if path.split('/').any(|c| c == "..") {
         None
@@ -219,6 +231,12 @@ impl Report {
 /// Loads the viewer with `query` in headless Chromium and waits for its report. Pages run one
 /// at a time: the machine's cores are shared with the native renders.
 fn run_page(query: &str) -> Report {
+    run_page_then(query, None).0
+}
+
+/// [`run_page`]; with `edit`, the page (given `then=reload`) waits after its report until
+/// `edit` has run, reloads, and reports again.
+fn run_page_then(query: &str, edit: Option<&dyn Fn()>) -> (Report, Option<Report>) {
     static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
     static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
     let chromium = chromium();
@@ -237,8 +255,8 @@ fn run_page(query: &str) -> Report {
         .stderr(log.reopen().unwrap())
         .spawn()
         .unwrap_or_else(|e| panic!("cannot start {}: {e}", chromium.display()));
-    let body = loop {
-        if let Some(b) = server.reports.lock().unwrap().remove(&id) {
+    let wait = |key: &str, child: &mut std::process::Child| loop {
+        if let Some(b) = server.reports.lock().unwrap().remove(key) {
             break Some(b);
         }
         if start.elapsed() > PAGE_TIMEOUT || child.try_wait().ok().flatten().is_some() {
@@ -246,9 +264,15 @@ fn run_page(query: &str) -> Report {
         }
         std::thread::sleep(Duration::from_millis(50));
     };
+    let mut bodies = vec![wait(&id, &mut child)];
+    if let (Some(edit), Some(Some(_))) = (edit, bodies.first()) {
+        edit();
+        server.released.lock().unwrap().push(id.clone());
+        bodies.push(wait(&format!("{id}/after"), &mut child));
+    }
     let _ = child.kill();
     let _ = child.wait();
-    let Some(body) = body else {
+    if bodies.iter().any(Option::is_none) {
         let mut stderr = String::new();
         let _ = std::fs::File::open(log.path()).and_then(|mut f| f.read_to_string(&mut stderr));
         let tail: Vec<&str> = stderr.lines().rev().take(30).collect();
@@ -257,11 +281,12 @@ fn run_page(query: &str) -> Report {
             start.elapsed().as_secs_f64(),
             tail.into_iter().rev().collect::<Vec<_>>().join("\n")
         );
-    };
-    eprintln!("{query}: page reported in {:.1} s", start.elapsed().as_secs_f64());
-    Report {
-        json: serde_json::from_str(&body).unwrap_or_else(|e| panic!("{url}: the report is not JSON ({e}): {body}")),
     }
+    eprintln!("{query}: page reported in {:.1} s", start.elapsed().as_secs_f64());
+    let mut reports = bodies.into_iter().flatten().map(|body| Report {
+        json: serde_json::from_str(&body).unwrap_or_else(|e| panic!("{url}: the report is not JSON ({e}): {body}")),
+    });
+    (reports.next().unwrap(), reports.next())
 }
 
 /// Mean FLIP error between two images of one size.
@@ -415,4 +440,41 @@ fn a_wgsl_error_is_shown_located_in_the_page_and_the_console() {
         "the console lacks {at}: {:?}",
         report.json["console"]
     );
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_broken_reload_keeps_the_last_good_frame_and_shows_why() {
+    if skipped() {
+        return;
+    }
+    let repo = common::repo();
+    let graph = std::fs::read_to_string(repo.join("graphs/mirror_floor.ron")).unwrap();
+    let shader = std::fs::read_to_string(repo.join("shaders/mirror.wgsl")).unwrap();
+    let path = "shaders/browser_reload.wgsl";
+    {
+        let mut files = overlay().lock().unwrap();
+        files.insert(
+            "graphs/browser_reload.ron".into(),
+            graph.replace("mirror.wgsl", "browser_reload.wgsl").into_bytes(),
+        );
+        files.insert(path.into(), shader.clone().into_bytes());
+    }
+    // The edit: a stray token after the file's first line.
+    let edit = || {
+        let broken = shader.replacen('\n', "\n@@@\n", 1);
+        overlay().lock().unwrap().insert(path.into(), broken.into_bytes());
+    };
+    let (before, after) = run_page_then(
+        &format!("graph=graphs/browser_reload.ron&size={}x{}&time={TIME}&then=reload", SIZE.0, SIZE.1),
+        Some(&edit),
+    );
+    let after = after.expect("a report after the reload");
+    assert!(before.ok(), "the first load failed: {}", before.text("diagnostics"));
+    assert!(!after.ok(), "the broken reload was swapped in");
+    let shown = after.text("diagnostics");
+    assert!(shown.contains(&format!("{path}:2:")), "the page shows {shown:?}, not the error at line 2");
+    assert!(after.console("error").iter().any(|l| l.contains(&format!("{path}:2:"))), "the console lacks it");
+    // The clock is paused: the last good state draws the same frame, pixel for pixel.
+    assert!(before.image() == after.image(), "the frame after the failed reload differs from the last good one");
 }

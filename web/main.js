@@ -7,6 +7,8 @@
 //   time=SECONDS             start at this time, paused
 //   report=URL               render one frame, then POST what the page shows (diagnostics,
 //                            console, the output's pixels) to URL as JSON: for tests
+//   then=reload              after the report, GET URL/continue, reload, and POST again to
+//                            URL/after
 import init, { start } from './pkg/tidegraph.js';
 
 const params = new URLSearchParams(location.search);
@@ -36,7 +38,7 @@ async function post(body) {
   body.graph = graph;
   body.diagnostics = diagnostics.textContent;
   body.console = consoleLines;
-  await fetch(report, { method: 'POST', body: JSON.stringify(body) });
+  await fetch(body.to || report, { method: 'POST', body: JSON.stringify(body) });
 }
 
 // Nothing fails without a word: an exception anywhere is shown and reported.
@@ -95,6 +97,17 @@ async function main() {
     gpu.forEach((e) => console.error(`wgpu reported: ${e}`));
     await post({ ok: gpu.length === 0, adapter: viewer.adapter(), width: out.width, height: out.height,
       rgba: base64(out.rgba), gpu_errors: gpu });
+    // then=reload: wait for the test to edit the files, reload, and report again (the frame
+    // drawn after the reload, the diagnostics shown).
+    if (params.get('then') === 'reload') {
+      await fetch(`${report}/continue`);
+      const swapped = await viewer.reload();
+      show(viewer.error());
+      viewer.frame(1000);
+      const after = await viewer.read_output();
+      await post({ ok: swapped, to: `${report}/after`, width: after.width, height: after.height,
+        rgba: base64(after.rgba), gpu_errors: viewer.take_gpu_errors() });
+    }
     return;
   }
 
