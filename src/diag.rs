@@ -156,6 +156,23 @@ pub enum Code {
     GltfAnimation,
     /// Warning: a glTF animation channel that is skipped (morph target weights).
     GltfAnimationSkipped,
+    /// A buffer size that cannot be: zero bytes, a struct no shader declares.
+    BufferSize,
+    /// A buffer past a limit every WebGPU adapter has (buffer size, binding size).
+    BufferOverLimit,
+    /// A buffer smaller than the WGSL type bound to it, or not a whole number of elements.
+    BufferTooSmall,
+    /// A buffer bound with another access or address space than the WGSL declares.
+    BufferAccess,
+    /// An indirect-arguments buffer that no pass writes.
+    IndirectNotWritten,
+    /// A buffer read before any pass writes it.
+    BufferReadBeforeWrite,
+    /// A buffer or scene input used where it cannot serve (too small for its arguments, an
+    /// unaligned offset, scene instances in a compute pass).
+    BufferUse,
+    /// A buffer's initial contents file is longer than the buffer.
+    BufferInitFile,
 }
 
 impl Code {
@@ -233,6 +250,14 @@ impl Code {
             AnimationTarget => "E1037",
             GltfAnimation => "E1038",
             GltfAnimationSkipped => "W1039",
+            BufferSize => "E0900",
+            BufferOverLimit => "E0901",
+            BufferTooSmall => "E0902",
+            BufferAccess => "E0903",
+            IndirectNotWritten => "E0904",
+            BufferReadBeforeWrite => "E0905",
+            BufferUse => "E0906",
+            BufferInitFile => "E0907",
         }
     }
 

@@ -22,6 +22,7 @@
 #![warn(missing_docs)]
 
 pub mod bench;
+pub mod buffers;
 pub mod compile;
 pub mod compose;
 pub mod desc;

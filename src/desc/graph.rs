@@ -17,6 +17,9 @@ pub struct GraphDesc {
     /// Every texture the graph uses.
     #[serde(default)]
     pub textures: Vec<TextureDesc>,
+    /// Every buffer the graph uses.
+    #[serde(default)]
+    pub buffers: Vec<BufferDesc>,
     /// Every sampler the graph uses.
     #[serde(default)]
     pub samplers: Vec<SamplerDesc>,

@@ -3,6 +3,7 @@
 //! Every struct denies unknown fields; defaults are documented in `docs/graph-format.md`.
 
 mod animation;
+mod buffer;
 mod camera;
 mod copy;
 mod defaults;
@@ -17,6 +18,7 @@ mod view;
 mod viewport;
 
 pub use animation::*;
+pub use buffer::*;
 pub use camera::Projection;
 pub use copy::*;
 pub use format::{Format, SampleType};

@@ -282,6 +282,50 @@ pub enum Input {
         /// The WGSL binding in group 0.
         binding: u32,
     },
+    /// A graph buffer the pass reads: `var<storage, read>`.
+    StorageBuffer {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The buffer's name.
+        buffer: String,
+    },
+    /// A graph buffer the pass reads and writes: `var<storage, read_write>`.
+    StorageBufferReadWrite {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The buffer's name.
+        buffer: String,
+    },
+    /// A graph buffer read as `var<uniform>`.
+    UniformBuffer {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The buffer's name.
+        buffer: String,
+    },
+    /// The scene's objects as `array<TgInstance>` (`var<storage, read>`), after the pass's
+    /// world transform.
+    SceneObjects {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
+    /// The scene's draw batches (objects sharing a mesh and a material) as
+    /// `array<TgBatch>`.
+    SceneBatches {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
+    /// The objects a render pass draws, as `array<u32>` of object indices grouped by batch:
+    /// binding it makes the pass's draws instanced, one per batch.
+    SceneInstances {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
+    /// The scene's lights as `array<TgLight>`, after the pass's light transform.
+    SceneLights {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
 }
 
 impl Input {
@@ -292,7 +336,14 @@ impl Input {
             | Input::Sampler { binding, .. }
             | Input::Storage { binding, .. }
             | Input::Previous { binding, .. }
-            | Input::Params { binding } => *binding,
+            | Input::Params { binding }
+            | Input::StorageBuffer { binding, .. }
+            | Input::StorageBufferReadWrite { binding, .. }
+            | Input::UniformBuffer { binding, .. }
+            | Input::SceneObjects { binding }
+            | Input::SceneBatches { binding }
+            | Input::SceneInstances { binding }
+            | Input::SceneLights { binding } => *binding,
         }
     }
 }
@@ -305,6 +356,16 @@ pub enum Draw {
     /// One triangle covering the target (vertex index 0..3, no vertex buffer).
     #[default]
     FullScreen,
+    /// Every batch of the scene (see `SceneBatches`), each with one indexed indirect draw
+    /// whose arguments an earlier pass wrote into `buffer`, batch `b`'s at
+    /// `offset + 20 * b`.
+    Indirect {
+        /// The arguments buffer.
+        buffer: String,
+        /// Byte offset of the first batch's arguments (a multiple of 4).
+        #[serde(default)]
+        offset: u64,
+    },
 }
 
 /// A selection of scene objects.
@@ -405,5 +466,13 @@ pub enum Dispatch {
         mip: u32,
         /// The shader's workgroup size in x and y.
         workgroup: (u32, u32),
+    },
+    /// The workgroup counts an earlier pass wrote into a buffer (three `u32`s at `offset`).
+    Indirect {
+        /// The arguments buffer.
+        buffer: String,
+        /// Byte offset of the arguments (a multiple of 4).
+        #[serde(default)]
+        offset: u64,
     },
 }

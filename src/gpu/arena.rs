@@ -45,8 +45,10 @@ pub(super) fn layout(compiled: &Compiled, align: u64) -> Layout {
         let frame = take(std::mem::size_of::<FrameUniforms>() as u64);
         let params = params_size(compiled, p).map(|s| (take(s), s));
         let (mut objects, mut moving) = (SmallVec::new(), SmallVec::new());
+        // An instanced pass reads its objects from the scene buffers, not from here.
+        let instanced = pass.inputs().iter().any(|i| matches!(i, crate::desc::Input::SceneInstances { .. }));
         if let PassDesc::Render(r) = pass {
-            if let Draw::Objects(sel) = &r.draw {
+            if let (Draw::Objects(sel), false) = (&r.draw, instanced) {
                 for o in compiled.scene.selected(sel) {
                     // Static objects get their offsets after the per-frame part.
                     let at = if compiled.scene.moves(o) {

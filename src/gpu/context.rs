@@ -46,7 +46,9 @@ impl GpuContext {
     /// Opens a device on a given adapter.
     pub fn from_adapter(adapter: wgpu::Adapter) -> Result<GpuContext, GpuError> {
         let info = adapter.get_info();
-        let wanted = wgpu::Features::CLIP_DISTANCES | wgpu::Features::TIMESTAMP_QUERY;
+        // Indirect draws start at their batch's instance (`first_instance`): see gpu/indirect.rs.
+        let wanted =
+            wgpu::Features::CLIP_DISTANCES | wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::INDIRECT_FIRST_INSTANCE;
         let features = adapter.features() & wanted;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("tidegraph"),

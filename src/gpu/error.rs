@@ -74,6 +74,26 @@ pub enum GpuError {
         /// Why.
         message: String,
     },
+    /// A buffer is larger than a limit of the device, refused before it is allocated.
+    #[error("buffer `{buffer}` would be {bytes} bytes, over the device's {limit} limit of {max}")]
+    BufferTooLarge {
+        /// The buffer.
+        buffer: String,
+        /// Its bytes.
+        bytes: u64,
+        /// The limit's name in `wgpu::Limits`.
+        limit: &'static str,
+        /// The limit.
+        max: u64,
+    },
+    /// The device lacks a feature the graph needs.
+    #[error("{what} needs the device feature {feature}, which this adapter lacks")]
+    MissingFeature {
+        /// What needs it.
+        what: String,
+        /// The feature.
+        feature: &'static str,
+    },
     /// The output size is zero or not supported.
     #[error("output size {0}x{1} is not supported (each side must be between 1 and {2})")]
     BadSize(u32, u32, u32),

@@ -168,7 +168,7 @@ fn clip_plane(c: &ClipDesc, scene: &Scene) -> Vec4 {
     Vec4::new(v.x, v.y, v.z, v.w + c.bias)
 }
 
-fn light_uniform(l: &Light) -> LightUniform {
+pub(super) fn light_uniform(l: &Light) -> LightUniform {
     match *l {
         // The uniform holds the direction towards the light.
         Light::Directional { direction, color } => {

@@ -6,12 +6,14 @@
 
 mod arena;
 mod blit;
+mod buffers;
 mod context;
 mod copy;
 mod depth_copy;
 mod error;
 mod frame;
 mod image_texels;
+mod indirect;
 mod live;
 mod mipgen;
 mod params;
@@ -22,6 +24,7 @@ mod readback;
 mod record;
 mod renderer;
 mod resources;
+mod scene_buffers;
 mod sized;
 mod timing;
 mod vertex;

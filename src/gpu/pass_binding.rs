@@ -51,6 +51,7 @@ impl Renderer {
                 streams: SmallVec::new(),
                 viewport: None,
                 scissor: None,
+                batched: Default::default(),
             });
         }
         let pi = lookup(&compiled.graph.pipelines, "pipeline", pass.pipeline().unwrap_or_default())?;
@@ -87,9 +88,16 @@ impl Renderer {
                     let (w, h) = crate::desc::mip_extent(size, *mip);
                     [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
                 }
+                // The counts are in a buffer: see `batched`.
+                Dispatch::Indirect { .. } => [0; 3],
             },
             _ => [0; 3],
         };
+        let pdesc = match pipeline {
+            PipelineDesc::Render(p) => Some(p),
+            PipelineDesc::Compute(_) => None,
+        };
+        let batched = self.batched(device, k, pi, pdesc, group1, material_groups, &mut bind1)?;
         let (colors, depth) = self.attachments(pass)?;
         let target = self.pass_target(p)?;
         let (viewport, scissor) = match pass {
@@ -114,6 +122,7 @@ impl Renderer {
             dynamic: pipeline.uniforms().contains(&Uniform::Object),
             full_screen: matches!(pass, PassDesc::Render(r) if matches!(r.draw, Draw::FullScreen)),
             blend_from,
+            batched,
             streams: match pipeline {
                 PipelineDesc::Render(p) => super::vertex::slots(&p.vertex_layout).iter().map(|s| s.0).collect(),
                 PipelineDesc::Compute(_) => SmallVec::new(),
@@ -183,6 +192,21 @@ impl Renderer {
                         size: NonZeroU64::new(size),
                     })
                 }
+                Input::StorageBuffer { buffer, .. }
+                | Input::StorageBufferReadWrite { buffer, .. }
+                | Input::UniformBuffer { buffer, .. } => {
+                    let b = self.graph_buffer(buffer)?;
+                    // Its own bytes of a slot that may be larger.
+                    wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &b.buffer,
+                        offset: 0,
+                        size: NonZeroU64::new(b.bytes),
+                    })
+                }
+                Input::SceneObjects { .. }
+                | Input::SceneBatches { .. }
+                | Input::SceneInstances { .. }
+                | Input::SceneLights { .. } => self.scene_binding(k, input)?,
             };
             entries.push(wgpu::BindGroupEntry { binding: input.binding(), resource });
         }
@@ -245,7 +269,7 @@ impl Renderer {
 
     /// Group 1 for one material: the object uniforms (at a dynamic offset), the material's
     /// textures in the slots the pipeline names, and its samplers.
-    fn material_group(
+    pub(super) fn material_group(
         &self,
         device: &wgpu::Device,
         pdesc: &RenderPipelineDesc,

@@ -32,7 +32,17 @@ pub fn group_layout(
                     has_dynamic_offset: g == 1 && b == 0,
                     min_binding_size: NonZeroU64::new(u64::from(*size)),
                 },
-                BindingKind::StorageBuffer => return None,
+                BindingKind::StorageBuffer { read_write, size, stride, .. } => {
+                    let ty = wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Storage { read_only: !read_write },
+                        has_dynamic_offset: false,
+                        // At least one element of a runtime-sized array.
+                        min_binding_size: NonZeroU64::new(u64::from(*size) + u64::from(*stride)),
+                    };
+                    // Vertex shaders cannot write storage buffers.
+                    let visibility = if *read_write { visibility - wgpu::ShaderStages::VERTEX } else { visibility };
+                    return Some(wgpu::BindGroupLayoutEntry { binding: b, visibility, ty, count: None });
+                }
                 BindingKind::Texture { sample, multisampled, dim, arrayed } => wgpu::BindingType::Texture {
                     sample_type: match sample {
                         SampleKind::Float => {

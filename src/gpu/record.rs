@@ -55,6 +55,7 @@ impl Renderer {
         }
         queue.write_buffer(&self.arena, 0, &self.arena_cpu[..self.per_frame]);
         self.uploads = super::renderer::Uploads { objects, bytes: self.per_frame, arena_bytes: self.arena_cpu.len() };
+        self.scene_buffers.update(queue, scene, frame.time, prev_time);
 
         if self.clock.since_reset == 0 {
             self.clear_previous_copies(encoder);
@@ -79,6 +80,7 @@ impl Renderer {
         // One clock reading per pass boundary: a pass's end is the next one's start.
         let mut started = std::time::Instant::now();
         for (k, gp) in passes.iter().enumerate() {
+            self.buffers.init_before(encoder, k);
             match &self.pipelines[k] {
                 PassPipeline::Render { pipeline, .. } => {
                     let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
@@ -106,6 +108,14 @@ impl Renderer {
                         rp.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                         rp.draw_indexed(0..mesh.count, 0, 0..1);
                     }
+                    super::indirect::record_batches(
+                        &mut rp,
+                        &gp.batched,
+                        &gp.bind1,
+                        gp.dynamic,
+                        &gp.streams,
+                        &self.meshes,
+                    );
                 }
                 PassPipeline::Compute { pipeline, .. } => {
                     let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
@@ -114,7 +124,10 @@ impl Renderer {
                     });
                     cp.set_pipeline(pipeline);
                     cp.set_bind_group(0, gp.bind0.as_ref(), &[]);
-                    cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]);
+                    match &gp.batched.dispatch {
+                        Some((args, offset)) => cp.dispatch_workgroups_indirect(args, *offset),
+                        None => cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]),
+                    }
                 }
                 PassPipeline::Builtin => {
                     // Copies have no pass of their own to time: empty compute passes

@@ -99,6 +99,10 @@ pub struct Renderer {
     pub(super) per_frame: usize,
     /// What the last frame wrote and uploaded.
     pub(super) uploads: Uploads,
+    /// The graph's buffers.
+    pub(super) buffers: super::buffers::GpuBuffers,
+    /// The scene as storage buffers, for the passes that bind it.
+    pub(super) scene_buffers: super::scene_buffers::SceneBuffers,
     /// Pipelines by everything they are built from, kept for the next rebuild.
     pipeline_cache: PipelineCache,
     /// How many pipelines this renderer compiled (the rest came from its predecessor).
@@ -182,6 +186,8 @@ pub(super) struct GpuPass {
     pub(super) viewport: Option<[u32; 4]>,
     /// The scissor rectangle, where the pass declares one.
     pub(super) scissor: Option<[u32; 4]>,
+    /// Instanced and indirect draws, indirect dispatch.
+    pub(super) batched: super::indirect::Batched,
 }
 
 pub(super) struct DrawItem {
@@ -273,6 +279,8 @@ impl Renderer {
 
         let transforms: Vec<PassTransforms> =
             compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
+        let buffers = super::buffers::GpuBuffers::new(device, queue, &compiled, options.reuse)?;
+        let scene_buffers = super::scene_buffers::SceneBuffers::new(device, &compiled, &transforms);
         let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
         let super::arena::Layout { slots, bytes: mut arena_cpu, per_frame } = super::arena::layout(&compiled, align);
         super::frame::write_static_objects(&compiled.scene, &transforms, &slots, &mut arena_cpu);
@@ -327,6 +335,8 @@ impl Renderer {
             arena_cpu,
             per_frame,
             uploads: Uploads::default(),
+            buffers,
+            scene_buffers,
             pipeline_cache,
             pipelines_built,
             timer: None,

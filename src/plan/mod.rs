@@ -119,6 +119,9 @@ pub struct Plan {
     pub lifetimes: Vec<Option<Lifetime>>,
     /// Textures written and never read (warnings).
     pub unread: Vec<usize>,
+    /// Per buffer: first and last position in `order` that uses it (buffers are scheduled
+    /// as resources after the textures; see `validate/buffers.rs`).
+    pub buffer_lifetimes: Vec<Option<Lifetime>>,
 }
 
 /// A scheduling error. Ids are indices into the lists given to [`schedule`].

@@ -181,7 +181,13 @@ pub fn schedule(
     let culled = (0..n).filter(|&p| keep[p] == 0).collect();
     let mut order = order;
     order.retain(|&p| keep[p] != 0);
-    Ok(Plan { lifetimes: lifetimes(passes, &order, textures.len()), order, culled, unread })
+    Ok(Plan {
+        lifetimes: lifetimes(passes, &order, textures.len()),
+        order,
+        culled,
+        unread,
+        buffer_lifetimes: Vec::new(),
+    })
 }
 
 /// Kahn's algorithm, ties broken by name. On a cycle, returns one cycle's passes.

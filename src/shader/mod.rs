@@ -34,6 +34,9 @@ pub struct ShaderInfo {
     /// (texture binding, sampler binding) of every `textureSample*` call: which samplers
     /// sample which textures, for the filtering checks and layouts.
     pub sampled_with: Vec<((u32, u32), (u32, u32))>,
+    /// Every named struct's size in bytes (its stride in an array), the framework's
+    /// included: for buffers sized by `Struct`, `PerObject` and `PerLight`.
+    pub structs: BTreeMap<String, u32>,
 }
 
 impl ShaderInfo {
@@ -86,7 +89,8 @@ impl ShaderInfo {
         }
         let (bindings, entry_points) = reflect::reflect(&plain, &source.text);
         let sampled_with = reflect::sampled_with(&plain);
-        Ok(ShaderInfo { source, bindings, entry_points, sampled_with })
+        let structs = reflect::struct_sizes(&plain);
+        Ok(ShaderInfo { source, bindings, entry_points, sampled_with, structs })
     }
 
     /// The full WGSL handed to the device: preprocessed for `defines`, with the prelude.

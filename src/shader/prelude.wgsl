@@ -53,6 +53,39 @@ struct TgObject {
     prev_world: mat4x4f,
 }
 
+// One scene object, as `SceneObjects(binding)` gives them: `var<storage, read> objects:
+// array<TgInstance>`, indexed by the object's place in the scene.
+struct TgInstance {
+    // As in TgObject: after this pass's world transform.
+    world: mat4x4f,
+    normal_world: mat4x4f,
+    color: vec4f,
+    material: vec4f,
+    prev_world: mat4x4f,
+    // The world bounds (after the pass's world transform): min and max corners in xyz; a
+    // spinning object's box holds every turn of it.
+    bounds_min: vec4f,
+    bounds_max: vec4f,
+    // x: mesh index; y: material index; z: its batch (in SceneBatches); w: the mesh's
+    // index count.
+    ids: vec4u,
+}
+
+// Objects sharing a mesh and a material, as `SceneBatches(binding)` gives them. The first
+// five members are an indexed indirect draw's arguments with `count` instances.
+struct TgBatch {
+    index_count: u32,
+    // Always 0: every mesh has its own index buffer.
+    first_index: u32,
+    base_vertex: i32,
+    // Where the batch's objects start in a list of every object grouped by batch.
+    first: u32,
+    count: u32,
+    mesh: u32,
+    material: u32,
+    pad: u32,
+}
+
 // How one material texture is read: uv' = (dot(u.xyz, (uv, 1)), dot(v.xyz, (uv, 1))), the
 // KHR_texture_transform of the slot; `u.w` is the coordinate set (0 or 1); `v.w` is 1 where
 // the material has a texture in the slot (the others bind a white texture).

@@ -18,7 +18,16 @@ pub enum BindingKind {
         members: Vec<Member>,
     },
     /// `var<storage>`.
-    StorageBuffer,
+    StorageBuffer {
+        /// The type's name, where it has one.
+        type_name: Option<String>,
+        /// `read_write` (else `read`).
+        read_write: bool,
+        /// Bytes before a runtime-sized array, or the whole size of a sized type.
+        size: u32,
+        /// The runtime-sized array's element stride; 0 for a sized type.
+        stride: u32,
+    },
     /// A sampled texture.
     Texture {
         /// What it returns.
@@ -55,7 +64,11 @@ impl BindingKind {
             BindingKind::Uniform { type_name, .. } => {
                 format!("a uniform buffer ({})", type_name.as_deref().unwrap_or("unnamed type"))
             }
-            BindingKind::StorageBuffer => "a storage buffer".into(),
+            BindingKind::StorageBuffer { read_write, type_name, .. } => format!(
+                "a {} storage buffer ({})",
+                if *read_write { "read_write" } else { "read-only" },
+                type_name.as_deref().unwrap_or("unnamed type")
+            ),
             BindingKind::Texture { sample, multisampled, dim, arrayed } => {
                 let ms = if *multisampled { "multisampled " } else { "" };
                 let shape = match (dim, arrayed) {
@@ -244,7 +257,16 @@ pub fn reflect(module: &Module, text: &str) -> (BTreeMap<(u32, u32), ShaderBindi
                     size: if sizes_ok { layouter[var.ty].size } else { 0 },
                     members: members(module, inner),
                 },
-                _ => BindingKind::StorageBuffer,
+                AddressSpace::Storage { access } => {
+                    let (size, stride) = storage_extent(module, &layouter, sizes_ok, var.ty);
+                    BindingKind::StorageBuffer {
+                        type_name: type_label(module, var.ty),
+                        read_write: access.contains(naga::StorageAccess::STORE),
+                        size,
+                        stride,
+                    }
+                }
+                _ => continue,
             },
         };
         let offset = module.global_variables.get_span(handle).to_range().map_or(0, |r| r.start);
@@ -279,6 +301,57 @@ pub fn reflect(module: &Module, text: &str) -> (BTreeMap<(u32, u32), ShaderBindi
         })
         .collect();
     (bindings, entries)
+}
+
+/// A storage type's fixed bytes and its runtime-sized array's stride (0 when sized).
+fn storage_extent(
+    module: &Module,
+    layouter: &naga::proc::Layouter,
+    sizes_ok: bool,
+    ty: naga::Handle<naga::Type>,
+) -> (u32, u32) {
+    if !sizes_ok {
+        return (0, 0);
+    }
+    let dynamic = |t: naga::Handle<naga::Type>| match module.types[t].inner {
+        TypeInner::Array { size: naga::ArraySize::Dynamic, stride, .. } => Some(stride),
+        _ => None,
+    };
+    match &module.types[ty].inner {
+        TypeInner::Array { size: naga::ArraySize::Dynamic, stride, .. } => (0, *stride),
+        TypeInner::Struct { members, .. } => match members.last().and_then(|m| Some((m.offset, dynamic(m.ty)?))) {
+            Some((offset, stride)) => (offset, stride),
+            None => (layouter[ty].size, 0),
+        },
+        _ => (layouter[ty].size, 0),
+    }
+}
+
+/// A type's name for messages: its own, or `array<Name>` for an array of a named type.
+fn type_label(module: &Module, ty: naga::Handle<naga::Type>) -> Option<String> {
+    let t = &module.types[ty];
+    match (&t.name, &t.inner) {
+        (Some(n), _) => Some(n.clone()),
+        (None, TypeInner::Array { base, .. }) => Some(format!(
+            "array<{}>",
+            module.types[*base].name.clone().unwrap_or_else(|| format!("{:?}", module.types[*base].inner))
+        )),
+        _ => None,
+    }
+}
+
+/// Every named struct's size (its array stride, as WGSL rounds it to its alignment).
+pub fn struct_sizes(module: &Module) -> BTreeMap<String, u32> {
+    let mut layouter = naga::proc::Layouter::default();
+    if layouter.update(module.to_ctx()).is_err() {
+        return BTreeMap::new();
+    }
+    module
+        .types
+        .iter()
+        .filter(|(_, t)| matches!(t.inner, TypeInner::Struct { .. }))
+        .filter_map(|(h, t)| Some((t.name.clone()?, layouter[h].to_stride())))
+        .collect()
 }
 
 fn members(module: &Module, inner: &TypeInner) -> Vec<Member> {

@@ -15,6 +15,7 @@ use crate::load::Parsed;
 use crate::names::did_you_mean;
 use crate::shader::{BindingKind, Member, SampleKind, ShaderInfo};
 
+use super::buffers::{binding_problem, bytes_of, BufferBinding};
 use super::Graph;
 
 /// What the graph puts at one binding.
@@ -32,15 +33,19 @@ enum Provided {
     MaterialSampler(usize),
     MaterialFactors,
     SlotSampler(String),
+    /// A graph buffer or a scene buffer.
+    Buffer(BufferBinding),
 }
 
 pub(super) fn check(
     parsed: &Parsed<GraphDesc>,
     graph: &Graph,
     shaders: &BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>>,
+    scene: Option<&crate::scene::Scene>,
     diags: &mut Diagnostics,
 ) {
     let g = &parsed.value;
+    let buffer_bytes = bytes_of(parsed, shaders, scene);
     let shader_of = |pi: usize| shaders.get(&graph.shader_paths[pi]).and_then(|r| r.as_ref().ok());
     for (pi, p) in g.pipelines.iter().enumerate() {
         let Some(shader) = shader_of(pi) else { continue };
@@ -133,6 +138,19 @@ pub(super) fn check(
                     has_params = true;
                     Some(Provided::Params)
                 }
+                Input::StorageBuffer { buffer, .. } => {
+                    graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::Read(b)))
+                }
+                Input::StorageBufferReadWrite { buffer, .. } => {
+                    graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::ReadWrite(b)))
+                }
+                Input::UniformBuffer { buffer, .. } => {
+                    graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::Uniform(b)))
+                }
+                Input::SceneObjects { .. } => Some(Provided::Buffer(BufferBinding::Objects)),
+                Input::SceneBatches { .. } => Some(Provided::Buffer(BufferBinding::Batches)),
+                Input::SceneInstances { .. } => Some(Provided::Buffer(BufferBinding::Instances)),
+                Input::SceneLights { .. } => Some(Provided::Buffer(BufferBinding::Lights)),
             };
             if let Some(what) = what {
                 provided.push(((0, input.binding()), what, at));
@@ -186,7 +204,11 @@ pub(super) fn check(
                 });
                 continue;
             };
-            if let Some((code, problem)) = kind_problem(what, &decl.kind, g) {
+            let problem = match what {
+                Provided::Buffer(b) => binding_problem(*b, &buffer_bytes, &decl.kind),
+                _ => kind_problem(what, &decl.kind, g),
+            };
+            if let Some((code, problem)) = problem {
                 diags.push(
                     parsed
                         .error(
@@ -314,6 +336,7 @@ fn describe(what: &Provided, g: &GraphDesc) -> String {
         Provided::MaterialTexture(slot) => format!("the material's `{slot}` texture"),
         Provided::MaterialFactors => "the material factors (TgMaterial)".into(),
         Provided::SlotSampler(slot) => format!("the sampler of the material's `{slot}` texture"),
+        Provided::Buffer(b) => super::buffers::describe(*b, g),
     }
 }
 
@@ -428,6 +451,8 @@ fn kind_problem(what: &Provided, kind: &BindingKind, g: &GraphDesc) -> Option<(C
         (Provided::MaterialFactors, _) => kind_err("declare it `var<uniform> material: TgMaterial`".into()),
         (Provided::SlotSampler(_), K::Sampler { comparison: false }) => None,
         (Provided::SlotSampler(_), _) => kind_err("declare it `sampler`".into()),
+        // Checked by `buffers::binding_problem`, which knows the buffers' sizes.
+        (Provided::Buffer(_), _) => None,
     }
 }
 

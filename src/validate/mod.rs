@@ -2,6 +2,7 @@
 //! each located in the file it concerns. Nothing here needs a GPU.
 
 mod bindings;
+mod buffers;
 mod copies;
 mod generate_mips;
 mod history;
@@ -13,6 +14,7 @@ mod shapes;
 mod vertex;
 mod viewport;
 
+pub use buffers::BufferUses;
 pub use copies::{compatible as copy_compatible, described as copy_described};
 pub use name_index::Names;
 
@@ -50,8 +52,14 @@ pub struct Graph {
     pub output: usize,
     /// Textures as the scheduler sees them.
     pub texture_nodes: Vec<TextureNode>,
-    /// Passes as the scheduler sees them.
+    /// Passes as the scheduler sees them (their texture uses; buffers are in `buffer_uses`).
     pub pass_nodes: Vec<PassNode>,
+    /// Buffer index by name.
+    pub buffers: Names,
+    /// Buffers as the scheduler sees them (after the textures).
+    pub buffer_nodes: Vec<TextureNode>,
+    /// Per pass: the buffers it reads and writes.
+    pub buffer_uses: Vec<BufferUses>,
     /// The passes' order by name, the scheduler's tie-break.
     pub name_order: NameOrder,
 }
@@ -97,9 +105,10 @@ pub fn validate(
     passes::check(&parsed, &graph, &mut diags);
     viewport::check(&parsed, &graph, &mut diags);
     history::check(&parsed, &graph, &mut diags);
+    bindings::check(&parsed, &graph, shaders, scene, &mut diags);
+    buffers::check(&parsed, &graph, scene, shaders, &mut diags);
     copies::check(&parsed, &graph, &mut diags);
     generate_mips::check(&parsed, &graph, &mut diags);
-    bindings::check(&parsed, &graph, shaders, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);
     if diags.has_errors() {
         return (None, diags);

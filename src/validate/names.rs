@@ -85,7 +85,8 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 Input::Previous { texture, .. } => {
                     lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at()));
                 }
-                Input::Params { .. } => {}
+                // Buffers: see `buffers::resolve`; scene inputs name nothing.
+                _ => {}
             }
         }
         match pass {
@@ -156,6 +157,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
             },
         })
         .collect();
+    let (buffers, buffer_nodes, buffer_uses) = super::buffers::resolve(parsed, diags);
     let path = &parsed.source.path;
     // From the index's one buffer of names: a cache-friendly walk.
     let name_order = NameOrder::new(passes.keys());
@@ -180,6 +182,9 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         texture_nodes,
         name_order,
         pass_nodes,
+        buffers,
+        buffer_nodes,
+        buffer_uses,
     }
 }
 

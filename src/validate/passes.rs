@@ -43,6 +43,8 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                         ));
                     }
                 }
+                // Checked with the buffers (`buffers::check`).
+                Dispatch::Indirect { .. } => {}
                 Dispatch::Cover { workgroup, mip, texture } => {
                     let mips = graph.textures.get(texture).and_then(|&t| g.textures[t].known_mips());
                     if let Some(n) = mips.filter(|&n| *mip >= n) {

@@ -10,9 +10,14 @@ use super::Graph;
 pub(super) fn plan(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagnostics) -> Option<Plan> {
     let g = &parsed.value;
     let pname = |p: usize| g.passes[p].name();
-    let tname = |t: usize| g.textures[t].name.as_str();
-    match schedule(&graph.texture_nodes, &graph.pass_nodes, graph.output, &graph.name_order) {
-        Ok(plan) => {
+    let n = g.textures.len();
+    // Buffers are resources after the textures (see `buffers::merged`).
+    let tname = |t: usize| if t < n { g.textures[t].name.as_str() } else { g.buffers[t - n].name.as_str() };
+    let (resources, passes) = super::buffers::merged(graph);
+    match schedule(&resources, &passes, graph.output, &graph.name_order) {
+        Ok(mut plan) => {
+            plan.buffer_lifetimes = plan.lifetimes.split_off(n);
+            plan.unread.retain(|&t| t < n);
             // A depth buffer that only serves its own pass's depth test is not worth a warning,
             // nor is a multisampled attachment whose samples are resolved into another texture.
             let resolved = |t: usize| {
@@ -41,6 +46,12 @@ pub(super) fn plan(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagno
                             .error(Code::Cycle, &format!("passes[{}].name", path[0]), format!("the passes depend on each other in a cycle: {}", names.join(" -> ")))
                             .with_note("a pass runs after every pass that writes what it reads; break the cycle by reading another texture")
                     }
+                    PlanError::ReadBeforeWrite { texture, pass } if texture >= n => parsed.error(
+                        Code::BufferReadBeforeWrite,
+                        &use_path(g, pass, texture),
+                        format!("pass `{}` reads buffer `{}`, but no pass writes it", pname(pass), tname(texture)),
+                    )
+                    .with_help("write it in an earlier pass (`StorageBufferReadWrite`), or give it contents with `init: File(..)`"),
                     PlanError::ReadBeforeWrite { texture, pass } => parsed.error(
                         Code::ReadBeforeWrite,
                         &use_path(g, pass, texture),
@@ -91,10 +102,13 @@ pub(super) fn plan(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagno
     }
 }
 
-/// The path of the place where a pass uses a texture.
+/// The path of the place where a pass uses a texture (or a buffer, after the textures).
 fn use_path(g: &GraphDesc, pass: usize, texture: usize) -> String {
-    let name = &g.textures[texture].name;
     let p = &g.passes[pass];
+    if let Some(b) = texture.checked_sub(g.textures.len()) {
+        return super::buffers::use_path(g, pass, b);
+    }
+    let name = &g.textures[texture].name;
     if let PassDesc::Render(r) = p {
         if let Some(j) = r.color.iter().position(|c| &c.texture == name || c.resolve.as_ref() == Some(name)) {
             return format!("passes[{pass}].color[{j}].texture");
