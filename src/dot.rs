@@ -1,5 +1,5 @@
-//! The graph in Graphviz DOT: passes as boxes, textures as ellipses, culled and disabled
-//! passes dashed.
+//! The graph in Graphviz DOT: passes as boxes, textures as ellipses, buffers as cylinders,
+//! culled and disabled passes dashed.
 
 use std::fmt::Write;
 
@@ -14,6 +14,18 @@ pub fn to_dot(c: &Compiled) -> String {
     for i in 0..g.texture_nodes.len() {
         let shape = if i == g.output { "doubleoctagon" } else { "ellipse" };
         let _ = writeln!(out, "  \"tex:{}\" [label=\"{}\", shape={shape}];", tex(i), tex(i));
+    }
+    for b in 0..g.buffers.len() {
+        let name = g.buffers.name(b);
+        let _ = writeln!(out, "  \"buf:{name}\" [label=\"{name}\", shape=cylinder];");
+    }
+    for (p, u) in g.buffer_uses.iter().enumerate() {
+        for &b in &u.reads {
+            let _ = writeln!(out, "  \"buf:{}\" -> \"pass:{}\";", g.buffers.name(b), pass(p));
+        }
+        for &b in &u.writes {
+            let _ = writeln!(out, "  \"pass:{}\" -> \"buf:{}\" [label=\"read_write\"];", pass(p), g.buffers.name(b));
+        }
     }
     for (p, node) in g.pass_nodes.iter().enumerate() {
         let culled = c.plan.culled.contains(&p);

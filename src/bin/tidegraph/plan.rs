@@ -23,6 +23,7 @@ pub fn run(args: Args) -> u8 {
     let g = &c.graph;
     let plan = &c.plan;
     let memory = c.memory_plan(args.size, !args.no_reuse);
+    let buffer_memory = c.buffer_memory(!args.no_reuse);
     let pass_name = |p: usize| g.desc.passes[p].name().to_owned();
     let comp = &c.composition;
     let origin = |name: &str| comp.origins.get(name).cloned().unwrap_or_default();
@@ -86,6 +87,9 @@ pub fn run(args: Args) -> u8 {
             "naive_bytes": memory.naive_bytes,
             "planned_bytes": memory.planned_bytes,
             "optimal_bytes": memory.optimal_bytes,
+            "buffers": buffers_json(&c, &buffer_memory),
+            "buffer_naive_bytes": buffer_memory.naive_bytes,
+            "buffer_planned_bytes": buffer_memory.planned_bytes,
         });
         println!("{}", serde_json::to_string_pretty(&out).unwrap_or_default());
         return 0;
@@ -154,10 +158,56 @@ pub fn run(args: Args) -> u8 {
     if !shared.is_empty() {
         println!("\nshared memory:\n{}", shared.join("\n"));
     }
+    print_buffers(&c, &buffer_memory);
     println!("\nwithout reuse: {}", human(memory.naive_bytes));
     println!("planned:       {}", human(memory.planned_bytes));
     println!("optimum:       {} (peak of compatible textures alive at once)", human(memory.optimal_bytes));
     0
+}
+
+/// Every buffer: name, kind, bytes, lifetime and slot.
+fn buffers_json(c: &tidegraph::Compiled, memory: &tidegraph::buffers::BufferMemory) -> Vec<serde_json::Value> {
+    let plan = &c.plan;
+    c.graph
+        .desc
+        .buffers
+        .iter()
+        .enumerate()
+        .map(|(b, desc)| {
+            serde_json::json!({
+                "name": desc.name,
+                "kind": format!("{:?}", desc.kind),
+                "bytes": c.buffer_bytes(b),
+                "lifetime": plan.buffer_lifetimes[b].map(|l| serde_json::json!({"first": l.first, "last": l.last})),
+                "slot": memory.slot_of[b],
+            })
+        })
+        .collect()
+}
+
+/// The buffers, as the textures are printed: a column per pass.
+fn print_buffers(c: &tidegraph::Compiled, memory: &tidegraph::buffers::BufferMemory) {
+    let (g, plan) = (&c.graph, &c.plan);
+    if g.desc.buffers.is_empty() {
+        return;
+    }
+    let width = g.desc.buffers.iter().map(|b| b.name.len()).max().unwrap_or(4).max(7);
+    println!("\nbuffers (a column per pass in order: # used, - alive between uses):");
+    for (b, desc) in g.desc.buffers.iter().enumerate() {
+        let row: String = (0..plan.order.len())
+            .map(|pos| {
+                let u = &g.buffer_uses[plan.order[pos]];
+                match plan.buffer_lifetimes[b] {
+                    _ if u.reads.contains(&b) || u.writes.contains(&b) => '#',
+                    Some(l) if l.first <= pos && pos <= l.last => '-',
+                    _ => '.',
+                }
+            })
+            .collect();
+        let slot = memory.slot_of[b].map_or("-".to_string(), |s| format!("slot {s}"));
+        println!("  {:<width$} {row}  {slot:<7} {:?} {} bytes", desc.name, desc.kind, c.buffer_bytes(b));
+    }
+    println!("buffers without reuse: {}; planned: {}", human(memory.naive_bytes), human(memory.planned_bytes));
 }
 
 /// The shape beyond one 2D image, as `x6 Cube, 9 mips`; empty for a plain 2D texture.
