@@ -173,6 +173,15 @@ pub(super) fn check(
         let empty_scene = counted && scene.is_some() && (objects == 0 || lights == 0);
         if n == 0 && (!counted || empty_scene) {
             diags.push(parsed.error(Code::BufferSize, &at, format!("buffer `{}` has zero bytes", desc.name)));
+        } else if n % 4 != 0 {
+            diags.push(parsed.error(
+                Code::BufferSize,
+                &at,
+                format!(
+                    "buffer `{}` has {n} bytes, not a whole number of 4-byte words (what wgpu clears and copies)",
+                    desc.name
+                ),
+            ));
         } else if n > limits.max_buffer_size {
             diags.push(parsed.error(
                 Code::BufferOverLimit,
@@ -338,7 +347,11 @@ pub(super) fn binding_problem(
     if stride > 0 && (n - size) % stride != 0 {
         return Some((
             Code::BufferTooSmall,
-            format!("the buffer's {n} bytes are not {size} plus a whole number of {stride}-byte elements"),
+            if size == 0 {
+                format!("the buffer's {n} bytes are not a whole number of {stride}-byte elements")
+            } else {
+                format!("the buffer's {n} bytes are not {size} plus a whole number of {stride}-byte elements")
+            },
         ));
     }
     let max = if uniform {
