@@ -337,11 +337,15 @@ pub(super) fn binding_problem(
     if let Some(a) = access {
         return Some((Code::BufferAccess, a.into()));
     }
-    let n = bytes.get(b).copied().flatten()?;
+    // Zero and oversized buffers are reported with the buffer itself.
+    let n = bytes.get(b).copied().flatten().filter(|&n| n > 0 && n <= limits.max_buffer_size)?;
     let need = size + stride;
     if n < need {
-        let what =
-            if stride > 0 { format!("{size} bytes and one element of {stride}") } else { format!("{size} bytes") };
+        let what = match (size, stride) {
+            (0, s) => format!("one {s}-byte element"),
+            (f, 0) => format!("{f} bytes"),
+            (f, s) => format!("{f} bytes and one {s}-byte element"),
+        };
         return Some((Code::BufferTooSmall, format!("the buffer has {n} bytes; the WGSL type needs at least {what}")));
     }
     if stride > 0 && (n - size) % stride != 0 {
