@@ -3,6 +3,7 @@
 
 mod floor;
 mod stats;
+pub mod stress;
 
 pub use floor::Floors;
 pub use stats::{median, percentile};

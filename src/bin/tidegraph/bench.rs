@@ -30,9 +30,33 @@ pub struct Args {
     /// and report the ratios graph / hand-written.
     #[arg(long)]
     against_baseline: bool,
+    /// Object counts of generated scenes (`1000,5000,100000`): CPU per frame of
+    /// graphs/gpu_culling.ron (or `--graph`) drawing each per object, instanced and culled
+    /// on the GPU, side by side.
+    #[arg(long, value_delimiter = ',', value_name = "COUNTS")]
+    stress: Vec<usize>,
 }
 
 pub fn run_cli(args: Args) -> u8 {
+    if !args.stress.is_empty() {
+        let ctx = match crate::open_gpu() {
+            Ok(c) => c,
+            Err(code) => return code,
+        };
+        let graph =
+            args.input.graph.clone().or(args.input.file.clone()).unwrap_or_else(|| "graphs/gpu_culling.ron".into());
+        let options = RenderOptions { reuse: !args.no_reuse, ..RenderOptions::for_adapter(&ctx.info) };
+        return crate::stress::run_stress(
+            &ctx,
+            &graph,
+            &args.stress,
+            args.size,
+            args.frames.max(1),
+            args.warmup,
+            options,
+            args.json,
+        );
+    }
     let (_, compiled) = match args.input.open() {
         Ok(g) => g,
         Err(code) => return code,

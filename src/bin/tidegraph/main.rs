@@ -10,6 +10,7 @@ mod overlay;
 mod plan;
 mod project;
 mod render;
+mod stress;
 mod validate;
 mod view;
 mod watch;
