@@ -23,7 +23,7 @@ fn render(ctx: &tidegraph::GpuContext, selection: &str, time: f32) -> (tidegraph
 
 #[test]
 fn every_configuration_validates_and_the_plan_lists_buffers() {
-    tidegraph::check_all_configurations(&graph()).unwrap_or_else(|e| panic!("{e}"));
+    tidegraph::check_all_configurations(graph()).unwrap_or_else(|e| panic!("{e}"));
     let c = common::compile(&graph(), None);
     let names: Vec<&str> = c.graph.desc.buffers.iter().map(|b| b.name.as_str()).collect();
     assert_eq!(names, ["args", "visible", "cull_dispatch"]);

@@ -86,15 +86,11 @@ impl GpuBuffers {
             if bytes > limits.max_buffer_size {
                 return Err(over("max_buffer_size", limits.max_buffer_size));
             }
-            if usage[b].contains(wgpu::BufferUsages::STORAGE)
-                && bytes > u64::from(limits.max_storage_buffer_binding_size)
-            {
-                return Err(over("max_storage_buffer_binding_size", u64::from(limits.max_storage_buffer_binding_size)));
+            if usage[b].contains(wgpu::BufferUsages::STORAGE) && bytes > limits.max_storage_buffer_binding_size {
+                return Err(over("max_storage_buffer_binding_size", limits.max_storage_buffer_binding_size));
             }
-            if usage[b].contains(wgpu::BufferUsages::UNIFORM)
-                && bytes > u64::from(limits.max_uniform_buffer_binding_size)
-            {
-                return Err(over("max_uniform_buffer_binding_size", u64::from(limits.max_uniform_buffer_binding_size)));
+            if usage[b].contains(wgpu::BufferUsages::UNIFORM) && bytes > limits.max_uniform_buffer_binding_size {
+                return Err(over("max_uniform_buffer_binding_size", limits.max_uniform_buffer_binding_size));
             }
         }
         let mut slots: Vec<Option<wgpu::Buffer>> = vec![None; memory.slot_bytes.len()];

@@ -25,6 +25,10 @@ pub(super) struct InstanceData {
 
 const _: () = assert!(std::mem::size_of::<InstanceData>() as u64 == INSTANCE_BYTES);
 
+/// An instanced pass's object indices grouped by batch, and its draws: (scene batch,
+/// first instance, count).
+pub(super) type InstanceList = (wgpu::Buffer, Vec<(usize, u32, u32)>);
+
 /// What one scheduled pass binds of the scene, as indices into [`SceneBuffers`]' lists.
 #[derive(Clone, Copy, Debug, Default)]
 pub(super) struct PassScene {
@@ -42,7 +46,7 @@ pub(super) struct SceneBuffers {
     pub(super) batch_buffer: wgpu::Buffer,
     /// Per instanced pass: its objects' indices grouped by batch, and its batches (scene
     /// batch index, first, count).
-    pub(super) instances: Vec<(wgpu::Buffer, Vec<(usize, u32, u32)>)>,
+    pub(super) instances: Vec<InstanceList>,
     pub(super) lights: Vec<(Mat4, wgpu::Buffer)>,
     /// Per scheduled pass.
     pub(super) passes: Vec<PassScene>,

@@ -358,11 +358,7 @@ pub(super) fn binding_problem(
             },
         ));
     }
-    let max = if uniform {
-        u64::from(limits.max_uniform_buffer_binding_size)
-    } else {
-        u64::from(limits.max_storage_buffer_binding_size)
-    };
+    let max = if uniform { limits.max_uniform_buffer_binding_size } else { limits.max_storage_buffer_binding_size };
     if n > max {
         let limit = if uniform { "max_uniform_buffer_binding_size" } else { "max_storage_buffer_binding_size" };
         return Some((
