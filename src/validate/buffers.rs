@@ -270,6 +270,23 @@ pub(super) fn check(
                 diags.push(parsed.error(Code::BufferUse, &format!("passes[{i}].inputs[{j}]"), m));
             }
         }
+        // Batched draws have no per-object uniform block to point at.
+        if let PassDesc::Render(r) = pass {
+            let instanced = r.inputs.iter().any(|i| matches!(i, Input::SceneInstances { .. }));
+            let batched = instanced || matches!(r.draw, Draw::Indirect { .. });
+            let pipeline = graph.pipelines.get(&r.pipeline).map(|&p| &g.pipelines[p]);
+            if batched && pipeline.is_some_and(|p| p.uniforms().contains(&crate::desc::Uniform::Object)) {
+                diags.push(
+                    parsed
+                        .error(
+                            Code::BufferUse,
+                            &format!("passes[{i}].pipeline"),
+                            format!("pass `{}` draws per batch, but its pipeline `{}` binds per-object `Object` uniforms", r.name, r.pipeline),
+                        )
+                        .with_help("read each object from `SceneObjects` by `instance_index`, and leave `Object` out of the pipeline's `uniforms`"),
+                );
+            }
+        }
     }
 }
 
