@@ -53,7 +53,9 @@ impl GpuContext {
     /// [`GpuContext::from_adapter`], awaited: the browser cannot block on the device.
     pub async fn open(adapter: wgpu::Adapter) -> Result<GpuContext, GpuError> {
         let info = adapter.get_info();
-        let wanted = wgpu::Features::CLIP_DISTANCES | wgpu::Features::TIMESTAMP_QUERY;
+        // Indirect draws start at their batch's instance (`first_instance`): see gpu/indirect.rs.
+        let wanted =
+            wgpu::Features::CLIP_DISTANCES | wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::INDIRECT_FIRST_INSTANCE;
         let features = adapter.features() & wanted;
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
