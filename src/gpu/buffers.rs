@@ -117,7 +117,7 @@ impl GpuBuffers {
             let bytes = compiled.buffer_bytes(b);
             let contents = match compiled.buffer_init_path(b) {
                 Some(path) => Some(
-                    std::fs::read(&path)
+                    crate::source::read(&path)
                         .map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })?,
                 ),
                 None => None,

@@ -194,16 +194,17 @@ pub(super) fn check(
         }
         if let BufferInit::File(f) = &desc.init {
             let path = resolve_path(&parsed.source.path, f);
-            match std::fs::metadata(&path) {
+            // Through the file source, so that the web build sees fetched bytes.
+            match crate::source::read(&path) {
                 Err(e) => diags.push(parsed.error(
                     Code::MissingFile,
                     &format!("buffers[{b}].init"),
                     format!("cannot read `{}`: {e}", path.display()),
                 )),
-                Ok(m) if m.len() > n => diags.push(parsed.error(
+                Ok(bytes) if bytes.len() as u64 > n => diags.push(parsed.error(
                     Code::BufferInitFile,
                     &format!("buffers[{b}].init"),
-                    format!("`{}` has {} bytes, more than buffer `{}`'s {n}", path.display(), m.len(), desc.name),
+                    format!("`{}` has {} bytes, more than buffer `{}`'s {n}", path.display(), bytes.len(), desc.name),
                 )),
                 Ok(_) => {}
             }
