@@ -1,6 +1,12 @@
 // Metallic-roughness PBR for glTF materials: GGX distribution, Smith-Schlick geometry,
 // Schlick Fresnel; base colour, metallic-roughness, normal (tangent space), occlusion and
-// emissive textures; every light of the frame; alpha mask and blend; double-sided materials.
+// emissive textures; every light of the frame; alpha mask and blend; double-sided materials;
+// the frame's clip plane (hardware clip distances where the adapter has them, a discard
+// otherwise), so that reflection and refraction passes can draw with it. With `HDR` defined
+// (by a graph's option) it writes linear light for a later tone map instead of its own curve.
+#ifdef CLIP_DISTANCES
+enable clip_distances;
+#endif
 
 @group(0) @binding(0) var<uniform> frame: TgFrame;
 @group(0) @binding(1) var<uniform> params: PbrParams;
@@ -36,12 +42,31 @@ struct VsIn {
 
 struct VsOut {
     @builtin(position) clip: vec4f,
+#ifdef CLIP_DISTANCES
+    @builtin(clip_distances) clip_distances: array<f32, 1>,
+#endif
     @location(0) world: vec3f,
     @location(1) normal: vec3f,
     @location(2) tangent: vec4f,
     @location(3) uv0: vec2f,
     @location(4) uv1: vec2f,
     @location(5) color: vec4f,
+    @location(6) plane_distance: f32,
+    // 1 where the world matrix mirrors (a reflection pass): the winding, and so
+    // `front_facing`, is turned.
+    @location(7) @interpolate(flat) mirrored: u32,
+}
+
+// The fragment stage sees the same varyings, without the clip distances.
+struct FsIn {
+    @location(0) world: vec3f,
+    @location(1) normal: vec3f,
+    @location(2) tangent: vec4f,
+    @location(3) uv0: vec2f,
+    @location(4) uv1: vec2f,
+    @location(5) color: vec4f,
+    @location(6) plane_distance: f32,
+    @location(7) @interpolate(flat) mirrored: u32,
 }
 
 @vertex
@@ -58,6 +83,11 @@ fn vs_main(v: VsIn) -> VsOut {
     out.uv0 = v.uv0;
     out.uv1 = v.uv1;
     out.color = v.color;
+    out.plane_distance = tg_plane_distance(frame.clip_plane, world.xyz);
+    out.mirrored = select(0u, 1u, determinant(m) < 0.0);
+#ifdef CLIP_DISTANCES
+    out.clip_distances[0] = out.plane_distance;
+#endif
     return out;
 }
 
@@ -79,7 +109,8 @@ fn fresnel_schlick(v_h: f32, f0: vec3f) -> vec3f {
 }
 
 @fragment
-fn fs_main(in: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4f {
+fn fs_main(in: FsIn, @builtin(front_facing) facing: bool) -> @location(0) vec4f {
+    let front = facing != (in.mirrored == 1u);
     let t = material.textures;
     // Sample first: derivatives need uniform control flow, and the discards below are not.
     let base_tex = textureSample(base_color_map, base_color_sampler, tg_material_uv(t[0], in.uv0, in.uv1));
@@ -88,6 +119,11 @@ fn fs_main(in: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4f 
     let ao = textureSample(occlusion_map, occlusion_sampler, tg_material_uv(t[3], in.uv0, in.uv1)).r;
     let em = textureSample(emissive_map, emissive_sampler, tg_material_uv(t[4], in.uv0, in.uv1)).rgb;
 
+#ifndef CLIP_DISTANCES
+    if in.plane_distance < 0.0 {
+        discard;
+    }
+#endif
     // Single-sided materials show no back faces.
     if !front && material.alpha.z < 0.5 {
         discard;
@@ -145,8 +181,12 @@ fn fs_main(in: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4f 
     let specular_env = mix(params.ground, params.sky, smoothstep(-0.2, 0.2, r.y)) * fresnel_schlick(n_v, f0) * (1.0 - 0.7 * roughness);
     let ambient = (diffuse_env + specular_env) * occlusion;
     let emitted = material.emissive.rgb * em;
+#ifdef HDR
+    let c = (lit + ambient + emitted) * params.exposure;
+#else
     // A gentle tone curve: linear near black, rolling off towards white.
     let c = 1.0 - exp(-(lit + ambient + emitted) * params.exposure);
+#endif
     let alpha = select(1.0, base.a, material.alpha.y == 2.0);
     return vec4f(c, alpha);
 }
