@@ -52,9 +52,6 @@ struct VsOut {
     @location(4) uv1: vec2f,
     @location(5) color: vec4f,
     @location(6) plane_distance: f32,
-    // 1 where the world matrix mirrors (a reflection pass): the winding, and so
-    // `front_facing`, is turned.
-    @location(7) @interpolate(flat) mirrored: u32,
 }
 
 // The fragment stage sees the same varyings, without the clip distances.
@@ -66,7 +63,6 @@ struct FsIn {
     @location(4) uv1: vec2f,
     @location(5) color: vec4f,
     @location(6) plane_distance: f32,
-    @location(7) @interpolate(flat) mirrored: u32,
 }
 
 @vertex
@@ -84,7 +80,6 @@ fn vs_main(v: VsIn) -> VsOut {
     out.uv1 = v.uv1;
     out.color = v.color;
     out.plane_distance = tg_plane_distance(frame.clip_plane, world.xyz);
-    out.mirrored = select(0u, 1u, determinant(m) < 0.0);
 #ifdef CLIP_DISTANCES
     out.clip_distances[0] = out.plane_distance;
 #endif
@@ -109,8 +104,7 @@ fn fresnel_schlick(v_h: f32, f0: vec3f) -> vec3f {
 }
 
 @fragment
-fn fs_main(in: FsIn, @builtin(front_facing) facing: bool) -> @location(0) vec4f {
-    let front = facing != (in.mirrored == 1u);
+fn fs_main(in: FsIn, @builtin(front_facing) front: bool) -> @location(0) vec4f {
     let t = material.textures;
     // Sample first: derivatives need uniform control flow, and the discards below are not.
     let base_tex = textureSample(base_color_map, base_color_sampler, tg_material_uv(t[0], in.uv0, in.uv1));

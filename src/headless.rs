@@ -54,12 +54,14 @@ pub struct Dump {
 /// Writes every allocated texture of the graph as `DIR/<name>.png` (depth as greyscale); a
 /// texture of several mip levels or layers as one file per level and layer,
 /// `<name>.mip<M>.png`, `<name>.layer<L>.png`, or `<name>.mip<M>.layer<L>.png` when it has
-/// both (cube faces and the depth slices of a 3D texture count as layers). A texture that
+/// both (cube faces and the depth slices of a 3D texture count as layers); and all of them,
+/// labelled, as `DIR/contact_sheet.png` (see [`crate::contact_sheet`]). A texture that
 /// cannot be read is listed in [`Dump::skipped`] and the others still written; only a file
 /// that cannot be written is an error.
 pub fn dump_textures(ctx: &GpuContext, renderer: &Renderer, dir: &Path) -> Result<Dump, DumpError> {
     std::fs::create_dir_all(dir).map_err(|source| DumpError::Io { path: dir.to_path_buf(), source })?;
     let mut dump = Dump::default();
+    let mut tiles = Vec::new();
     for t in &renderer.compiled().graph.desc.textures {
         let Some(texture) = renderer.texture(&t.name) else {
             dump.skipped.push((t.name.clone(), "not allocated, or shares its memory with another texture".into()));
@@ -80,8 +82,13 @@ pub fn dump_textures(ctx: &GpuContext, renderer: &Renderer, dir: &Path) -> Resul
             let path = dir.join(format!("{}{suffix}.png", t.name));
             write_png(&path, &image).map_err(|source| DumpError::Io { path: path.clone(), source })?;
             dump.written.push(path);
+            tiles.push((format!("{}{suffix}", t.name), image));
         }
     }
+    let path = dir.join("contact_sheet.png");
+    write_png(&path, &crate::contact_sheet::contact_sheet(&tiles))
+        .map_err(|source| DumpError::Io { path: path.clone(), source })?;
+    dump.written.push(path);
     Ok(dump)
 }
 

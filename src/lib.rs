@@ -25,6 +25,7 @@ pub mod bench;
 pub mod buffers;
 pub mod compile;
 pub mod compose;
+pub mod contact_sheet;
 pub mod desc;
 pub mod diag;
 pub mod dot;

@@ -137,6 +137,12 @@ fn mirror_floor_frame() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn harbour_frame_and_key_textures() {
+    graph_goldens("harbour.ron", &["reflection", "refraction", "quay_reflection", "glow"]);
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn a_changed_picture_fails_the_comparison() {
     // The comparison itself must be able to fail: a visibly different image exceeds it.
     let ctx = gpu_or_skip!();

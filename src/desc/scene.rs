@@ -56,6 +56,10 @@ pub struct ModelDesc {
     /// Tags of all its objects.
     #[serde(default)]
     pub tags: Vec<String>,
+    /// Turns each of its objects about its own origin, in degrees per second about x, y and
+    /// z (the whole model, where its nodes share its origin).
+    #[serde(default)]
+    pub spin: [f32; 3],
 }
 
 /// A named mesh.

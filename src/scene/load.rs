@@ -339,7 +339,11 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
             Vec3::from(m.translation),
         );
         let (lights, cameras) = (scene.lights.len(), scene.cameras.len());
+        let first = scene.objects.len();
         add_model(&mut scene, model, &m.name, transform, &m.tags);
+        for o in &mut scene.objects[first..] {
+            o.spin = Vec3::from(m.spin);
+        }
         // A placed model brings its meshes and materials; the scene file keeps its own
         // lights and cameras.
         scene.lights.truncate(lights);
