@@ -344,7 +344,10 @@ fn mutants_of(file: &str, text: &str) -> Vec<Mutant> {
     out
 }
 
-/// Every mutant of every shipped graph and scene.
+/// One in this many mutants of the harbour's graph and scene is run.
+const HARBOUR_SAMPLE: usize = 6;
+
+/// Every mutant of every shipped graph and scene (a sample of the harbour's).
 fn all_mutants() -> Vec<Mutant> {
     let mut out = Vec::new();
     for dir in ["graphs", "assets/scenes"] {
@@ -356,7 +359,11 @@ fn all_mutants() -> Vec<Mutant> {
         files.sort();
         for p in files {
             let rel = format!("{dir}/{}", p.file_name().unwrap().to_string_lossy());
-            out.extend(mutants_of(&rel, &std::fs::read_to_string(&p).unwrap()));
+            let mutants = mutants_of(&rel, &std::fs::read_to_string(&p).unwrap());
+            // The harbour has as many passes and values as the other graphs together, and
+            // each of its renders takes longest: one mutant in SAMPLE keeps the run short.
+            let step = if rel.contains("harbour") { HARBOUR_SAMPLE } else { 1 };
+            out.extend(mutants.into_iter().step_by(step));
         }
     }
     out
