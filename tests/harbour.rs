@@ -168,28 +168,43 @@ fn the_reflections_flip_the_winding() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
-fn the_frame_is_hdr_and_the_bloom_pyramid_holds_the_lantern() {
+fn the_frame_is_hdr_and_the_bloom_pyramid_holds_the_sun_and_the_lantern() {
     let ctx = gpu_or_skip!();
     let (r, _) = common::render(ctx, &graph(), None, SIZE, 3.0);
     let hdr = read_rgba16f(ctx, r.texture("color").unwrap());
     let brightest = hdr.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0, f32::max);
     assert!(brightest > 2.0, "nothing brighter than white in the HDR colour ({brightest})");
-    // The glow is brightest around the lantern.
+    // The glow is brightest at the sun's disc, and stands out around the lantern.
     let glow = common::texture(ctx, &r, "glow");
-    let (gw, gh) = glow.dimensions();
-    let (lx, ly) = project(Vec3::new(-2.5, 2.56, 3.48), (gw, gh));
-    let (mut best, mut at) = (0.0, (0, 0));
-    for (x, y, p) in glow.enumerate_pixels() {
-        let l = common::luminance(p);
-        if l > best {
-            (best, at) = (l, (x, y));
-        }
-    }
-    assert!(best > 20.0, "no glow ({best})");
+    let size = glow.dimensions();
+    // Read back as 8 bits, the glow saturates around its peak: the centre of what is
+    // brightest.
+    let best = glow.pixels().map(common::luminance).fold(0.0, f32::max);
+    let peak: Vec<(u32, u32)> = glow
+        .enumerate_pixels()
+        .filter(|(_, _, p)| common::luminance(p) >= best - 2.0)
+        .map(|(x, y, _)| (x, y))
+        .collect();
+    let at = common::centroid(&peak);
+    let (sx, sy) = project(EYE + Vec3::new(-0.062, 0.156, -0.986) * 70.0, size);
     assert!(
-        (at.0 as f32 - lx).abs() < gw as f32 * 0.1 && (at.1 as f32 - ly).abs() < gh as f32 * 0.15,
-        "the glow peaks at {at:?}, the lantern is at ({lx}, {ly})"
+        (at.0 - sx).abs() < size.0 as f32 * 0.05 && (at.1 - sy).abs() < size.1 as f32 * 0.08,
+        "the glow peaks at {at:?}, the sun is at ({sx}, {sy})"
     );
+    let around = |p: Vec3| {
+        let (x, y) = project(p, size);
+        let mut m = 0.0f32;
+        for dy in -2..=2 {
+            for dx in -2..=2 {
+                let (px, py) = ((x as i32 + dx) as u32, (y as i32 + dy) as u32);
+                m = m.max(common::luminance(glow.get_pixel(px, py)));
+            }
+        }
+        m
+    };
+    let lantern = around(Vec3::new(-2.5, 2.56, 3.48));
+    let water = around(Vec3::new(-1.0, 0.0, 6.0));
+    assert!(lantern > 3.0 * water.max(1.0), "glow at the lantern {lantern}, on open water {water}");
 }
 
 #[test]
@@ -292,7 +307,7 @@ fn the_frame_is_the_same_whatever_order_the_passes_are_written_in() {
     let ctx = gpu_or_skip!();
     let text = std::fs::read_to_string(graph()).unwrap();
     let (head, items, tail) = split_passes(&text);
-    assert!(items.len() >= 18, "{} passes found", items.len());
+    assert_eq!(items.len(), 17, "the passes of the file");
     let (_, shipped) = common::render(ctx, &graph(), None, SIZE, 3.0);
     let mut reversed = items.clone();
     reversed.reverse();
