@@ -1,4 +1,5 @@
-//! Writes the harbour showcase's glTF models, `assets/models/harbour/*.glb`:
+//! Writes the harbour showcase's glTF models (pier, boats, crate, post, quay),
+//! `assets/models/harbour/*.glb`:
 //! `cargo run --release --example make_harbour`.
 //!
 //! Each model is built from boxes, cylinders and a lofted hull, with smooth normals from its
@@ -442,6 +443,18 @@ fn post() -> Vec<u8> {
     b.glb(materials, json!([{"source": 0, "sampler": 0}]), json!([{"bufferView": view, "mimeType": "image/png"}]))
 }
 
+/// The quay's stone block, 30 m along x and 8 m deep, from the sea floor (y = -2.4) to its
+/// top at y = 0.8, its front face at z = 4: the shipped stone texture, one tile per 2 m.
+fn quay() -> Vec<u8> {
+    let mut b = Builder::default();
+    let block = cuboid([-15.0, -2.4, -4.0], [15.0, 0.8, 4.0], 0.5, WHITE);
+    // A kerb of darker stone along the front edge.
+    let kerb = cuboid([-15.0, 0.8, 3.7], [15.0, 0.9, 4.05], 0.5, [0.6, 0.6, 0.62, 1.0]);
+    b.node("block", &[(&block, 0), (&kerb, 0)]);
+    let materials = json!([textured("stone", 0, [0.8, 0.8, 0.82, 1.0], 0.85)]);
+    b.glb(materials, json!([{"source": 0, "sampler": 0}]), json!([{"uri": "../../textures/stone.png"}]))
+}
+
 fn write(dir: &Path, name: &str, bytes: &[u8]) {
     std::fs::create_dir_all(dir).unwrap();
     let path = dir.join(name);
@@ -456,4 +469,5 @@ fn main() {
     write(&dir, "boat_blue.glb", &boat([0.08, 0.22, 0.5, 1.0], true));
     write(&dir, "crate.glb", &crate_model());
     write(&dir, "post.glb", &post());
+    write(&dir, "quay.glb", &quay());
 }
