@@ -174,7 +174,8 @@ fn the_frame_is_hdr_and_the_bloom_pyramid_holds_the_sun_and_the_lantern() {
     let hdr = read_rgba16f(ctx, r.texture("color").unwrap());
     let brightest = hdr.iter().map(|p| p[0].max(p[1]).max(p[2])).fold(0.0, f32::max);
     assert!(brightest > 2.0, "nothing brighter than white in the HDR colour ({brightest})");
-    // The glow is brightest at the sun's disc, and stands out around the lantern.
+    // The glow is brightest at the sun's disc, and stands out around the lantern (against open
+    // water away from the sun's glitter).
     let glow = common::texture(ctx, &r, "glow");
     let size = glow.dimensions();
     // Read back as 8 bits, the glow saturates around its peak: the centre of what is
@@ -186,7 +187,7 @@ fn the_frame_is_hdr_and_the_bloom_pyramid_holds_the_sun_and_the_lantern() {
         .map(|(x, y, _)| (x, y))
         .collect();
     let at = common::centroid(&peak);
-    let (sx, sy) = project(EYE + Vec3::new(-0.062, 0.156, -0.986) * 70.0, size);
+    let (sx, sy) = project(EYE + Vec3::new(-0.819, 0.208, -0.54) * 70.0, size);
     assert!(
         (at.0 - sx).abs() < size.0 as f32 * 0.05 && (at.1 - sy).abs() < size.1 as f32 * 0.08,
         "the glow peaks at {at:?}, the sun is at ({sx}, {sy})"
@@ -203,7 +204,7 @@ fn the_frame_is_hdr_and_the_bloom_pyramid_holds_the_sun_and_the_lantern() {
         m
     };
     let lantern = around(Vec3::new(-2.5, 2.56, 3.48));
-    let water = around(Vec3::new(-1.0, 0.0, 6.0));
+    let water = around(Vec3::new(7.0, 0.0, 4.0));
     assert!(lantern > 3.0 * water.max(1.0), "glow at the lantern {lantern}, on open water {water}");
 }
 
