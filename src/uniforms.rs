@@ -14,6 +14,10 @@ pub struct LightUniform {
     pub position: [f32; 4],
     /// rgb: colour times intensity; a: range.
     pub color: [f32; 4],
+    /// xyz: the direction a spot light points in; w: 1 for spot lights, else 0.
+    pub spot: [f32; 4],
+    /// x: cosine of the spot's inner half-angle; y: of its outer half-angle.
+    pub cone: [f32; 4],
 }
 
 /// `TgFrame`: one per pass.
@@ -47,6 +51,8 @@ pub struct FrameUniforms {
     /// x: frames since the history was reset; y: 1 if history holds the previous frame;
     /// z: frames rendered.
     pub frame: [u32; 4],
+    /// The shadow casters' matrices, after this pass's light transform.
+    pub shadows: crate::gpu::shadow::ShadowUniforms,
 }
 
 /// `TgObject`: one per drawn object and pass.
@@ -153,6 +159,7 @@ mod tests {
             ("prev_view_proj", offset_of!(FrameUniforms, prev_view_proj)),
             ("jitter", offset_of!(FrameUniforms, jitter)),
             ("frame", offset_of!(FrameUniforms, frame)),
+            ("shadows", offset_of!(FrameUniforms, shadows)),
         ] {
             assert_eq!(at(&frame, n), o, "TgFrame.{n}");
         }
@@ -171,6 +178,7 @@ mod tests {
         assert_eq!(wgsl_size("TgFrame") as usize, std::mem::size_of::<FrameUniforms>());
         assert_eq!(wgsl_size("TgObject") as usize, std::mem::size_of::<ObjectUniforms>());
         assert_eq!(wgsl_size("TgLight") as usize, std::mem::size_of::<LightUniform>());
+        assert_eq!(wgsl_size("TgShadows") as usize, std::mem::size_of::<crate::gpu::shadow::ShadowUniforms>());
         assert_eq!(wgsl_size("TgMaterial") as usize, std::mem::size_of::<MaterialUniforms>());
     }
 }

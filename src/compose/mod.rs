@@ -11,6 +11,7 @@
 
 pub mod configs;
 pub mod expr;
+mod light_instances;
 pub mod options;
 mod part;
 mod skim;
@@ -258,8 +259,11 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
         return Err(diags);
     }
 
+    let declared = items.passes.len();
+    light_instances::expand(&mut items.passes, &items.textures);
     let mut origins = Origins::default();
-    let mut trivial = true;
+    // Instances shift the passes' indices: messages find their text through origins.
+    let mut trivial = items.passes.len() == declared;
     let mut record = |kind: &str, i: usize, o: ItemOrigin| {
         let key = format!("{kind}[{i}]");
         trivial &= Arc::ptr_eq(&o.unit, &root) && o.path == key && o.notes.is_empty();

@@ -107,6 +107,13 @@ pub struct RenderPassDesc {
     /// The scene camera it renders from; the scene's first camera by default.
     #[serde(default)]
     pub camera: Option<String>,
+    /// Renders from a light instead (once per cascade or cube face); `camera` then names the
+    /// camera whose frustum cascades split.
+    #[serde(default)]
+    pub view: Option<PassView>,
+    /// Which instance of a light-view pass this is (set by expansion, never written).
+    #[serde(skip)]
+    pub instance: Option<ViewInstance>,
     /// Reflect every drawn object's world matrix across this scene plane.
     #[serde(default)]
     pub mirror_world: Option<String>,
@@ -365,6 +372,9 @@ pub struct StateOverrides {
     /// Replaces the pipeline's front face.
     #[serde(default)]
     pub front_face: Option<FrontFace>,
+    /// Replaces the pipeline's depth bias.
+    #[serde(default)]
+    pub depth_bias: Option<DepthBias>,
 }
 
 /// The value of a named parameter.

@@ -283,6 +283,9 @@ pub struct DepthState {
     /// The depth test.
     #[serde(default = "less")]
     pub compare: Compare,
+    /// Depth bias, for shadow maps; none by default.
+    #[serde(default)]
+    pub bias: DepthBias,
 }
 
 /// One colour target of a render pipeline.

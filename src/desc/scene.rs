@@ -225,6 +225,9 @@ fn ones() -> [f32; 3] {
 pub enum LightDesc {
     /// Light from a direction, like the sun.
     Directional {
+        /// Its name, for passes that render from it.
+        #[serde(default)]
+        name: Option<String>,
         /// The direction the light travels in.
         direction: [f32; 3],
         /// Linear RGB colour.
@@ -236,6 +239,9 @@ pub enum LightDesc {
     },
     /// Light from a point, fading to nothing at `range`.
     Point {
+        /// Its name, for passes that render from it.
+        #[serde(default)]
+        name: Option<String>,
         /// Its position.
         position: [f32; 3],
         /// Linear RGB colour.
@@ -248,6 +254,49 @@ pub enum LightDesc {
         #[serde(default = "range")]
         range: f32,
     },
+    /// Light from a point into a cone, fading to nothing at `range` and across the cone's edge.
+    Spot {
+        /// Its name, for passes that render from it.
+        #[serde(default)]
+        name: Option<String>,
+        /// Its position.
+        position: [f32; 3],
+        /// The direction the cone points in.
+        direction: [f32; 3],
+        /// Linear RGB colour.
+        #[serde(default = "white3")]
+        color: [f32; 3],
+        /// Multiplies the colour.
+        #[serde(default = "unit")]
+        intensity: f32,
+        /// Distance at which it no longer lights.
+        #[serde(default = "range")]
+        range: f32,
+        /// Half-angle in degrees inside which it is at full strength.
+        #[serde(default = "inner_cone")]
+        inner_cone: f32,
+        /// Half-angle in degrees outside which it gives no light.
+        #[serde(default = "outer_cone")]
+        outer_cone: f32,
+    },
+}
+
+impl LightDesc {
+    /// Its name, if it has one.
+    pub fn name(&self) -> Option<&str> {
+        match self {
+            LightDesc::Directional { name, .. } | LightDesc::Point { name, .. } | LightDesc::Spot { name, .. } => {
+                name.as_deref()
+            }
+        }
+    }
+}
+
+fn inner_cone() -> f32 {
+    20.0
+}
+fn outer_cone() -> f32 {
+    30.0
 }
 
 fn white3() -> [f32; 3] {

@@ -78,13 +78,16 @@ pub fn instantiate(doc: &gltf::Document, meshes: &Meshes, model: &mut Model) -> 
                     direction: world.transform_vector3(Vec3::NEG_Z).normalize_or(Vec3::NEG_Y),
                     color,
                 },
-                // Spot lights light as points: there are no cones in the scene model yet.
-                _ => Light::Point {
+                gltf::khr_lights_punctual::Kind::Spot { inner_cone_angle, outer_cone_angle } => Light::Spot {
                     position: world.transform_point3(Vec3::ZERO),
+                    direction: world.transform_vector3(Vec3::NEG_Z).normalize_or(Vec3::NEG_Y),
                     color,
-                    // Without a range, where the inverse-square falloff drops below 1/256.
-                    range: light.range().unwrap_or_else(|| (light.intensity().max(0.0) * 256.0).sqrt().max(1.0)),
+                    range: default_range(&light),
+                    cos_cone: (inner_cone_angle.cos(), outer_cone_angle.cos()),
                 },
+                gltf::khr_lights_punctual::Kind::Point => {
+                    Light::Point { position: world.transform_point3(Vec3::ZERO), color, range: default_range(&light) }
+                }
             });
         }
         for c in node.children().collect::<Vec<_>>().into_iter().rev() {
@@ -92,4 +95,9 @@ pub fn instantiate(doc: &gltf::Document, meshes: &Meshes, model: &mut Model) -> 
         }
     }
     Ok(())
+}
+
+/// A punctual light's range; without one, where the inverse-square falloff drops below 1/256.
+fn default_range(light: &gltf::khr_lights_punctual::Light) -> f32 {
+    light.range().unwrap_or_else(|| (light.intensity().max(0.0) * 256.0).sqrt().max(1.0))
 }

@@ -57,6 +57,10 @@ pub struct PassTransforms {
     pub lights: Mat4,
     /// The clip plane, (0, 0, 0, 1) for none.
     pub clip: Vec4,
+    /// The light it renders from, for light-view passes.
+    pub light_view: Option<super::shadow::LightPass>,
+    /// The inverse of `lights`, for the shadow matrices.
+    lights_inverse: Mat4,
     /// The camera's position after the camera transform is applied: the inverse of
     /// `camera_mirror`, kept rather than computed every frame.
     camera_mirror_inverse: Mat4,
@@ -78,11 +82,30 @@ impl PassTransforms {
             ),
             _ => (Mat4::IDENTITY, Mat4::IDENTITY, Mat4::IDENTITY, Vec4::W),
         };
-        PassTransforms { camera, world, camera_mirror, lights, clip, camera_mirror_inverse: camera_mirror.inverse() }
+        let light_view = match pass {
+            PassDesc::Render(r) => r.view.as_ref().and_then(|v| {
+                Some(super::shadow::LightPass {
+                    light: *scene.light_names.get(v.light())?,
+                    kind: v.kind().clone(),
+                    instance: r.instance.unwrap_or_default(),
+                })
+            }),
+            PassDesc::Compute(_) => None,
+        };
+        PassTransforms {
+            camera,
+            world,
+            camera_mirror,
+            lights,
+            clip,
+            light_view,
+            lights_inverse: lights.inverse(),
+            camera_mirror_inverse: camera_mirror.inverse(),
+        }
     }
 
     /// The camera this pass renders `frame` from.
-    fn camera_of<'a>(&self, scene: &'a Scene, frame: &'a Frame) -> &'a crate::scene::Camera {
+    pub(super) fn camera_of<'a>(&self, scene: &'a Scene, frame: &'a Frame) -> &'a crate::scene::Camera {
         match (&frame.camera, self.camera) {
             (Some(c), 0) => c,
             _ => &scene.cameras[self.camera],
@@ -97,6 +120,7 @@ impl PassTransforms {
         frame: &Frame,
         target: (u32, u32),
         clock: &FrameClock,
+        shadows: &super::shadow::ShadowTable,
     ) -> FrameUniforms {
         let cam = self.camera_of(scene, frame);
         let aspect = target.0 as f32 / target.1.max(1) as f32;
@@ -119,6 +143,12 @@ impl PassTransforms {
         for (slot, light) in lights.iter_mut().zip(&scene.lights) {
             *slot = light_uniform(&light.transformed(&self.lights));
         }
+        // A light-view pass sees the light's view where a camera's would be.
+        let light = self.light_view.as_ref().and_then(|lp| shadows.view(lp.instance.caster, lp.instance.index));
+        let (view, proj, view_proj, prev_view_proj, eye, near, far) = match light {
+            Some(m) => (m.view, m.proj, m.view_proj(), m.view_proj(), m.eye, m.near, m.far),
+            None => (view, proj, view_proj, prev_view_proj, eye, cam.near, cam.far),
+        };
         FrameUniforms {
             view: view.to_cols_array_2d(),
             proj: proj.to_cols_array_2d(),
@@ -127,12 +157,13 @@ impl PassTransforms {
             camera_pos: eye.extend(1.0).into(),
             clip_plane: self.clip.into(),
             target_size: [target.0 as f32, target.1 as f32, 1.0 / target.0 as f32, 1.0 / target.1 as f32],
-            time: [frame.time, cam.near, cam.far, 0.0],
+            time: [frame.time, near, far, 0.0],
             light_count: [scene.lights.len().min(MAX_LIGHTS) as u32, 0, 0, 0],
             lights,
             prev_view_proj: prev_view_proj.to_cols_array_2d(),
             jitter: [jitter.x, jitter.y, before.x, before.y],
             frame: [clock.since_reset as u32, u32::from(clock.since_reset > 0), clock.total as u32, 0],
+            shadows: shadows.for_pass(&self.lights, &self.lights_inverse),
         }
     }
 
@@ -164,11 +195,21 @@ fn clip_plane(c: &ClipDesc, scene: &Scene) -> Vec4 {
 fn light_uniform(l: &Light) -> LightUniform {
     match *l {
         // The uniform holds the direction towards the light.
-        Light::Directional { direction, color } => {
-            LightUniform { position: (-direction).extend(0.0).into(), color: color.extend(0.0).into() }
-        }
-        Light::Point { position, color, range } => {
-            LightUniform { position: position.extend(1.0).into(), color: color.extend(range).into() }
-        }
+        Light::Directional { direction, color } => LightUniform {
+            position: (-direction).extend(0.0).into(),
+            color: color.extend(0.0).into(),
+            ..Default::default()
+        },
+        Light::Point { position, color, range } => LightUniform {
+            position: position.extend(1.0).into(),
+            color: color.extend(range).into(),
+            ..Default::default()
+        },
+        Light::Spot { position, direction, color, range, cos_cone } => LightUniform {
+            position: position.extend(1.0).into(),
+            color: color.extend(range).into(),
+            spot: direction.extend(1.0).into(),
+            cone: [cos_cone.0, cos_cone.1, 0.0, 0.0],
+        },
     }
 }

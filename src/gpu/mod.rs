@@ -21,6 +21,7 @@ mod readback;
 mod record;
 mod renderer;
 mod resources;
+pub mod shadow;
 mod sized;
 mod timing;
 mod vertex;

@@ -170,7 +170,10 @@ pub fn render_pipeline(
             depth_write_enabled: Some(d.write),
             depth_compare: Some(super::resources::compare(d.compare)),
             stencil: Default::default(),
-            bias: Default::default(),
+            bias: {
+                let b = overrides.depth_bias.unwrap_or(d.bias);
+                wgpu::DepthBiasState { constant: b.constant, slope_scale: b.slope, clamp: b.clamp }
+            },
         }),
         multisample: wgpu::MultisampleState { count: desc.samples, ..Default::default() },
         fragment: desc.fragment.as_ref().map(|f| wgpu::FragmentState {

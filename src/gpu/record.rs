@@ -24,9 +24,16 @@ impl Renderer {
         let frame_start = std::time::Instant::now();
         let scene = &self.compiled.scene;
         let prev_time = self.clock.previous.as_ref().map_or(frame.time, |p| p.time);
+        let shadows = super::shadow::ShadowTable::build(
+            &self.transforms,
+            self.passes.iter().map(|p| p.target),
+            scene,
+            frame,
+            self.size,
+        );
         for (k, slots) in self.slots.iter().enumerate() {
             let tr = &self.transforms[k];
-            let f = tr.frame_uniforms(scene, frame, self.passes[k].target, &self.clock);
+            let f = tr.frame_uniforms(scene, frame, self.passes[k].target, &self.clock, &shadows);
             let at = slots.frame as usize;
             self.arena_cpu[at..at + std::mem::size_of::<FrameUniforms>()].copy_from_slice(bytemuck::bytes_of(&f));
             // Blended objects farthest first, seen from this frame's camera (sorted in place:

@@ -293,6 +293,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
             .collect(),
         objects,
         lights: desc.lights.iter().map(light).collect(),
+        light_names: desc.lights.iter().enumerate().filter_map(|(i, l)| Some((l.name()?.to_owned(), i))).collect(),
         cameras: desc
             .cameras
             .iter()
@@ -340,13 +341,20 @@ fn positive(x: f32) -> bool {
 
 fn light(l: &LightDesc) -> Light {
     match l {
-        LightDesc::Directional { direction, color, intensity } => Light::Directional {
+        LightDesc::Directional { direction, color, intensity, .. } => Light::Directional {
             direction: Vec3::from(*direction).normalize_or_zero(),
             color: Vec3::from(*color) * *intensity,
         },
-        LightDesc::Point { position, color, intensity, range } => {
+        LightDesc::Point { position, color, intensity, range, .. } => {
             Light::Point { position: (*position).into(), color: Vec3::from(*color) * *intensity, range: *range }
         }
+        LightDesc::Spot { position, direction, color, intensity, range, inner_cone, outer_cone, .. } => Light::Spot {
+            position: (*position).into(),
+            direction: Vec3::from(*direction).normalize_or_zero(),
+            color: Vec3::from(*color) * *intensity,
+            range: *range,
+            cos_cone: (inner_cone.to_radians().cos(), outer_cone.to_radians().cos()),
+        },
     }
 }
 

@@ -1,6 +1,7 @@
 //! The scene, resolved: meshes generated, transforms and bounds computed, names checked.
 
 mod camera;
+pub mod light_view;
 mod load;
 mod mesh;
 mod plane;
@@ -32,6 +33,8 @@ pub struct Scene {
     pub objects: Vec<Object>,
     /// Lights.
     pub lights: Vec<Light>,
+    /// Named lights' indices in `lights`, for passes that render from them.
+    pub light_names: BTreeMap<String, usize>,
     /// Cameras by name, in file order.
     pub cameras: Vec<Camera>,
     /// Planes by name.
@@ -206,6 +209,19 @@ pub enum Light {
         /// Where it fades out.
         range: f32,
     },
+    /// Light from a point into a cone.
+    Spot {
+        /// Where it is.
+        position: Vec3,
+        /// Unit direction the cone points in.
+        direction: Vec3,
+        /// Colour times intensity.
+        color: Vec3,
+        /// Where it fades out.
+        range: f32,
+        /// Cosines of the inner (full strength) and outer (no light) half-angles.
+        cos_cone: (f32, f32),
+    },
 }
 
 impl Light {
@@ -218,6 +234,13 @@ impl Light {
             Light::Point { position, color, range } => {
                 Light::Point { position: m.transform_point3(position), color, range }
             }
+            Light::Spot { position, direction, color, range, cos_cone } => Light::Spot {
+                position: m.transform_point3(position),
+                direction: m.transform_vector3(direction).normalize_or_zero(),
+                color,
+                range,
+                cos_cone,
+            },
         }
     }
 }
@@ -258,6 +281,7 @@ impl Scene {
             materials: Vec::new(),
             objects: Vec::new(),
             lights: Vec::new(),
+            light_names: BTreeMap::new(),
             cameras: vec![Camera::default()],
             planes: BTreeMap::new(),
             images: BTreeMap::new(),

@@ -6,8 +6,36 @@
 struct TgLight {
     // w = 0: the direction towards the light (unit); w = 1: the point light's position.
     position: vec4f,
-    // rgb: colour times intensity; a: range (point lights).
+    // rgb: colour times intensity; a: range (point and spot lights).
     color: vec4f,
+    // xyz: the direction a spot light points in; w: 1 for spot lights, 0 for the others.
+    spot: vec4f,
+    // x: cosine of a spot light's inner half-angle (full strength inside); y: of its outer
+    // half-angle (no light outside).
+    cone: vec4f,
+}
+
+// One shadow-casting light view (a light-view pass declaration), in the graph's order.
+struct TgShadowCaster {
+    // x: its first matrix in `TgShadows.matrices`; y: how many (cascades; 1 otherwise);
+    // z: its light's index in `TgFrame.lights`; w: kind (1 directional, 2 spot, 3 cube).
+    index: vec4u,
+    // The far distance of each cascade from the camera, in view space (positive).
+    splits: vec4f,
+    // x: near; y: far of a cube's faces; z: 1 / the shadow map's size in texels.
+    params: vec4f,
+}
+
+// `TgFrame.shadows`: every light view's matrices, after this pass's light transform, so that a
+// reflection with mirrored lights looks its shadows up mirrored. A directional or spot
+// caster's matrices take world positions to the shadow map's clip space (one per cascade); a
+// cube caster's single matrix takes world positions to the light-centred direction the cube
+// is sampled with.
+struct TgShadows {
+    matrices: array<mat4x4f, 12>,
+    casters: array<TgShadowCaster, 4>,
+    // x: how many casters are set.
+    count: vec4u,
 }
 
 // Per pass: `@group(0) @binding(0) var<uniform> frame: TgFrame;`
@@ -37,6 +65,8 @@ struct TgFrame {
     // camera cut); y: 1 when history textures hold the previous frame, 0 when they hold
     // their declared clear value; z: frames rendered in all.
     frame: vec4u,
+    // The graph's light views (shadow maps).
+    shadows: TgShadows,
 }
 
 // Per object and pass: `@group(1) @binding(0) var<uniform> object: TgObject;`
@@ -94,8 +124,41 @@ fn tg_light_dir(light: TgLight, p: vec3f) -> vec4f {
     }
     let to = light.position.xyz - p;
     let dist = length(to);
-    let fall = clamp(1.0 - dist / max(light.color.a, 1e-4), 0.0, 1.0);
-    return vec4f(to / max(dist, 1e-4), fall * fall);
+    let l = to / max(dist, 1e-4);
+    var fall = clamp(1.0 - dist / max(light.color.a, 1e-4), 0.0, 1.0);
+    if light.spot.w > 0.0 {
+        fall *= smoothstep(light.cone.y, light.cone.x, dot(-l, light.spot.xyz));
+    }
+    return vec4f(l, fall * fall);
+}
+
+// Which cascade of caster `c` a point at view-space distance `dist` from the camera falls in.
+fn tg_cascade(c: TgShadowCaster, dist: f32) -> u32 {
+    var i = 0u;
+    for (; i + 1u < c.index.y; i++) {
+        if dist <= c.splits[i] {
+            break;
+        }
+    }
+    return i;
+}
+
+// A world position in caster `c`'s shadow map at cascade `i`: xy its texture coordinates,
+// z its depth there.
+fn tg_shadow_coord(shadows: TgShadows, c: TgShadowCaster, i: u32, p: vec3f) -> vec3f {
+    let clip = shadows.matrices[c.index.x + i] * vec4f(p, 1.0);
+    let ndc = clip.xyz / clip.w;
+    return vec3f(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5, ndc.z);
+}
+
+// A world position seen from a cube caster: xyz the direction to sample the cube with, w the
+// depth its face stores there.
+fn tg_cube_coord(shadows: TgShadows, c: TgShadowCaster, p: vec3f) -> vec4f {
+    let d = (shadows.matrices[c.index.x] * vec4f(p, 1.0)).xyz;
+    let major = max(max(abs(d.x), abs(d.y)), abs(d.z));
+    let near = c.params.x;
+    let far = c.params.y;
+    return vec4f(d, far / (far - near) - near * far / ((far - near) * max(major, 1e-6)));
 }
 
 // Position of the full-screen triangle's vertex `i` (0, 1, 2), in clip space.
