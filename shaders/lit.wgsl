@@ -10,6 +10,16 @@ enable clip_distances;
 @group(1) @binding(1) var diffuse_map: texture_2d<f32>;
 @group(1) @binding(2) var specular_map: texture_2d<f32>;
 @group(1) @binding(3) var material_sampler: sampler;
+#ifdef SHADOWS
+// Every directional and spot light view's shadow map, one layer per `TgShadows` matrix (a
+// caster's cascade i is layer index.x + i), sampled with a comparison sampler.
+@group(0) @binding(10) var shadow_map: texture_depth_2d_array;
+@group(0) @binding(11) var shadow_sampler: sampler_comparison;
+#endif
+#ifdef SHADOW_CUBE
+// A point light's cube shadow map.
+@group(0) @binding(12) var shadow_cube: texture_depth_cube;
+#endif
 
 struct VsIn {
     @location(0) position: vec3f,
@@ -51,6 +61,55 @@ fn vs_main(v: VsIn) -> VsOut {
     return out;
 }
 
+// How much of light `light` reaches `p` (normal `n`): 1 where no light view of it casts a
+// shadow there. 3x3 percentage-closer filtering on the comparison sampler.
+fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
+    var lit = 1.0;
+#ifdef SHADOWS
+    for (var k = 0u; k < frame.shadows.count.x; k++) {
+        let c = frame.shadows.casters[k];
+        if c.index.z != light {
+            continue;
+        }
+        let texel = c.params.z;
+        if c.index.w == 1u || c.index.w == 2u {
+            let dist = -(frame.view * vec4f(p, 1.0)).z;
+            let i = tg_cascade(c, dist);
+            // Pushed out along the normal by about a texel of the map, against acne.
+            let s = tg_shadow_coord(frame.shadows, c, i, p + n * 0.02);
+            if all(s.xy > vec2f(0.0)) && all(s.xy < vec2f(1.0)) && s.z < 1.0 {
+                var sum = 0.0;
+                for (var y = -1; y <= 1; y++) {
+                    for (var x = -1; x <= 1; x++) {
+                        let at = s.xy + vec2f(f32(x), f32(y)) * texel;
+                        sum += textureSampleCompareLevel(shadow_map, shadow_sampler, at, c.index.x + i, s.z);
+                    }
+                }
+                lit *= sum / 9.0;
+            }
+        }
+#ifdef SHADOW_CUBE
+        if c.index.w == 3u {
+            let q = tg_cube_coord(frame.shadows, c, p + n * 0.02);
+            var sum = 0.0;
+            let d = normalize(q.xyz);
+            // Two directions across the direction, a texel apart at unit distance.
+            let t = normalize(cross(d, select(vec3f(0.0, 1.0, 0.0), vec3f(1.0, 0.0, 0.0), abs(d.y) > 0.9)));
+            let b = cross(d, t);
+            for (var y = -1; y <= 1; y++) {
+                for (var x = -1; x <= 1; x++) {
+                    let dir = d + (t * f32(x) + b * f32(y)) * texel * 2.0;
+                    sum += textureSampleCompareLevel(shadow_cube, shadow_sampler, dir, q.w);
+                }
+            }
+            lit *= sum / 9.0;
+        }
+#endif
+    }
+#endif
+    return lit;
+}
+
 @fragment
 fn fs_main(in: FsIn) -> @location(0) vec4f {
     // Sample first: derivatives need uniform control flow, and the discard below is not.
@@ -70,7 +129,7 @@ fn fs_main(in: FsIn) -> @location(0) vec4f {
         let ndl = max(dot(n, l.xyz), 0.0);
         let h = normalize(l.xyz + v);
         let spec = pow(max(dot(n, h), 0.0), object.material.x) * object.material.y * spec_mask * select(0.0, 1.0, ndl > 0.0);
-        color += (albedo.rgb * ndl + vec3f(spec)) * light.color.rgb * l.w;
+        color += (albedo.rgb * ndl + vec3f(spec)) * light.color.rgb * l.w * shadow(i, in.world, n);
     }
     return vec4f(color, 1.0);
 }

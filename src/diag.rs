@@ -130,6 +130,19 @@ pub enum Code {
     UnknownOption,
     /// An expression that does not parse or whose types do not fit.
     ExpressionSyntax,
+    /// A light view the light's kind cannot have (cube faces of a directional light, ...).
+    LightViewKind,
+    /// More cascades than the depth attachment has layers.
+    CascadesBeyondLayers,
+    /// Cube faces rendered into a texture that is not a cube.
+    CubeShadowNotCube,
+    /// A depth-only pipeline (no fragment stage) with colour targets.
+    DepthOnlyWithTargets,
+    /// A light-view pass without a depth attachment.
+    LightViewWithoutDepth,
+    /// A light view's numbers out of range (cascade count, split blend, distance), more
+    /// light views or shadow matrices than `TgShadows` holds, or a mirror on a light view.
+    BadLightView,
 }
 
 impl Code {
@@ -195,6 +208,12 @@ impl Code {
             OptionValue => "E0804",
             UnknownOption => "E0805",
             ExpressionSyntax => "E0806",
+            LightViewKind => "E1000",
+            CascadesBeyondLayers => "E1001",
+            CubeShadowNotCube => "E1002",
+            DepthOnlyWithTargets => "E1003",
+            LightViewWithoutDepth => "E1004",
+            BadLightView => "E1005",
         }
     }
 

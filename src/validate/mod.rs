@@ -4,6 +4,7 @@
 mod bindings;
 mod copies;
 mod history;
+mod light_views;
 mod name_index;
 mod names;
 mod passes;
@@ -97,6 +98,7 @@ pub fn validate(
     copies::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);
+    light_views::check(&parsed, &graph, scene, &mut diags);
     if diags.has_errors() {
         return (None, diags);
     }

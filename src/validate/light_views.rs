@@ -1,0 +1,161 @@
+//! Light views and depth-only pipelines: the light exists and can have the view asked of it,
+//! the depth attachment has the layers its instances draw into, the numbers are in range,
+//! and `TgShadows` has room for every light view.
+
+use crate::desc::{Dimension, DirectionalFit, GraphDesc, LightViewKind, PassDesc, PipelineDesc};
+use crate::diag::{Code, Diagnostics};
+use crate::gpu::shadow::{MAX_CASTERS, MAX_SHADOW_MATRICES};
+use crate::load::Parsed;
+use crate::names::did_you_mean;
+use crate::scene::light_view::{can_view, MAX_CASCADES};
+use crate::scene::{Light, Scene};
+
+use super::Graph;
+
+pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Scene>, diags: &mut Diagnostics) {
+    let g = &parsed.value;
+    for (i, p) in g.pipelines.iter().enumerate() {
+        if let PipelineDesc::Render(r) = p {
+            if r.fragment.is_none() && !r.targets.is_empty() {
+                diags.push(parsed.error(
+                    Code::DepthOnlyWithTargets,
+                    &format!("pipelines[{i}].targets"),
+                    format!(
+                        "pipeline `{}` is depth-only (`fragment: None`) but declares {} colour target(s); a pipeline without a fragment stage writes no colour",
+                        r.name,
+                        r.targets.len()
+                    ),
+                ));
+            }
+        }
+    }
+    let (mut casters, mut matrices) = (0usize, 0u32);
+    for (i, pass) in g.passes.iter().enumerate() {
+        let PassDesc::Render(r) = pass else { continue };
+        let Some(view) = &r.view else { continue };
+        // The instances of one declaration share its mistakes: report them once.
+        if r.instance.is_some_and(|inst| inst.index > 0) {
+            continue;
+        }
+        let at = |f: &str| format!("passes[{i}].view.{f}");
+        let kind = view.kind();
+        casters += 1;
+        matrices += match kind {
+            LightViewKind::Directional { fit: DirectionalFit::Cascades { count, .. } } => *count,
+            _ => 1,
+        };
+        if casters == MAX_CASTERS + 1 {
+            diags.push(parsed.error(
+                Code::BadLightView,
+                &format!("passes[{i}].view"),
+                format!("more than {MAX_CASTERS} light views; `TgShadows` describes at most {MAX_CASTERS}"),
+            ));
+        }
+        if let LightViewKind::Directional { fit: DirectionalFit::Cascades { count, split_lambda, distance } } = kind {
+            if *count == 0 || *count > MAX_CASCADES {
+                diags.push(parsed.error(
+                    Code::BadLightView,
+                    &at("kind.fit.count"),
+                    format!("{count} cascades; give 1 to {MAX_CASCADES}"),
+                ));
+            }
+            if !(0.0..=1.0).contains(split_lambda) {
+                diags.push(parsed.error(
+                    Code::BadLightView,
+                    &at("kind.fit.split_lambda"),
+                    format!("split_lambda {split_lambda} is outside 0 (even splits) to 1 (logarithmic)"),
+                ));
+            }
+            if distance.is_some_and(|d| !(d > 0.0)) {
+                diags.push(parsed.error(Code::BadLightView, &at("kind.fit.distance"), "the distance must be above 0"));
+            }
+        }
+        if r.mirror_world.is_some() || r.mirror_camera.is_some() || r.mirror_lights.is_some() {
+            diags.push(parsed.error(
+                Code::BadLightView,
+                &format!("passes[{i}].view"),
+                format!("pass `{}` renders from a light and mirrors too; mirror the passes that read its shadows instead (their shadow look-ups follow their light transform)", r.name),
+            ));
+        }
+        match &r.depth {
+            None => diags.push(parsed.error(
+                Code::LightViewWithoutDepth,
+                &format!("passes[{i}].view"),
+                format!(
+                    "pass `{}` renders from a light but has no depth attachment to draw its shadow map into",
+                    r.name
+                ),
+            )),
+            Some(d) => {
+                if let Some(t) = graph.textures.get(&d.texture).map(|&t| &g.textures[t]) {
+                    let base = d.view.layer.unwrap_or(0);
+                    let count = kind.instances();
+                    match kind {
+                        LightViewKind::CubeFaces if !matches!(t.dimension, Dimension::Cube | Dimension::CubeArray) => {
+                            diags.push(parsed.error(
+                                Code::CubeShadowNotCube,
+                                &format!("passes[{i}].depth.texture"),
+                                format!(
+                                    "pass `{}` renders six cube faces into `{}`, which is {:?}, not a Cube or CubeArray",
+                                    r.name, t.name, t.dimension
+                                ),
+                            ))
+                        }
+                        _ if base + count > t.array_layers() => diags.push(parsed.error(
+                            Code::CascadesBeyondLayers,
+                            &at("kind"),
+                            format!(
+                                "pass `{}` renders {count} {} from layer {base} into `{}`, which has {} layer(s)",
+                                r.name,
+                                if matches!(kind, LightViewKind::CubeFaces) { "faces" } else { "cascades" },
+                                t.name,
+                                t.array_layers()
+                            ),
+                        )),
+                        _ => {}
+                    }
+                }
+            }
+        }
+        let Some(scene) = scene else { continue };
+        match scene.light_names.get(view.light()) {
+            None => {
+                let d = parsed.error(
+                    Code::UnknownName,
+                    &at("light"),
+                    format!(
+                        "unknown light `{}` (the scene `{}` has no light of that name; lights are named with `name:`)",
+                        view.light(),
+                        scene.path.display()
+                    ),
+                );
+                diags.push(match did_you_mean(view.light(), scene.light_names.keys().map(String::as_str)) {
+                    Some(best) => d.with_help(format!("did you mean `{best}`?")),
+                    None => d,
+                });
+            }
+            Some(&l) => {
+                let light = &scene.lights[l];
+                if !can_view(light, kind) {
+                    let what = match light {
+                        Light::Directional { .. } => "a directional light: give it `Directional(fit: ...)`",
+                        Light::Point { .. } => "a point light: give it `CubeFaces`",
+                        Light::Spot { .. } => "a spot light: give it `Spot`",
+                    };
+                    diags.push(parsed.error(
+                        Code::LightViewKind,
+                        &at("kind"),
+                        format!("light `{}` cannot have this view; it is {what}", view.light()),
+                    ));
+                }
+            }
+        }
+    }
+    if matrices as usize > MAX_SHADOW_MATRICES {
+        diags.push(parsed.error(
+            Code::BadLightView,
+            "passes",
+            format!("the light views need {matrices} shadow matrices; `TgShadows` holds {MAX_SHADOW_MATRICES}"),
+        ));
+    }
+}
