@@ -14,11 +14,17 @@ enable clip_distances;
 // Every directional and spot light view's shadow map, one layer per `TgShadows` matrix (a
 // caster's cascade i is layer index.x + i), sampled with a comparison sampler.
 @group(0) @binding(10) var shadow_map: texture_depth_2d_array;
-@group(0) @binding(11) var shadow_sampler: sampler_comparison;
 #endif
 #ifdef SHADOW_CUBE
 // A point light's cube shadow map.
 @group(0) @binding(12) var shadow_cube: texture_depth_cube;
+#endif
+#ifdef SHADOWS
+@group(0) @binding(11) var shadow_sampler: sampler_comparison;
+#else
+#ifdef SHADOW_CUBE
+@group(0) @binding(11) var shadow_sampler: sampler_comparison;
+#endif
 #endif
 
 struct VsIn {
@@ -65,13 +71,13 @@ fn vs_main(v: VsIn) -> VsOut {
 // shadow there. 3x3 percentage-closer filtering on the comparison sampler.
 fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
     var lit = 1.0;
-#ifdef SHADOWS
     for (var k = 0u; k < frame.shadows.count.x; k++) {
         let c = frame.shadows.casters[k];
         if c.index.z != light {
             continue;
         }
         let texel = c.params.z;
+#ifdef SHADOWS
         if c.index.w == 1u || c.index.w == 2u {
             let dist = -(frame.view * vec4f(p, 1.0)).z;
             let i = tg_cascade(c, dist);
@@ -88,6 +94,7 @@ fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
                 lit *= sum / 9.0;
             }
         }
+#endif
 #ifdef SHADOW_CUBE
         if c.index.w == 3u {
             let q = tg_cube_coord(frame.shadows, c, p + n * 0.02);
@@ -106,7 +113,6 @@ fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
         }
 #endif
     }
-#endif
     return lit;
 }
 

@@ -9,6 +9,7 @@
 //! `${name}` and `$(expression)` ([`subst`], [`expr`]) and parse what is left as a graph;
 //! expand each template instance ([`templates`]); evaluate each pass's `enabled`.
 
+mod conditional_inputs;
 pub mod configs;
 pub mod expr;
 mod light_instances;
@@ -261,9 +262,25 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
 
     let declared = items.passes.len();
     light_instances::expand(&mut items.passes, &items.textures);
+    let option_names: Vec<&str> = options.iter().map(|o| o.decl.name.as_str()).collect();
+    let scope = Scope { options: &options, args: &[], prefix: "" };
+    let kept_inputs = conditional_inputs::resolve(&mut items.passes, &scope, &option_names, &mut diags);
+    if diags.has_errors() {
+        return Err(diags);
+    }
     let mut origins = Origins::default();
-    // Instances shift the passes' indices: messages find their text through origins.
-    let mut trivial = items.passes.len() == declared;
+    // Instances shift the passes' indices, dropped inputs their inputs': messages find their
+    // text through origins.
+    let mut trivial = items.passes.len() == declared && kept_inputs.iter().all(Option::is_none);
+    for (i, kept) in kept_inputs.iter().enumerate() {
+        let Some(kept) = kept else { continue };
+        let origin = &items.passes[i].1;
+        for (now, &(written, inside)) in kept.iter().enumerate() {
+            let path = format!("{}.inputs[{written}]{}", origin.path, if inside { ".input" } else { "" });
+            let o = ItemOrigin { unit: origin.unit.clone(), path, notes: origin.notes.clone() };
+            origins.items.insert(format!("passes[{i}].inputs[{now}]"), o);
+        }
+    }
     let mut record = |kind: &str, i: usize, o: ItemOrigin| {
         let key = format!("{kind}[{i}]");
         trivial &= Arc::ptr_eq(&o.unit, &root) && o.path == key && o.notes.is_empty();

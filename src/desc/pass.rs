@@ -277,6 +277,14 @@ pub enum Input {
         /// The WGSL binding in group 0.
         binding: u32,
     },
+    /// An input that exists only where an expression over the graph's options is true;
+    /// composition replaces it by `input` or drops it, so no later step sees one.
+    When {
+        /// The expression.
+        enabled: String,
+        /// The input.
+        input: Box<Input>,
+    },
 }
 
 impl Input {
@@ -288,6 +296,7 @@ impl Input {
             | Input::Storage { binding, .. }
             | Input::Previous { binding, .. }
             | Input::Params { binding } => *binding,
+            Input::When { input, .. } => input.binding(),
         }
     }
 }

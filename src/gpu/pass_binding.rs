@@ -140,6 +140,8 @@ impl Renderer {
                 Input::Sampler { sampler, .. } => {
                     wgpu::BindingResource::Sampler(&self.samplers[lookup(&g.samplers, "sampler", sampler)?])
                 }
+                // Composition resolved conditional inputs.
+                Input::When { .. } => continue,
                 Input::Params { .. } => {
                     let (offset, size) = slots.params.unwrap_or((0, 16));
                     wgpu::BindingResource::Buffer(wgpu::BufferBinding {

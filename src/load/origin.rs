@@ -76,7 +76,13 @@ pub struct Origins {
 impl Origins {
     /// A diagnostic at `path` of the composed graph, placed where its item was written.
     pub fn error(&self, code: Code, path: &str, message: String) -> Option<Diagnostic> {
-        let end = path.find(']')? + 1;
+        let mut end = path.find(']')? + 1;
+        // A finer origin (an input of a pass whose conditional inputs were resolved) wins.
+        if let Some(inner) = path[end..].find(']').map(|e| end + e + 1) {
+            if self.items.contains_key(&path[..inner]) {
+                end = inner;
+            }
+        }
         let origin = self.items.get(&path[..end])?;
         let rest = &path[end..];
         let mut d = origin.unit.error(code, &format!("{}{rest}", origin.path), message);

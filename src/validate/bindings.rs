@@ -133,6 +133,7 @@ pub(super) fn check(
                     has_params = true;
                     Some(Provided::Params)
                 }
+                Input::When { .. } => None,
             };
             if let Some(what) = what {
                 provided.push(((0, input.binding()), what, at));

@@ -85,7 +85,8 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 Input::Previous { texture, .. } => {
                     lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at()));
                 }
-                Input::Params { .. } => {}
+                // Composition replaced every conditional input by its input, or dropped it.
+                Input::Params { .. } | Input::When { .. } => {}
             }
         }
         match pass {
