@@ -77,12 +77,18 @@ fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
             continue;
         }
         let texel = c.params.z;
+        // Pushed out along the normal by a texel and a half, against self-shadowing; a spot or
+        // cube texel widens with the distance from the light.
+        var offset = c.params.w * 1.5;
+        if c.index.w != 1u {
+            offset *= distance(p, frame.lights[light].position.xyz);
+        }
+        let q = p + n * offset;
 #ifdef SHADOWS
         if c.index.w == 1u || c.index.w == 2u {
             let dist = -(frame.view * vec4f(p, 1.0)).z;
             let i = tg_cascade(c, dist);
-            // Pushed out along the normal by about a texel of the map, against acne.
-            let s = tg_shadow_coord(frame.shadows, c, i, p + n * 0.02);
+            let s = tg_shadow_coord(frame.shadows, c, i, q);
             if all(s.xy > vec2f(0.0)) && all(s.xy < vec2f(1.0)) && s.z < 1.0 {
                 var sum = 0.0;
                 for (var y = -1; y <= 1; y++) {
@@ -97,16 +103,16 @@ fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
 #endif
 #ifdef SHADOW_CUBE
         if c.index.w == 3u {
-            let q = tg_cube_coord(frame.shadows, c, p + n * 0.02);
+            let cube = tg_cube_coord(frame.shadows, c, q);
             var sum = 0.0;
-            let d = normalize(q.xyz);
+            let d = normalize(cube.xyz);
             // Two directions across the direction, a texel apart at unit distance.
             let t = normalize(cross(d, select(vec3f(0.0, 1.0, 0.0), vec3f(1.0, 0.0, 0.0), abs(d.y) > 0.9)));
             let b = cross(d, t);
             for (var y = -1; y <= 1; y++) {
                 for (var x = -1; x <= 1; x++) {
                     let dir = d + (t * f32(x) + b * f32(y)) * texel * 2.0;
-                    sum += textureSampleCompareLevel(shadow_cube, shadow_sampler, dir, q.w);
+                    sum += textureSampleCompareLevel(shadow_cube, shadow_sampler, dir, cube.w);
                 }
             }
             lit *= sum / 9.0;

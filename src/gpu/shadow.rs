@@ -23,7 +23,8 @@ pub struct ShadowCasterUniform {
     pub index: [u32; 4],
     /// Each cascade's far distance from the camera.
     pub splits: [f32; 4],
-    /// x: near; y: far; z: 1 / the map's size.
+    /// x: near; y: far; z: 1 / the map's size; w: a texel's world size (at distance 1 for
+    /// perspective views).
     pub params: [f32; 4],
 }
 
@@ -115,7 +116,10 @@ impl ShadowTable {
             t.world.count[0] = t.world.count[0].max(c as u32 + 1);
             let caster = &mut t.world.casters[c];
             caster.index = [first[c], counts[c], lp.light as u32, lp.kind_code()];
-            caster.params = [m.near, m.far, 1.0 / size.0.max(1) as f32, 0.0];
+            // A texel's width in world units: across an orthographic view, or at distance 1 of a
+            // perspective one (both are 2 / (x scale * size)).
+            let texel = 2.0 / (m.proj.x_axis.x.abs().max(1e-6) * size.0.max(1) as f32);
+            caster.params = [m.near, m.far, 1.0 / size.0.max(1) as f32, texel];
             if let LightViewKind::Directional { fit: DirectionalFit::Cascades { count, split_lambda, distance } } =
                 &lp.kind
             {

@@ -22,7 +22,8 @@ struct TgShadowCaster {
     index: vec4u,
     // The far distance of each cascade from the camera, in view space (positive).
     splits: vec4f,
-    // x: near; y: far of a cube's faces; z: 1 / the shadow map's size in texels.
+    // x: near; y: far of a cube's faces; z: 1 / the shadow map's size in texels; w: a texel's
+    // width in world units (of a spot or cube map: at distance 1 from the light).
     params: vec4f,
 }
 

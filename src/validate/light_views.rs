@@ -66,7 +66,7 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
                     format!("split_lambda {split_lambda} is outside 0 (even splits) to 1 (logarithmic)"),
                 ));
             }
-            if distance.is_some_and(|d| !(d > 0.0)) {
+            if distance.is_some_and(|d| d.is_nan() || d <= 0.0) {
                 diags.push(parsed.error(Code::BadLightView, &at("kind.fit.distance"), "the distance must be above 0"));
             }
         }
