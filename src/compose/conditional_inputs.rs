@@ -24,6 +24,7 @@ pub(super) fn resolve(
             let inputs = match pass {
                 PassDesc::Render(r) => &mut r.inputs,
                 PassDesc::Compute(c) => &mut c.inputs,
+                _ => return None,
             };
             if !inputs.iter().any(|i| matches!(i, Input::When { .. })) {
                 return None;

@@ -90,7 +90,7 @@ impl PassTransforms {
                     instance: r.instance.unwrap_or_default(),
                 })
             }),
-            PassDesc::Compute(_) => None,
+            _ => None,
         };
         PassTransforms {
             camera,
