@@ -15,7 +15,10 @@ mod handwritten;
 /// The graph's picture and the baseline's, as stored `Rgba8UnormSrgb` bytes.
 /// `clip_distances`: where the device has them (else both discard).
 fn both_pictures(ctx: &tidegraph::GpuContext, size: (u32, u32), time: f32, clip_distances: bool) -> (Vec<u8>, Vec<u8>) {
-    let compiled = common::compile(&common::repo().join("graphs/water.ron"), None);
+    // The baseline predates the sun's shadow map: it draws the showcase without it.
+    let settings = tidegraph::compose::Settings::none().set("shadows", "false");
+    let compiled = tidegraph::compile_with(&common::repo().join("graphs/water.ron"), None, &settings)
+        .unwrap_or_else(|e| panic!("{e}"));
     let options = RenderOptions { hardware_clip_distances: clip_distances, ..Default::default() };
     let (renderer, graph) = common::render_with(ctx, compiled, size, time, options);
     let mut hand = handwritten::HandWritten::new(&ctx.device, &ctx.queue, size, renderer.uses_clip_distances())
@@ -60,7 +63,7 @@ fn bench(args: &[&str], dir: &std::path::Path) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_tidegraph"))
         .arg("bench")
         .args(args)
-        .args(["--against-baseline", "--size", "16x16", "--frames", "1", "--warmup", "0"])
+        .args(["--against-baseline", "--set", "shadows=false", "--size", "16x16", "--frames", "1", "--warmup", "0"])
         .current_dir(dir)
         .output()
         .unwrap()

@@ -11,11 +11,13 @@ pub const GRAPH: (&str, &str) = ("graphs/water.ron", include_str!("../../graphs/
 pub const SCENE: (&str, &str) = ("assets/scenes/pool.ron", include_str!("../../assets/scenes/pool.ron"));
 
 /// The shaders it names, by file name (`fill.wgsl` draws only where an option disables the
-/// reflection, which the baseline does not follow).
-pub const SHADERS: [(&str, &str); 3] = [
+/// reflection, `shadow.wgsl` only where shadows are on, neither of which the baseline
+/// follows).
+pub const SHADERS: [(&str, &str); 4] = [
     ("lit.wgsl", include_str!("../../shaders/lit.wgsl")),
     ("water.wgsl", include_str!("../../shaders/water.wgsl")),
     ("fill.wgsl", include_str!("../../shaders/fill.wgsl")),
+    ("shadow.wgsl", include_str!("../../shaders/shadow.wgsl")),
 ];
 
 /// The images the graph and the scene name, by file name (the same bytes the baseline

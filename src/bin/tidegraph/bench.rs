@@ -133,11 +133,21 @@ fn drawn_from_shipped_files(compiled: &tidegraph::Compiled) -> Result<(), String
     if !same(scene, SCENE.1.as_bytes()) {
         return Err(differs(scene, SCENE.0));
     }
-    // The baseline draws the graph's default configuration only.
-    if let Some(o) = compiled.composition.options.iter().find(|o| o.value != o.decl.default) {
+    // The baseline draws the graph's default configuration only, without the sun's shadow
+    // map (which it predates).
+    let drawn = |o: &&tidegraph::compose::OptionState| {
+        if o.decl.name == "shadows" {
+            o.value.to_string() == "false"
+        } else {
+            o.value == o.decl.default
+        }
+    };
+    if let Some(o) = compiled.composition.options.iter().find(|o| !drawn(o)) {
+        let wanted =
+            if o.decl.name == "shadows" { "false (`--set shadows=false`)".into() } else { o.decl.default.to_string() };
         return Err(format!(
-            "option `{}` is set to {}; the hand-written baseline draws the default configuration ({})",
-            o.decl.name, o.value, o.decl.default
+            "option `{}` is set to {}; the hand-written baseline draws the default configuration with shadows=false ({wanted})",
+            o.decl.name, o.value
         ));
     }
     // With the graph and scene unchanged, the files they name are known by name.
