@@ -95,6 +95,9 @@ fn the_report_configuration_is_the_graph_with_the_reports_values_written_in() {
         ("$(soft_shore && technique == full ? 0.35 : 0)", "0.0"),
         ("$(depth_check && technique == full)", "false"),
         ("$(absorption && technique == full ? 1.6 : 0)", "0.0"),
+        // The report has no shadows: the map is cleared, not drawn.
+        ("enabled: \"shadows && technique == full\"", "enabled: \"false\""),
+        ("enabled: \"shadows && technique == report\"", "enabled: \"shadows\""),
     ];
     let by_hand = common::shipped_variant("water.ron", &edits);
     let (_, by_hand) = common::render_with(
@@ -149,9 +152,10 @@ fn every_configuration_of_the_water_is_valid() {
     let out = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(0), "{out}{}", String::from_utf8_lossy(&o.stderr));
     let report = tidegraph::check_all_configurations(common::repo().join("graphs/water.ron")).unwrap();
-    // Two techniques and seven switches: few enough for every combination.
-    assert_eq!((report.checked, report.options), (2 * 128, 8));
-    assert!(out.contains("256 configuration(s) checked: every combination"), "{out}");
+    // Two techniques and eight switches: 512 combinations, more than every combination is
+    // checked for, so a cover of every pair of values.
+    assert_eq!(report.options, 9);
+    assert!(report.checked >= 4 && out.contains("every pair of values"), "{out}");
 }
 
 /// A graph where one option's value breaks it: the failure names that configuration.
@@ -276,9 +280,11 @@ fn disabled_passes_change_the_composed_graph_only() {
     // A pass whose `enabled` is false is not validated, planned or built, but is reported.
     let c = common::compile(&common::repo().join("graphs/water.ron"), None);
     assert!(c.graph.desc.passes.iter().all(|p| p.name() != "sky_reflection"));
-    assert_eq!(c.composition.disabled.len(), 1);
-    assert_eq!(c.composition.disabled[0].name, "sky_reflection");
-    assert_eq!(c.composition.disabled[0].disabled_by, ["reflection=true"]);
+    assert_eq!(c.composition.disabled.len(), 2);
+    assert_eq!(c.composition.disabled[0].name, "no_sun_shadow");
+    assert_eq!(c.composition.disabled[0].disabled_by, ["shadows=true", "technique=full"]);
+    assert_eq!(c.composition.disabled[1].name, "sky_reflection");
+    assert_eq!(c.composition.disabled[1].disabled_by, ["reflection=true"]);
 }
 
 #[test]

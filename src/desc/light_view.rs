@@ -9,18 +9,20 @@ use serde::Deserialize;
 pub enum PassView {
     /// From a named scene light.
     Light {
-        /// The light's name in the scene.
-        light: String,
+        /// The light's name in the scene; the scene's first light that can have this kind
+        /// of view (the first directional light, say) when left out.
+        #[serde(default)]
+        light: Option<String>,
         /// How the light's view is made.
         kind: LightViewKind,
     },
 }
 
 impl PassView {
-    /// The light's name.
-    pub fn light(&self) -> &str {
+    /// The light's name, if given.
+    pub fn light(&self) -> Option<&str> {
         match self {
-            PassView::Light { light, .. } => light,
+            PassView::Light { light, .. } => light.as_deref(),
         }
     }
     /// How its view is made.

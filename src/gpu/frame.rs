@@ -85,7 +85,7 @@ impl PassTransforms {
         let light_view = match pass {
             PassDesc::Render(r) => r.view.as_ref().and_then(|v| {
                 Some(super::shadow::LightPass {
-                    light: *scene.light_names.get(v.light())?,
+                    light: crate::scene::light_view::find_light(scene, v.light(), v.kind())?,
                     kind: v.kind().clone(),
                     instance: r.instance.unwrap_or_default(),
                 })

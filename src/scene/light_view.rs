@@ -193,6 +193,14 @@ pub fn light_matrices(
     }
 }
 
+/// The light a view names, or, unnamed, the scene's first light that can have its kind.
+pub fn find_light(scene: &Scene, name: Option<&str>, kind: &LightViewKind) -> Option<usize> {
+    match name {
+        Some(n) => scene.light_names.get(n).copied(),
+        None => scene.lights.iter().position(|l| can_view(l, kind)),
+    }
+}
+
 /// Whether a light can have a kind of view: directional lights orthographic ones, spot
 /// lights spot views, point lights cube faces.
 pub fn can_view(light: &Light, kind: &LightViewKind) -> bool {

@@ -7,7 +7,7 @@ use crate::diag::{Code, Diagnostics};
 use crate::gpu::shadow::{MAX_CASTERS, MAX_SHADOW_MATRICES};
 use crate::load::Parsed;
 use crate::names::did_you_mean;
-use crate::scene::light_view::{can_view, MAX_CASCADES};
+use crate::scene::light_view::{can_view, find_light, MAX_CASCADES};
 use crate::scene::{Light, Scene};
 
 use super::Graph;
@@ -118,18 +118,32 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
             }
         }
         let Some(scene) = scene else { continue };
-        match scene.light_names.get(view.light()) {
+        let Some(name) = view.light() else {
+            if find_light(scene, None, kind).is_none() {
+                diags.push(parsed.error(
+                    Code::LightViewKind,
+                    &at("kind"),
+                    format!(
+                        "pass `{}` names no light, and the scene `{}` has none that can have this view ({})",
+                        r.name,
+                        scene.path.display(),
+                        wanted(kind)
+                    ),
+                ));
+            }
+            continue;
+        };
+        match scene.light_names.get(name) {
             None => {
                 let d = parsed.error(
                     Code::UnknownName,
                     &at("light"),
                     format!(
-                        "unknown light `{}` (the scene `{}` has no light of that name; lights are named with `name:`)",
-                        view.light(),
+                        "unknown light `{name}` (the scene `{}` has no light of that name; lights are named with `name:`)",
                         scene.path.display()
                     ),
                 );
-                diags.push(match did_you_mean(view.light(), scene.light_names.keys().map(String::as_str)) {
+                diags.push(match did_you_mean(name, scene.light_names.keys().map(String::as_str)) {
                     Some(best) => d.with_help(format!("did you mean `{best}`?")),
                     None => d,
                 });
@@ -145,7 +159,7 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
                     diags.push(parsed.error(
                         Code::LightViewKind,
                         &at("kind"),
-                        format!("light `{}` cannot have this view; it is {what}", view.light()),
+                        format!("light `{name}` cannot have this view; it is {what}"),
                     ));
                 }
             }
@@ -157,5 +171,14 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
             "passes",
             format!("the light views need {matrices} shadow matrices; `TgShadows` holds {MAX_SHADOW_MATRICES}"),
         ));
+    }
+}
+
+/// The light kind a view needs, in words.
+fn wanted(kind: &LightViewKind) -> &'static str {
+    match kind {
+        LightViewKind::Directional { .. } => "a directional light",
+        LightViewKind::Spot => "a spot light",
+        LightViewKind::CubeFaces => "a point light",
     }
 }
