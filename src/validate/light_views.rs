@@ -39,6 +39,11 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
         }
         let at = |f: &str| format!("passes[{i}].view.{f}");
         let kind = view.kind();
+        // Messages name the declaration, not its first instance.
+        let name = match r.instance {
+            Some(inst) if inst.count > 1 => r.name.rsplit_once('[').map_or(r.name.as_str(), |(n, _)| n),
+            _ => r.name.as_str(),
+        };
         casters += 1;
         matrices += match kind {
             LightViewKind::Directional { fit: DirectionalFit::Cascades { count, .. } } => *count,
@@ -74,17 +79,14 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
             diags.push(parsed.error(
                 Code::BadLightView,
                 &format!("passes[{i}].view"),
-                format!("pass `{}` renders from a light and mirrors too; mirror the passes that read its shadows instead (their shadow look-ups follow their light transform)", r.name),
+                format!("pass `{}` renders from a light and mirrors too; mirror the passes that read its shadows instead (their shadow look-ups follow their light transform)", name),
             ));
         }
         match &r.depth {
             None => diags.push(parsed.error(
                 Code::LightViewWithoutDepth,
                 &format!("passes[{i}].view"),
-                format!(
-                    "pass `{}` renders from a light but has no depth attachment to draw its shadow map into",
-                    r.name
-                ),
+                format!("pass `{}` renders from a light but has no depth attachment to draw its shadow map into", name),
             )),
             Some(d) => {
                 if let Some(t) = graph.textures.get(&d.texture).map(|&t| &g.textures[t]) {
@@ -97,7 +99,7 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
                                 &format!("passes[{i}].depth.texture"),
                                 format!(
                                     "pass `{}` renders six cube faces into `{}`, which is {:?}, not a Cube or CubeArray",
-                                    r.name, t.name, t.dimension
+                                    name, t.name, t.dimension
                                 ),
                             ))
                         }
@@ -106,7 +108,7 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
                             &at("kind"),
                             format!(
                                 "pass `{}` renders {count} {} from layer {base} into `{}`, which has {} layer(s)",
-                                r.name,
+                                name,
                                 if matches!(kind, LightViewKind::CubeFaces) { "faces" } else { "cascades" },
                                 t.name,
                                 t.array_layers()
@@ -118,14 +120,14 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
             }
         }
         let Some(scene) = scene else { continue };
-        let Some(name) = view.light() else {
+        let Some(light_name) = view.light() else {
             if find_light(scene, None, kind).is_none() {
                 diags.push(parsed.error(
                     Code::LightViewKind,
                     &at("kind"),
                     format!(
                         "pass `{}` names no light, and the scene `{}` has none that can have this view ({})",
-                        r.name,
+                        name,
                         scene.path.display(),
                         wanted(kind)
                     ),
@@ -133,17 +135,17 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
             }
             continue;
         };
-        match scene.light_names.get(name) {
+        match scene.light_names.get(light_name) {
             None => {
                 let d = parsed.error(
                     Code::UnknownName,
                     &at("light"),
                     format!(
-                        "unknown light `{name}` (the scene `{}` has no light of that name; lights are named with `name:`)",
+                        "unknown light `{light_name}` (the scene `{}` has no light of that name; lights are named with `name:`)",
                         scene.path.display()
                     ),
                 );
-                diags.push(match did_you_mean(name, scene.light_names.keys().map(String::as_str)) {
+                diags.push(match did_you_mean(light_name, scene.light_names.keys().map(String::as_str)) {
                     Some(best) => d.with_help(format!("did you mean `{best}`?")),
                     None => d,
                 });
@@ -159,7 +161,7 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, scene: Option<&Sc
                     diags.push(parsed.error(
                         Code::LightViewKind,
                         &at("kind"),
-                        format!("light `{name}` cannot have this view; it is {what}"),
+                        format!("light `{light_name}` cannot have this view; it is {what}"),
                     ));
                 }
             }
