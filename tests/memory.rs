@@ -406,12 +406,16 @@ fn shipped_search(c: &tidegraph::Compiled, size: (u32, u32)) -> (u64, Vec<Item>,
         let texels: u64 = (0..mips).map(|m| u64::from((w >> m).max(1)) * u64::from((h >> m).max(1))).sum();
         // A history texture is two copies.
         let copies = if matches!(d.kind, TextureKind::History { .. }) { 2 } else { 1 };
-        let bytes = texels * texel_bytes(d.format) * u64::from(d.samples) * copies;
+        // Every layer (cube faces, cascades) counts too; textures share only with their shape.
+        let layers = u64::from(d.layer_count());
+        let bytes = texels * layers * texel_bytes(d.format) * u64::from(d.samples) * copies;
         let image = matches!(d.kind, TextureKind::Image(_));
         match life[t] {
-            Some(l) if d.kind == TextureKind::Transient && t != output => {
-                items.push((format!("{w}x{h}x{} {} {mips} mips", d.samples, own_class(d.format)), bytes, l))
-            }
+            Some(l) if d.kind == TextureKind::Transient && t != output => items.push((
+                format!("{w}x{h}x{} {} {mips} mips {:?} {layers}", d.samples, own_class(d.format), d.dimension),
+                bytes,
+                l,
+            )),
             Some(_) => fixed += bytes,
             None if t == output || image => fixed += bytes,
             None => {}
