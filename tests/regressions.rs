@@ -68,7 +68,7 @@ fn an_image_in_a_depth_format_is_a_located_error() {
         &[(r#"(name: "water_normal", format: Rgba8Unorm,"#, r#"(name: "water_normal", format: Depth32Float,"#)],
     );
     let e = tidegraph::compile(&g.path, None).expect_err("a depth image must not validate").to_string();
-    assert!(e.contains(":18:") && e.contains("error[E0304]"), "{e}");
+    assert!(e.contains(":20:") && e.contains("error[E0304]"), "{e}");
     assert!(e.contains("which no image file converts to"), "{e}");
 }
 
