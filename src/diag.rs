@@ -114,6 +114,10 @@ pub enum Code {
     CopySize,
     /// A copy of something a copy cannot take: a multisampled or 3D texture, the output.
     CopyMisuse,
+    /// Mip generation of a format whose texels cannot be averaged or drawn into.
+    MipsFormat,
+    /// Mip generation of a texture without levels to generate, or of a 3D texture.
+    MipsShape,
     /// Warning: a texture is written and never read.
     UnreadTexture,
     /// A graph file includes itself, directly or through others.
@@ -143,6 +147,45 @@ pub enum Code {
     /// A light view's numbers out of range (cascade count, split blend, distance), more
     /// light views or shadow matrices than `TgShadows` holds, or a mirror on a light view.
     BadLightView,
+    /// Keyframe times that are not increasing (or negative, or not finite).
+    KeyframeOrder,
+    /// A track whose times and values differ in number, or that has no keys.
+    KeyframeCount,
+    /// A camera whose near and far planes are not 0 < near < far.
+    CameraDepthRange,
+    /// An orthographic camera whose box has no area.
+    OrthographicBox,
+    /// A camera that does not say where it looks: neither or both of target and direction, a
+    /// target at its eye, or a view direction along its up.
+    CameraAim,
+    /// A viewport or scissor rectangle that reaches outside its pass's target.
+    RegionOutside,
+    /// A viewport or scissor rectangle of no pixels.
+    RegionEmpty,
+    /// An animation of something that does not exist, animated twice, or with a track its
+    /// target cannot take.
+    AnimationTarget,
+    /// A glTF animation whose sampler or accessors are wrong, at its JSON path.
+    GltfAnimation,
+    /// Warning: a glTF animation channel that is skipped (morph target weights).
+    GltfAnimationSkipped,
+    /// A buffer size that cannot be: zero bytes, a struct no shader declares.
+    BufferSize,
+    /// A buffer past a limit every WebGPU adapter has (buffer size, binding size).
+    BufferOverLimit,
+    /// A buffer smaller than the WGSL type bound to it, or not a whole number of elements.
+    BufferTooSmall,
+    /// A buffer bound with another access or address space than the WGSL declares.
+    BufferAccess,
+    /// An indirect-arguments buffer that no pass writes.
+    IndirectNotWritten,
+    /// A buffer read before any pass writes it.
+    BufferReadBeforeWrite,
+    /// A buffer or scene input used where it cannot serve (too small for its arguments, an
+    /// unaligned offset, scene instances in a compute pass).
+    BufferUse,
+    /// A buffer's initial contents file is longer than the buffer.
+    BufferInitFile,
 }
 
 impl Code {
@@ -200,6 +243,8 @@ impl Code {
             CopyFormat => "E0711",
             CopySize => "E0712",
             CopyMisuse => "E0713",
+            MipsFormat => "E0714",
+            MipsShape => "E0715",
             UnreadTexture => "W0001",
             IncludeCycle => "E0800",
             UnknownTemplate => "E0801",
@@ -214,6 +259,24 @@ impl Code {
             DepthOnlyWithTargets => "E1003",
             LightViewWithoutDepth => "E1004",
             BadLightView => "E1005",
+            KeyframeOrder => "E1030",
+            KeyframeCount => "E1031",
+            CameraDepthRange => "E1032",
+            OrthographicBox => "E1033",
+            CameraAim => "E1034",
+            RegionOutside => "E1035",
+            RegionEmpty => "E1036",
+            AnimationTarget => "E1037",
+            GltfAnimation => "E1038",
+            GltfAnimationSkipped => "W1039",
+            BufferSize => "E0900",
+            BufferOverLimit => "E0901",
+            BufferTooSmall => "E0902",
+            BufferAccess => "E0903",
+            IndirectNotWritten => "E0904",
+            BufferReadBeforeWrite => "E0905",
+            BufferUse => "E0906",
+            BufferInitFile => "E0907",
         }
     }
 

@@ -32,6 +32,7 @@ fn project(p: Vec3) -> (f32, f32) {
         near: 0.1,
         far: 60.0,
         jitter: 0,
+        projection: Default::default(),
     };
     let clip = cam.projection(SIZE.0 as f32 / SIZE.1 as f32) * cam.view() * p.extend(1.0);
     let ndc = clip.truncate() / clip.w;
@@ -246,6 +247,17 @@ fn instances_appear_by_name_in_plan_and_dot() {
     );
     let dot = String::from_utf8_lossy(&tidegraph(&["dot", "graphs/ponds.ron"]).stdout).into_owned();
     assert!(dot.contains("mirror_reflection") && dot.contains("pond_reflection"), "{dot}");
+}
+
+#[test]
+fn dot_draws_disabled_passes_dashed_with_the_options_that_disabled_them() {
+    let dot = |args: &[&str]| String::from_utf8_lossy(&tidegraph(args).stdout).into_owned();
+    let off = dot(&["dot", "graphs/water.ron", "--set", "reflection=false"]);
+    let line = off.lines().find(|l| l.starts_with("  \"pass:reflection\"")).unwrap_or_else(|| panic!("{off}"));
+    assert!(line.contains("style=dashed") && line.contains("disabled: reflection=false"), "{line}");
+    let on = dot(&["dot", "graphs/water.ron", "--set", "reflection=true"]);
+    let line = on.lines().find(|l| l.starts_with("  \"pass:reflection\"")).unwrap_or_else(|| panic!("{on}"));
+    assert!(!line.contains("disabled:"), "{line}");
 }
 
 #[test]

@@ -2,9 +2,13 @@
 //!
 //! Every struct denies unknown fields; defaults are documented in `docs/graph-format.md`.
 
+mod animation;
+mod buffer;
+mod camera;
 mod copy;
 mod defaults;
 mod format;
+mod generate_mips;
 mod graph;
 mod light_view;
 mod pass;
@@ -12,9 +16,14 @@ mod pipeline;
 mod scene;
 mod texture;
 mod view;
+mod viewport;
 
+pub use animation::*;
+pub use buffer::*;
+pub use camera::Projection;
 pub use copy::*;
 pub use format::{Format, SampleType};
+pub use generate_mips::*;
 pub use graph::*;
 pub use light_view::*;
 pub use pass::*;
@@ -22,3 +31,4 @@ pub use pipeline::*;
 pub use scene::*;
 pub use texture::*;
 pub use view::*;
+pub use viewport::Region;

@@ -19,6 +19,8 @@ pub enum PassDesc {
     Compute(ComputePassDesc),
     /// Copies one resource's part into another's (`copy.rs`).
     Copy(CopyPassDesc),
+    /// Fills a texture's mip levels from level 0 (`generate_mips.rs`).
+    GenerateMips(GenerateMipsDesc),
 }
 
 /// What a pass without inputs or parameters returns for them.
@@ -31,14 +33,16 @@ impl PassDesc {
             PassDesc::Render(p) => &p.name,
             PassDesc::Compute(p) => &p.name,
             PassDesc::Copy(p) => &p.name,
+            PassDesc::GenerateMips(p) => &p.name,
         }
     }
-    /// Its pipeline's name; `None` for passes the framework runs without one (copies).
+    /// Its pipeline's name; `None` for passes the framework runs without one (copies, mip
+    /// generation).
     pub fn pipeline(&self) -> Option<&str> {
         match self {
             PassDesc::Render(p) => Some(&p.pipeline),
             PassDesc::Compute(p) => Some(&p.pipeline),
-            PassDesc::Copy(_) => None,
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
         }
     }
     /// The resources it binds.
@@ -46,7 +50,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => &p.inputs,
             PassDesc::Compute(p) => &p.inputs,
-            PassDesc::Copy(_) => &[],
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => &[],
         }
     }
     /// Passes it must follow.
@@ -55,6 +59,7 @@ impl PassDesc {
             PassDesc::Render(p) => &p.after,
             PassDesc::Compute(p) => &p.after,
             PassDesc::Copy(p) => &p.after,
+            PassDesc::GenerateMips(p) => &p.after,
         }
     }
     /// Its named parameters.
@@ -62,7 +67,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => &p.params,
             PassDesc::Compute(p) => &p.params,
-            PassDesc::Copy(_) => &NO_PARAMS,
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => &NO_PARAMS,
         }
     }
     /// The expression that enables it, if it has one.
@@ -71,6 +76,7 @@ impl PassDesc {
             PassDesc::Render(p) => p.enabled.as_deref(),
             PassDesc::Compute(p) => p.enabled.as_deref(),
             PassDesc::Copy(p) => p.enabled.as_deref(),
+            PassDesc::GenerateMips(p) => p.enabled.as_deref(),
         }
     }
     /// The camera it renders from, if named.
@@ -78,7 +84,7 @@ impl PassDesc {
         match self {
             PassDesc::Render(p) => p.camera.as_deref(),
             PassDesc::Compute(p) => p.camera.as_deref(),
-            PassDesc::Copy(_) => None,
+            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
         }
     }
 }
@@ -129,6 +135,12 @@ pub struct RenderPassDesc {
     /// Pipeline state changed for this pass only.
     #[serde(default)]
     pub overrides: StateOverrides,
+    /// The part of the target drawn into (clip space maps onto it); all of it by default.
+    #[serde(default)]
+    pub viewport: Option<Region>,
+    /// The part of the target kept; fragments outside it are dropped.
+    #[serde(default)]
+    pub scissor: Option<Region>,
     /// Named parameters, written into the shader's parameter block by member name.
     #[serde(default)]
     pub params: BTreeMap<String, ParamValue>,
@@ -285,6 +297,50 @@ pub enum Input {
         /// The input.
         input: Box<Input>,
     },
+    /// A graph buffer the pass reads: `var<storage, read>`.
+    StorageBuffer {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The buffer's name.
+        buffer: String,
+    },
+    /// A graph buffer the pass reads and writes: `var<storage, read_write>`.
+    StorageBufferReadWrite {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The buffer's name.
+        buffer: String,
+    },
+    /// A graph buffer read as `var<uniform>`.
+    UniformBuffer {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The buffer's name.
+        buffer: String,
+    },
+    /// The scene's objects as `array<TgInstance>` (`var<storage, read>`), after the pass's
+    /// world transform.
+    SceneObjects {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
+    /// The scene's draw batches (objects sharing a mesh and a material) as
+    /// `array<TgBatch>`.
+    SceneBatches {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
+    /// The objects a render pass draws, as `array<u32>` of object indices grouped by batch:
+    /// binding it makes the pass's draws instanced, one per batch.
+    SceneInstances {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
+    /// The scene's lights as `array<TgLight>`, after the pass's light transform.
+    SceneLights {
+        /// The WGSL binding in group 0.
+        binding: u32,
+    },
 }
 
 impl Input {
@@ -295,7 +351,14 @@ impl Input {
             | Input::Sampler { binding, .. }
             | Input::Storage { binding, .. }
             | Input::Previous { binding, .. }
-            | Input::Params { binding } => *binding,
+            | Input::Params { binding }
+            | Input::StorageBuffer { binding, .. }
+            | Input::StorageBufferReadWrite { binding, .. }
+            | Input::UniformBuffer { binding, .. }
+            | Input::SceneObjects { binding }
+            | Input::SceneBatches { binding }
+            | Input::SceneInstances { binding }
+            | Input::SceneLights { binding } => *binding,
             Input::When { input, .. } => input.binding(),
         }
     }
@@ -309,6 +372,16 @@ pub enum Draw {
     /// One triangle covering the target (vertex index 0..3, no vertex buffer).
     #[default]
     FullScreen,
+    /// Every batch of the scene (see `SceneBatches`), each with one indexed indirect draw
+    /// whose arguments an earlier pass wrote into `buffer`, batch `b`'s at
+    /// `offset + 20 * b`.
+    Indirect {
+        /// The arguments buffer.
+        buffer: String,
+        /// Byte offset of the first batch's arguments (a multiple of 4).
+        #[serde(default)]
+        offset: u64,
+    },
 }
 
 /// A selection of scene objects.
@@ -412,5 +485,13 @@ pub enum Dispatch {
         mip: u32,
         /// The shader's workgroup size in x and y.
         workgroup: (u32, u32),
+    },
+    /// The workgroup counts an earlier pass wrote into a buffer (three `u32`s at `offset`).
+    Indirect {
+        /// The arguments buffer.
+        buffer: String,
+        /// Byte offset of the arguments (a multiple of 4).
+        #[serde(default)]
+        offset: u64,
     },
 }

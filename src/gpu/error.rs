@@ -74,6 +74,26 @@ pub enum GpuError {
         /// Why.
         message: String,
     },
+    /// A buffer is larger than a limit of the device, refused before it is allocated.
+    #[error("buffer `{buffer}` would be {bytes} bytes, over the device's {limit} limit of {max}")]
+    BufferTooLarge {
+        /// The buffer.
+        buffer: String,
+        /// Its bytes.
+        bytes: u64,
+        /// The limit's name in `wgpu::Limits`.
+        limit: &'static str,
+        /// The limit.
+        max: u64,
+    },
+    /// The device lacks a feature the graph needs.
+    #[error("{what} needs the device feature {feature}, which this adapter lacks")]
+    MissingFeature {
+        /// What needs it.
+        what: String,
+        /// The feature.
+        feature: &'static str,
+    },
     /// The output size is zero or not supported.
     #[error("output size {0}x{1} is not supported (each side must be between 1 and {2})")]
     BadSize(u32, u32, u32),
@@ -120,6 +140,7 @@ pub fn describe(e: &wgpu::Error) -> String {
 
 /// Runs `f` inside error scopes for validation, internal (a backend's shader compiler, such as
 /// GL's) and out-of-memory errors; any error caught becomes a `GpuError` naming `what`.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn scoped<T>(device: &wgpu::Device, what: &str, f: impl FnOnce() -> Result<T, GpuError>) -> Result<T, GpuError> {
     let validation = device.push_error_scope(wgpu::ErrorFilter::Validation);
     let internal = device.push_error_scope(wgpu::ErrorFilter::Internal);
@@ -133,4 +154,12 @@ pub fn scoped<T>(device: &wgpu::Device, what: &str, f: impl FnOnce() -> Result<T
         Some(source) => Err(GpuError::Wgpu { what: what.into(), source }),
         None => Ok(result),
     }
+}
+
+/// In the browser a scope's result arrives only after control returns to the page, so `f`
+/// runs unscoped: its errors reach the device's uncaptured-error handler, which
+/// [`GpuContext::take_uncaptured`](super::GpuContext::take_uncaptured) reads.
+#[cfg(target_arch = "wasm32")]
+pub fn scoped<T>(_device: &wgpu::Device, _what: &str, f: impl FnOnce() -> Result<T, GpuError>) -> Result<T, GpuError> {
+    f()
 }

@@ -29,10 +29,16 @@ impl Renderer {
         let compiled = &self.compiled;
         let p = compiled.plan.order[k];
         let pass = &compiled.graph.desc.passes[p];
-        if let PassDesc::Copy(c) = pass {
+        let builtin = match pass {
+            PassDesc::Copy(c) => Some((Some(self.copy_op(c)?), None)),
+            PassDesc::GenerateMips(m) => Some((None, Some(self.mip_steps(device, m)?))),
+            _ => None,
+        };
+        if let Some((copy, mips)) = builtin {
             return Ok(GpuPass {
                 bind0: None,
-                copy: Some(self.copy_op(c)?),
+                copy,
+                mips,
                 bind1: SmallVec::new(),
                 draws: SmallVec::new(),
                 dispatch: [0; 3],
@@ -43,6 +49,9 @@ impl Renderer {
                 full_screen: false,
                 blend_from: 0,
                 streams: SmallVec::new(),
+                viewport: None,
+                scissor: None,
+                batched: Default::default(),
             });
         }
         let pi = lookup(&compiled.graph.pipelines, "pipeline", pass.pipeline().unwrap_or_default())?;
@@ -79,27 +88,62 @@ impl Renderer {
                     let (w, h) = crate::desc::mip_extent(size, *mip);
                     [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
                 }
+                // The counts are in a buffer: see `batched`.
+                Dispatch::Indirect { .. } => [0; 3],
             },
             _ => [0; 3],
         };
+        let pdesc = match pipeline {
+            PipelineDesc::Render(p) => Some(p),
+            PipelineDesc::Compute(_) => None,
+        };
+        let batched = self.batched(device, k, pi, pdesc, group1, material_groups, &mut bind1)?;
         let (colors, depth) = self.attachments(pass)?;
+        let target = self.pass_target(p)?;
+        let (viewport, scissor) = match pass {
+            PassDesc::Render(r) => (
+                r.viewport.map(|v| super::frame::region_in(&v, target)),
+                r.scissor.map(|v| super::frame::region_in(&v, target)),
+            ),
+            _ => (None, None),
+        };
         Ok(GpuPass {
             bind0: Some(bind0),
             copy: None,
+            mips: None,
             bind1,
             draws,
             dispatch,
-            target: self.pass_target(p)?,
+            target,
+            viewport,
+            scissor,
             colors,
             depth,
             dynamic: pipeline.uniforms().contains(&Uniform::Object),
             full_screen: matches!(pass, PassDesc::Render(r) if matches!(r.draw, Draw::FullScreen)),
             blend_from,
+            batched,
             streams: match pipeline {
                 PipelineDesc::Render(p) => super::vertex::slots(&p.vertex_layout).iter().map(|s| s.0).collect(),
                 PipelineDesc::Compute(_) => SmallVec::new(),
             },
         })
+    }
+
+    /// A mip generation pass's levels: every level below 0 of every layer of its texture,
+    /// seen in the texture's own format.
+    fn mip_steps(
+        &self,
+        device: &wgpu::Device,
+        m: &crate::desc::GenerateMipsDesc,
+    ) -> Result<super::mipgen::MipSteps, GpuError> {
+        let g = &self.compiled.graph;
+        let t = lookup(&g.textures, "texture", &m.texture)?;
+        let tex = &g.desc.textures[t];
+        let physical = self.textures[t]
+            .as_ref()
+            .ok_or_else(|| GpuError::NotInGraph { kind: "texture", name: tex.name.clone() })?;
+        Ok(self.mipgen.steps(device, &physical.texture, tex.format.to_wgpu(), 0..tex.array_layers()))
     }
 
     /// Group 0: the pass's frame uniforms (if the pipeline binds them), then its inputs.
@@ -150,6 +194,21 @@ impl Renderer {
                         size: NonZeroU64::new(size),
                     })
                 }
+                Input::StorageBuffer { buffer, .. }
+                | Input::StorageBufferReadWrite { buffer, .. }
+                | Input::UniformBuffer { buffer, .. } => {
+                    let b = self.graph_buffer(buffer)?;
+                    // Its own bytes of a slot that may be larger.
+                    wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &b.buffer,
+                        offset: 0,
+                        size: NonZeroU64::new(b.bytes),
+                    })
+                }
+                Input::SceneObjects { .. }
+                | Input::SceneBatches { .. }
+                | Input::SceneInstances { .. }
+                | Input::SceneLights { .. } => self.scene_binding(k, input)?,
             };
             entries.push(wgpu::BindGroupEntry { binding: input.binding(), resource });
         }
@@ -191,6 +250,10 @@ impl Renderer {
                 bind1: index,
                 offset: if wants_object { offset as u32 } else { 0 },
                 centre: (obj.bounds.0 + obj.bounds.1) * 0.5,
+                moving: self.compiled.scene.moves(o).then(|| {
+                    let (lo, hi) = self.compiled.scene.meshes[obj.mesh].bounds();
+                    (o, (lo + hi) * 0.5)
+                }),
             };
             let blend =
                 self.compiled.scene.materials.get(obj.material).is_some_and(|m| m.pbr.alpha == AlphaMode::Blend);
@@ -208,7 +271,7 @@ impl Renderer {
 
     /// Group 1 for one material: the object uniforms (at a dynamic offset), the material's
     /// textures in the slots the pipeline names, and its samplers.
-    fn material_group(
+    pub(super) fn material_group(
         &self,
         device: &wgpu::Device,
         pdesc: &RenderPipelineDesc,

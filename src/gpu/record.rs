@@ -21,7 +21,7 @@ impl Renderer {
         frame: &Frame,
         target: Option<&wgpu::TextureView>,
     ) {
-        let frame_start = std::time::Instant::now();
+        let frame_start = web_time::Instant::now();
         let scene = &self.compiled.scene;
         let prev_time = self.clock.previous.as_ref().map_or(frame.time, |p| p.time);
         let shadows = super::shadow::ShadowTable::build(
@@ -31,26 +31,38 @@ impl Renderer {
             frame,
             self.size,
         );
+        let mut objects = 0;
         for (k, slots) in self.slots.iter().enumerate() {
             let tr = &self.transforms[k];
-            let f = tr.frame_uniforms(scene, frame, self.passes[k].target, &self.clock, &shadows);
+            let gp = &self.passes[k];
+            let view_size = gp.viewport.map_or(gp.target, |v| (v[2], v[3]));
+            let f = tr.frame_uniforms(scene, frame, gp.target, view_size, &self.clock, &shadows);
             let at = slots.frame as usize;
             self.arena_cpu[at..at + std::mem::size_of::<FrameUniforms>()].copy_from_slice(bytemuck::bytes_of(&f));
             // Blended objects farthest first, seen from this frame's camera (sorted in place:
             // an unstable sort allocates nothing).
             let gp = &mut self.passes[k];
             if gp.blend_from + 1 < gp.draws.len() {
+                for d in &mut gp.draws[gp.blend_from..] {
+                    if let Some((o, c)) = d.moving {
+                        d.centre = scene.world_at(o, frame.time).transform_point3(c);
+                    }
+                }
                 let view = glam::Mat4::from_cols_array_2d(&f.view) * tr.world;
                 let depth = |c: glam::Vec3| view.transform_point3(c).z;
                 gp.draws[gp.blend_from..].sort_unstable_by(|a, b| depth(a.centre).total_cmp(&depth(b.centre)));
             }
-            for &(o, offset) in &slots.objects {
+            // Only moving objects: the others' blocks were written when the renderer was built.
+            objects += slots.moving.len();
+            for &(o, offset) in &slots.moving {
                 let u = tr.object_uniforms(scene, o, frame.time, prev_time);
                 let at = offset as usize;
                 self.arena_cpu[at..at + std::mem::size_of::<ObjectUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));
             }
         }
-        queue.write_buffer(&self.arena, 0, &self.arena_cpu);
+        queue.write_buffer(&self.arena, 0, &self.arena_cpu[..self.per_frame]);
+        self.uploads = super::renderer::Uploads { objects, bytes: self.per_frame, arena_bytes: self.arena_cpu.len() };
+        self.scene_buffers.update(queue, scene, frame.time, prev_time);
 
         if self.clock.since_reset == 0 {
             self.clear_previous_copies(encoder);
@@ -73,12 +85,19 @@ impl Renderer {
         let timer = self.timer.as_ref();
         let passes = if self.parity == 1 && !self.passes_odd.is_empty() { &self.passes_odd } else { &self.passes };
         // One clock reading per pass boundary: a pass's end is the next one's start.
-        let mut started = std::time::Instant::now();
+        let mut started = web_time::Instant::now();
         for (k, gp) in passes.iter().enumerate() {
+            self.buffers.init_before(encoder, k);
             match &self.pipelines[k] {
                 PassPipeline::Render { pipeline, .. } => {
                     let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
                     rp.set_pipeline(pipeline);
+                    if let Some([x, y, w, h]) = gp.viewport {
+                        rp.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+                    }
+                    if let Some([x, y, w, h]) = gp.scissor {
+                        rp.set_scissor_rect(x, y, w, h);
+                    }
                     rp.set_bind_group(0, gp.bind0.as_ref(), &[]);
                     if gp.full_screen {
                         if let Some(b) = gp.bind1.first() {
@@ -96,6 +115,14 @@ impl Renderer {
                         rp.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
                         rp.draw_indexed(0..mesh.count, 0, 0..1);
                     }
+                    super::indirect::record_batches(
+                        &mut rp,
+                        &gp.batched,
+                        &gp.bind1,
+                        gp.dynamic,
+                        &gp.streams,
+                        &self.meshes,
+                    );
                 }
                 PassPipeline::Compute { pipeline, .. } => {
                     let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
@@ -104,7 +131,10 @@ impl Renderer {
                     });
                     cp.set_pipeline(pipeline);
                     cp.set_bind_group(0, gp.bind0.as_ref(), &[]);
-                    cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]);
+                    match &gp.batched.dispatch {
+                        Some((args, offset)) => cp.dispatch_workgroups_indirect(args, *offset),
+                        None => cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]),
+                    }
                 }
                 PassPipeline::Builtin => {
                     // Copies have no pass of their own to time: empty compute passes
@@ -121,16 +151,19 @@ impl Renderer {
                     if let Some(op) = &gp.copy {
                         super::copy::record_copy(encoder, op);
                     }
+                    if let Some(steps) = &gp.mips {
+                        steps.record(encoder);
+                    }
                     stamp(encoder, 1);
                 }
             }
-            let ended = std::time::Instant::now();
+            let ended = web_time::Instant::now();
             self.cpu_us[k] = (ended - started).as_secs_f64() * 1e6;
             started = ended;
         }
         if let Some(t) = timer {
             t.resolve(encoder);
-            started = std::time::Instant::now();
+            started = web_time::Instant::now();
         }
         self.frame_cpu_us = (started - frame_start).as_secs_f64() * 1e6;
         // This frame's copies become the next frame's previous ones.

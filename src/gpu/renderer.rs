@@ -87,12 +87,22 @@ pub struct Renderer {
     pub(super) samplers: Vec<wgpu::Sampler>,
     pub(super) meshes: Vec<GpuMesh>,
     pub(super) materials: MaterialImages,
+    /// Fills mip levels: `GenerateMips` passes and images with levels.
+    pub(super) mipgen: super::mipgen::MipGenerator,
     pub(super) pipelines: Vec<PassPipeline>,
     pub(super) passes: Vec<GpuPass>,
     pub(super) transforms: Vec<PassTransforms>,
     pub(super) slots: Vec<PassSlots>,
     pub(super) arena: wgpu::Buffer,
     pub(super) arena_cpu: Vec<u8>,
+    /// How many bytes from the arena's start change from frame to frame.
+    pub(super) per_frame: usize,
+    /// What the last frame wrote and uploaded.
+    pub(super) uploads: Uploads,
+    /// The graph's buffers.
+    pub(super) buffers: super::buffers::GpuBuffers,
+    /// The scene as storage buffers, for the passes that bind it.
+    pub(super) scene_buffers: super::scene_buffers::SceneBuffers,
     /// Pipelines by everything they are built from, kept for the next rebuild.
     pipeline_cache: PipelineCache,
     /// How many pipelines this renderer compiled (the rest came from its predecessor).
@@ -102,6 +112,18 @@ pub struct Renderer {
     pub(super) cpu_us: Vec<f64>,
     /// Microseconds of the whole last `render` call: uniforms, upload and recording.
     pub(super) frame_cpu_us: f64,
+}
+
+/// What a frame wrote into the uniform arena and uploaded: objects that do not move cost
+/// nothing per frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Uploads {
+    /// `TgObject` blocks computed and written.
+    pub objects: usize,
+    /// Bytes uploaded (one `write_buffer`).
+    pub bytes: usize,
+    /// Bytes of the whole arena; the rest was uploaded when the renderer was built.
+    pub arena_bytes: usize,
 }
 
 /// One pass's time in the last frame.
@@ -141,6 +163,8 @@ pub(super) struct GpuPass {
     pub(super) bind0: Option<wgpu::BindGroup>,
     /// A copy pass's copy.
     pub(super) copy: Option<super::copy::CopyOp>,
+    /// A mip generation pass's levels.
+    pub(super) mips: Option<super::mipgen::MipSteps>,
     pub(super) bind1: SmallVec<[wgpu::BindGroup; 4]>,
     pub(super) draws: SmallVec<[DrawItem; 8]>,
     pub(super) dispatch: [u32; 3],
@@ -158,14 +182,23 @@ pub(super) struct GpuPass {
     /// Where the draws of blended objects start: they come last, sorted farthest first
     /// each frame.
     pub(super) blend_from: usize,
+    /// The viewport (x, y, width, height in pixels), where the pass declares one.
+    pub(super) viewport: Option<[u32; 4]>,
+    /// The scissor rectangle, where the pass declares one.
+    pub(super) scissor: Option<[u32; 4]>,
+    /// Instanced and indirect draws, indirect dispatch.
+    pub(super) batched: super::indirect::Batched,
 }
 
 pub(super) struct DrawItem {
     pub(super) mesh: usize,
     pub(super) bind1: usize,
     pub(super) offset: u32,
-    /// The centre of the object's world bounds, to sort blended objects by.
+    /// The centre of the object's world bounds (at time 0; each frame's for moving objects),
+    /// to sort blended objects by.
     pub(super) centre: glam::Vec3,
+    /// For a moving object: its index and its mesh's centre, to find `centre` each frame.
+    pub(super) moving: Option<(usize, glam::Vec3)>,
 }
 
 impl Renderer {
@@ -221,32 +254,44 @@ impl Renderer {
         let scene = &compiled.scene;
         let meshes = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
         let samplers = g.samplers.iter().map(|s| create_sampler(device, s)).collect();
+        let mipgen = super::mipgen::MipGenerator::new(device);
         let mut images = Vec::new();
         for (t, path) in g.textures.iter().zip(&compiled.graph.image_paths) {
             images.push(match path {
-                Some(p) => Some(upload_image(
-                    device,
-                    queue,
-                    &t.name,
-                    &decode_image(p)?,
-                    t.format,
-                    wgpu::TextureUsages::TEXTURE_BINDING
-                        | wgpu::TextureUsages::COPY_DST
-                        | wgpu::TextureUsages::COPY_SRC,
-                )?),
+                Some(p) => {
+                    let img = decode_image(p)?;
+                    let mips = t.mip_count((img.width(), img.height()));
+                    Some(upload_image(
+                        device,
+                        queue,
+                        &t.name,
+                        &img,
+                        t.format,
+                        wgpu::TextureUsages::TEXTURE_BINDING
+                            | wgpu::TextureUsages::COPY_DST
+                            | wgpu::TextureUsages::COPY_SRC,
+                        (mips > 1).then_some((mips, &mipgen)),
+                    )?)
+                }
                 None => None,
             });
         }
 
-        let transforms = compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
+        let transforms: Vec<PassTransforms> =
+            compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
+        let buffers = super::buffers::GpuBuffers::new(device, queue, &compiled, options.reuse)?;
+        let scene_buffers = super::scene_buffers::SceneBuffers::new(device, &compiled, &transforms);
         let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
-        let (slots, arena_cpu) = super::arena::layout(&compiled, align);
+        let super::arena::Layout { slots, bytes: mut arena_cpu, per_frame } = super::arena::layout(&compiled, align);
+        super::frame::write_static_objects(&compiled.scene, &transforms, &slots, &mut arena_cpu);
         let arena = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("tidegraph uniforms"),
             size: arena_cpu.len() as u64,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
+        // Frames upload only the part before `per_frame`; the static objects' blocks go now.
+        queue.write_buffer(&arena, 0, &arena_cpu);
 
         let compiled_passes = compiled.plan.order.len();
         let mut materials = MaterialImages::new(device, queue)?;
@@ -257,13 +302,14 @@ impl Renderer {
                 let srgb = srgb.unwrap_or(crate::desc::srgb_slot(slot));
                 for mat in &scene.materials {
                     if let Some(path) = mat.textures.get(slot) {
-                        materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i))?;
+                        materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i), &mipgen)?;
                     }
                 }
             }
         }
         materials.prepare(device, &scene.materials);
         let mut r = Renderer {
+            mipgen,
             materials,
             compiled,
             size,
@@ -287,6 +333,10 @@ impl Renderer {
             slots,
             arena,
             arena_cpu,
+            per_frame,
+            uploads: Uploads::default(),
+            buffers,
+            scene_buffers,
             pipeline_cache,
             pipelines_built,
             timer: None,
@@ -407,6 +457,11 @@ impl Renderer {
         super::error::scoped(device, "rebuilding the graph", || {
             Self::build(device, queue, compiled, self.size, self.clip_distances, self.options, Some(self))
         })
+    }
+
+    /// What the last frame wrote into the uniform arena and uploaded.
+    pub fn uploads(&self) -> Uploads {
+        self.uploads
     }
 
     /// How many pipelines building this renderer compiled; the others were reused.

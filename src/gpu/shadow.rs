@@ -91,17 +91,29 @@ impl ShadowTable {
         let mut t = ShadowTable { views: [[None; 6]; MAX_CASTERS], world: ShadowUniforms::zeroed() };
         let aspect = output.0 as f32 / output.1.max(1) as f32;
         // Matrix slots by caster order, so a shader's indices do not depend on scheduling.
+        // Layered casters (directional, spot) come first, in declaration order, so that a
+        // matrix's index is its layer in the shadow array whatever order cube casters are
+        // declared in; cube casters take the slots after them.
         let mut counts = [0u32; MAX_CASTERS];
+        let mut cube = [false; MAX_CASTERS];
         for tr in transforms {
             if let Some(lp) = &tr.light_view {
-                if let Some(c) = counts.get_mut(lp.instance.caster as usize) {
-                    *c = lp.matrices();
+                let c = lp.instance.caster as usize;
+                if c < MAX_CASTERS {
+                    counts[c] = lp.matrices();
+                    cube[c] = lp.kind == LightViewKind::CubeFaces;
                 }
             }
         }
         let mut first = [0u32; MAX_CASTERS];
-        for c in 1..MAX_CASTERS {
-            first[c] = first[c - 1] + counts[c - 1];
+        let mut next = 0;
+        for layered in [true, false] {
+            for c in 0..MAX_CASTERS {
+                if cube[c] != layered {
+                    first[c] = next;
+                    next += counts[c];
+                }
+            }
         }
         for (tr, size) in transforms.iter().zip(targets) {
             let Some(lp) = &tr.light_view else { continue };
@@ -109,8 +121,19 @@ impl ShadowTable {
             if c >= MAX_CASTERS || i >= 6 {
                 continue;
             }
-            let camera = tr.camera_of(scene, frame);
-            let Some(light) = scene.lights.get(lp.light) else { continue };
+            // The camera and the light where they are at the frame's time.
+            let (cam, eye, view) = tr.camera_of(scene, frame);
+            let inv = view.inverse();
+            let camera = &crate::scene::Camera {
+                eye,
+                target: eye + inv.transform_vector3(glam::Vec3::NEG_Z),
+                up: inv.transform_vector3(glam::Vec3::Y),
+                ..cam.clone()
+            };
+            if lp.light >= scene.lights.len() {
+                continue;
+            }
+            let light = &scene.light_at(lp.light, frame.time);
             let Some(m) = light_matrices(scene, light, &lp.kind, i as u32, camera, aspect, size.0) else { continue };
             t.views[c][i] = Some(m);
             t.world.count[0] = t.world.count[0].max(c as u32 + 1);

@@ -1,10 +1,14 @@
 //! The scene, resolved: meshes generated, transforms and bounds computed, names checked.
 
+pub mod animation;
 mod camera;
+mod cameras;
+mod keys;
 pub mod light_view;
 mod load;
 mod mesh;
 mod plane;
+pub mod projection;
 mod tangents;
 
 pub use camera::Camera;
@@ -43,6 +47,10 @@ pub struct Scene {
     pub images: BTreeMap<PathBuf, Arc<image::DynamicImage>>,
     /// Other files the scene reads (glTF files, their buffers and images), for watching.
     pub files: Vec<PathBuf>,
+    /// What moves, and how.
+    pub animation: animation::Animation,
+    /// Warnings from loading it (glTF animation channels skipped).
+    pub warnings: crate::diag::Diagnostics,
 }
 
 /// A material.
@@ -134,12 +142,19 @@ pub struct SamplerInfo {
     pub min: crate::desc::Filter,
     /// Addressing in u and v.
     pub wrap: [crate::desc::Address; 2],
+    /// Between mip levels; `None` samples level 0 only.
+    pub mipmap: Option<crate::desc::Filter>,
 }
 
 impl Default for SamplerInfo {
     fn default() -> Self {
         use crate::desc::{Address, Filter};
-        SamplerInfo { mag: Filter::Linear, min: Filter::Linear, wrap: [Address::Repeat; 2] }
+        SamplerInfo {
+            mag: Filter::Linear,
+            min: Filter::Linear,
+            wrap: [Address::Repeat; 2],
+            mipmap: Some(Filter::Linear),
+        }
     }
 }
 
@@ -152,7 +167,7 @@ pub struct Object {
     pub mesh: usize,
     /// Index into `Scene::materials`.
     pub material: usize,
-    /// Object to world, at rest (time 0).
+    /// Object to world at time 0 (without spin).
     pub world: Mat4,
     /// Degrees per second about its own x, y and z axes.
     pub spin: Vec3,
@@ -163,16 +178,6 @@ pub struct Object {
 }
 
 impl Object {
-    /// Object to world at `time` seconds: its spin turns it about its own origin (selections
-    /// by plane side use the rest pose).
-    pub fn world_at(&self, time: f32) -> Mat4 {
-        if self.spin == Vec3::ZERO {
-            return self.world;
-        }
-        let a = self.spin * time.to_radians();
-        self.world * Mat4::from_euler(glam::EulerRot::ZYX, a.z, a.y, a.x)
-    }
-
     /// Whether its bounds reach at least partly to `side` of `plane`.
     pub fn touches(&self, plane: &Plane, side: Side) -> bool {
         let (lo, hi) = self.bounds;
@@ -270,6 +275,45 @@ impl Scene {
     pub fn camera(&self, name: &str) -> Option<&Camera> {
         self.cameras.iter().find(|c| c.name == name)
     }
+
+    /// Object `o`'s world matrix at `time` seconds: its animation, then its spin about its
+    /// own origin (selections by plane side use its pose at time 0).
+    pub fn world_at(&self, o: usize, time: f32) -> Mat4 {
+        let obj = &self.objects[o];
+        let world = self.animation.object(o).map_or(obj.world, |m| m.world(&self.animation.rig, time));
+        if obj.spin == Vec3::ZERO {
+            return world;
+        }
+        let a = obj.spin * time.to_radians();
+        world * Mat4::from_euler(glam::EulerRot::ZYX, a.z, a.y, a.x)
+    }
+
+    /// Whether object `o` moves over time (else its uniforms never change).
+    pub fn moves(&self, o: usize) -> bool {
+        self.objects[o].spin != Vec3::ZERO || self.animation.object(o).is_some()
+    }
+
+    /// Light `l` at `time` seconds.
+    pub fn light_at(&self, l: usize, time: f32) -> Light {
+        match self.animation.light(l) {
+            Some(m) => self.lights[l].transformed(&m.delta(&self.animation.rig, time)),
+            None => self.lights[l],
+        }
+    }
+
+    /// Where scene camera `c` (whose description is `cam`) is at `time` seconds, and its view
+    /// matrix.
+    pub fn camera_pose(&self, c: usize, cam: &Camera, time: f32) -> (Vec3, Mat4) {
+        let Some(m) = self.animation.camera(c) else { return (cam.eye, cam.view()) };
+        let d = m.delta(&self.animation.rig, time);
+        let eye = d.transform_point3(cam.eye);
+        let (target, up) = if m.keep_target {
+            (cam.target, cam.up)
+        } else {
+            (d.transform_point3(cam.target), d.transform_vector3(cam.up).normalize_or(cam.up))
+        };
+        (eye, Mat4::look_at_rh(eye, target, up))
+    }
 }
 
 impl Scene {
@@ -286,6 +330,8 @@ impl Scene {
             planes: BTreeMap::new(),
             images: BTreeMap::new(),
             files: Vec::new(),
+            animation: Default::default(),
+            warnings: Default::default(),
         }
     }
 }

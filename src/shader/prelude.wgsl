@@ -51,7 +51,7 @@ struct TgFrame {
     clip_plane: vec4f,
     // xy: target size in pixels; zw: its reciprocal.
     target_size: vec4f,
-    // x: seconds; y: near plane; z: far plane.
+    // x: seconds; y: near plane; z: far plane; w: 1 under an orthographic projection, else 0.
     time: vec4f,
     // x: how many of `lights` are set.
     light_count: vec4u,
@@ -82,6 +82,39 @@ struct TgObject {
     material: vec4f,
     // The previous frame's `world` (this frame's on the first).
     prev_world: mat4x4f,
+}
+
+// One scene object, as `SceneObjects(binding)` gives them: `var<storage, read> objects:
+// array<TgInstance>`, indexed by the object's place in the scene.
+struct TgInstance {
+    // As in TgObject: after this pass's world transform.
+    world: mat4x4f,
+    normal_world: mat4x4f,
+    color: vec4f,
+    material: vec4f,
+    prev_world: mat4x4f,
+    // The world bounds (after the pass's world transform): min and max corners in xyz; a
+    // spinning object's box holds every turn of it.
+    bounds_min: vec4f,
+    bounds_max: vec4f,
+    // x: mesh index; y: material index; z: its batch (in SceneBatches); w: the mesh's
+    // index count.
+    ids: vec4u,
+}
+
+// Objects sharing a mesh and a material, as `SceneBatches(binding)` gives them. The first
+// five members are an indexed indirect draw's arguments with `count` instances.
+struct TgBatch {
+    index_count: u32,
+    // Always 0: every mesh has its own index buffer.
+    first_index: u32,
+    base_vertex: i32,
+    // Where the batch's objects start in a list of every object grouped by batch.
+    first: u32,
+    count: u32,
+    mesh: u32,
+    material: u32,
+    pad: u32,
 }
 
 // How one material texture is read: uv' = (dot(u.xyz, (uv, 1)), dot(v.xyz, (uv, 1))), the
@@ -174,9 +207,17 @@ fn tg_screen_uv(clip: vec4f) -> vec2f {
     return vec2f(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5);
 }
 
-// View-space distance of a depth-buffer value, for the frame's perspective projection.
+// View-space distance of a depth-buffer value, for the frame's projection (perspective, or
+// orthographic where time.w is 1, whose depth is linear).
 fn tg_linear_depth(frame: TgFrame, depth: f32) -> f32 {
     let near = frame.time.y;
     let far = frame.time.z;
-    return near * far / (far - depth * (far - near));
+    return select(near * far / (far - depth * (far - near)), near + depth * (far - near), frame.time.w > 0.5);
+}
+
+// Unit vector from a world position towards the viewer: towards the eye under perspective,
+// against the view direction (the same everywhere) under an orthographic projection.
+fn tg_view_dir(frame: TgFrame, p: vec3f) -> vec3f {
+    let back = vec3f(frame.view[0].z, frame.view[1].z, frame.view[2].z);
+    return normalize(select(frame.camera_pos.xyz - p, back, frame.time.w > 0.5));
 }

@@ -85,8 +85,8 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 Input::Previous { texture, .. } => {
                     lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at()));
                 }
-                // Composition replaced every conditional input by its input, or dropped it.
-                Input::Params { .. } | Input::When { .. } => {}
+                // Buffers: see `buffers::resolve`; scene inputs name nothing.
+                _ => {}
             }
         }
         match pass {
@@ -133,6 +133,14 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                     }
                 }
             }
+            // Mip generation reads level 0 of every layer and defines every level below.
+            PassDesc::GenerateMips(m) => {
+                if let Some(t) = lookup(diags, &textures, "texture", &m.texture, &|| at("texture")) {
+                    let layers = (0, g.textures[t].array_layers());
+                    node.reads.push(Use { texture: t, sub: Sub::new((0, 1), layers) });
+                    node.writes.push((Use { texture: t, sub: Sub::new((1, u32::MAX), layers) }, WriteMode::Clear));
+                }
+            }
         }
         pass_nodes.push(node);
     }
@@ -149,6 +157,7 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
             },
         })
         .collect();
+    let (buffers, buffer_nodes, buffer_uses) = super::buffers::resolve(parsed, diags);
     let path = &parsed.source.path;
     // From the index's one buffer of names: a cache-friendly walk.
     let name_order = NameOrder::new(passes.keys());
@@ -173,6 +182,9 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
         texture_nodes,
         name_order,
         pass_nodes,
+        buffers,
+        buffer_nodes,
+        buffer_uses,
     }
 }
 

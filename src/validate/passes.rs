@@ -43,6 +43,8 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                         ));
                     }
                 }
+                // Checked with the buffers (`buffers::check`).
+                Dispatch::Indirect { .. } => {}
                 Dispatch::Cover { workgroup, mip, texture } => {
                     let mips = graph.textures.get(texture).and_then(|&t| g.textures[t].known_mips());
                     if let Some(n) = mips.filter(|&n| *mip >= n) {
@@ -71,8 +73,8 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
                 &at("pipeline"),
                 format!("compute pass `{}` uses render pipeline `{}`", pass.name(), pipeline.name()),
             )),
-            // Copies have no pipeline (`copies.rs` checks them).
-            (PassDesc::Copy(_), _) => {}
+            // Built-in passes have no pipeline (`copies.rs` and `generate_mips.rs` check them).
+            (PassDesc::Copy(_) | PassDesc::GenerateMips(_), _) => {}
         }
         if let PassDesc::Render(r) = pass {
             for (j, input) in r.inputs.iter().enumerate() {
@@ -198,7 +200,7 @@ fn check_texture(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc, diags: &
     }
     if let TextureKind::Image(file) = &t.kind {
         let p = crate::load::resolve(&parsed.source.path, file);
-        if !p.is_file() {
+        if !crate::source::is_file(&p) {
             diags.push(parsed.error(
                 Code::MissingFile,
                 &format!("textures[{i}].kind"),
