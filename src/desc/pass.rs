@@ -113,6 +113,13 @@ pub struct RenderPassDesc {
     /// The scene camera it renders from; the scene's first camera by default.
     #[serde(default)]
     pub camera: Option<String>,
+    /// Renders from a light instead (once per cascade or cube face); `camera` then names the
+    /// camera whose frustum cascades split.
+    #[serde(default)]
+    pub view: Option<PassView>,
+    /// Which instance of a light-view pass this is (set by expansion, never written).
+    #[serde(skip)]
+    pub instance: Option<ViewInstance>,
     /// Reflect every drawn object's world matrix across this scene plane.
     #[serde(default)]
     pub mirror_world: Option<String>,
@@ -282,6 +289,14 @@ pub enum Input {
         /// The WGSL binding in group 0.
         binding: u32,
     },
+    /// An input that exists only where an expression over the graph's options is true;
+    /// composition replaces it by `input` or drops it, so no later step sees one.
+    When {
+        /// The expression.
+        enabled: String,
+        /// The input.
+        input: Box<Input>,
+    },
     /// A graph buffer the pass reads: `var<storage, read>`.
     StorageBuffer {
         /// The WGSL binding in group 0.
@@ -344,6 +359,7 @@ impl Input {
             | Input::SceneBatches { binding }
             | Input::SceneInstances { binding }
             | Input::SceneLights { binding } => *binding,
+            Input::When { input, .. } => input.binding(),
         }
     }
 }
@@ -438,6 +454,9 @@ pub struct StateOverrides {
     /// Replaces the pipeline's front face.
     #[serde(default)]
     pub front_face: Option<FrontFace>,
+    /// Replaces the pipeline's depth bias.
+    #[serde(default)]
+    pub depth_bias: Option<DepthBias>,
 }
 
 /// The value of a named parameter.

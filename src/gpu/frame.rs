@@ -57,6 +57,10 @@ pub struct PassTransforms {
     pub lights: Mat4,
     /// The clip plane, (0, 0, 0, 1) for none.
     pub clip: Vec4,
+    /// The light it renders from, for light-view passes.
+    pub light_view: Option<super::shadow::LightPass>,
+    /// The inverse of `lights`, for the shadow matrices.
+    lights_inverse: Mat4,
     /// The camera's position after the camera transform is applied: the inverse of
     /// `camera_mirror`, kept rather than computed every frame.
     camera_mirror_inverse: Mat4,
@@ -78,12 +82,31 @@ impl PassTransforms {
             ),
             _ => (Mat4::IDENTITY, Mat4::IDENTITY, Mat4::IDENTITY, Vec4::W),
         };
-        PassTransforms { camera, world, camera_mirror, lights, clip, camera_mirror_inverse: camera_mirror.inverse() }
+        let light_view = match pass {
+            PassDesc::Render(r) => r.view.as_ref().and_then(|v| {
+                Some(super::shadow::LightPass {
+                    light: crate::scene::light_view::find_light(scene, v.light(), v.kind())?,
+                    kind: v.kind().clone(),
+                    instance: r.instance.unwrap_or_default(),
+                })
+            }),
+            _ => None,
+        };
+        PassTransforms {
+            camera,
+            world,
+            camera_mirror,
+            lights,
+            clip,
+            light_view,
+            lights_inverse: lights.inverse(),
+            camera_mirror_inverse: camera_mirror.inverse(),
+        }
     }
 
     /// The camera this pass renders `frame` from, where it is at the frame's time, and its
     /// view matrix (before the pass's camera transform).
-    fn camera_of<'a>(&self, scene: &'a Scene, frame: &'a Frame) -> (&'a Camera, glam::Vec3, Mat4) {
+    pub(super) fn camera_of<'a>(&self, scene: &'a Scene, frame: &'a Frame) -> (&'a Camera, glam::Vec3, Mat4) {
         match (&frame.camera, self.camera) {
             (Some(c), 0) => (c, c.eye, c.view()),
             _ => {
@@ -104,6 +127,7 @@ impl PassTransforms {
         target: (u32, u32),
         view_size: (u32, u32),
         clock: &FrameClock,
+        shadows: &super::shadow::ShadowTable,
     ) -> FrameUniforms {
         let (cam, eye, cam_view) = self.camera_of(scene, frame);
         let aspect = view_size.0 as f32 / view_size.1.max(1) as f32;
@@ -126,6 +150,14 @@ impl PassTransforms {
         for (l, slot) in lights.iter_mut().enumerate().take(scene.lights.len()) {
             *slot = light_uniform(&scene.light_at(l, frame.time).transformed(&self.lights));
         }
+        // A light-view pass sees the light's view where a camera's would be.
+        let light = self.light_view.as_ref().and_then(|lp| shadows.view(lp.instance.caster, lp.instance.index));
+        let (view, proj, view_proj, prev_view_proj, eye, near, far) = match light {
+            Some(m) => (m.view, m.proj, m.view_proj(), m.view_proj(), m.eye, m.near, m.far),
+            None => (view, proj, view_proj, prev_view_proj, eye, cam.near, cam.far),
+        };
+        // An orthographic projection keeps w: its last row is (0, 0, 0, 1).
+        let orthographic = proj.w_axis.w != 0.0;
         FrameUniforms {
             view: view.to_cols_array_2d(),
             proj: proj.to_cols_array_2d(),
@@ -134,12 +166,13 @@ impl PassTransforms {
             camera_pos: eye.extend(1.0).into(),
             clip_plane: self.clip.into(),
             target_size: [target.0 as f32, target.1 as f32, 1.0 / target.0 as f32, 1.0 / target.1 as f32],
-            time: [frame.time, cam.near, cam.far, if cam.projection.is_orthographic() { 1.0 } else { 0.0 }],
+            time: [frame.time, near, far, if orthographic { 1.0 } else { 0.0 }],
             light_count: [scene.lights.len().min(MAX_LIGHTS) as u32, 0, 0, 0],
             lights,
             prev_view_proj: prev_view_proj.to_cols_array_2d(),
             jitter: [jitter.x, jitter.y, before.x, before.y],
             frame: [clock.since_reset as u32, u32::from(clock.since_reset > 0), clock.total as u32, 0],
+            shadows: shadows.for_pass(&self.lights, &self.lights_inverse),
         }
     }
 
@@ -171,12 +204,22 @@ fn clip_plane(c: &ClipDesc, scene: &Scene) -> Vec4 {
 pub(super) fn light_uniform(l: &Light) -> LightUniform {
     match *l {
         // The uniform holds the direction towards the light.
-        Light::Directional { direction, color } => {
-            LightUniform { position: (-direction).extend(0.0).into(), color: color.extend(0.0).into() }
-        }
-        Light::Point { position, color, range } => {
-            LightUniform { position: position.extend(1.0).into(), color: color.extend(range).into() }
-        }
+        Light::Directional { direction, color } => LightUniform {
+            position: (-direction).extend(0.0).into(),
+            color: color.extend(0.0).into(),
+            ..Default::default()
+        },
+        Light::Point { position, color, range } => LightUniform {
+            position: position.extend(1.0).into(),
+            color: color.extend(range).into(),
+            ..Default::default()
+        },
+        Light::Spot { position, direction, color, range, cos_cone } => LightUniform {
+            position: position.extend(1.0).into(),
+            color: color.extend(range).into(),
+            spot: direction.extend(1.0).into(),
+            cone: [cos_cone.0, cos_cone.1, 0.0, 0.0],
+        },
     }
 }
 

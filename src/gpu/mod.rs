@@ -25,6 +25,7 @@ mod record;
 mod renderer;
 mod resources;
 mod scene_buffers;
+pub mod shadow;
 mod sized;
 mod timing;
 mod vertex;

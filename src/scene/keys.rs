@@ -67,6 +67,7 @@ pub fn check(parsed: &Parsed<SceneDesc>, diags: &mut Diagnostics) {
                 }
                 Some(LightDesc::Directional { .. }) => [Some("a directional light has no position"), None, Some(NO_SCALE)],
                 Some(LightDesc::Point { .. }) => [None, Some("a point light has no direction to turn"), Some(NO_SCALE)],
+                Some(LightDesc::Spot { .. }) => [None, None, Some(NO_SCALE)],
             },
         };
         let tracks = [("translation", &a.translation), ("rotation", &a.rotation), ("scale", &a.scale)];
@@ -202,6 +203,7 @@ pub fn build(desc: &SceneDesc, animation: &mut Animation) {
             AnimationTarget::Light(l) => {
                 let position = match desc.lights.get(*l as usize) {
                     Some(LightDesc::Point { position, .. }) => Vec3::from(*position),
+                    Some(LightDesc::Spot { position, .. }) => Vec3::from(*position),
                     _ => Vec3::ZERO,
                 };
                 (Trs { translation: position, rotation: Quat::IDENTITY, scale: Vec3::ONE }, false)

@@ -138,6 +138,7 @@ pub(super) fn check(
                     has_params = true;
                     Some(Provided::Params)
                 }
+                Input::When { .. } => None,
                 Input::StorageBuffer { buffer, .. } => {
                     graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::Read(b)))
                 }

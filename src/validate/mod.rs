@@ -6,6 +6,7 @@ mod buffers;
 mod copies;
 mod generate_mips;
 mod history;
+mod light_views;
 mod name_index;
 mod names;
 mod passes;
@@ -110,6 +111,7 @@ pub fn validate(
     copies::check(&parsed, &graph, &mut diags);
     generate_mips::check(&parsed, &graph, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);
+    light_views::check(&parsed, &graph, scene, &mut diags);
     if diags.has_errors() {
         return (None, diags);
     }
