@@ -147,6 +147,10 @@ pub enum Code {
     /// A light view's numbers out of range (cascade count, split blend, distance), more
     /// light views or shadow matrices than `TgShadows` holds, or a mirror on a light view.
     BadLightView,
+    /// Templates whose instances instantiate each other, with the chain.
+    TemplateCycle,
+    /// Instances nested in templates too deep.
+    TemplateDepth,
     /// Keyframe times that are not increasing (or negative, or not finite).
     KeyframeOrder,
     /// A track whose times and values differ in number, or that has no keys.
@@ -259,6 +263,8 @@ impl Code {
             DepthOnlyWithTargets => "E1003",
             LightViewWithoutDepth => "E1004",
             BadLightView => "E1005",
+            TemplateCycle => "E0807",
+            TemplateDepth => "E0808",
             KeyframeOrder => "E1030",
             KeyframeCount => "E1031",
             CameraDepthRange => "E1032",

@@ -245,10 +245,11 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
             Ok(None) => {}
             Err(e) => diags.extend(e),
         }
+        let expander = Expander { units: &units, templates: &templates, options: &options, root: &root };
+        let scope = Scope { options: &options, args: &[], prefix: &u.prefix };
         for inst in templates::instances_of(u, ui, &mut diags) {
-            match instantiate(&units, &templates, &inst, &options, &root, &mut items) {
-                Ok(()) => instances.push((inst.name.clone(), inst.template.clone())),
-                Err(e) => diags.extend(e),
+            if let Err(e) = expander.instantiate(&inst, &scope, &[], &mut items, &mut instances) {
+                diags.extend(e);
             }
         }
     }
@@ -483,115 +484,192 @@ fn rebase_paths(
     }
 }
 
-/// Expands one instance into `items`.
-fn instantiate(
-    units: &[FileUnit],
-    templates: &[TemplateDef],
-    inst: &templates::InstanceDef,
-    options: &[OptionState],
-    root: &Arc<Unit>,
-    items: &mut Items,
-) -> Result<(), Diagnostics> {
-    let here = &units[inst.unit];
-    let path = |field: &str| format!("instances[{}].{field}", inst.index);
-    let Some(def) = templates.iter().find(|t| t.name == inst.template) else {
-        let mut d =
-            here.unit.error(Code::UnknownTemplate, &path("template"), format!("unknown template `{}`", inst.template));
-        d.help = Some(match did_you_mean(&inst.template, templates.iter().map(|t| t.name.as_str())) {
-            Some(n) => format!("did you mean `{n}`?"),
-            None if templates.is_empty() => "no file of this graph declares a template".into(),
-            None => format!(
-                "the templates are {}",
-                templates.iter().map(|t| t.name.as_str()).collect::<Vec<_>>().join(", ")
-            ),
-        });
-        return Err(Diagnostics(vec![d]));
-    };
-    let mut errors = Vec::new();
-    let option_scope = Scope { options, args: &[], prefix: &here.prefix };
-    let mut args = vec![Arg {
-        name: "name".into(),
-        kind: ParamKind::Name,
-        value: format!("{:?}", inst.name),
-        plain: inst.name.clone(),
-    }];
-    for (key, key_at, value_at) in &inst.args {
-        let Some(param) = def.params.iter().find(|p| &p.name == key && p.name != "name") else {
-            let names: Vec<&str> = def.params.iter().skip(1).map(|p| p.name.as_str()).collect();
-            let hint = match did_you_mean(key, names.iter().copied()) {
-                Some(n) => format!("did you mean `{n}`?"),
-                None => format!("its parameters are {}", names.join(", ")),
-            };
-            errors.push(
-                part::error_at(
-                    &here.unit,
-                    Code::UnknownParameter,
-                    key_at.clone(),
-                    format!("template `{}` has no parameter `{key}`", def.name),
-                )
-                .with_help(hint),
-            );
-            continue;
+/// How deep instances may nest in templates: deeper is surely a mistake, and a bound keeps
+/// a long chain of distinct templates from growing without end.
+const MAX_NESTING: usize = 8;
+
+/// One instance on the way from the file to the instance being expanded.
+struct Step {
+    template: String,
+    /// "in `pond_reflection`, an instance of template `...` at file:line:col".
+    note: String,
+}
+
+/// What expanding instances reads: the files, their templates, the options.
+struct Expander<'a> {
+    units: &'a [FileUnit],
+    templates: &'a [TemplateDef],
+    options: &'a [OptionState],
+    root: &'a Arc<Unit>,
+}
+
+impl Expander<'_> {
+    /// Expands one instance into `items`, and the instances its template holds after it.
+    /// `outer` resolves `$` references in the instance's name and arguments (the options at
+    /// the top of a file, the enclosing instance's parameters inside a template); `chain` is
+    /// the instances it is nested in, outermost first.
+    fn instantiate(
+        &self,
+        inst: &templates::InstanceDef,
+        outer: &Scope<'_>,
+        chain: &[Step],
+        items: &mut Items,
+        instances: &mut Vec<(String, String)>,
+    ) -> Result<(), Diagnostics> {
+        let here = &self.units[inst.unit];
+        let path = |field: &str| format!("{}instances[{}].{field}", inst.at, inst.index);
+        let with_chain = |mut d: Diagnostic| {
+            d.notes.extend(chain.iter().rev().map(|s| s.note.clone()));
+            d
         };
-        let raw = part::text(&here.unit, value_at);
-        let raw = match option_scope.substitute(&here.unit, &raw) {
-            Ok(s) => s.text,
-            Err(_) => {
-                errors.push(part::error_at(
+        let Some(def) = self.templates.iter().find(|t| t.name == inst.template) else {
+            let templates = self.templates;
+            let mut d = here.unit.error(
+                Code::UnknownTemplate,
+                &path("template"),
+                format!("unknown template `{}`", inst.template),
+            );
+            d.help = Some(match did_you_mean(&inst.template, templates.iter().map(|t| t.name.as_str())) {
+                Some(n) => format!("did you mean `{n}`?"),
+                None if templates.is_empty() => "no file of this graph declares a template".into(),
+                None => format!(
+                    "the templates are {}",
+                    templates.iter().map(|t| t.name.as_str()).collect::<Vec<_>>().join(", ")
+                ),
+            });
+            return Err(Diagnostics(vec![with_chain(d)]));
+        };
+        if chain.iter().any(|s| s.template == def.name) {
+            let mut names: Vec<&str> = chain.iter().map(|s| s.template.as_str()).collect();
+            names.push(&def.name);
+            let from = names.iter().position(|n| *n == def.name).unwrap_or(0);
+            let d = here
+                .unit
+                .error(
+                    Code::TemplateCycle,
+                    &path("template"),
+                    format!("template `{}` instantiates itself: {}", def.name, names[from..].join(" -> ")),
+                )
+                .with_help("a template may hold instances of other templates only");
+            return Err(Diagnostics(vec![with_chain(d)]));
+        }
+        if chain.len() >= MAX_NESTING {
+            let d = here.unit.error(
+                Code::TemplateDepth,
+                &path("template"),
+                format!("instances nest more than {MAX_NESTING} templates deep"),
+            );
+            return Err(Diagnostics(vec![with_chain(d)]));
+        }
+        let name = if chain.is_empty() {
+            inst.name.clone()
+        } else {
+            // Inside a template the name is usually derived: `"${name}_reflection"`.
+            let text = part::cut(&here.unit, inst.name_at.clone(), &[]);
+            let s = outer
+                .substitute(&here.unit, &text)
+                .map_err(|e| Diagnostics(e.0.into_iter().map(with_chain).collect()))?;
+            ron::from_str::<String>(s.text.trim()).unwrap_or_else(|_| inst.name.clone())
+        };
+        let mut errors = Vec::new();
+        let mut args =
+            vec![Arg { name: "name".into(), kind: ParamKind::Name, value: format!("{name:?}"), plain: name.clone() }];
+        for (key, key_at, value_at) in &inst.args {
+            let Some(param) = def.params.iter().find(|p| &p.name == key && p.name != "name") else {
+                let names: Vec<&str> = def.params.iter().skip(1).map(|p| p.name.as_str()).collect();
+                let hint = match did_you_mean(key, names.iter().copied()) {
+                    Some(n) => format!("did you mean `{n}`?"),
+                    None => format!("its parameters are {}", names.join(", ")),
+                };
+                errors.push(
+                    part::error_at(
+                        &here.unit,
+                        Code::UnknownParameter,
+                        key_at.clone(),
+                        format!("template `{}` has no parameter `{key}`", def.name),
+                    )
+                    .with_help(hint),
+                );
+                continue;
+            };
+            // Typed arguments pass through: `$plane` in a value position is `"pond"` here.
+            let text = part::cut(&here.unit, value_at.clone(), &[]);
+            let raw = match outer.substitute(&here.unit, &text) {
+                Ok(s) => s.text.trim().to_owned(),
+                Err(e) => {
+                    errors.extend(e.0);
+                    continue;
+                }
+            };
+            match param.kind.check(&raw) {
+                Ok((value, plain)) => args.push(Arg { name: key.clone(), kind: param.kind, value, plain }),
+                Err(e) => errors.push(part::error_at(
                     &here.unit,
-                    Code::UnknownOption,
+                    Code::ParameterType,
                     value_at.clone(),
-                    format!("`{}` names no option", raw.trim()),
-                ));
+                    format!("parameter `{key}` of template `{}`: {e}", def.name),
+                )),
+            }
+        }
+        for p in def.params.iter().skip(1) {
+            if args.iter().any(|a| a.name == p.name) || inst.args.iter().any(|(k, _, _)| *k == p.name) {
                 continue;
             }
-        };
-        match param.kind.check(&raw) {
-            Ok((value, plain)) => args.push(Arg { name: key.clone(), kind: param.kind, value, plain }),
-            Err(e) => errors.push(part::error_at(
-                &here.unit,
-                Code::ParameterType,
-                value_at.clone(),
-                format!("parameter `{key}` of template `{}`: {e}", def.name),
-            )),
+            match &p.default {
+                Some(d) => match p.kind.check(d) {
+                    Ok((value, plain)) => args.push(Arg { name: p.name.clone(), kind: p.kind, value, plain }),
+                    Err(e) => errors.push(here.unit.error(Code::ParameterType, &path("template"), e)),
+                },
+                None => errors.push(here.unit.error(
+                    Code::UnknownParameter,
+                    &path("name"),
+                    format!("instance `{name}` does not give parameter `{}` of template `{}`", p.name, def.name),
+                )),
+            }
+        }
+        if !errors.is_empty() {
+            return Err(Diagnostics(errors.into_iter().map(with_chain).collect()));
+        }
+        let home = &self.units[def.unit];
+        let scope = Scope { options: self.options, args: &args, prefix: &home.prefix };
+        let text = part::cut(&home.unit, def.item.clone(), &def.head);
+        let note = format!("in `{name}`, an instance of template `{}` at {}", def.name, here.unit.place(&path("name")));
+        let in_body =
+            |e: Diagnostics| Diagnostics(e.0.into_iter().map(|d| with_chain(d.with_note(note.clone()))).collect());
+        let subst = scope.substitute(&home.unit, &text).map_err(in_body)?;
+        let body: TemplateBody =
+            part::parse(&home.unit, subst.text.clone(), Some(&subst), "Template").map_err(in_body)?;
+        let mut notes = vec![note.clone()];
+        notes.extend(chain.iter().rev().map(|s| s.note.clone()));
+        notes.extend(home.notes.iter().cloned());
+        let origin = |p: String| ItemOrigin { unit: home.unit.clone(), path: p, notes: notes.clone() };
+        let (mut textures, mut pipelines) = (body.textures, body.pipelines);
+        rebase_paths(&home.unit.source.path, &self.root.source.path, &mut textures, &mut pipelines);
+        push_all(
+            items,
+            textures,
+            body.samplers,
+            pipelines,
+            body.passes,
+            &format!("templates[{}].", def.index),
+            &origin,
+        );
+        instances.push((name, def.name.clone()));
+        let mut inner =
+            chain.iter().map(|s| Step { template: s.template.clone(), note: s.note.clone() }).collect::<Vec<_>>();
+        inner.push(Step { template: def.name.clone(), note });
+        let mut errors = Diagnostics::default();
+        for nested in &def.instances {
+            if let Err(e) = self.instantiate(nested, &scope, &inner, items, instances) {
+                errors.extend(e);
+            }
+        }
+        if errors.0.is_empty() {
+            Ok(())
+        } else {
+            Err(errors)
         }
     }
-    for p in def.params.iter().skip(1) {
-        if args.iter().any(|a| a.name == p.name) || inst.args.iter().any(|(k, _, _)| *k == p.name) {
-            continue;
-        }
-        match &p.default {
-            Some(d) => match p.kind.check(d) {
-                Ok((value, plain)) => args.push(Arg { name: p.name.clone(), kind: p.kind, value, plain }),
-                Err(e) => errors.push(here.unit.error(Code::ParameterType, &path("template"), e)),
-            },
-            None => errors.push(here.unit.error(
-                Code::UnknownParameter,
-                &path("name"),
-                format!("instance `{}` does not give parameter `{}` of template `{}`", inst.name, p.name, def.name),
-            )),
-        }
-    }
-    if !errors.is_empty() {
-        return Err(Diagnostics(errors));
-    }
-    let home = &units[def.unit];
-    let scope = Scope { options, args: &args, prefix: &home.prefix };
-    let text = part::cut(&home.unit, def.item.clone(), &def.head);
-    let subst = scope.substitute(&home.unit, &text)?;
-    let body: TemplateBody = part::parse(&home.unit, subst.text.clone(), Some(&subst), "Template")?;
-    let mut notes = vec![format!(
-        "in `{}`, an instance of template `{}` at {}",
-        inst.name,
-        def.name,
-        here.unit.place(&path("name"))
-    )];
-    notes.extend(home.notes.iter().cloned());
-    let origin = |p: String| ItemOrigin { unit: home.unit.clone(), path: p, notes: notes.clone() };
-    let (mut textures, mut pipelines) = (body.textures, body.pipelines);
-    rebase_paths(&home.unit.source.path, &root.source.path, &mut textures, &mut pipelines);
-    push_all(items, textures, body.samplers, pipelines, body.passes, &format!("templates[{}].", def.index), &origin);
-    Ok(())
 }
 
 /// Removes the passes whose `enabled` is false, and says which options did it.

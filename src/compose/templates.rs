@@ -95,8 +95,10 @@ pub struct TemplateDef {
     pub params: Vec<ParamDecl>,
     /// The template's text.
     pub item: Range<usize>,
-    /// The `name` and `params` fields, blanked before the body is parsed.
+    /// The `name`, `params` and `instances` fields, blanked before the body is parsed.
     pub head: Vec<Range<usize>>,
+    /// The instances of other templates it holds, expanded with each of its own instances.
+    pub instances: Vec<InstanceDef>,
 }
 
 /// An instance as a file declares it.
@@ -108,8 +110,12 @@ pub struct InstanceDef {
     pub template: String,
     /// The file it is in.
     pub unit: usize,
-    /// Its index in that file's `instances`.
+    /// Its index in its `instances` list.
     pub index: usize,
+    /// Where its list is: `""` at the top of the file, `templates[i].` inside a template.
+    pub at: String,
+    /// Its name's value, as written (inside a template it may hold `${name}`).
+    pub name_at: Range<usize>,
     /// `(parameter, its key's range, its value's range)`.
     pub args: Vec<(String, Range<usize>, Range<usize>)>,
 }
@@ -145,6 +151,10 @@ fn unknown_field(u: &FileUnit, f: &skim::Field, known: &[&str], what: &str) -> c
 
 fn items_of(u: &FileUnit, section: &str, diags: &mut Diagnostics) -> Vec<Range<usize>> {
     let Some(field) = u.section(section) else { return Vec::new() };
+    list_of(u, field, section, diags)
+}
+
+fn list_of(u: &FileUnit, field: &skim::Field, section: &str, diags: &mut Diagnostics) -> Vec<Range<usize>> {
     let src = u.unit.source.text.as_bytes();
     match skim::group_open(src, &field.value) {
         Some(open) if src[open] == b'[' => skim::list_items(src, open),
@@ -173,6 +183,7 @@ pub fn templates_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<T
         let mut name = None;
         let mut params = vec![ParamDecl { name: "name".into(), kind: ParamKind::Name, default: None }];
         let mut head = Vec::new();
+        let mut nested = Vec::new();
         for f in &fields {
             match f.name.as_str() {
                 "name" => {
@@ -183,11 +194,16 @@ pub fn templates_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<T
                     head.push(skim::field_extent(src, f));
                     params.extend(params_of(u, f, diags));
                 }
+                "instances" => {
+                    head.push(skim::field_extent(src, f));
+                    let list = list_of(u, f, "instances", diags);
+                    nested = instances_in(u, unit, list, &format!("templates[{index}]."), diags);
+                }
                 "textures" | "samplers" | "pipelines" | "passes" => {}
                 _ => diags.push(unknown_field(
                     u,
                     f,
-                    &["name", "params", "textures", "samplers", "pipelines", "passes"],
+                    &["name", "params", "instances", "textures", "samplers", "pipelines", "passes"],
                     "a template",
                 )),
             }
@@ -196,7 +212,7 @@ pub fn templates_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<T
             diags.push(part::error_at(&u.unit, Code::MissingField, open..open + 1, "a template needs a `name`"));
             continue;
         };
-        out.push(TemplateDef { name, unit, index, params, item, head });
+        out.push(TemplateDef { name, unit, index, params, item, head, instances: nested });
     }
     out
 }
@@ -267,11 +283,23 @@ fn params_of(u: &FileUnit, field: &skim::Field, diags: &mut Diagnostics) -> Vec<
     out
 }
 
-/// The instances a file declares.
+/// The instances a file declares at its top.
 pub fn instances_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<InstanceDef> {
+    let items = items_of(u, "instances", diags);
+    instances_in(u, unit, items, "", diags)
+}
+
+/// The instances of one `instances` list, `at` saying where the list is.
+fn instances_in(
+    u: &FileUnit,
+    unit: usize,
+    items: Vec<Range<usize>>,
+    at: &str,
+    diags: &mut Diagnostics,
+) -> Vec<InstanceDef> {
     let src = u.unit.source.text.as_bytes();
     let mut out = Vec::new();
-    for (index, item) in items_of(u, "instances", diags).into_iter().enumerate() {
+    for (index, item) in items.into_iter().enumerate() {
         let Some(open) = skim::group_open(src, &item).filter(|&o| src[o] == b'(') else {
             diags.push(part::error_at(
                 &u.unit,
@@ -282,9 +310,13 @@ pub fn instances_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<I
             continue;
         };
         let (mut name, mut template, mut args) = (None, None, Vec::new());
+        let mut name_at = open..open + 1;
         for f in skim::struct_fields(src, open) {
             match f.name.as_str() {
-                "name" => name = string_field(u, &f, diags),
+                "name" => {
+                    name = string_field(u, &f, diags);
+                    name_at = f.value.clone();
+                }
                 "template" => template = string_field(u, &f, diags),
                 "args" => match skim::group_open(src, &f.value).filter(|&o| src[o] == b'{') {
                     Some(open) => args = skim::map_entries(src, open),
@@ -307,7 +339,7 @@ pub fn instances_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<I
             ));
             continue;
         };
-        out.push(InstanceDef { name, template, unit, index, args });
+        out.push(InstanceDef { name, template, unit, index, at: at.to_owned(), name_at, args });
     }
     out
 }
