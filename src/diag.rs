@@ -151,6 +151,8 @@ pub enum Code {
     TemplateCycle,
     /// Instances nested in templates too deep.
     TemplateDepth,
+    /// Two items of one kind with one name, one of them named by an include's prefix.
+    PrefixCollision,
     /// Keyframe times that are not increasing (or negative, or not finite).
     KeyframeOrder,
     /// A track whose times and values differ in number, or that has no keys.
@@ -265,6 +267,7 @@ impl Code {
             BadLightView => "E1005",
             TemplateCycle => "E0807",
             TemplateDepth => "E0808",
+            PrefixCollision => "E0809",
             KeyframeOrder => "E1030",
             KeyframeCount => "E1031",
             CameraDepthRange => "E1032",

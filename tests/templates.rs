@@ -136,3 +136,85 @@ fn nesting_is_bounded() {
         "{e}"
     );
 }
+
+/// A file meant to be included more than once, with plain names (no `$prefix`): its own
+/// texture `tile`, red on the left and blue on the right, one half from a template.
+const TILE: &str = r#"Graph(
+    templates: [(name: "swatch", params: [(name: "color", type: Color), (name: "after", type: Name)], passes: [
+        Render(name: "$name", pipeline: "fill", color: [(texture: "tile", load: Load)], draw: FullScreen,
+               viewport: Fraction(x: 0.5, y: 0.0, width: 0.5, height: 1.0),
+               inputs: [Params(binding: 0)], params: {"color": $color}, after: ["$after"]),
+    ])],
+    instances: [(template: "swatch", name: "right", args: {"color": (0.0, 0.0, 1.0, 1.0), "after": "left"})],
+    textures: [(name: "tile", format: Rgba8UnormSrgb)],
+    pipelines: [
+        Render(name: "fill", shader: "{repo}/shaders/fill.wgsl", vertex_layout: None, targets: [(format: Rgba8UnormSrgb)]),
+        Render(name: "present", shader: "{repo}/shaders/present.wgsl", vertex_layout: None, targets: [(format: Rgba8UnormSrgb)]),
+    ],
+    passes: [
+        Render(name: "left", pipeline: "fill", color: [(texture: "tile", load: Clear(0.0, 0.0, 0.0, 1.0))], draw: FullScreen,
+               viewport: Fraction(x: 0.0, y: 0.0, width: 0.5, height: 1.0),
+               inputs: [Params(binding: 0)], params: {"color": (1.0, 0.0, 0.0, 1.0)}),
+    ],
+)"#;
+
+/// `tile.ron` twice: the frame's left half from `a_tile`'s, its right half from `b_tile`'s.
+const TWICE: &str = r#"Graph(
+    output: "frame",
+    includes: [(file: "tile.ron", prefix: "a_"), (file: "tile.ron", prefix: "b_")],
+    textures: [(name: "frame", format: Rgba8UnormSrgb)],
+    passes: [
+        Render(name: "show_a", pipeline: "a_present", color: [(texture: "frame", load: Clear(0.0, 0.0, 0.0, 1.0))],
+               draw: FullScreen, viewport: Fraction(x: 0.0, y: 0.0, width: 0.5, height: 1.0),
+               inputs: [Texture(binding: 1, texture: "a_tile")]),
+        Render(name: "show_b", pipeline: "b_present", color: [(texture: "frame", load: Load)],
+               draw: FullScreen, viewport: Fraction(x: 0.5, y: 0.0, width: 0.5, height: 1.0),
+               inputs: [Texture(binding: 1, texture: "b_tile")], after: ["show_a"]),
+    ],
+)"#;
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn an_include_prefix_goes_on_every_name_of_the_file_and_its_references() {
+    let t = common::temp_files(&[("twice.ron", TWICE), ("tile.ron", TILE)]);
+    let c = common::compile(&t.path, None);
+    let names = |v: Vec<&str>| v.into_iter().map(str::to_owned).collect::<Vec<_>>();
+    let passes = names(c.graph.desc.passes.iter().map(|p| p.name()).collect());
+    assert_eq!(passes, ["show_a", "show_b", "a_left", "a_right", "b_left", "b_right"]);
+    let pipelines = names(c.graph.desc.pipelines.iter().map(|p| p.name()).collect());
+    assert_eq!(pipelines, ["a_fill", "a_present", "b_fill", "b_present"]);
+    let textures = names(c.graph.desc.textures.iter().map(|t| t.name.as_str()).collect());
+    assert_eq!(textures, ["frame", "a_tile", "b_tile"]);
+    // A `Name` argument naming the file's own pass follows its prefix, as do the template's
+    // and the instance's names.
+    let right = c.graph.desc.passes.iter().find(|p| p.name() == "b_right").unwrap();
+    assert_eq!(right.after(), ["b_left"]);
+    let mut inst = c.composition.instances.clone();
+    inst.sort();
+    assert_eq!(inst, [("a_right".to_owned(), "a_swatch".to_owned()), ("b_right".to_owned(), "b_swatch".to_owned())]);
+
+    let ctx = gpu_or_skip!();
+    let (_, img) = common::render_with(ctx, c, (8, 2), 0.0, RenderOptions { reuse: false, ..Default::default() });
+    for y in 0..2 {
+        for x in 0..8 {
+            let p = img.get_pixel(x, y);
+            let (red, blue) = (p[0] > 150 && p[2] < 30, p[2] > 150 && p[0] < 30);
+            assert!(if x < 4 { red } else { blue }, "pixel ({x}, {y}) is {p:?}");
+        }
+    }
+}
+
+#[test]
+fn a_name_the_prefix_makes_twice_is_located() {
+    let twice = TWICE.replace(
+        "    passes: [\n",
+        "    passes: [\n        Render(name: \"a_left\", pipeline: \"a_fill\", color: [(texture: \"a_tile\", load: Load)], draw: FullScreen, inputs: [Params(binding: 0)], params: {\"color\": (1.0, 1.0, 1.0, 1.0)}),\n",
+    );
+    let t = common::temp_files(&[("twice.ron", &twice), ("tile.ron", TILE)]);
+    let e = tidegraph::compile(&t.path, None).unwrap_err().to_string();
+    let first = e.lines().next().unwrap();
+    assert!(first.ends_with("tile.ron:14:22: error[E0809]: two passes are named `a_left`"), "{e}");
+    assert!(e.contains("`left` in ") && e.contains("becomes `a_left` by the include's prefix `a_`"), "{e}");
+    assert!(e.contains("the other is at ") && e.contains("twice.ron:6:"), "{e}");
+    assert!(e.contains("included from "), "{e}");
+}

@@ -15,6 +15,7 @@ pub mod expr;
 mod light_instances;
 pub mod options;
 mod part;
+mod prefix;
 mod skim;
 pub mod subst;
 pub mod templates;
@@ -22,7 +23,7 @@ mod units;
 
 pub use options::{Kind, OptionDecl, OptionState, Settings, Value};
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -114,6 +115,66 @@ struct Items {
     samplers: Vec<(SamplerDesc, ItemOrigin)>,
     pipelines: Vec<(PipelineDesc, ItemOrigin)>,
     passes: Vec<(PassDesc, ItemOrigin)>,
+}
+
+impl Items {
+    fn append(&mut self, other: Items) {
+        self.textures.extend(other.textures);
+        self.samplers.extend(other.samplers);
+        self.pipelines.extend(other.pipelines);
+        self.passes.extend(other.passes);
+    }
+
+    /// Every item's name.
+    fn names(&self) -> impl Iterator<Item = &str> {
+        let t = self.textures.iter().map(|(t, _)| t.name.as_str());
+        let s = self.samplers.iter().map(|(s, _)| s.name.as_str());
+        let p = self.pipelines.iter().map(|(p, _)| p.name());
+        t.chain(s).chain(p).chain(self.passes.iter().map(|(p, _)| p.name()))
+    }
+}
+
+/// The names a file declares itself (its textures, samplers, pipelines and passes), before
+/// any prefix; empty where it cannot be read (its errors come when it is expanded).
+fn own_names(u: &FileUnit, scope: &Scope<'_>) -> BTreeSet<String> {
+    let text = part::cut(&u.unit, 0..u.unit.source.text.len(), &u.section_extents());
+    let Ok(subst) = substitute(&text, &mut |r| scope.resolve(r)) else { return BTreeSet::new() };
+    let source = Source::new(u.unit.source.path.clone(), subst.text);
+    let Ok(f) = crate::load::parse_str::<Fragment>(source, "Graph").map(|p| p.value) else { return BTreeSet::new() };
+    let mut out: BTreeSet<String> = f.textures.into_iter().map(|t| t.name).collect();
+    out.extend(f.samplers.into_iter().map(|s| s.name));
+    out.extend(f.pipelines.iter().map(|p| p.name().to_owned()));
+    out.extend(f.passes.iter().map(|p| p.name().to_owned()));
+    out
+}
+
+/// Two items of one kind with one name, one of them renamed by an include's prefix: located
+/// at the later, with where the other is and what the name was written as.
+fn collisions(units: &[FileUnit], items: &Items, diags: &mut Diagnostics) {
+    let prefixed = |o: &ItemOrigin| units.iter().find(|u| Arc::ptr_eq(&u.unit, &o.unit)).filter(|u| u.auto_prefix);
+    let mut check = |kind: &str, named: Vec<(&str, &ItemOrigin)>| {
+        for (i, (name, o)) in named.iter().enumerate() {
+            let Some((_, first)) = named[..i].iter().find(|(n, _)| n == name) else { continue };
+            let (a, b) = (prefixed(first), prefixed(o));
+            let Some(u) = b.or(a) else { continue };
+            let mut d = o
+                .unit
+                .error(Code::PrefixCollision, &format!("{}.name", o.path), format!("two {kind} are named `{name}`"))
+                .with_note(format!("the other is at {}", describe_origin(first)));
+            let written = name.strip_prefix(u.prefix.as_str()).unwrap_or(name);
+            d.help = Some(format!(
+                "`{written}` in {} becomes `{name}` by the include's prefix `{}`: rename one of them",
+                u.unit.source.path.display(),
+                u.prefix
+            ));
+            d.notes.extend(o.notes.iter().cloned());
+            diags.push(d);
+        }
+    };
+    check("textures", items.textures.iter().map(|(t, o)| (t.name.as_str(), o)).collect());
+    check("samplers", items.samplers.iter().map(|(s, o)| (s.name.as_str(), o)).collect());
+    check("pipelines", items.pipelines.iter().map(|(p, o)| (p.name(), o)).collect());
+    check("passes", items.passes.iter().map(|(p, o)| (p.name(), o)).collect());
 }
 
 /// A parameter's value in one instance: in a value position, and inside a string.
@@ -215,7 +276,10 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
     let mut head: Option<GraphDesc> = None;
     let mut templates: Vec<TemplateDef> = Vec::new();
     for (ui, u) in units.iter().enumerate() {
-        for t in templates::templates_of(u, ui, &mut diags) {
+        for mut t in templates::templates_of(u, ui, &mut diags) {
+            if u.auto_prefix {
+                t.name = format!("{}{}", u.prefix, t.name);
+            }
             if let Some(first) = templates.iter().find(|f| f.name == t.name) {
                 diags.push(
                     u.unit
@@ -234,25 +298,47 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
             templates.push(t);
         }
     }
+    let own: Vec<BTreeSet<String>> = units
+        .iter()
+        .map(|u| {
+            let scope = Scope { options: &options, args: &[], prefix: &u.prefix };
+            if u.auto_prefix && !u.templates_only {
+                own_names(u, &scope)
+            } else {
+                BTreeSet::new()
+            }
+        })
+        .collect();
     let mut instances = Vec::new();
+    let expander = Expander { units: &units, templates: &templates, options: &options, root: &root, own: &own };
     for (ui, u) in units.iter().enumerate() {
         if u.templates_only {
             continue;
         }
         let scope = Scope { options: &options, args: &[], prefix: &u.prefix };
-        match expand_file(u, ui == 0, &scope, &root, &mut items) {
+        // Instances first, so that the file's references to what they make are known; their
+        // items still follow the file's own.
+        let mut made = Items::default();
+        for mut inst in templates::instances_of(u, ui, &mut diags) {
+            if u.auto_prefix {
+                inst.name = format!("{}{}", u.prefix, inst.name);
+            }
+            if let Err(e) = expander.instantiate(&inst, &scope, &[], &mut made, &mut instances) {
+                diags.extend(e);
+            }
+        }
+        let mut names = own[ui].clone();
+        if u.auto_prefix {
+            names.extend(made.names().filter_map(|n| n.strip_prefix(u.prefix.as_str())).map(str::to_owned));
+        }
+        match expand_file(u, ui == 0, &scope, &names, &root, &mut items) {
             Ok(Some(desc)) => head = Some(desc),
             Ok(None) => {}
             Err(e) => diags.extend(e),
         }
-        let expander = Expander { units: &units, templates: &templates, options: &options, root: &root };
-        let scope = Scope { options: &options, args: &[], prefix: &u.prefix };
-        for inst in templates::instances_of(u, ui, &mut diags) {
-            if let Err(e) = expander.instantiate(&inst, &scope, &[], &mut items, &mut instances) {
-                diags.extend(e);
-            }
-        }
+        items.append(made);
     }
+    collisions(&units, &items, &mut diags);
     let disabled = apply_enabled(&mut items, &options, &mut diags);
     let Some(mut desc) = head else {
         return Err(diags);
@@ -415,11 +501,15 @@ fn expand_file(
     u: &FileUnit,
     is_root: bool,
     scope: &Scope<'_>,
+    names: &BTreeSet<String>,
     root: &Arc<Unit>,
     items: &mut Items,
 ) -> Result<Option<GraphDesc>, Diagnostics> {
     let text = part::cut(&u.unit, 0..u.unit.source.text.len(), &u.section_extents());
-    let subst = scope.substitute(&u.unit, &text)?;
+    let mut subst = scope.substitute(&u.unit, &text)?;
+    if u.auto_prefix {
+        subst = prefix::apply(&subst.text, names, &u.prefix).after(subst);
+    }
     let origin = |path: String| ItemOrigin { unit: u.unit.clone(), path, notes: u.notes.clone() };
     let changed = subst.changed();
     let text = subst.text.clone();
@@ -501,6 +591,8 @@ struct Expander<'a> {
     templates: &'a [TemplateDef],
     options: &'a [OptionState],
     root: &'a Arc<Unit>,
+    /// Each file's own names, where its include prefixes them.
+    own: &'a [BTreeSet<String>],
 }
 
 impl Expander<'_> {
@@ -522,7 +614,11 @@ impl Expander<'_> {
             d.notes.extend(chain.iter().rev().map(|s| s.note.clone()));
             d
         };
-        let Some(def) = self.templates.iter().find(|t| t.name == inst.template) else {
+        // In a prefixed file, a template of the same file is named with the prefix.
+        let prefixed = format!("{}{}", here.prefix, inst.template);
+        let local = here.auto_prefix && self.templates.iter().any(|t| t.unit == inst.unit && t.name == prefixed);
+        let wanted = if local { &prefixed } else { &inst.template };
+        let Some(def) = self.templates.iter().find(|t| &t.name == wanted) else {
             let templates = self.templates;
             let mut d = here.unit.error(
                 Code::UnknownTemplate,
@@ -602,6 +698,11 @@ impl Expander<'_> {
                 }
             };
             match param.kind.check(&raw) {
+                Ok((_, plain)) if param.kind == ParamKind::Name && self.own[inst.unit].contains(&plain) => {
+                    // A name of the prefixed file's own: the prefixed item.
+                    let plain = format!("{}{plain}", here.prefix);
+                    args.push(Arg { name: key.clone(), kind: param.kind, value: format!("{plain:?}"), plain })
+                }
                 Ok((value, plain)) => args.push(Arg { name: key.clone(), kind: param.kind, value, plain }),
                 Err(e) => errors.push(part::error_at(
                     &here.unit,
@@ -636,7 +737,10 @@ impl Expander<'_> {
         let note = format!("in `{name}`, an instance of template `{}` at {}", def.name, here.unit.place(&path("name")));
         let in_body =
             |e: Diagnostics| Diagnostics(e.0.into_iter().map(|d| with_chain(d.with_note(note.clone()))).collect());
-        let subst = scope.substitute(&home.unit, &text).map_err(in_body)?;
+        let mut subst = scope.substitute(&home.unit, &text).map_err(in_body)?;
+        if home.auto_prefix {
+            subst = prefix::apply(&subst.text, &self.own[def.unit], &home.prefix).after(subst);
+        }
         let body: TemplateBody =
             part::parse(&home.unit, subst.text.clone(), Some(&subst), "Template").map_err(in_body)?;
         let mut notes = vec![note.clone()];

@@ -45,13 +45,41 @@ pub struct SubstError {
 pub struct Substituted {
     /// The new text.
     pub text: String,
-    /// `(new offset, old offset, old length)` of each replaced reference, in order.
+    /// `(new offset, old offset, old length, new length)` of each replaced reference, in order.
     pieces: Vec<(usize, usize, usize, usize)>,
+    /// The step this one was applied after: offsets map back through it too.
+    before: Option<Box<Substituted>>,
 }
 
 impl Substituted {
+    /// `text` with `insert` put at each of the offsets `at` (increasing).
+    pub fn with_insertions(text: &str, at: &[usize], insert: &str) -> Substituted {
+        let mut out =
+            Substituted { text: String::with_capacity(text.len() + at.len() * insert.len()), ..Default::default() };
+        let mut copied = 0;
+        for &a in at {
+            out.text.push_str(&text[copied..a]);
+            out.pieces.push((out.text.len(), a, 0, insert.len()));
+            out.text.push_str(insert);
+            copied = a;
+        }
+        out.text.push_str(&text[copied..]);
+        out
+    }
+
+    /// This step, applied to `before`'s text, mapped back through `before` too.
+    pub fn after(mut self, before: Substituted) -> Substituted {
+        self.before = Some(Box::new(before));
+        self
+    }
+
     /// The original offset of an offset in the new text.
     pub fn original(&self, offset: usize) -> usize {
+        let here = self.own_original(offset);
+        self.before.as_ref().map_or(here, |b| b.original(here))
+    }
+
+    fn own_original(&self, offset: usize) -> usize {
         let mut shift: isize = 0;
         for &(new_at, old_at, old_len, new_len) in &self.pieces {
             if offset < new_at {
@@ -67,7 +95,7 @@ impl Substituted {
 
     /// Whether anything was replaced.
     pub fn changed(&self) -> bool {
-        !self.pieces.is_empty()
+        !self.pieces.is_empty() || self.before.as_ref().is_some_and(|b| b.changed())
     }
 }
 
@@ -117,9 +145,9 @@ pub fn mask(text: &str) -> String {
 pub fn substitute(text: &str, lookup: &mut Lookup<'_>) -> Result<Substituted, Vec<SubstError>> {
     let src = text.as_bytes();
     if !src.contains(&b'$') {
-        return Ok(Substituted { text: text.to_owned(), pieces: Vec::new() });
+        return Ok(Substituted { text: text.to_owned(), ..Default::default() });
     }
-    let mut out = Substituted { text: String::with_capacity(text.len()), pieces: Vec::new() };
+    let mut out = Substituted { text: String::with_capacity(text.len()), ..Default::default() };
     let mut errors = Vec::new();
     let mut copied = 0;
     let mut pos = 0;

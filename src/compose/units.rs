@@ -26,6 +26,9 @@ pub struct FileUnit {
     pub prefix: String,
     /// Whether only its templates are used.
     pub templates_only: bool,
+    /// Whether the prefix goes on its names by itself: it has one, and the file does not
+    /// write `$prefix` (a file that does places it where it wants).
+    pub auto_prefix: bool,
     /// Its composition sections, by name.
     pub sections: Vec<Field>,
 }
@@ -49,8 +52,9 @@ impl FileUnit {
 struct IncludeDesc {
     /// The graph file, relative to the including file.
     file: String,
-    /// What `$prefix` stands for in the included file: names written `"${prefix}x"` there
-    /// stay apart from the includer's.
+    /// Put on every name the included file declares, and on its references to them, so
+    /// that they stay apart from the includer's (a file that writes `"${prefix}x"` itself
+    /// is left as it is).
     #[serde(default)]
     prefix: String,
     /// Take only the file's templates (its textures, passes and options stay out).
@@ -86,7 +90,9 @@ fn visit(
     diags: &mut Diagnostics,
 ) {
     let sections = sections_of(&unit);
-    let file = FileUnit { unit: unit.clone(), notes: notes.clone(), prefix, templates_only, sections };
+    let text = &unit.source.text;
+    let auto_prefix = !prefix.is_empty() && !text.contains("$prefix") && !text.contains("${prefix}");
+    let file = FileUnit { unit: unit.clone(), notes: notes.clone(), prefix, templates_only, auto_prefix, sections };
     let includes = file.section("includes").cloned();
     out.push(file);
     let Some(field) = includes else { return };
