@@ -11,6 +11,7 @@ mod plan;
 mod project;
 mod render;
 mod stress;
+mod timeline;
 mod validate;
 mod view;
 mod watch;

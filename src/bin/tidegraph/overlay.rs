@@ -21,6 +21,8 @@ pub struct Readout<'a> {
     pub error: Option<&'a str>,
     /// The graph's options with their current values.
     pub options: &'a [OptionState],
+    /// The schedule with its textures' lifetimes and the passes' GPU times.
+    pub timeline: &'a crate::timeline::Timeline,
 }
 
 pub struct Overlay {
@@ -66,6 +68,7 @@ impl Overlay {
             if visible {
                 timings_window(ctx, readout);
                 requested = options_window(ctx, readout.options);
+                timeline_window(ctx, readout.timeline);
             }
             if let Some(message) = readout.error {
                 error_window(ctx, message);
@@ -138,6 +141,41 @@ fn timings_window(ctx: &egui::Context, r: &Readout<'_>) {
             ui.label("this adapter has no timestamp queries: CPU times only");
         }
         ui.small("F1 hides this; Tab cycles the texture shown");
+    });
+}
+
+/// The passes in order, a column each, and a bar per texture from its first use to its last,
+/// its uses marked.
+fn timeline_window(ctx: &egui::Context, t: &crate::timeline::Timeline) {
+    const CELL: f32 = 14.0;
+    egui::Window::new("timeline").default_pos([420.0, 12.0]).default_open(false).show(ctx, |ui| {
+        egui::Grid::new("timeline_passes").num_columns(3).show(ui, |ui| {
+            for (i, p) in t.passes.iter().enumerate() {
+                ui.monospace(format!("{i:>2}"));
+                ui.label(&p.name);
+                ui.monospace(p.gpu_ms.map_or("-".into(), |g| format!("{g:>7.3} ms")));
+                ui.end_row();
+            }
+        });
+        ui.separator();
+        let n = t.passes.len().max(1) as f32;
+        egui::Grid::new("timeline_bars").num_columns(2).show(ui, |ui| {
+            for b in &t.bars {
+                ui.monospace(&b.texture);
+                let (rect, _) = ui.allocate_exact_size(egui::vec2(n * CELL, CELL * 0.8), egui::Sense::hover());
+                let cell = |pos: usize| {
+                    let x = rect.left() + pos as f32 * CELL;
+                    egui::Rect::from_min_max(egui::pos2(x, rect.top()), egui::pos2(x + CELL - 1.0, rect.bottom()))
+                };
+                let painter = ui.painter();
+                painter.rect_filled(cell(b.first).union(cell(b.last)), 2.0, egui::Color32::from_gray(70));
+                for &u in &b.used {
+                    painter.rect_filled(cell(u).shrink(2.0), 1.0, egui::Color32::from_rgb(110, 170, 255));
+                }
+                ui.end_row();
+            }
+        });
+        ui.small("a column per pass in order; bars: alive, marks: used");
     });
 }
 

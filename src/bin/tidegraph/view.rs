@@ -369,6 +369,7 @@ impl State {
             self.blit.draw(&mut encoder, &view, bind);
         }
         let options = self.live.renderer().compiled().composition.options.clone();
+        let timeline = crate::timeline::timeline(self.live.renderer().compiled(), &self.timings);
         let readout = Readout {
             status: format!(
                 "showing {} | t = {:.1} s{} | {:.0} fps",
@@ -380,6 +381,7 @@ impl State {
             timings: &self.timings,
             gpu_timed: self.gpu_timed,
             error: self.live.error(),
+            timeline: &timeline,
             options: &options,
         };
         self.overlay.draw(&self.window, &self.ctx.device, &self.ctx.queue, &mut encoder, &view, &readout);
