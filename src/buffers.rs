@@ -13,8 +13,8 @@ use crate::shader::ShaderInfo;
 pub const INSTANCE_BYTES: u64 = 272;
 /// Bytes of one `TgBatch`.
 pub const BATCH_BYTES: u64 = 32;
-/// Bytes of one `TgLight`.
-pub const LIGHT_BYTES: u64 = 32;
+/// Bytes of one `TgLight`: the renderer writes `LightUniform`s (a test checks naga agrees).
+pub const LIGHT_BYTES: u64 = std::mem::size_of::<crate::uniforms::LightUniform>() as u64;
 /// Bytes of one indexed indirect draw's arguments (five `u32`s).
 pub const DRAW_ARGS_BYTES: u64 = 20;
 /// Bytes of one indirect dispatch's arguments (three `u32`s).
