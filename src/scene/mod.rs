@@ -7,6 +7,7 @@ mod keys;
 pub mod light_view;
 mod load;
 mod mesh;
+mod orbit;
 mod plane;
 pub mod projection;
 mod tangents;
@@ -14,6 +15,7 @@ mod tangents;
 pub use camera::Camera;
 pub use load::{frame_bounds, is_gltf, load_scene, load_scene_source, scene_from_model};
 pub use mesh::{MeshData, Vertex};
+pub use orbit::Orbit;
 pub use plane::Plane;
 
 use std::collections::BTreeMap;

@@ -4,7 +4,6 @@
 //! on failure. Messages are the native ones, with paths relative to the base URL.
 
 mod fetch;
-mod orbit;
 
 use std::cell::RefCell;
 use std::path::{Path, PathBuf};
@@ -13,9 +12,9 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
 use crate::gpu::{Blitter, RenderOptions};
+use crate::scene::Orbit;
 use crate::source::MemorySource;
 use crate::{compile, Compiled, Frame, GpuContext, Renderer};
-use orbit::Orbit;
 
 /// The viewer the page drives: it calls [`Viewer::frame`] every animation frame and forwards
 /// input.

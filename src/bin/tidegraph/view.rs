@@ -13,7 +13,7 @@ use std::time::{Duration, Instant};
 use glam::Vec3;
 use tidegraph::gpu::{Blitter, GpuContext, RenderOptions};
 use tidegraph::reload::{LiveGraph, ReloadOutcome, Watcher, DEFAULT_DEBOUNCE};
-use tidegraph::scene::Camera;
+use tidegraph::scene::{Camera, Orbit};
 use tidegraph::Frame;
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
@@ -146,8 +146,7 @@ impl ApplicationHandler for App {
             WindowEvent::CursorMoved { position, .. } => {
                 s.cursor = (position.x, position.y);
                 if let Some((x, y)) = s.drag {
-                    s.orbit.yaw -= ((position.x - x) * 0.008) as f32;
-                    s.orbit.pitch = (s.orbit.pitch + ((position.y - y) * 0.008) as f32).clamp(-1.5, 1.5);
+                    s.orbit.drag((position.x - x) as f32, (position.y - y) as f32);
                     s.drag = Some((position.x, position.y));
                 }
             }
@@ -156,7 +155,7 @@ impl ApplicationHandler for App {
                     MouseScrollDelta::LineDelta(_, y) => y,
                     MouseScrollDelta::PixelDelta(p) => p.y as f32 / 40.0,
                 };
-                s.orbit.distance = (s.orbit.distance * (1.0 - d * 0.1)).clamp(0.5, 500.0);
+                s.orbit.zoom(d);
             }
             _ => {}
         }
@@ -420,38 +419,5 @@ impl State {
 
     fn home_camera(&self) -> Camera {
         self.live.renderer().compiled().scene.cameras.first().cloned().unwrap_or_default()
-    }
-}
-
-/// An orbit camera: a target, and yaw, pitch and distance around it.
-#[derive(Clone, Debug)]
-struct Orbit {
-    target: Vec3,
-    yaw: f32,
-    pitch: f32,
-    distance: f32,
-}
-
-impl Orbit {
-    fn from(c: &Camera) -> Orbit {
-        let d = c.eye - c.target;
-        let distance = d.length().max(1e-3);
-        Orbit { target: c.target, yaw: d.x.atan2(d.z), pitch: (d.y / distance).asin(), distance }
-    }
-
-    fn eye(&self) -> Vec3 {
-        self.target
-            + self.distance
-                * Vec3::new(self.pitch.cos() * self.yaw.sin(), self.pitch.sin(), self.pitch.cos() * self.yaw.cos())
-    }
-
-    /// Forward and right on the ground plane, for flying.
-    fn axes(&self) -> (Vec3, Vec3) {
-        let forward = (self.target - self.eye()).with_y(0.0).normalize_or_zero();
-        (forward, forward.cross(Vec3::Y).normalize_or_zero())
-    }
-
-    fn camera(&self, base: &Camera) -> Camera {
-        Camera { eye: self.eye(), target: self.target, ..base.clone() }
     }
 }

@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 
-use crate::scene::Camera;
+use super::Camera;
 
 /// An orbit around a target.
 #[derive(Clone, Debug)]
@@ -36,11 +36,21 @@ impl Orbit {
         self.distance = (self.distance * (1.0 - lines * 0.1)).clamp(0.5, 500.0);
     }
 
+    /// Where the eye is.
+    pub fn eye(&self) -> Vec3 {
+        self.target
+            + self.distance
+                * Vec3::new(self.pitch.cos() * self.yaw.sin(), self.pitch.sin(), self.pitch.cos() * self.yaw.cos())
+    }
+
+    /// Forward and right on the ground plane, for flying.
+    pub fn axes(&self) -> (Vec3, Vec3) {
+        let forward = (self.target - self.eye()).with_y(0.0).normalize_or_zero();
+        (forward, forward.cross(Vec3::Y).normalize_or_zero())
+    }
+
     /// `base` (its lens) seen from the orbit.
     pub fn camera(&self, base: &Camera) -> Camera {
-        let eye = self.target
-            + self.distance
-                * Vec3::new(self.pitch.cos() * self.yaw.sin(), self.pitch.sin(), self.pitch.cos() * self.yaw.cos());
-        Camera { eye, target: self.target, ..base.clone() }
+        Camera { eye: self.eye(), target: self.target, ..base.clone() }
     }
 }
