@@ -14,16 +14,6 @@ use tidegraph::Frame;
 
 const SIZE: (u32, u32) = (64, 64);
 
-/// Each object in its material colour.
-const FLAT: &str = r#"
-@group(0) @binding(0) var<uniform> frame: TgFrame;
-@group(1) @binding(0) var<uniform> object: TgObject;
-@vertex fn vs_main(@location(0) position: vec3f) -> @builtin(position) vec4f {
-    return frame.view_proj * object.world * vec4f(position, 1.0);
-}
-@fragment fn fs_main() -> @location(0) vec4f { return object.color; }
-"#;
-
 /// Each object's origin's movement since last frame (world - prev_world), as 0.5 + d / 4.
 const MOTION: &str = r#"
 @group(0) @binding(0) var<uniform> frame: TgFrame;
@@ -67,7 +57,7 @@ fn graph(shader: &str, draw: &str) -> String {
 fn files(shader: &str, scene: &str) -> common::TempGraph {
     let (name, text) = match shader {
         "motion" => ("motion.wgsl", MOTION),
-        _ => ("flat.wgsl", FLAT),
+        _ => ("flat.wgsl", common::FLAT_WGSL),
     };
     let g = graph(name, "Objects()");
     common::temp_files(&[("graph.ron", &g), ("scene.ron", scene), (name, text)])
@@ -391,7 +381,7 @@ fn blended_objects_that_move_are_sorted_where_they_are() {
         w = SIZE.0,
         h = SIZE.1
     );
-    let g = common::temp_files(&[("graph.ron", &graph), ("scene.ron", scene), ("flat.wgsl", FLAT)]);
+    let g = common::temp_files(&[("graph.ron", &graph), ("scene.ron", scene), ("flat.wgsl", common::FLAT_WGSL)]);
     // Over black: the far one at half, then the near one over it: near 0.5, far 0.25.
     for (t, red, blue) in [(0.0, 64, 128), (1.0, 128, 64)] {
         let p = common::render(common::gpu().unwrap(), &g.path, None, SIZE, t).1.get_pixel(32, 32).0;

@@ -12,16 +12,6 @@ use tidegraph::Frame;
 
 const SIZE: (u32, u32) = (64, 64);
 
-/// Each object in its material colour.
-const FLAT: &str = r#"
-@group(0) @binding(0) var<uniform> frame: TgFrame;
-@group(1) @binding(0) var<uniform> object: TgObject;
-@vertex fn vs_main(@location(0) position: vec3f) -> @builtin(position) vec4f {
-    return frame.view_proj * object.world * vec4f(position, 1.0);
-}
-@fragment fn fs_main() -> @location(0) vec4f { return object.color; }
-"#;
-
 /// The screen-space movement of each object's origin since last frame, from this frame's and
 /// last frame's view-projection: 0.5 + d in red and green (NDC units).
 const SCREEN_MOTION: &str = r#"
@@ -55,7 +45,7 @@ fn graph(shader: &str, pass_extra: &str, clear: &str) -> String {
 }
 
 fn files(shader: &str, scene: &str, pass_extra: &str) -> common::TempGraph {
-    let text = if shader == "motion.wgsl" { SCREEN_MOTION } else { FLAT };
+    let text = if shader == "motion.wgsl" { SCREEN_MOTION } else { common::FLAT_WGSL };
     let g = graph(shader, pass_extra, "Clear(0.0, 0.0, 0.0, 1.0)");
     common::temp_files(&[("graph.ron", &g), ("scene.ron", scene), (shader, text)])
 }
@@ -160,7 +150,7 @@ fn motion_is_right_under_a_moving_orthographic_camera() {
 fn region_graph(pass_extra: &str) -> common::TempGraph {
     let scene = cube_scene(0.0, r#"target: (0.0, 0.0, 0.0), projection: Orthographic(0.5)"#);
     let g = graph("flat.wgsl", pass_extra, "Clear(0.5, 0.5, 0.5, 1.0)");
-    common::temp_files(&[("graph.ron", &g), ("scene.ron", &scene), ("flat.wgsl", FLAT)])
+    common::temp_files(&[("graph.ron", &g), ("scene.ron", &scene), ("flat.wgsl", common::FLAT_WGSL)])
 }
 
 /// The bounding box (x0, y0, x1, y1), exclusive, of the red pixels.
@@ -200,7 +190,7 @@ fn viewports_and_scissors_confine_drawing() {
     // so a cube smaller than the view keeps its shape.
     let scene = cube_scene(0.0, r#"target: (0.0, 0.0, 0.0), projection: Orthographic(4.0)"#);
     let g = graph("flat.wgsl", ", viewport: Pixels(x: 0, y: 0, width: 64, height: 32)", "Clear(0.0, 0.0, 0.0, 1.0)");
-    let g = common::temp_files(&[("graph.ron", &g), ("scene.ron", &scene), ("flat.wgsl", FLAT)]);
+    let g = common::temp_files(&[("graph.ron", &g), ("scene.ron", &scene), ("flat.wgsl", common::FLAT_WGSL)]);
     // 4 units over 32 pixels: the unit cube is 8 x 8, centred at (32, 16).
     let (x0, y0, x1, y1) = red_box(&render(&g));
     assert_eq!((x1 - x0, y1 - y0), (8, 8));

@@ -14,6 +14,17 @@ use tidegraph::Frame;
 /// test carries `#[ignore]` with its reason, and cargo lists it as ignored.
 pub const SKIP_ENV: &str = "TIDEGRAPH_SKIP_GPU_TESTS";
 
+/// A shader that draws each object in its material colour, for tests that find objects by
+/// their colour.
+pub const FLAT_WGSL: &str = r#"
+@group(0) @binding(0) var<uniform> frame: TgFrame;
+@group(1) @binding(0) var<uniform> object: TgObject;
+@vertex fn vs_main(@location(0) position: vec3f) -> @builtin(position) vec4f {
+    return frame.view_proj * object.world * vec4f(position, 1.0);
+}
+@fragment fn fs_main() -> @location(0) vec4f { return object.color; }
+"#;
+
 pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
