@@ -177,18 +177,20 @@ fn tg_cascade(c: TgShadowCaster, dist: f32) -> u32 {
     return i;
 }
 
-// A world position in caster `c`'s shadow map at cascade `i`: xy its texture coordinates,
-// z its depth there.
-fn tg_shadow_coord(shadows: TgShadows, c: TgShadowCaster, i: u32, p: vec3f) -> vec3f {
-    let clip = shadows.matrices[c.index.x + i] * vec4f(p, 1.0);
+// A world position in a shadow map layer: xy its texture coordinates, z its depth there.
+// `m` is the layer's matrix, `frame.shadows.matrices[c.index.x + cascade]`. Matrices, not
+// the whole `TgShadows`, are passed: a struct argument is a copy, and indexing a copied array
+// puts it in the GPU's slow local memory.
+fn tg_shadow_coord(m: mat4x4f, p: vec3f) -> vec3f {
+    let clip = m * vec4f(p, 1.0);
     let ndc = clip.xyz / clip.w;
     return vec3f(ndc.x * 0.5 + 0.5, 0.5 - ndc.y * 0.5, ndc.z);
 }
 
-// A world position seen from a cube caster: xyz the direction to sample the cube with, w the
-// depth its face stores there.
-fn tg_cube_coord(shadows: TgShadows, c: TgShadowCaster, p: vec3f) -> vec4f {
-    let d = (shadows.matrices[c.index.x] * vec4f(p, 1.0)).xyz;
+// A world position seen from a cube caster `c`: xyz the direction to sample the cube with, w
+// the depth its face stores there. `m` is its matrix, `frame.shadows.matrices[c.index.x]`.
+fn tg_cube_coord(m: mat4x4f, c: TgShadowCaster, p: vec3f) -> vec4f {
+    let d = (m * vec4f(p, 1.0)).xyz;
     let major = max(max(abs(d.x), abs(d.y)), abs(d.z));
     let near = c.params.x;
     let far = c.params.y;
