@@ -189,3 +189,39 @@ fn render_frames_1_and_8_give_different_pictures() {
     }
     assert_eq!(image::open(dir.path().join("eight.0.png")).unwrap().to_rgba8().as_raw(), one.as_raw());
 }
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn the_compute_resolve_equals_the_render_resolve_frame_after_frame() {
+    // taa.wgsl holds both entry points; the compute pipeline binds `resolved` (binding 6),
+    // which the render pipeline neither uses nor is given.
+    let ctx = gpu_or_skip!();
+    let size = (96, 54);
+    let compute = common::shipped_variant(
+        "temporal.ron",
+        &[
+            (
+                "        Render(\n            name: \"resolve\",\n            pipeline: \"taa\",\n            color: [(texture: \"history\")],",
+                "        Compute(\n            name: \"resolve\",\n            pipeline: \"taa_compute\",\n            dispatch: Cover(texture: \"history\", workgroup: (8, 8)),",
+            ),
+            ("                Params(binding: 5),\n", "                Params(binding: 5),\n                Storage(binding: 6, texture: \"history\"),\n"),
+            ("    pipelines: [\n", "    pipelines: [\n        Compute(name: \"taa_compute\", shader: \"../shaders/taa.wgsl\", uniforms: [Frame]),\n"),
+        ],
+    );
+    let mut as_render = renderer(ctx, "graphs/temporal.ron", size);
+    let c = common::compile(&compute.path, None);
+    let mut as_compute =
+        Renderer::with_options(&ctx.device, &ctx.queue, c, size, RenderOptions { reuse: false, ..Default::default() })
+            .unwrap();
+    let mut differs_from_first = false;
+    let mut first = None;
+    for i in 0..8 {
+        let at = Frame { time: i as f32 / 30.0, camera: None };
+        let a = render_frame(ctx, &mut as_render, &at).unwrap();
+        let b = render_frame(ctx, &mut as_compute, &at).unwrap();
+        assert_eq!(a.as_raw(), b.as_raw(), "frame {i}");
+        let first = first.get_or_insert_with(|| a.clone());
+        differs_from_first |= first.as_raw() != a.as_raw();
+    }
+    assert!(differs_from_first, "the frames never changed: the comparison shows nothing");
+}

@@ -16,6 +16,14 @@ pub enum PipelineDesc {
 }
 
 impl PipelineDesc {
+    /// The entry points it runs: vertex and fragment, or compute.
+    pub fn entry_points(&self) -> Vec<&str> {
+        match self {
+            PipelineDesc::Render(r) => std::iter::once(r.vertex.as_str()).chain(r.fragment.as_deref()).collect(),
+            PipelineDesc::Compute(c) => vec![c.entry.as_str()],
+        }
+    }
+
     /// Its name.
     pub fn name(&self) -> &str {
         match self {

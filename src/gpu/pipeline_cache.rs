@@ -83,7 +83,8 @@ pub(super) fn build_pipelines(
                         source: wgpu::ShaderSource::Wgsl(key.source.as_str().into()),
                     })
                 });
-                build(device, module, shader, &key.desc, overrides, &key.unfilterable)
+                let shader = shader.for_entries(&key.desc.entry_points());
+                build(device, module, &shader, &key.desc, overrides, &key.unfilterable)
             }
         };
         pipelines.push(pipeline.clone());

@@ -81,16 +81,42 @@ impl ShaderInfo {
     pub fn from_source_with(source: Source, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
         // Every combination of the capability names the shader tests must compile.
         let used: Vec<&str> = [CLIP_DISTANCES, DEPTH_LOAD].into_iter().filter(|d| source.text.contains(d)).collect();
-        let plain = compile(&source, extra)?;
+        let (plain, info) = compile(&source, extra)?;
+        let (mut bindings, entry_points) = reflect::reflect(&plain, &info, &source.text);
         for mask in 1..(1u32 << used.len()) {
             let mut defines: Vec<&str> = extra.to_vec();
             defines.extend(used.iter().enumerate().filter(|(i, _)| mask & (1 << i) != 0).map(|(_, d)| *d));
-            compile(&source, &defines)?;
+            let (module, info) = compile(&source, &defines)?;
+            // A binding an entry point uses in some variant (a depth texture read only where
+            // the backend can) is that entry point's in all.
+            for (slot, by) in reflect::users(&module, &info) {
+                if let Some(b) = bindings.get_mut(&slot) {
+                    for e in by {
+                        if !b.used_by.contains(&e) {
+                            b.used_by.push(e);
+                        }
+                    }
+                }
+            }
         }
-        let (bindings, entry_points) = reflect::reflect(&plain, &source.text);
         let sampled_with = reflect::sampled_with(&plain);
         let structs = reflect::struct_sizes(&plain);
         Ok(ShaderInfo { source, bindings, entry_points, sampled_with, structs })
+    }
+
+    /// This shader as a pipeline with these entry points sees it: only the bindings they use.
+    /// Borrowed where every binding is used by one of them (a file with one entry point per
+    /// stage, the common case).
+    pub fn for_entries(&self, entries: &[&str]) -> std::borrow::Cow<'_, ShaderInfo> {
+        let used = |b: &ShaderBinding| b.used_by.iter().any(|e| entries.contains(&e.as_str()));
+        if self.bindings.values().all(used) {
+            return std::borrow::Cow::Borrowed(self);
+        }
+        let mut restricted = self.clone();
+        restricted.bindings.retain(|_, b| used(b));
+        let kept = |slot: &(u32, u32)| restricted.bindings.contains_key(slot);
+        restricted.sampled_with = self.sampled_with.iter().copied().filter(|(t, s)| kept(t) && kept(s)).collect();
+        std::borrow::Cow::Owned(restricted)
     }
 
     /// The full WGSL handed to the device: preprocessed for `defines`, with the prelude.
@@ -108,7 +134,7 @@ impl ShaderInfo {
 }
 
 /// Preprocesses, parses and validates one variant.
-fn compile(source: &Source, defines: &[&str]) -> Result<naga::Module, Diagnostics> {
+fn compile(source: &Source, defines: &[&str]) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostics> {
     let body = preprocess(&source.text, defines).map_err(|e| {
         let loc = Location { line: e.line, col: 1, len: source.line(e.line).map_or(1, str::len) };
         Diagnostics(vec![Diagnostic::at(Code::WgslParse, source, loc, e.message)])
@@ -134,7 +160,7 @@ fn compile(source: &Source, defines: &[&str]) -> Result<naga::Module, Diagnostic
     if defines.contains(&CLIP_DISTANCES) {
         caps |= naga::valid::Capabilities::CLIP_DISTANCES;
     }
-    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module).map_err(|e| {
+    let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module).map_err(|e| {
         let loc = e.location(&full);
         let mut message = e.as_inner().to_string();
         let mut cause = std::error::Error::source(e.as_inner());
@@ -153,7 +179,7 @@ fn compile(source: &Source, defines: &[&str]) -> Result<naga::Module, Diagnostic
             labels,
         )])
     })?;
-    Ok(module)
+    Ok((module, info))
 }
 
 /// Turns a naga location in the full text into one in the user's file.
@@ -188,6 +214,27 @@ fn naga_diagnostic(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_pipeline_sees_only_the_bindings_its_entry_points_use() {
+        let text = "@group(0) @binding(1) var a: texture_2d<f32>;\n\
+                    @group(0) @binding(2) var b: texture_storage_2d<rgba8unorm, write>;\n\
+                    @group(0) @binding(3) var c: texture_2d<f32>;\n\
+                    @vertex fn vs_main() -> @builtin(position) vec4f { return vec4f(0.0); }\n\
+                    @fragment fn fs_main() -> @location(0) vec4f { return textureLoad(a, vec2i(0), 0); }\n\
+                    @compute @workgroup_size(1) fn cs_main() {\n\
+                    #ifdef DEPTH_LOAD\n\
+                        textureStore(b, vec2i(0), textureLoad(c, vec2i(0), 0));\n\
+                    #endif\n\
+                        textureStore(b, vec2i(1), vec4f(1.0));\n\
+                    }\n";
+        let shader = ShaderInfo::from_source(Source::new(Path::new("two.wgsl"), text.to_string())).unwrap();
+        let slots = |entries: &[&str]| shader.for_entries(entries).bindings.keys().map(|s| s.1).collect::<Vec<_>>();
+        assert_eq!(slots(&["vs_main", "fs_main"]), [1]);
+        // `c` is used by cs_main only where DEPTH_LOAD is defined: it is cs_main's in every variant.
+        assert_eq!(slots(&["cs_main"]), [2, 3]);
+        assert_eq!(slots(&["vs_main", "fs_main", "cs_main"]), [1, 2, 3]);
+    }
 
     #[test]
     fn prelude_validates_alone() {

@@ -140,6 +140,9 @@ pub struct ShaderBinding {
     pub kind: BindingKind,
     /// Byte offset of its declaration in the shader text.
     pub offset: usize,
+    /// The entry points that use it: a file may hold several (a fragment and a compute
+    /// version of one effect), and a pipeline binds only what its own entry points use.
+    pub used_by: Vec<String>,
 }
 
 /// An entry point.
@@ -220,7 +223,11 @@ fn stage_io(
 
 /// Bindings by (group, binding), and entry points; `text` is the shader's own text, to
 /// locate entry points in.
-pub fn reflect(module: &Module, text: &str) -> (BTreeMap<(u32, u32), ShaderBinding>, Vec<EntryPoint>) {
+pub fn reflect(
+    module: &Module,
+    info: &naga::valid::ModuleInfo,
+    text: &str,
+) -> (BTreeMap<(u32, u32), ShaderBinding>, Vec<EntryPoint>) {
     let mut layouter = naga::proc::Layouter::default();
     let sizes_ok = layouter.update(module.to_ctx()).is_ok();
     let mut bindings = BTreeMap::new();
@@ -270,8 +277,9 @@ pub fn reflect(module: &Module, text: &str) -> (BTreeMap<(u32, u32), ShaderBindi
             },
         };
         let offset = module.global_variables.get_span(handle).to_range().map_or(0, |r| r.start);
-        bindings
-            .insert((rb.group, rb.binding), ShaderBinding { name: var.name.clone().unwrap_or_default(), kind, offset });
+        let used_by = users(module, info).remove(&(rb.group, rb.binding)).unwrap_or_default();
+        let name = var.name.clone().unwrap_or_default();
+        bindings.insert((rb.group, rb.binding), ShaderBinding { name, kind, offset, used_by });
     }
     let entries = module
         .entry_points
@@ -301,6 +309,21 @@ pub fn reflect(module: &Module, text: &str) -> (BTreeMap<(u32, u32), ShaderBindi
         })
         .collect();
     (bindings, entries)
+}
+
+/// The entry points that use each binding of one compiled variant.
+pub fn users(module: &Module, info: &naga::valid::ModuleInfo) -> BTreeMap<(u32, u32), Vec<String>> {
+    let mut users: BTreeMap<(u32, u32), Vec<String>> = BTreeMap::new();
+    for (handle, var) in module.global_variables.iter() {
+        let Some(rb) = &var.binding else { continue };
+        let by = users.entry((rb.group, rb.binding)).or_default();
+        for (i, e) in module.entry_points.iter().enumerate() {
+            if !info.get_entry_point(i)[handle].is_empty() {
+                by.push(e.name.clone());
+            }
+        }
+    }
+    users
 }
 
 /// A storage type's fixed bytes and its runtime-sized array's stride (0 when sized).

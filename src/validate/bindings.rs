@@ -46,7 +46,11 @@ pub(super) fn check(
 ) {
     let g = &parsed.value;
     let buffer_bytes = bytes_of(parsed, shaders, scene);
-    let shader_of = |pi: usize| shaders.get(&graph.shader_paths[pi]).and_then(|r| r.as_ref().ok());
+    // Each pipeline sees the bindings its own entry points use.
+    let shader_of = |pi: usize| {
+        let shader = shaders.get(&graph.shader_paths[pi]).and_then(|r| r.as_ref().ok())?;
+        Some(shader.for_entries(&g.pipelines[pi].entry_points()))
+    };
     for (pi, p) in g.pipelines.iter().enumerate() {
         let Some(shader) = shader_of(pi) else { continue };
         let entries: Vec<(&str, naga::ShaderStage, String)> = match p {
@@ -233,7 +237,7 @@ pub(super) fn check(
                 check_params(parsed, i, pass, members, type_name.as_deref().unwrap_or("?"), diags);
             }
         }
-        filtering_samplers(parsed, pass, shader, &provided, g, diags);
+        filtering_samplers(parsed, pass, &shader, &provided, g, diags);
         for (slot, decl) in &shader.bindings {
             if !seen.contains_key(slot) {
                 let hint = match slot {
