@@ -197,6 +197,34 @@ fn tg_cube_coord(m: mat4x4f, c: TgShadowCaster, p: vec3f) -> vec4f {
     return vec4f(d, far / (far - near) - near * far / ((far - near) * max(major, 1e-6)));
 }
 
+// 3x3 percentage-closer filtering of layer `layer` of a shadow map at `s` (from
+// `tg_shadow_coord`), taps `texel` apart: the fraction of the taps that are lit.
+fn tg_pcf(map: texture_depth_2d_array, cmp: sampler_comparison, s: vec3f, layer: u32, texel: f32) -> f32 {
+    var sum = 0.0;
+    for (var y = -1; y <= 1; y++) {
+        for (var x = -1; x <= 1; x++) {
+            let at = s.xy + vec2f(f32(x), f32(y)) * texel;
+            sum += textureSampleCompareLevel(map, cmp, at, layer, s.z);
+        }
+    }
+    return sum / 9.0;
+}
+
+// 3x3 percentage-closer filtering of a cube shadow map at `cube` (from `tg_cube_coord`):
+// taps across the direction, `texel` apart at unit distance.
+fn tg_pcf_cube(map: texture_depth_cube, cmp: sampler_comparison, cube: vec4f, texel: f32) -> f32 {
+    let d = normalize(cube.xyz);
+    let t = normalize(cross(d, select(vec3f(0.0, 1.0, 0.0), vec3f(1.0, 0.0, 0.0), abs(d.y) > 0.9)));
+    let b = cross(d, t);
+    var sum = 0.0;
+    for (var y = -1; y <= 1; y++) {
+        for (var x = -1; x <= 1; x++) {
+            sum += textureSampleCompareLevel(map, cmp, d + (t * f32(x) + b * f32(y)) * texel, cube.w);
+        }
+    }
+    return sum / 9.0;
+}
+
 // Position of the full-screen triangle's vertex `i` (0, 1, 2), in clip space.
 fn tg_fullscreen(i: u32) -> vec4f {
     let uv = vec2f(f32((i << 1u) & 2u), f32(i & 2u));
