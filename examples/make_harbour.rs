@@ -13,6 +13,10 @@ use std::path::Path;
 
 use serde_json::{json, Value};
 
+mod gltf_writer;
+
+use gltf_writer::{png, Buffers};
+
 /// One primitive's vertex streams and triangles (counter-clockwise seen from outside).
 #[derive(Default, Clone)]
 struct Mesh {
@@ -178,68 +182,25 @@ fn hull(length: f32, beam: f32, keel: f32, gunwale: f32, paint: impl Fn(f32, u32
     m
 }
 
-/// A glTF under construction: one binary buffer, views and accessors appended.
+/// A glTF under construction: the shared buffers, and this file's meshes and nodes.
 #[derive(Default)]
 struct Builder {
-    bin: Vec<u8>,
-    views: Vec<Value>,
-    accessors: Vec<Value>,
+    buf: Buffers,
     meshes: Vec<Value>,
     nodes: Vec<Value>,
 }
 
 impl Builder {
-    fn view(&mut self, bytes: &[u8]) -> usize {
-        while !self.bin.len().is_multiple_of(4) {
-            self.bin.push(0);
-        }
-        self.views.push(json!({"buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len()}));
-        self.bin.extend_from_slice(bytes);
-        self.views.len() - 1
-    }
-
-    fn floats<const N: usize>(&mut self, data: &[[f32; N]], bounds: bool) -> usize {
-        let bytes: Vec<u8> = data.iter().flatten().flat_map(|f| f.to_le_bytes()).collect();
-        let view = self.view(&bytes);
-        let ty = ["", "SCALAR", "VEC2", "VEC3", "VEC4"][N];
-        let mut a = json!({"bufferView": view, "componentType": 5126, "count": data.len(), "type": ty});
-        if bounds {
-            let lo: Vec<f32> = (0..N).map(|c| data.iter().map(|v| v[c]).fold(f32::INFINITY, f32::min)).collect();
-            let hi: Vec<f32> = (0..N).map(|c| data.iter().map(|v| v[c]).fold(f32::NEG_INFINITY, f32::max)).collect();
-            a["min"] = json!(lo);
-            a["max"] = json!(hi);
-        }
-        self.accessors.push(a);
-        self.accessors.len() - 1
-    }
-
-    /// Colours as normalized unsigned bytes: a quarter of the floats' size.
-    fn colors(&mut self, data: &[[f32; 4]]) -> usize {
-        let bytes: Vec<u8> = data.iter().flatten().map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
-        let view = self.view(&bytes);
-        self.accessors.push(
-            json!({"bufferView": view, "componentType": 5121, "normalized": true, "count": data.len(), "type": "VEC4"}),
-        );
-        self.accessors.len() - 1
-    }
-
-    fn indices(&mut self, idx: &[u32]) -> usize {
-        let bytes: Vec<u8> = idx.iter().flat_map(|&i| (i as u16).to_le_bytes()).collect();
-        let view = self.view(&bytes);
-        self.accessors.push(json!({"bufferView": view, "componentType": 5123, "count": idx.len(), "type": "SCALAR"}));
-        self.accessors.len() - 1
-    }
-
     /// A node with one mesh of one primitive per `(mesh, material)`.
     fn node(&mut self, name: &str, parts: &[(&Mesh, usize)]) {
         let mut primitives = Vec::new();
         for (m, material) in parts {
             assert!(m.pos.len() < 65536, "{name}: too many vertices for u16 indices");
-            let pos = self.floats(&m.pos, true);
-            let nrm = self.floats(&m.normals(), false);
-            let uv = self.floats(&m.uv, false);
-            let col = self.colors(&m.color);
-            let idx = self.indices(&m.idx);
+            let pos = self.buf.floats(&m.pos, true);
+            let nrm = self.buf.floats(&m.normals(), false);
+            let uv = self.buf.floats(&m.uv, false);
+            let col = self.buf.colors(&m.color);
+            let idx = self.buf.indices_u16(&m.idx);
             primitives.push(json!({
                 "attributes": {"POSITION": pos, "NORMAL": nrm, "TEXCOORD_0": uv, "COLOR_0": col},
                 "indices": idx,
@@ -251,7 +212,7 @@ impl Builder {
     }
 
     /// The whole file as a `.glb`, with `materials`, `textures` and `images` as given.
-    fn glb(mut self, materials: Value, textures: Value, images: Value) -> Vec<u8> {
+    fn glb(self, materials: Value, textures: Value, images: Value) -> Vec<u8> {
         let mut root = json!({
             "asset": {"version": "2.0", "generator": "tidegraph make_harbour"},
             "scenes": [{"nodes": (0..self.nodes.len()).collect::<Vec<_>>()}],
@@ -259,9 +220,9 @@ impl Builder {
             "nodes": self.nodes,
             "meshes": self.meshes,
             "materials": materials,
-            "bufferViews": self.views,
-            "accessors": self.accessors,
-            "buffers": [{"byteLength": self.bin.len()}],
+            "bufferViews": self.buf.views,
+            "accessors": self.buf.accessors,
+            "buffers": [{"byteLength": self.buf.bin.len()}],
         });
         if textures.as_array().is_some_and(|t| !t.is_empty()) {
             root["textures"] = textures;
@@ -272,43 +233,22 @@ impl Builder {
         if uses_strength {
             root["extensionsUsed"] = json!(["KHR_materials_emissive_strength"]);
         }
-        let mut j = serde_json::to_vec(&root).unwrap();
-        while !j.len().is_multiple_of(4) {
-            j.push(b' ');
-        }
-        while !self.bin.len().is_multiple_of(4) {
-            self.bin.push(0);
-        }
-        let total = 12 + 8 + j.len() + 8 + self.bin.len();
-        let mut out = Vec::new();
-        out.extend_from_slice(b"glTF");
-        out.extend_from_slice(&2u32.to_le_bytes());
-        out.extend_from_slice(&(total as u32).to_le_bytes());
-        out.extend_from_slice(&(j.len() as u32).to_le_bytes());
-        out.extend_from_slice(b"JSON");
-        out.extend_from_slice(&j);
-        out.extend_from_slice(&(self.bin.len() as u32).to_le_bytes());
-        out.extend_from_slice(b"BIN\0");
-        out.extend_from_slice(&self.bin);
-        out
+        gltf_writer::glb(&root, &self.buf.bin)
     }
 }
 
 /// Weathered planks: grain along u, a dark seam every quarter of v. 64x64, tiling.
 fn wood_png() -> Vec<u8> {
     let n = 64;
-    let img = image::RgbaImage::from_fn(n, n, |x, y| {
+    png(n, n, |x, y| {
         let u = x as f32 / n as f32;
         let v = y as f32 / n as f32;
         let grain = 0.5 + 0.5 * (u * TAU * 3.0 + (v * TAU * 4.0).sin() * 0.8 + (v * 37.0).sin() * 0.3).sin();
         let seam = if (y % 16) < 2 { 0.45 } else { 1.0 };
         let plank = [1.0, 0.86, 0.94, 0.8][(y / 16) as usize];
         let k = (0.75 + 0.25 * grain) * seam * plank;
-        image::Rgba([(178.0 * k) as u8, (132.0 * k) as u8, (92.0 * k) as u8, 255])
-    });
-    let mut out = std::io::Cursor::new(Vec::new());
-    img.write_to(&mut out, image::ImageFormat::Png).unwrap();
-    out.into_inner()
+        [(178.0 * k) as u8, (132.0 * k) as u8, (92.0 * k) as u8, 255]
+    })
 }
 
 fn pbr(name: &str, color: [f32; 4], metallic: f32, roughness: f32) -> Value {
@@ -335,7 +275,7 @@ fn weathered(y: f32) -> [f32; 4] {
 fn pier() -> Vec<u8> {
     let mut b = Builder::default();
     let (wood_tex, wood_view) = (0, wood_png());
-    let view = b.view(&wood_view);
+    let view = b.buf.view(&wood_view);
     let mut deck = Mesh::default();
     let mut z = 0.0;
     while z < 8.95 {
@@ -413,7 +353,7 @@ fn boat(paint: [f32; 4], cabin: bool) -> Vec<u8> {
         textured("wood", 0, WHITE, 0.75),
         pbr("wheelhouse", WHITE, 0.0, 0.4),
     ]);
-    let view = b.view(&wood_png());
+    let view = b.buf.view(&wood_png());
     b.glb(materials, json!([{"source": 0, "sampler": 0}]), json!([{"bufferView": view, "mimeType": "image/png"}]))
 }
 
@@ -439,7 +379,7 @@ fn post() -> Vec<u8> {
     b.node("cap", &[(&cap, 1)]);
     let materials =
         json!([textured("pile", 0, [0.62, 0.55, 0.5, 1.0], 0.9), pbr("iron", [0.1, 0.1, 0.1, 1.0], 1.0, 0.5)]);
-    let view = b.view(&wood_png());
+    let view = b.buf.view(&wood_png());
     b.glb(materials, json!([{"source": 0, "sampler": 0}]), json!([{"bufferView": view, "mimeType": "image/png"}]))
 }
 

@@ -12,112 +12,21 @@ use std::path::Path;
 
 use serde_json::{json, Value};
 
-/// A glTF under construction: one buffer, views and accessors appended.
-#[derive(Default)]
-struct Builder {
-    bin: Vec<u8>,
-    views: Vec<Value>,
-    accessors: Vec<Value>,
-}
+mod gltf_writer;
 
-impl Builder {
-    fn view(&mut self, bytes: &[u8]) -> usize {
-        while !self.bin.len().is_multiple_of(4) {
-            self.bin.push(0);
-        }
-        self.views.push(json!({"buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len()}));
-        self.bin.extend_from_slice(bytes);
-        self.views.len() - 1
-    }
+use gltf_writer::{base64, glb, png, Buffers};
 
-    fn floats<const N: usize>(&mut self, data: &[[f32; N]], bounds: bool) -> usize {
-        let bytes: Vec<u8> = data.iter().flatten().flat_map(|f| f.to_le_bytes()).collect();
-        let view = self.view(&bytes);
-        let ty = ["", "SCALAR", "VEC2", "VEC3", "VEC4"][N];
-        let mut a = json!({"bufferView": view, "componentType": 5126, "count": data.len(), "type": ty});
-        if bounds {
-            let lo: Vec<f32> = (0..N).map(|c| data.iter().map(|v| v[c]).fold(f32::INFINITY, f32::min)).collect();
-            let hi: Vec<f32> = (0..N).map(|c| data.iter().map(|v| v[c]).fold(f32::NEG_INFINITY, f32::max)).collect();
-            a["min"] = json!(lo);
-            a["max"] = json!(hi);
-        }
-        self.accessors.push(a);
-        self.accessors.len() - 1
+/// The root object with `b`'s views and accessors, and a buffer of `uri` (or the GLB chunk).
+fn finish(b: &Buffers, mut root: Value, uri: Option<String>) -> Value {
+    root["asset"] = json!({"version": "2.0", "generator": "tidegraph make_models"});
+    root["bufferViews"] = json!(b.views);
+    root["accessors"] = json!(b.accessors);
+    let mut buffer = json!({"byteLength": b.bin.len()});
+    if let Some(uri) = uri {
+        buffer["uri"] = json!(uri);
     }
-
-    fn indices_u16(&mut self, idx: &[u32]) -> usize {
-        let bytes: Vec<u8> = idx.iter().flat_map(|&i| (i as u16).to_le_bytes()).collect();
-        let view = self.view(&bytes);
-        self.accessors.push(json!({"bufferView": view, "componentType": 5123, "count": idx.len(), "type": "SCALAR"}));
-        self.accessors.len() - 1
-    }
-
-    fn indices_u32(&mut self, idx: &[u32]) -> usize {
-        let bytes: Vec<u8> = idx.iter().flat_map(|&i| i.to_le_bytes()).collect();
-        let view = self.view(&bytes);
-        self.accessors.push(json!({"bufferView": view, "componentType": 5125, "count": idx.len(), "type": "SCALAR"}));
-        self.accessors.len() - 1
-    }
-
-    /// The root object with the views and accessors, and a buffer of `uri` (or the GLB chunk).
-    fn root(&self, mut root: Value, uri: Option<String>) -> Value {
-        root["asset"] = json!({"version": "2.0", "generator": "tidegraph make_models"});
-        root["bufferViews"] = json!(self.views);
-        root["accessors"] = json!(self.accessors);
-        let mut buffer = json!({"byteLength": self.bin.len()});
-        if let Some(uri) = uri {
-            buffer["uri"] = json!(uri);
-        }
-        root["buffers"] = json!([buffer]);
-        root
-    }
-}
-
-fn base64(bytes: &[u8]) -> String {
-    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::new();
-    for c in bytes.chunks(3) {
-        let n =
-            (u32::from(c[0]) << 16) | (u32::from(*c.get(1).unwrap_or(&0)) << 8) | u32::from(*c.get(2).unwrap_or(&0));
-        for k in 0..4 {
-            if k <= c.len() {
-                out.push(T[(n >> (18 - 6 * k) & 63) as usize] as char);
-            } else {
-                out.push('=');
-            }
-        }
-    }
-    out
-}
-
-fn png(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 4]) -> Vec<u8> {
-    let img = image::RgbaImage::from_fn(w, h, |x, y| image::Rgba(f(x, y)));
-    let mut out = std::io::Cursor::new(Vec::new());
-    img.write_to(&mut out, image::ImageFormat::Png).unwrap();
-    out.into_inner()
-}
-
-fn glb(json: &Value, bin: &[u8]) -> Vec<u8> {
-    let mut j = serde_json::to_vec(json).unwrap();
-    while !j.len().is_multiple_of(4) {
-        j.push(b' ');
-    }
-    let mut b = bin.to_vec();
-    while !b.len().is_multiple_of(4) {
-        b.push(0);
-    }
-    let total = 12 + 8 + j.len() + 8 + b.len();
-    let mut out = Vec::new();
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(j.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&j);
-    out.extend_from_slice(&(b.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(&b);
-    out
+    root["buffers"] = json!([buffer]);
+    root
 }
 
 type Mesh = (Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<u32>);
@@ -179,7 +88,7 @@ fn quad(size: f32) -> Mesh {
     )
 }
 
-fn primitive(b: &mut Builder, m: &Mesh, u32_indices: bool, material: usize) -> Value {
+fn primitive(b: &mut Buffers, m: &Mesh, u32_indices: bool, material: usize) -> Value {
     let pos = b.floats(&m.0, true);
     let nrm = b.floats(&m.1, false);
     let uv = b.floats(&m.2, false);
@@ -203,7 +112,7 @@ fn pretty(v: &Value) -> Vec<u8> {
 /// degrees about z, carrying a cube with u16 indices; a camera and a point light. One
 /// embedded buffer (`data:` URI).
 fn hierarchy() -> Value {
-    let mut b = Builder::default();
+    let mut b = Buffers::default();
     let prim = primitive(&mut b, &cube(), false, 0);
     let s = (PI / 4.0).sin();
     let root = json!({
@@ -222,7 +131,7 @@ fn hierarchy() -> Value {
         "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "color": [1.0, 0.9, 0.8], "intensity": 20.0, "range": 12.0}]}}
     });
     let uri = format!("data:application/octet-stream;base64,{}", base64(&b.bin));
-    b.root(root, Some(uri))
+    finish(&b, root, Some(uri))
 }
 
 /// The normal map's one normal, in tangent space: tilted towards +u (tangent) by 30 degrees.
@@ -231,7 +140,7 @@ const TILT: [f32; 3] = [0.5, 0.0, 0.866_025_4];
 /// A 2x2 quad facing +y with a grey base colour texture and a constant normal map, no
 /// tangents (generated), u32 indices; a `.glb` with its images in the binary chunk.
 fn normal_quad() -> Vec<u8> {
-    let mut b = Builder::default();
+    let mut b = Buffers::default();
     let prim = primitive(&mut b, &quad(2.0), true, 0);
     let enc = |x: f32| ((x * 0.5 + 0.5) * 255.0).round() as u8;
     let base = b.view(&png(4, 4, |_, _| [200, 200, 200, 255]));
@@ -249,14 +158,14 @@ fn normal_quad() -> Vec<u8> {
         "textures": [{"source": 0, "sampler": 0}, {"source": 1, "sampler": 0}],
         "images": [{"bufferView": base, "mimeType": "image/png"}, {"bufferView": normal, "mimeType": "image/png"}]
     });
-    glb(&b.root(root, None), &b.bin)
+    glb(&finish(&b, root, None), &b.bin)
 }
 
 /// Positions only (no normals, no tangents, no indices on the first primitive): a masked quad
 /// whose texture is transparent on its left half, and a half-transparent blue quad in front.
 /// An external `.bin` and `.png`.
 fn alpha(dir: &Path) -> Value {
-    let mut b = Builder::default();
+    let mut b = Buffers::default();
     let q = quad(2.0);
     // Unindexed: the six corners of the two triangles, facing +z (the quad stood up).
     let up = |p: [f32; 3], z: f32| [p[0], -p[2], z];
@@ -285,13 +194,13 @@ fn alpha(dir: &Path) -> Value {
         "textures": [{"source": 0}],
         "images": [{"uri": "alpha.png"}]
     });
-    b.root(root, Some("alpha.bin".into()))
+    finish(&b, root, Some("alpha.bin".into()))
 }
 
 /// The PBR graph's scene: spheres from smooth metal to rough plastic, a normal-mapped
 /// floor, an emissive cube, a sun and a point light, a camera.
 fn spheres() -> Vec<u8> {
-    let mut b = Builder::default();
+    let mut b = Buffers::default();
     let ball = sphere(32, 16);
     let mut materials = Vec::new();
     let mut nodes = vec![];
@@ -347,13 +256,13 @@ fn spheres() -> Vec<u8> {
             {"type": "point", "color": [1.0, 0.7, 0.4], "intensity": 6.0}
         ]}}
     });
-    glb(&b.root(root, None), &b.bin)
+    glb(&finish(&b, root, None), &b.bin)
 }
 
 /// A quad whose material samples its base colour with `TEXCOORD_1`, which the mesh lacks: a
 /// file that loads, but that no pipeline reading `Uv1` can draw.
 fn needs_uv1() -> Value {
-    let mut b = Builder::default();
+    let mut b = Buffers::default();
     let prim = primitive(&mut b, &quad(2.0), false, 0);
     let image = format!("data:image/png;base64,{}", base64(&png(2, 2, |_, _| [255, 255, 255, 255])));
     let root = json!({
@@ -365,7 +274,7 @@ fn needs_uv1() -> Value {
         "images": [{"uri": image}]
     });
     let uri = format!("data:application/octet-stream;base64,{}", base64(&b.bin));
-    b.root(root, Some(uri))
+    finish(&b, root, Some(uri))
 }
 
 /// Animated nodes (one animation, period 2 s): `carrier` moves linearly through (-1, 0, 0),
@@ -375,7 +284,7 @@ fn needs_uv1() -> Value {
 /// channel (skipped with a warning). An orthographic camera (xmag = ymag = 3) at (0, 0, 10)
 /// looks down -z. `bad_times` writes the carrier's key times out of order.
 fn animated(bad_times: bool) -> Value {
-    let mut b = Builder::default();
+    let mut b = Buffers::default();
     let prim = primitive(&mut b, &cube(), false, 0);
     let times = if bad_times { [[0.0], [1.5], [1.0]] } else { [[0.0], [1.0], [2.0]] };
     let t3 = b.floats(&times, true);
@@ -416,7 +325,7 @@ fn animated(bad_times: bool) -> Value {
         }]
     });
     let uri = format!("data:application/octet-stream;base64,{}", base64(&b.bin));
-    b.root(root, Some(uri))
+    finish(&b, root, Some(uri))
 }
 
 /// Broken animations for `tests/bad/`.

@@ -160,25 +160,26 @@ fn compile(source: &Source, defines: &[&str]) -> Result<(naga::Module, naga::val
     if defines.contains(&CLIP_DISTANCES) {
         caps |= naga::valid::Capabilities::CLIP_DISTANCES;
     }
-    let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module).map_err(|e| {
-        let loc = e.location(&full);
-        let mut message = e.as_inner().to_string();
-        let mut cause = std::error::Error::source(e.as_inner());
-        while let Some(c) = cause {
-            message.push_str(": ");
-            message.push_str(&c.to_string());
-            cause = c.source();
-        }
-        let labels = e.spans().filter(|(_, l)| !l.is_empty()).map(|(_, l)| l.clone()).collect();
-        Diagnostics(vec![naga_diagnostic(
-            Code::WgslValidation,
-            source,
-            &body,
-            loc,
-            format!("{message}{variant}"),
-            labels,
-        )])
-    })?;
+    let info =
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), caps).validate(&module).map_err(|e| {
+            let loc = e.location(&full);
+            let mut message = e.as_inner().to_string();
+            let mut cause = std::error::Error::source(e.as_inner());
+            while let Some(c) = cause {
+                message.push_str(": ");
+                message.push_str(&c.to_string());
+                cause = c.source();
+            }
+            let labels = e.spans().filter(|(_, l)| !l.is_empty()).map(|(_, l)| l.clone()).collect();
+            Diagnostics(vec![naga_diagnostic(
+                Code::WgslValidation,
+                source,
+                &body,
+                loc,
+                format!("{message}{variant}"),
+                labels,
+            )])
+        })?;
     Ok((module, info))
 }
 
