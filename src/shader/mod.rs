@@ -104,12 +104,16 @@ impl ShaderInfo {
         Ok(ShaderInfo { source, bindings, entry_points, sampled_with, structs })
     }
 
-    /// This shader as a pipeline with these entry points sees it: only the bindings they use.
+    /// This shader as a pipeline with these entry points sees it: without the bindings only
+    /// other entry points use.
     /// Borrowed where every binding is used by one of them (a file with one entry point per
-    /// stage, the common case).
+    /// stage, the common case), and where an entry point is missing: that is its own error,
+    /// and the whole file's bindings then say more about the pass than none would.
     pub fn for_entries(&self, entries: &[&str]) -> std::borrow::Cow<'_, ShaderInfo> {
-        let used = |b: &ShaderBinding| b.used_by.iter().any(|e| entries.contains(&e.as_str()));
-        if self.bindings.values().all(used) {
+        // A binding no entry point uses stays everyone's: declared is what the pass provides.
+        let used = |b: &ShaderBinding| b.used_by.is_empty() || b.used_by.iter().any(|e| entries.contains(&e.as_str()));
+        let missing = entries.iter().any(|e| !self.entry_points.iter().any(|p| p.name == *e));
+        if missing || self.bindings.values().all(used) {
             return std::borrow::Cow::Borrowed(self);
         }
         let mut restricted = self.clone();
@@ -221,6 +225,7 @@ mod tests {
         let text = "@group(0) @binding(1) var a: texture_2d<f32>;\n\
                     @group(0) @binding(2) var b: texture_storage_2d<rgba8unorm, write>;\n\
                     @group(0) @binding(3) var c: texture_2d<f32>;\n\
+                    @group(0) @binding(4) var unused: texture_2d<f32>;\n\
                     @vertex fn vs_main() -> @builtin(position) vec4f { return vec4f(0.0); }\n\
                     @fragment fn fs_main() -> @location(0) vec4f { return textureLoad(a, vec2i(0), 0); }\n\
                     @compute @workgroup_size(1) fn cs_main() {\n\
@@ -231,10 +236,11 @@ mod tests {
                     }\n";
         let shader = ShaderInfo::from_source(Source::new(Path::new("two.wgsl"), text.to_string())).unwrap();
         let slots = |entries: &[&str]| shader.for_entries(entries).bindings.keys().map(|s| s.1).collect::<Vec<_>>();
-        assert_eq!(slots(&["vs_main", "fs_main"]), [1]);
+        // `unused` is no entry point's, so everyone's.
+        assert_eq!(slots(&["vs_main", "fs_main"]), [1, 4]);
         // `c` is used by cs_main only where DEPTH_LOAD is defined: it is cs_main's in every variant.
-        assert_eq!(slots(&["cs_main"]), [2, 3]);
-        assert_eq!(slots(&["vs_main", "fs_main", "cs_main"]), [1, 2, 3]);
+        assert_eq!(slots(&["cs_main"]), [2, 3, 4]);
+        assert_eq!(slots(&["vs_main", "fs_main", "cs_main"]), [1, 2, 3, 4]);
     }
 
     #[test]
