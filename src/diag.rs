@@ -192,6 +192,15 @@ pub enum Code {
     BufferUse,
     /// A buffer's initial contents file is longer than the buffer.
     BufferInitFile,
+    /// A buffer copy's offset, length or row pitch off WebGPU's alignment.
+    BufferCopyAlignment,
+    /// A buffer copy reaching past a buffer's end, or empty.
+    BufferCopyRange,
+    /// A buffer copy that its ends cannot take (one buffer at both ends, a depth texture,
+    /// fields of another kind of copy).
+    BufferCopyMisuse,
+    /// A history buffer misused: `PreviousBuffer` of another kind, or written by no pass.
+    BufferHistory,
 }
 
 impl Code {
@@ -286,6 +295,10 @@ impl Code {
             BufferReadBeforeWrite => "E0905",
             BufferUse => "E0906",
             BufferInitFile => "E0907",
+            BufferCopyAlignment => "E0908",
+            BufferCopyRange => "E0909",
+            BufferCopyMisuse => "E0910",
+            BufferHistory => "E0911",
         }
     }
 

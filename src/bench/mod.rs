@@ -201,7 +201,7 @@ pub fn pass_bytes(c: &Compiled, size: (u32, u32)) -> Vec<(u64, u64)> {
             }
             // Built-in passes count whole textures too, as attachments do.
             let (from, to) = match pass {
-                PassDesc::Copy(c) => (c.from.texture(), c.to.texture()),
+                PassDesc::Copy(c) => (c.from.texture().unwrap_or(""), c.to.texture().unwrap_or("")),
                 PassDesc::GenerateMips(m) => (m.texture.as_str(), m.texture.as_str()),
                 _ => ("", ""),
             };

@@ -1,5 +1,5 @@
 //! Copy passes: one resource's part into another's, with no shader. The two ends are
-//! resource references, so that kinds of resources other than textures can join.
+//! resource references: parts of textures, or byte ranges of buffers (see `buffer_copy.rs`).
 
 use serde::Deserialize;
 
@@ -20,6 +20,9 @@ pub struct CopyPassDesc {
     /// origin to its edge. The layers copied are the source view's.
     #[serde(default)]
     pub size: Option<(u32, u32)>,
+    /// Bytes copied between two buffers; by default the source's from its offset to its end.
+    #[serde(default)]
+    pub bytes: Option<u64>,
     /// Passes that must run before this one.
     #[serde(default)]
     pub after: Vec<String>,
@@ -42,27 +45,61 @@ pub enum CopyEnd {
         #[serde(default)]
         origin: (u32, u32),
     },
+    /// Bytes of a buffer from `offset`; against a texture, rows of texels `bytes_per_row`
+    /// apart (a multiple of 256; by default a row's bytes rounded up to one), layer after
+    /// layer.
+    Buffer {
+        /// The buffer's name.
+        buffer: String,
+        /// Where the bytes start.
+        #[serde(default)]
+        offset: u64,
+        /// The distance between rows of texels, where the other end is a texture.
+        #[serde(default)]
+        bytes_per_row: Option<u32>,
+    },
 }
 
+/// The default view of a buffer end, which has none.
+static NO_VIEW: ViewDesc = ViewDesc { mip: None, mips: None, layer: None, layers: None, face: None, dimension: None };
+
 impl CopyEnd {
-    /// The texture it names.
-    pub fn texture(&self) -> &str {
+    /// The texture it names, if it is a texture end.
+    pub fn texture(&self) -> Option<&str> {
         match self {
-            CopyEnd::Texture { texture, .. } => texture,
+            CopyEnd::Texture { texture, .. } => Some(texture),
+            CopyEnd::Buffer { .. } => None,
         }
     }
 
-    /// The region's corner at this end.
+    /// The buffer it names, if it is a buffer end.
+    pub fn buffer(&self) -> Option<&str> {
+        match self {
+            CopyEnd::Buffer { buffer, .. } => Some(buffer),
+            CopyEnd::Texture { .. } => None,
+        }
+    }
+
+    /// The resource it names, for messages.
+    pub fn name(&self) -> &str {
+        match self {
+            CopyEnd::Texture { texture: n, .. } | CopyEnd::Buffer { buffer: n, .. } => n,
+        }
+    }
+
+    /// The region's corner at this end ((0, 0) for a buffer).
     pub fn origin(&self) -> (u32, u32) {
         match self {
             CopyEnd::Texture { origin, .. } => *origin,
+            CopyEnd::Buffer { .. } => (0, 0),
         }
     }
 
-    /// The view it names.
+    /// The view it names (the default for a buffer).
     pub fn view(&self) -> &ViewDesc {
         match self {
             CopyEnd::Texture { view, .. } => view,
+            CopyEnd::Buffer { .. } => &NO_VIEW,
         }
     }
 }

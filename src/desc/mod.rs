@@ -4,6 +4,7 @@
 
 mod animation;
 mod buffer;
+mod buffer_copy;
 mod camera;
 mod copy;
 mod defaults;
@@ -20,6 +21,7 @@ mod viewport;
 
 pub use animation::*;
 pub use buffer::*;
+pub use buffer_copy::*;
 pub use camera::Projection;
 pub use copy::*;
 pub use format::{Format, SampleType};

@@ -1,11 +1,12 @@
 //! Copy passes on the device: the region resolved at this output size (checked here where
-//! validation could not know the sizes), recorded as one texture-to-texture copy.
+//! validation could not know the sizes), recorded as one copy: texture to texture, buffer to
+//! buffer, or between a buffer and a texture.
 
 use super::error::lookup;
 use super::renderer::Renderer;
 use super::GpuError;
-use crate::desc::{mip_extent, CopyPassDesc, ViewUse};
-use crate::validate::copy_described;
+use crate::desc::{mip_extent, CopyKind, CopyPassDesc, ViewUse};
+use crate::validate::{buffer_copy_described, copy_described, texel_bytes};
 
 /// One end of a copy: the physical texture (this parity's copy of a history texture), its mip
 /// level, corner and first layer.
@@ -17,11 +18,19 @@ pub(super) struct CopyEnd {
 }
 
 /// A copy, ready to record.
-pub(super) struct CopyOp {
-    from: CopyEnd,
-    to: CopyEnd,
-    /// Width, height and layers.
-    extent: (u32, u32, u32),
+pub(super) enum CopyOp {
+    /// Texture to texture: width, height and layers.
+    Textures { from: CopyEnd, to: CopyEnd, extent: (u32, u32, u32) },
+    /// Buffer to buffer: the source and its offset, the destination and its offset, bytes.
+    Buffers { from: (wgpu::Buffer, u64), to: (wgpu::Buffer, u64), bytes: u64 },
+    /// Between a buffer and a texture, `to_texture` saying which way.
+    Rows {
+        buffer: wgpu::Buffer,
+        layout: wgpu::TexelCopyBufferLayout,
+        texture: CopyEnd,
+        extent: (u32, u32, u32),
+        to_texture: bool,
+    },
 }
 
 impl Renderer {
@@ -29,7 +38,7 @@ impl Renderer {
     pub(super) fn copy_op(&self, c: &CopyPassDesc) -> Result<CopyOp, GpuError> {
         let g = &self.compiled.graph;
         let end = |e: &crate::desc::CopyEnd| -> Result<(CopyEnd, (u32, u32), u32), GpuError> {
-            let t = lookup(&g.textures, "texture", e.texture())?;
+            let t = lookup(&g.textures, "texture", e.name())?;
             let tex = &g.desc.textures[t];
             let shape = |message: String| GpuError::Shape { texture: tex.name.clone(), message };
             let view = e.view().resolve(tex, ViewUse::Copy).map_err(|v| shape(v.message))?;
@@ -48,15 +57,50 @@ impl Renderer {
             let end = CopyEnd { texture, mip: view.mips.0, origin: e.origin(), layer: view.layers.0 };
             Ok((end, extent, view.layers.1))
         };
-        let (from, a, layers) = end(&c.from)?;
-        let (to, b, _) = end(&c.to)?;
-        let depth = from.texture.format().is_depth_stencil_format();
-        let region = c.region(a, b, depth).map_err(|e| GpuError::Shape {
-            texture: c.to.texture().to_owned(),
-            message: copy_described(c, e.message),
-        })?;
-        let (from, to) = (CopyEnd { origin: region.from, ..from }, CopyEnd { origin: region.to, ..to });
-        Ok(CopyOp { from, to, extent: (region.extent.0, region.extent.1, layers) })
+        let buffer = |e: &crate::desc::CopyEnd| -> Result<(wgpu::Buffer, u64), GpuError> {
+            let b = self.graph_buffer(e.name())?;
+            Ok((b.buffer.clone(), b.bytes))
+        };
+        let shape = |e: crate::desc::BufferCopyError| GpuError::Shape {
+            texture: c.to.name().to_owned(),
+            message: buffer_copy_described(c, &e),
+        };
+        match c.kind() {
+            CopyKind::Textures => {
+                let (from, a, layers) = end(&c.from)?;
+                let (to, b, _) = end(&c.to)?;
+                let depth = from.texture.format().is_depth_stencil_format();
+                let region = c.region(a, b, depth).map_err(|e| GpuError::Shape {
+                    texture: c.to.name().to_owned(),
+                    message: copy_described(c, e.message),
+                })?;
+                let (from, to) = (CopyEnd { origin: region.from, ..from }, CopyEnd { origin: region.to, ..to });
+                Ok(CopyOp::Textures { from, to, extent: (region.extent.0, region.extent.1, layers) })
+            }
+            CopyKind::Buffers => {
+                let ((from, a), (to, b)) = (buffer(&c.from)?, buffer(&c.to)?);
+                let r = c.byte_range(a, b).map_err(shape)?;
+                Ok(CopyOp::Buffers { from: (from, r.from), to: (to, r.to), bytes: r.bytes })
+            }
+            kind => {
+                let to_texture = kind == CopyKind::BufferToTexture;
+                let (texture_end, buffer_end) = if to_texture { (&c.to, &c.from) } else { (&c.from, &c.to) };
+                let (texture, level, layers) = end(texture_end)?;
+                let t = lookup(&self.compiled.graph.textures, "texture", texture_end.name())?;
+                let block = texel_bytes(&self.compiled.graph.desc.textures[t])
+                    .map_err(|m| GpuError::Shape { texture: texture_end.name().to_owned(), message: m })?;
+                let (buffer, bytes) = buffer(buffer_end)?;
+                let rows = c.texel_rows(level, block, layers, bytes).map_err(shape)?;
+                let layout = wgpu::TexelCopyBufferLayout {
+                    offset: rows.offset,
+                    bytes_per_row: Some(rows.bytes_per_row),
+                    rows_per_image: Some(rows.rows_per_image),
+                };
+                let texture = CopyEnd { origin: rows.region.from, ..texture };
+                let extent = (rows.region.extent.0, rows.region.extent.1, layers);
+                Ok(CopyOp::Rows { buffer, layout, texture, extent, to_texture })
+            }
+        }
     }
 
     /// Logical texture `t`'s physical texture: this parity's copy of a history texture, the
@@ -79,9 +123,17 @@ pub(super) fn record_copy(encoder: &mut wgpu::CommandEncoder, op: &CopyOp) {
             aspect: wgpu::TextureAspect::All,
         }
     }
-    encoder.copy_texture_to_texture(
-        info(&op.from),
-        info(&op.to),
-        wgpu::Extent3d { width: op.extent.0, height: op.extent.1, depth_or_array_layers: op.extent.2 },
-    );
+    let size = |e: (u32, u32, u32)| wgpu::Extent3d { width: e.0, height: e.1, depth_or_array_layers: e.2 };
+    match op {
+        CopyOp::Textures { from, to, extent } => encoder.copy_texture_to_texture(info(from), info(to), size(*extent)),
+        CopyOp::Buffers { from, to, bytes } => encoder.copy_buffer_to_buffer(&from.0, from.1, &to.0, to.1, *bytes),
+        CopyOp::Rows { buffer, layout, texture, extent, to_texture } => {
+            let b = wgpu::TexelCopyBufferInfo { buffer, layout: *layout };
+            if *to_texture {
+                encoder.copy_buffer_to_texture(b, info(texture), size(*extent));
+            } else {
+                encoder.copy_texture_to_buffer(info(texture), b, size(*extent));
+            }
+        }
+    }
 }

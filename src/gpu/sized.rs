@@ -48,8 +48,11 @@ impl Renderer {
                     storage[lookup(&g.textures, "texture", texture)?] = true;
                 }
             }
-            if let PassDesc::Copy(c) = pass {
-                copied[lookup(&g.textures, "texture", c.to.texture())?] = true;
+            if let Some(to) = match pass {
+                PassDesc::Copy(c) => c.to.texture(),
+                _ => None,
+            } {
+                copied[lookup(&g.textures, "texture", to)?] = true;
             }
             if let PassDesc::Render(r) = pass {
                 let drawn = r.color.iter().flat_map(|c| std::iter::once(&c.texture).chain(&c.resolve));

@@ -103,6 +103,15 @@ pub(super) fn resolve(
         if let Some((buffer, at)) = indirect {
             u.reads.extend(find(diags, buffer, at));
         }
+        // A copy reads its source buffer and writes its destination's bytes (keeping the rest).
+        if let PassDesc::Copy(c) = pass {
+            if let Some(b) = c.from.buffer() {
+                u.reads.extend(find(diags, b, format!("passes[{i}].from.buffer")));
+            }
+            if let Some(b) = c.to.buffer() {
+                u.writes.extend(find(diags, b, format!("passes[{i}].to.buffer")));
+            }
+        }
         uses.push(u);
     }
     // A file's contents that no pass writes are read-only data, as an image is.
@@ -401,6 +410,8 @@ pub(super) fn use_path(g: &GraphDesc, pass: usize, b: usize) -> String {
         (Some(j), _) => format!("passes[{pass}].inputs[{j}].buffer"),
         (None, PassDesc::Render(_)) => format!("passes[{pass}].draw.buffer"),
         (None, PassDesc::Compute(_)) => format!("passes[{pass}].dispatch.buffer"),
+        (None, PassDesc::Copy(c)) if c.to.buffer() == Some(name) => format!("passes[{pass}].to.buffer"),
+        (None, PassDesc::Copy(c)) if c.from.buffer() == Some(name) => format!("passes[{pass}].from.buffer"),
         (None, PassDesc::Copy(_) | PassDesc::GenerateMips(_)) => format!("passes[{pass}].name"),
     }
 }

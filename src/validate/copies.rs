@@ -11,27 +11,17 @@ use super::Graph;
 pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagnostics) {
     let g = &parsed.value;
     for (i, pass) in g.passes.iter().enumerate() {
+        // Copies with a buffer end: see `buffer_copies.rs`.
         let PassDesc::Copy(c) = pass else { continue };
+        let (Some(from), Some(to)) = (c.from.texture(), c.to.texture()) else { continue };
         let at = |f: &str| format!("passes[{i}].{f}");
-        let (Some(&s), Some(&d)) = (graph.textures.get(c.from.texture()), graph.textures.get(c.to.texture())) else {
+        let (Some(&s), Some(&d)) = (graph.textures.get(from), graph.textures.get(to)) else {
             continue; // reported as unknown names
         };
         let (src, dst) = (&g.textures[s], &g.textures[d]);
         let mut misuse = false;
         for (t, tex, field) in [(s, src, "from.texture"), (d, dst, "to.texture")] {
-            let why = if tex.samples != 1 {
-                Some(format!(
-                    "`{}` has {} samples; resolve it into a single-sampled texture and copy that",
-                    tex.name, tex.samples
-                ))
-            } else if tex.dimension == Dimension::D3 {
-                Some(format!("`{}` is 3D; copies take 2D textures, arrays and cubes", tex.name))
-            } else if t == graph.output {
-                Some(format!("`{}` is the output, which an application may replace with its own view (which cannot be copied); copy into another texture and draw that into the output", tex.name))
-            } else {
-                None
-            };
-            if let Some(why) = why {
+            if let Some(why) = end_problem(graph, t, tex) {
                 diags.push(parsed.error(Code::CopyMisuse, &at(field), why));
                 misuse = true;
             }
@@ -73,6 +63,22 @@ pub(super) fn check(parsed: &Parsed<GraphDesc>, graph: &Graph, diags: &mut Diagn
     }
 }
 
+/// Why texture `t` cannot be a copy's end: multisampled, 3D, or the output.
+pub(super) fn end_problem(graph: &Graph, t: usize, tex: &TextureDesc) -> Option<String> {
+    if tex.samples != 1 {
+        Some(format!(
+            "`{}` has {} samples; resolve it into a single-sampled texture and copy that",
+            tex.name, tex.samples
+        ))
+    } else if tex.dimension == Dimension::D3 {
+        Some(format!("`{}` is 3D; copies take 2D textures, arrays and cubes", tex.name))
+    } else if t == graph.output {
+        Some(format!("`{}` is the output, which an application may replace with its own view (which cannot be copied); copy into another texture and draw that into the output", tex.name))
+    } else {
+        None
+    }
+}
+
 /// Whether a copy can go from one format to the other: the same bytes per texel, meaning the
 /// same format up to sRGB-ness.
 pub fn compatible(a: &TextureDesc, b: &TextureDesc) -> bool {
@@ -80,7 +86,7 @@ pub fn compatible(a: &TextureDesc, b: &TextureDesc) -> bool {
 }
 
 /// A texture's extent at a mip level where it is known without an output size.
-fn fixed_extent(t: &TextureDesc, mip: u32) -> Option<(u32, u32)> {
+pub(super) fn fixed_extent(t: &TextureDesc, mip: u32) -> Option<(u32, u32)> {
     match (t.size, &t.kind) {
         // An image's size is its file's.
         (_, crate::desc::TextureKind::Image(_)) => None,
@@ -91,5 +97,5 @@ fn fixed_extent(t: &TextureDesc, mip: u32) -> Option<(u32, u32)> {
 
 /// A region error, saying which copy it is about.
 pub fn described(c: &CopyPassDesc, message: String) -> String {
-    format!("copy `{}` from `{}` to `{}`: {message}", c.name, c.from.texture(), c.to.texture())
+    format!("copy `{}` from `{}` to `{}`: {message}", c.name, c.from.name(), c.to.name())
 }

@@ -2,6 +2,7 @@
 //! each located in the file it concerns. Nothing here needs a GPU.
 
 mod bindings;
+mod buffer_copies;
 mod buffers;
 mod copies;
 mod generate_mips;
@@ -15,6 +16,7 @@ mod shapes;
 mod vertex;
 mod viewport;
 
+pub use buffer_copies::{described as buffer_copy_described, fault_code as buffer_copy_code, texel_bytes};
 pub use buffers::BufferUses;
 pub use copies::{compatible as copy_compatible, described as copy_described};
 pub use name_index::Names;
@@ -108,6 +110,7 @@ pub fn validate(
     history::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, scene, &mut diags);
     buffers::check(&parsed, &graph, scene, shaders, &mut diags);
+    buffer_copies::check(&parsed, &graph, &buffers::bytes_of(&parsed, shaders, scene), &mut diags);
     copies::check(&parsed, &graph, &mut diags);
     generate_mips::check(&parsed, &graph, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);

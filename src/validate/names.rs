@@ -121,8 +121,9 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 let mode = if c.writes_whole() { WriteMode::Clear } else { WriteMode::Load };
                 for (end, field, write) in [(&c.from, "from", false), (&c.to, "to", true)] {
                     let here = at(field);
-                    let Some(t) = lookup(diags, &textures, "texture", end.texture(), &|| format!("{here}.texture"))
-                    else {
+                    // Buffer ends are resolved with the other buffer uses.
+                    let Some(name) = end.texture() else { continue };
+                    let Some(t) = lookup(diags, &textures, "texture", name, &|| format!("{here}.texture")) else {
                         continue;
                     };
                     let u = use_of(parsed, t, end.view(), ViewUse::Copy, &here, diags);

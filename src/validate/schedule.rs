@@ -123,10 +123,10 @@ fn use_path(g: &GraphDesc, pass: usize, texture: usize) -> String {
         }
     }
     if let PassDesc::Copy(c) = p {
-        if c.to.texture() == name {
+        if c.to.texture() == Some(name) {
             return format!("passes[{pass}].to.texture");
         }
-        if c.from.texture() == name {
+        if c.from.texture() == Some(name) {
             return format!("passes[{pass}].from.texture");
         }
     }
