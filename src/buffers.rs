@@ -81,9 +81,9 @@ pub struct BufferMemory {
     pub slot_of: Vec<Option<usize>>,
     /// Per slot: its bytes.
     pub slot_bytes: Vec<u64>,
-    /// Bytes if every allocated buffer had its own memory.
+    /// Bytes if every allocated buffer had its own memory (both copies of a history buffer).
     pub naive_bytes: u64,
-    /// Bytes of the slots.
+    /// Bytes of the slots (and history buffers' second copies).
     pub planned_bytes: u64,
 }
 
@@ -146,7 +146,15 @@ impl crate::compile::Compiled {
                 shareable: self.graph.desc.buffers[b].kind == BufferKind::Transient,
             })
             .collect();
-        plan_buffer_memory(&nodes, reuse)
+        let mut memory = plan_buffer_memory(&nodes, reuse);
+        // A history buffer's second copy is memory of its own, beside its slot.
+        let second: u64 = (0..nodes.len())
+            .filter(|&b| self.graph.desc.buffers[b].kind == BufferKind::History && memory.slot_of[b].is_some())
+            .map(|b| nodes[b].bytes)
+            .sum();
+        memory.naive_bytes += second;
+        memory.planned_bytes += second;
+        memory
     }
 
     /// Buffer `b`'s initial contents file, resolved, if it has one.

@@ -51,6 +51,9 @@ pub enum BufferKind {
     Transient,
     /// Its `init` contents once, then whatever passes leave in it, frame after frame.
     Persistent,
+    /// Two copies swapped every frame: passes write this frame's, `PreviousBuffer` reads
+    /// last frame's; where there is no last frame both hold its `init` contents.
+    History,
 }
 
 /// A buffer's initial contents.

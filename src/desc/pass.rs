@@ -341,6 +341,13 @@ pub enum Input {
         /// The WGSL binding in group 0.
         binding: u32,
     },
+    /// Last frame's copy of a history buffer: `var<storage, read>`.
+    PreviousBuffer {
+        /// The WGSL binding in group 0.
+        binding: u32,
+        /// The buffer's name.
+        buffer: String,
+    },
 }
 
 impl Input {
@@ -358,7 +365,8 @@ impl Input {
             | Input::SceneObjects { binding }
             | Input::SceneBatches { binding }
             | Input::SceneInstances { binding }
-            | Input::SceneLights { binding } => *binding,
+            | Input::SceneLights { binding }
+            | Input::PreviousBuffer { binding, .. } => *binding,
             Input::When { input, .. } => input.binding(),
         }
     }

@@ -14,15 +14,46 @@ pub(super) struct GpuBuffer {
     pub(super) bytes: u64,
 }
 
+/// A history buffer's second copy (the first is in `buffers`), and its initial contents
+/// (`None`: zero), written into both copies where there is no previous frame.
+pub(super) struct HistoryBuffer {
+    other: GpuBuffer,
+    init: Option<wgpu::Buffer>,
+}
+
 /// Every graph buffer, and what each scheduled pass must initialise before it runs.
 #[derive(Default)]
 pub(super) struct GpuBuffers {
-    /// Per graph buffer; `None` where no scheduled pass uses it.
+    /// Per graph buffer; `None` where no scheduled pass uses it. A history buffer's copy 0.
     pub(super) buffers: Vec<Option<GpuBuffer>>,
+    /// Per graph buffer: a history buffer's copy 1.
+    history: Vec<Option<HistoryBuffer>>,
     /// Per scheduled pass: the transient buffers whose lifetime starts there, with the
     /// buffer holding their file contents (`None`: zero). A shared slot holds another
     /// buffer's contents until then.
     pub(super) inits: Vec<Vec<(usize, Option<wgpu::Buffer>)>>,
+    /// Per graph buffer: what its contents were made from (description, bytes, usage and
+    /// initial contents), for a rebuild to keep a persistent or history buffer that agrees.
+    keys: Vec<Option<KeepKey>>,
+    /// Whether every history buffer was kept from the previous renderer (or there are none).
+    pub(super) history_kept: bool,
+}
+
+/// What a kept buffer must agree in: kind, bytes, usages and a hash of its initial contents.
+#[derive(Clone, Debug, PartialEq, Eq)]
+struct KeepKey {
+    name: String,
+    kind: BufferKind,
+    bytes: u64,
+    usage: wgpu::BufferUsages,
+    init: u64,
+}
+
+/// The buffers a rebuild may keep: the previous renderer's, and the parity its next frame
+/// would have written.
+pub(super) struct Previous<'a> {
+    pub(super) buffers: &'a GpuBuffers,
+    pub(super) parity: usize,
 }
 
 /// Usages from how the passes bind each buffer; every buffer can be cleared, copied into
@@ -39,9 +70,9 @@ fn usages(compiled: &Compiled) -> Vec<wgpu::BufferUsages> {
     for pass in &g.desc.passes {
         for i in pass.inputs() {
             match i {
-                Input::StorageBuffer { buffer, .. } | Input::StorageBufferReadWrite { buffer, .. } => {
-                    add(buffer, U::STORAGE)
-                }
+                Input::StorageBuffer { buffer, .. }
+                | Input::StorageBufferReadWrite { buffer, .. }
+                | Input::PreviousBuffer { buffer, .. } => add(buffer, U::STORAGE),
                 Input::UniformBuffer { buffer, .. } => add(buffer, U::UNIFORM),
                 _ => {}
             }
@@ -63,13 +94,24 @@ fn usages(compiled: &Compiled) -> Vec<wgpu::BufferUsages> {
     out
 }
 
+/// A hash of initial contents, so that a changed file is not taken for the same buffer.
+fn contents_hash(c: Option<&[u8]>) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    c.hash(&mut h);
+    h.finish()
+}
+
 impl GpuBuffers {
-    /// Creates the buffers, refusing any past the device's limits before allocating.
+    /// Creates the buffers, refusing any past the device's limits before allocating. A
+    /// persistent or history buffer that `previous` has with the same name, kind, bytes,
+    /// usages and initial contents is kept with what it holds.
     pub(super) fn new(
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         compiled: &Compiled,
         reuse: bool,
+        previous: Option<Previous<'_>>,
     ) -> Result<GpuBuffers, GpuError> {
         let g = &compiled.graph.desc;
         let limits = device.limits();
@@ -93,9 +135,49 @@ impl GpuBuffers {
                 return Err(over("max_uniform_buffer_binding_size", limits.max_uniform_buffer_binding_size));
             }
         }
+        let mut contents = Vec::with_capacity(g.buffers.len());
+        for b in 0..g.buffers.len() {
+            contents.push(match compiled.buffer_init_path(b) {
+                Some(path) => Some(
+                    crate::source::read(&path)
+                        .map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })?,
+                ),
+                None => None,
+            });
+        }
+        let keys: Vec<Option<KeepKey>> = (0..g.buffers.len())
+            .map(|b| {
+                memory.slot_of[b].map(|_| KeepKey {
+                    name: g.buffers[b].name.clone(),
+                    kind: g.buffers[b].kind,
+                    bytes: compiled.buffer_bytes(b),
+                    usage: usage[b],
+                    init: contents_hash(contents[b].as_deref()),
+                })
+            })
+            .collect();
+        // Persistent and history buffers own their slots, so a kept one is its slot's buffer.
+        let kept: Vec<Option<(GpuBuffer, Option<GpuBuffer>)>> = (0..g.buffers.len())
+            .map(|b| {
+                let key = keys[b].as_ref().filter(|k| k.kind != BufferKind::Transient)?;
+                let p = previous.as_ref()?;
+                let old = p.buffers.keys.iter().position(|k| k.as_ref() == Some(key))?;
+                let first = p.buffers.buffers[old].clone()?;
+                match &p.buffers.history[old] {
+                    // This renderer's parity 0 is the copy the previous one would have written next.
+                    Some(h) if p.parity == 1 => Some((h.other.clone(), Some(first))),
+                    Some(h) => Some((first, Some(h.other.clone()))),
+                    None => Some((first, None)),
+                }
+            })
+            .collect();
         let mut slots: Vec<Option<wgpu::Buffer>> = vec![None; memory.slot_bytes.len()];
         for (s, slot) in slots.iter_mut().enumerate() {
             let members: Vec<usize> = (0..g.buffers.len()).filter(|&b| memory.slot_of[b] == Some(s)).collect();
+            if let Some((first, _)) = members.first().and_then(|&b| kept[b].as_ref()) {
+                *slot = Some(first.buffer.clone());
+                continue;
+            }
             let usage = members.iter().fold(wgpu::BufferUsages::empty(), |u, &b| u | usage[b]);
             let label: Vec<&str> = members.iter().map(|&b| g.buffers[b].name.as_str()).collect();
             *slot = Some(device.create_buffer(&wgpu::BufferDescriptor {
@@ -106,40 +188,54 @@ impl GpuBuffers {
                 mapped_at_creation: false,
             }));
         }
+        let init_source = |desc: &crate::desc::BufferDesc, bytes: u64, c: &Option<Vec<u8>>| {
+            c.as_ref().map(|c| {
+                let src = device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some(&format!("{} init", desc.name)),
+                    size: bytes.max(4).next_multiple_of(4),
+                    usage: wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                });
+                queue.write_buffer(&src, 0, &padded(c));
+                src
+            })
+        };
         let mut buffers = Vec::with_capacity(g.buffers.len());
+        let mut history = Vec::with_capacity(g.buffers.len());
         let mut inits = vec![Vec::new(); compiled.plan.order.len()];
+        let mut history_kept = true;
         for (b, desc) in g.buffers.iter().enumerate() {
+            history.push(None);
             let Some(s) = memory.slot_of[b] else {
                 buffers.push(None);
                 continue;
             };
             let buffer = slots[s].clone().expect("every slot was created");
             let bytes = compiled.buffer_bytes(b);
-            let contents = match compiled.buffer_init_path(b) {
-                Some(path) => Some(
-                    crate::source::read(&path)
-                        .map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })?,
-                ),
-                None => None,
-            };
             match desc.kind {
                 // Written once; wgpu zeroes new buffers.
                 BufferKind::Persistent => {
-                    if let Some(c) = &contents {
+                    if let (Some(c), None) = (&contents[b], &kept[b]) {
                         queue.write_buffer(&buffer, 0, &padded(c));
                     }
                 }
-                BufferKind::Transient => {
-                    let source = contents.map(|c| {
-                        let src = device.create_buffer(&wgpu::BufferDescriptor {
-                            label: Some(&format!("{} init", desc.name)),
+                // Both copies get the initial contents where there is no previous frame.
+                BufferKind::History => {
+                    history_kept &= kept[b].is_some();
+                    let other = match kept[b].as_ref().and_then(|k| k.1.clone()) {
+                        Some(o) => o.buffer,
+                        None => device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some(&format!("{} (other copy)", desc.name)),
                             size: bytes.max(4).next_multiple_of(4),
-                            usage: wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+                            usage: buffer.usage(),
                             mapped_at_creation: false,
-                        });
-                        queue.write_buffer(&src, 0, &padded(&c));
-                        src
-                    });
+                        }),
+                    };
+                    let init = init_source(desc, bytes, &contents[b]);
+                    history[b] = Some(HistoryBuffer { other: GpuBuffer { buffer: other, bytes }, init });
+                }
+                BufferKind::Transient => {
+                    let source = init_source(desc, bytes, &contents[b]);
                     if let Some(first) = compiled.plan.buffer_lifetimes[b].map(|l| l.first) {
                         inits[first].push((b, source));
                     }
@@ -147,7 +243,42 @@ impl GpuBuffers {
             }
             buffers.push(Some(GpuBuffer { buffer, bytes }));
         }
-        Ok(GpuBuffers { buffers, inits })
+        Ok(GpuBuffers { buffers, history, inits, keys, history_kept })
+    }
+
+    /// Whether the graph has a history buffer in use.
+    pub(super) fn has_history(&self) -> bool {
+        self.history.iter().any(Option::is_some)
+    }
+
+    /// Buffer `b` as passes of a frame of `parity` write it: a history buffer's copy of that
+    /// parity.
+    pub(super) fn current(&self, b: usize, parity: usize) -> Option<&GpuBuffer> {
+        match (&self.history[b], parity) {
+            (Some(h), 1) => Some(&h.other),
+            _ => self.buffers[b].as_ref(),
+        }
+    }
+
+    /// A history buffer's copy that a frame of `parity` reads as last frame's.
+    pub(super) fn previous(&self, b: usize, parity: usize) -> Option<&GpuBuffer> {
+        self.history[b].as_ref()?;
+        self.current(b, 1 - parity)
+    }
+
+    /// Where there is no previous frame: both copies of every history buffer get its
+    /// initial contents.
+    pub(super) fn reset_history(&self, encoder: &mut wgpu::CommandEncoder) {
+        for (b, h) in self.history.iter().enumerate() {
+            let (Some(h), Some(first)) = (h, &self.buffers[b]) else { continue };
+            for copy in [first, &h.other] {
+                let size = copy.bytes.next_multiple_of(4);
+                match &h.init {
+                    Some(src) => encoder.copy_buffer_to_buffer(src, 0, &copy.buffer, 0, size),
+                    None => encoder.clear_buffer(&copy.buffer, 0, Some(size)),
+                }
+            }
+        }
     }
 
     /// Before scheduled pass `k`: the transient buffers first used there get their initial
@@ -182,7 +313,10 @@ impl Renderer {
         name: &str,
     ) -> Result<Option<Vec<u8>>, GpuError> {
         let Some(&b) = self.compiled.graph.buffers.get(name) else { return Ok(None) };
-        let Some(gb) = &self.buffers.buffers[b] else { return Ok(None) };
+        // A history buffer: the copy the last frame wrote.
+        let last = if self.clock.total > 0 { 1 - self.parity } else { self.parity };
+        let parity = if self.buffers.has_history() { last } else { 0 };
+        let Some(gb) = self.buffers.current(b, parity) else { return Ok(None) };
         let size = gb.bytes.next_multiple_of(4).max(4);
         let staging = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("buffer readback"),
@@ -210,11 +344,20 @@ impl Renderer {
         Ok(Some(data[..gb.bytes as usize].to_vec()))
     }
 
-    /// Graph buffer `b` and its bytes, for bind groups and indirect calls.
+    /// Graph buffer `b` and its bytes, for bind groups, copies and indirect calls: a history
+    /// buffer's copy of the parity being built.
     pub(super) fn graph_buffer(&self, name: &str) -> Result<&GpuBuffer, GpuError> {
         let b = super::error::lookup(&self.compiled.graph.buffers, "buffer", name)?;
-        self.buffers.buffers[b]
-            .as_ref()
+        self.buffers
+            .current(b, self.parity)
             .ok_or_else(|| GpuError::NotInGraph { kind: "scheduled buffer", name: name.to_owned() })
+    }
+
+    /// A history buffer's copy that passes of the parity being built read as last frame's.
+    pub(super) fn previous_buffer(&self, name: &str) -> Result<&GpuBuffer, GpuError> {
+        let b = super::error::lookup(&self.compiled.graph.buffers, "buffer", name)?;
+        self.buffers
+            .previous(b, self.parity)
+            .ok_or_else(|| GpuError::NotInGraph { kind: "history buffer", name: name.to_owned() })
     }
 }

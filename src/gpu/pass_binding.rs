@@ -205,6 +205,14 @@ impl Renderer {
                         size: NonZeroU64::new(b.bytes),
                     })
                 }
+                Input::PreviousBuffer { buffer, .. } => {
+                    let b = self.previous_buffer(buffer)?;
+                    wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &b.buffer,
+                        offset: 0,
+                        size: NonZeroU64::new(b.bytes),
+                    })
+                }
                 Input::SceneObjects { .. }
                 | Input::SceneBatches { .. }
                 | Input::SceneInstances { .. }

@@ -66,6 +66,7 @@ impl Renderer {
 
         if self.clock.since_reset == 0 {
             self.clear_previous_copies(encoder);
+            self.buffers.reset_history(encoder);
         }
         let output = self.compiled.graph.output;
         let table = ViewTable {

@@ -279,7 +279,8 @@ impl Renderer {
 
         let transforms: Vec<PassTransforms> =
             compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
-        let buffers = super::buffers::GpuBuffers::new(device, queue, &compiled, options.reuse)?;
+        let kept = previous.map(|p| super::buffers::Previous { buffers: &p.buffers, parity: p.parity });
+        let buffers = super::buffers::GpuBuffers::new(device, queue, &compiled, options.reuse, kept)?;
         let scene_buffers = super::scene_buffers::SceneBuffers::new(device, &compiled, &transforms);
         let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
         let super::arena::Layout { slots, bytes: mut arena_cpu, per_frame } = super::arena::layout(&compiled, align);

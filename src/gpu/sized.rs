@@ -13,15 +13,22 @@ use crate::desc::{mip_extent, Dimension, Input, PassDesc, TextureDesc, TextureKi
 impl Renderer {
     /// Creates the size-dependent textures and every pass's bind groups.
     pub(super) fn build_sized(&mut self, device: &wgpu::Device, previous: Option<&Renderer>) -> Result<(), GpuError> {
-        self.create_textures(device, previous)?;
-        // New textures hold no previous frame.
-        self.clock.reset();
+        let history_kept = self.create_textures(device, previous)?;
+        let any_history = self.history.iter().any(Option::is_some) || self.buffers.has_history();
+        // New history copies hold no previous frame; where a rebuild kept every one, last
+        // frame's copies are still last frame's (reordered so that parity 0 writes next).
+        match previous {
+            Some(p) if any_history && history_kept && self.buffers.history_kept && p.clock.since_reset > 0 => {
+                self.clock = p.clock.clone();
+            }
+            _ => self.clock.reset(),
+        }
         self.parity = 0;
         // A material's group 1 depends on the pipeline description and the material only, so
         // passes drawing with one pipeline (its state overrides aside) share it: fewer objects
         // for the device to track, as a hand-written program would have.
         let mut material_groups = HashMap::new();
-        let has_history = self.history.iter().any(Option::is_some);
+        let has_history = any_history;
         let mut sets = [Vec::new(), Vec::new()];
         for (parity, set) in sets.iter_mut().enumerate().take(if has_history { 2 } else { 1 }) {
             self.parity = parity;
@@ -62,6 +69,15 @@ impl Renderer {
             }
         }
         let mut usage = usages(&g.desc.textures, &g.pass_nodes, &storage, &attachment, &copied);
+        // Last frame's copy is sampled, though `Previous` orders nothing (so is no read of
+        // the scheduler's).
+        for pass in &g.desc.passes {
+            for i in pass.inputs() {
+                if let Input::Previous { texture, .. } = i {
+                    usage[lookup(&g.textures, "texture", texture)?] |= wgpu::TextureUsages::TEXTURE_BINDING;
+                }
+            }
+        }
         if self.options.inspectable {
             for (u, t) in usage.iter_mut().zip(&g.desc.textures) {
                 if t.samples == 1 {
@@ -73,8 +89,9 @@ impl Renderer {
     }
 
     /// One physical texture per slot of the memory plan and one view per logical texture;
-    /// marks the attachments that can be transient.
-    fn create_textures(&mut self, device: &wgpu::Device, previous: Option<&Renderer>) -> Result<(), GpuError> {
+    /// marks the attachments that can be transient. Says whether every history texture was
+    /// kept from `previous` (or there are none).
+    fn create_textures(&mut self, device: &wgpu::Device, previous: Option<&Renderer>) -> Result<bool, GpuError> {
         let compiled = &self.compiled;
         let g = &compiled.graph.desc;
         let mut usage = self.texture_usages()?;
@@ -100,6 +117,7 @@ impl Renderer {
         let mut history: Vec<Option<[GpuTexture; 2]>> = (0..g.textures.len()).map(|_| None).collect();
         let mut view_usage = vec![None; g.textures.len()];
         let mut shared = vec![false; g.textures.len()];
+        let mut all_history_kept = true;
         for members in memory.slots() {
             let first = members[0];
             if matches!(g.textures[first].kind, TextureKind::Image(_)) {
@@ -122,12 +140,24 @@ impl Renderer {
             let is_history = g.textures[first].kind.is_history();
             // History copies are cleared as attachments where there is no previous frame.
             let slot_usage = if is_history { slot_usage | wgpu::TextureUsages::RENDER_ATTACHMENT } else { slot_usage };
+            // A history texture of the same description keeps both copies.
+            let kept_history = is_history
+                .then(|| previous.and_then(|p| p.history_textures(&g.textures[first], size, slot_usage)))
+                .flatten();
+            all_history_kept &= !is_history || kept_history.is_some();
+            let (kept, kept_other) = match kept_history {
+                Some([a, b]) => (Some(a), Some(b)),
+                None => (kept, None),
+            };
             let physical = match kept {
                 Some(texture) => texture,
                 None => create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?,
             };
             if is_history {
-                let other = create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?;
+                let other = match kept_other {
+                    Some(t) => t,
+                    None => create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?,
+                };
                 let whole = g.textures[first].whole_view();
                 let copy = |t: wgpu::Texture| {
                     let view = create_view(&t, &g.textures[first], whole, None, false);
@@ -149,7 +179,29 @@ impl Renderer {
         self.shared = shared;
         self.transient = transient;
         self.create_sub_views(&view_usage)?;
-        Ok(())
+        Ok(all_history_kept)
+    }
+
+    /// Both copies of a history texture of this renderer matching a description, for a
+    /// successor to keep: first the copy the next frame would write, so that the successor's
+    /// parity 0 writes it.
+    fn history_textures(
+        &self,
+        desc: &TextureDesc,
+        size: (u32, u32),
+        usage: wgpu::TextureUsages,
+    ) -> Option<[wgpu::Texture; 2]> {
+        let t = *self.compiled.graph.textures.get(&desc.name)?;
+        let old = &self.compiled.graph.desc.textures[t];
+        let copies = self.history.get(t)?.as_ref()?;
+        let texture = &copies[0].texture;
+        let same = old.kind == desc.kind
+            && old.format == desc.format
+            && old.samples == desc.samples
+            && (texture.width(), texture.height()) == size
+            && texture.usage() == usage;
+        let next = self.parity;
+        same.then(|| [copies[next].texture.clone(), copies[1 - next].texture.clone()])
     }
 
     /// A view for every use of part of a texture (a mip, a layer, another dimension), each

@@ -30,6 +30,9 @@ pub enum Residency {
     /// Written every frame and read the next (two copies): its writers are kept like the
     /// output's, and it is never reported unread.
     History,
+    /// A history buffer: as `History`, but its contents are defined when the frame starts
+    /// (what its copy held), so a read-write pass needs no clearing pass first.
+    HistoryBuffer,
 }
 
 /// A texture as the scheduler sees it. Names stay in the description: the plan speaks of

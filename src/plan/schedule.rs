@@ -105,7 +105,7 @@ pub fn schedule(
             }
         }
         let cleared = ws.iter().any(|w| !w.load);
-        let next_frame = residency == Residency::History;
+        let next_frame = matches!(residency, Residency::History | Residency::HistoryBuffer);
         if cleared && t != output && !next_frame && readers.of(t).is_empty() && ws.iter().all(|w| !w.load) {
             unread.push(t);
         }
@@ -161,7 +161,7 @@ pub fn schedule(
         any = true;
     }
     for (t, node) in textures.iter().enumerate() {
-        if node.residency == Residency::History {
+        if matches!(node.residency, Residency::History | Residency::HistoryBuffer) {
             for w in writers.of(t) {
                 keep[w.pass as usize] = 1;
             }

@@ -156,6 +156,9 @@ pub(super) fn check(
                 Input::SceneBatches { .. } => Some(Provided::Buffer(BufferBinding::Batches)),
                 Input::SceneInstances { .. } => Some(Provided::Buffer(BufferBinding::Instances)),
                 Input::SceneLights { .. } => Some(Provided::Buffer(BufferBinding::Lights)),
+                Input::PreviousBuffer { buffer, .. } => {
+                    graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::Read(b)))
+                }
             };
             if let Some(what) = what {
                 provided.push(((0, input.binding()), what, at));

@@ -15,7 +15,7 @@ use super::{Graph, Names};
 use crate::buffers::{
     batches, buffer_bytes, struct_size, BATCH_BYTES, DISPATCH_ARGS_BYTES, DRAW_ARGS_BYTES, INSTANCE_BYTES, LIGHT_BYTES,
 };
-use crate::desc::{BufferInit, Dispatch, Draw, GraphDesc, Input, PassDesc};
+use crate::desc::{BufferInit, BufferKind, Dispatch, Draw, GraphDesc, Input, PassDesc};
 use crate::diag::{Code, Diagnostics};
 use crate::load::{resolve as resolve_path, Parsed};
 use crate::names::did_you_mean;
@@ -86,6 +86,10 @@ pub(super) fn resolve(
                     u.reads.extend(find(diags, buffer, at));
                 }
                 Input::StorageBufferReadWrite { buffer, .. } => u.writes.extend(find(diags, buffer, at)),
+                // Last frame's copy: it orders nothing this frame.
+                Input::PreviousBuffer { buffer, .. } => {
+                    find(diags, buffer, at);
+                }
                 _ => {}
             }
         }
@@ -119,7 +123,12 @@ pub(super) fn resolve(
         .map(|b| {
             let written = uses.iter().any(|u| u.writes.contains(&b));
             let data = matches!(g.buffers[b].init, BufferInit::File(_)) && !written;
-            TextureNode { residency: if data { Residency::Image } else { Residency::Persistent } }
+            let residency = match g.buffers[b].kind {
+                BufferKind::History => Residency::HistoryBuffer,
+                _ if data => Residency::Image,
+                _ => Residency::Persistent,
+            };
+            TextureNode { residency }
         })
         .collect();
     (names, nodes, uses)

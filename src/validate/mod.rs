@@ -7,6 +7,7 @@ mod buffers;
 mod copies;
 mod generate_mips;
 mod history;
+mod history_buffers;
 mod light_views;
 mod name_index;
 mod names;
@@ -108,6 +109,7 @@ pub fn validate(
     passes::check(&parsed, &graph, &mut diags);
     viewport::check(&parsed, &graph, &mut diags);
     history::check(&parsed, &graph, &mut diags);
+    history_buffers::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, scene, &mut diags);
     buffers::check(&parsed, &graph, scene, shaders, &mut diags);
     buffer_copies::check(&parsed, &graph, &buffers::bytes_of(&parsed, shaders, scene), &mut diags);
