@@ -1,6 +1,7 @@
 //! Buffers: scheduling with textures, memory reuse against the brute-force optimum, the
 //! framework's struct sizes against naga, and compute passes that fill, read and write
-//! buffers on the device, checked by the values read back.
+//! buffers on the device, checked by the values read back; the scene's lights as a pass sees
+//! them, at two times.
 
 mod common;
 
@@ -176,4 +177,55 @@ fn compute_passes_fill_read_and_write_buffers() {
         assert_eq!(p[4..], [0.0, 1.0, 0.0, 0.0], "particle {i}");
     }
     assert!(r.read_buffer(&ctx.device, &ctx.queue, "nothing").unwrap().is_none());
+}
+
+/// Light `l` of `tests/graphs/buffers/lights_scene.ron` at `time`, mirrored across its plane
+/// y = 0.5, as a `TgLight`'s 16 floats: computed here from the scene file's numbers.
+fn mirrored_light(l: usize, time: f32) -> [f32; 16] {
+    let mirror = |v: [f32; 3], point: bool| [v[0], if point { 1.0 - v[1] } else { -v[1] }, v[2]];
+    let unit = |v: [f32; 3]| {
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        [v[0] / n, v[1] / n, v[2] / n]
+    };
+    match l {
+        // The direction towards the light, w 0; colour times intensity.
+        0 => {
+            let d = mirror(unit([-0.3, -0.8, 0.5]), false);
+            [-d[0], -d[1], -d[2], 0.0, 2.0, 1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        }
+        // Linear from (1, 2, 3) at 0 s to (3, 2, -1) at 2 s; range in colour's w.
+        1 => {
+            let f = time / 2.0;
+            let p = mirror([1.0 + 2.0 * f, 2.0, 3.0 - 4.0 * f], true);
+            [p[0], p[1], p[2], 1.0, 0.3, 0.6, 0.9, 7.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        }
+        _ => {
+            let p = mirror([0.0, 3.0, -1.0], true);
+            let d = mirror(unit([0.0, -1.0, 0.5]), false);
+            let (inner, outer) = (20f32.to_radians().cos(), 30f32.to_radians().cos());
+            [p[0], p[1], p[2], 1.0, 1.0, 1.0, 1.0, 8.0, d[0], d[1], d[2], 1.0, inner, outer, 0.0, 0.0]
+        }
+    }
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn scene_lights_are_the_frames_lights_after_the_passs_transform_at_each_time() {
+    let ctx = gpu_or_skip!();
+    let c = common::compile(&common::repo().join("tests/graphs/buffers/lights.ron"), None);
+    let mut r = tidegraph::gpu::Renderer::new(&ctx.device, &ctx.queue, c, (1, 1)).unwrap();
+    for time in [0.5, 1.5] {
+        tidegraph::headless::render_frame(ctx, &mut r, &tidegraph::Frame { time, camera: None }).unwrap();
+        let bytes = r.read_buffer(&ctx.device, &ctx.queue, "grabbed").unwrap().unwrap();
+        let got: &[f32] = bytemuck::cast_slice(&bytes);
+        // `SceneLights` first, then `TgFrame.lights`: both must be the lights at this time.
+        for (copy, what) in ["SceneLights", "TgFrame.lights"].iter().enumerate() {
+            for l in 0..3 {
+                let at = (copy * 3 + l) * 16;
+                let want = mirrored_light(l, time);
+                let close = got[at..at + 16].iter().zip(&want).all(|(a, b)| (a - b).abs() < 1e-5);
+                assert!(close, "{what} light {l} at {time} s: {:?}, want {want:?}", &got[at..at + 16]);
+            }
+        }
+    }
 }

@@ -1,7 +1,8 @@
 //! The scene as GPU data: every object (`TgInstance`) after a pass's world transform, the
 //! draw batches (`TgBatch`), the objects an instanced pass draws (`SceneInstances`) and the
 //! lights after a pass's light transform. Created once; each frame rewrites only the
-//! objects that move (those that spin).
+//! objects that move (those that spin) and the lights that are animated, each light at the
+//! frame's time as `TgFrame.lights` has it.
 
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
@@ -52,6 +53,8 @@ pub(super) struct SceneBuffers {
     pub(super) passes: Vec<PassScene>,
     /// Objects whose matrices change from frame to frame.
     spinning: Vec<usize>,
+    /// Lights that follow an animation.
+    moving_lights: Vec<usize>,
     /// Per object: its batch.
     batch_of: Vec<u32>,
 }
@@ -114,6 +117,7 @@ impl SceneBuffers {
             lights: Vec::new(),
             passes: Vec::new(),
             spinning: (0..scene.objects.len()).filter(|&o| scene.objects[o].spin != Vec3::ZERO).collect(),
+            moving_lights: (0..scene.lights.len()).filter(|&l| scene.animation.light(l).is_some()).collect(),
             batch_of,
         };
         for (k, &p) in compiled.plan.order.iter().enumerate() {
@@ -140,7 +144,7 @@ impl SceneBuffers {
                             Some(i) => i,
                             None => {
                                 let data: Vec<LightUniform> =
-                                    scene.lights.iter().map(|l| light_uniform(&l.transformed(&tr.lights))).collect();
+                                    (0..scene.lights.len()).map(|l| scene_light(scene, l, &tr.lights, 0.0)).collect();
                                 out.lights
                                     .push((tr.lights, storage(device, "scene lights", bytemuck::cast_slice(&data))));
                                 out.lights.len() - 1
@@ -169,8 +173,15 @@ impl SceneBuffers {
         out
     }
 
-    /// Rewrites the moving objects of every objects buffer for this frame's time.
+    /// Rewrites the moving objects of every objects buffer, and the animated lights of every
+    /// lights buffer, for this frame's time.
     pub(super) fn update(&self, queue: &wgpu::Queue, scene: &Scene, time: f32, prev_time: f32) {
+        for (m, buffer) in &self.lights {
+            for &l in &self.moving_lights {
+                let data = scene_light(scene, l, m, time);
+                queue.write_buffer(buffer, l as u64 * crate::buffers::LIGHT_BYTES, bytemuck::bytes_of(&data));
+            }
+        }
         if self.spinning.is_empty() || self.objects.is_empty() {
             return;
         }
@@ -181,6 +192,11 @@ impl SceneBuffers {
             }
         }
     }
+}
+
+/// Light `l` at `time` after a pass's light transform: what `TgFrame.lights` holds for it.
+fn scene_light(scene: &Scene, l: usize, lights: &Mat4, time: f32) -> LightUniform {
+    light_uniform(&scene.light_at(l, time).transformed(lights))
 }
 
 fn instance(scene: &Scene, tr: &PassTransforms, o: usize, batch_of: &[u32], time: f32, prev_time: f32) -> InstanceData {
