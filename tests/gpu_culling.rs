@@ -126,3 +126,41 @@ fn the_visible_list_holds_exactly_the_objects_in_view() {
     assert_eq!(drawn, inside, "the visible list differs from the objects inside the view");
     assert_eq!(inside.len(), scene.objects.len() - 2);
 }
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn batches_are_one_multi_draw_and_the_fallback_loop_draws_the_same() {
+    let ctx = gpu_or_skip!();
+    let c = || {
+        tidegraph::compile_with(&graph(), None, &Settings::none().set("selection", "gpu"))
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let (multi, multi_img) =
+        common::render_with(ctx, c(), SIZE, 1.3, RenderOptions { reuse: false, ..Default::default() });
+    let options = RenderOptions { reuse: false, multi_draw: false, ..Default::default() };
+    let (looped, looped_img) = common::render_with(ctx, c(), SIZE, 1.3, options);
+    let (_, cpu) = render(ctx, "cpu", 1.3);
+    assert!(multi_img == cpu, "the multi-draw picture differs from the per-object one");
+    assert!(looped_img == cpu, "the fallback loop's picture differs from the per-object one");
+
+    // The draw pipeline binds nothing per material, so every batch is in one call.
+    let scene = &multi.compiled().scene;
+    let batches = tidegraph::buffers::batches(scene, 0..scene.objects.len()).len();
+    assert!(batches > 1, "the scene has one batch");
+    assert_eq!(multi.indirect_draw_calls(), 1);
+    assert_eq!(looped.indirect_draw_calls(), batches);
+
+    // Each batch's arguments name its mesh in the pool: meshes laid end to end, in order.
+    let bytes = multi.read_buffer(&ctx.device, &ctx.queue, "args").unwrap().unwrap();
+    let args: &[u32] = bytemuck::cast_slice(&bytes);
+    for (b, batch) in tidegraph::buffers::batches(scene, 0..scene.objects.len()).iter().enumerate() {
+        let first_index: usize = scene.meshes[..batch.mesh].iter().map(|m| m.indices.len()).sum();
+        let base_vertex: usize = scene.meshes[..batch.mesh].iter().map(|m| m.vertices.len()).sum();
+        let a = &args[b * 5..b * 5 + 5];
+        assert_eq!(
+            (a[0] as usize, a[2] as usize, a[3] as usize),
+            (scene.meshes[batch.mesh].indices.len(), first_index, base_vertex),
+            "batch {b}"
+        );
+    }
+}

@@ -2,11 +2,13 @@
 //! pipeline reads `SceneInstances`) and indirect (one draw per scene batch with arguments an
 //! earlier pass wrote), and indirect dispatches.
 //!
-//! Every mesh has its own vertex and index buffers, so batches cannot be merged into one
-//! multi-draw call: each batch is one `draw_indexed` or `draw_indexed_indirect`, and a frame
-//! of thousands of objects costs as many calls as it has batches. Indirect draws give each
-//! batch its place in the visible list as `first_instance`, which needs
-//! `INDIRECT_FIRST_INSTANCE` (requested where the adapter has it).
+//! Instanced draws bind each batch's mesh: one `draw_indexed` per batch. Indirect draws bind
+//! the mesh pool (`mesh_pool.rs`) once, whose batches' arguments name their meshes by
+//! `first_index` and `base_vertex`, so consecutive batches that share a material group are
+//! one `multi_draw_indexed_indirect` (or, with `RenderOptions::multi_draw` off, one
+//! `draw_indexed_indirect` each). Indirect draws give each batch its place in the visible
+//! list as `first_instance`, which needs `INDIRECT_FIRST_INSTANCE` (requested where the
+//! adapter has it).
 
 use smallvec::SmallVec;
 
@@ -20,20 +22,52 @@ pub(super) struct BatchDraw {
     pub(super) mesh: usize,
     /// Its material group, in the pass's `bind1`.
     pub(super) bind1: usize,
-    /// Instanced: the first instance and how many.
+    /// The first instance and how many.
     pub(super) instances: (u32, u32),
-    /// Indirect: the arguments' offset.
+}
+
+/// Consecutive indirect batches with one material group: one multi-draw.
+pub(super) struct Run {
+    /// Its material group, in the pass's `bind1`.
+    pub(super) bind1: usize,
+    /// The first batch's arguments' offset.
     pub(super) offset: u64,
+    /// How many batches.
+    pub(super) count: u32,
+}
+
+/// The pooled meshes' buffers an indirect pass binds: its vertex streams and the indices.
+pub(super) struct Pooled {
+    streams: SmallVec<[wgpu::Buffer; 4]>,
+    indices: wgpu::Buffer,
 }
 
 /// A pass's batched draws and indirect arguments.
 #[derive(Default)]
 pub(super) struct Batched {
+    /// Instanced draws.
     pub(super) draws: SmallVec<[BatchDraw; 4]>,
     /// The arguments buffer of indirect draws.
     pub(super) indirect: Option<wgpu::Buffer>,
+    /// Indirect draws, in runs of one material group.
+    pub(super) runs: SmallVec<[Run; 4]>,
+    /// The mesh pool, for indirect draws.
+    pub(super) pooled: Option<Pooled>,
+    /// One multi-draw per run, else one indirect draw per batch.
+    pub(super) multi_draw: bool,
     /// The arguments buffer and offset of an indirect dispatch.
     pub(super) dispatch: Option<(wgpu::Buffer, u64)>,
+}
+
+impl Batched {
+    /// The draw calls one frame records for its indirect draws.
+    pub(super) fn indirect_calls(&self) -> usize {
+        if self.multi_draw {
+            self.runs.len()
+        } else {
+            self.runs.iter().map(|r| r.count as usize).sum()
+        }
+    }
 }
 
 impl Renderer {
@@ -80,11 +114,14 @@ impl Renderer {
             _ => 0,
         };
         let wants_object = pdesc.uniforms.contains(&Uniform::Object);
+        // A group 1 with nothing of the material in it is the same for every batch.
+        let one_group = pdesc.material.is_empty() && !wants_object;
         let mut by_material: std::collections::HashMap<usize, usize> = Default::default();
         for (b, first, count) in runs {
             let batch = &scene.batches[b];
+            let key = if one_group { usize::MAX } else { batch.material };
             let next = bind1.len();
-            let index = *by_material.entry(batch.material).or_insert(next);
+            let index = *by_material.entry(key).or_insert(next);
             if index == next {
                 let group = match material_groups.get(&(pi, batch.material)) {
                     Some(g) => g.clone(),
@@ -96,14 +133,31 @@ impl Renderer {
                 };
                 bind1.push(group);
             }
-            out.draws.push(BatchDraw {
-                mesh: batch.mesh,
-                bind1: index,
-                instances: (first, count),
-                offset: base + crate::buffers::DRAW_ARGS_BYTES * b as u64,
-            });
+            let offset = base + crate::buffers::DRAW_ARGS_BYTES * b as u64;
+            if out.indirect.is_some() {
+                match out.runs.last_mut() {
+                    Some(run) if run.bind1 == index => run.count += 1,
+                    _ => out.runs.push(Run { bind1: index, offset, count: 1 }),
+                }
+            } else {
+                out.draws.push(BatchDraw { mesh: batch.mesh, bind1: index, instances: (first, count) });
+            }
+        }
+        if out.indirect.is_some() {
+            let pool = scene.pool.as_ref().ok_or(GpuError::NotInGraph { kind: "mesh pool", name: r.name.clone() })?;
+            let streams = super::vertex::slots(&pdesc.vertex_layout).iter().map(|s| pool.stream(s.0).clone()).collect();
+            out.pooled = Some(Pooled { streams, indices: pool.indices.clone() });
+            out.multi_draw = self.options.multi_draw;
         }
         Ok(out)
+    }
+}
+
+impl Renderer {
+    /// The indirect draw calls a frame records, over every pass: one per run of batches that
+    /// share a material group with multi-draw, else one per batch.
+    pub fn indirect_draw_calls(&self) -> usize {
+        self.passes.iter().map(|p| p.batched.indirect_calls()).sum()
     }
 }
 
@@ -123,9 +177,21 @@ pub(super) fn record_batches(
             rp.set_vertex_buffer(slot as u32, mesh.stream(stream).slice(..));
         }
         rp.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-        match &batched.indirect {
-            Some(args) => rp.draw_indexed_indirect(args, d.offset),
-            None => rp.draw_indexed(0..mesh.count, 0, d.instances.0..d.instances.0 + d.instances.1),
+        rp.draw_indexed(0..mesh.count, 0, d.instances.0..d.instances.0 + d.instances.1);
+    }
+    let (Some(args), Some(pooled)) = (&batched.indirect, &batched.pooled) else { return };
+    for (slot, buffer) in pooled.streams.iter().enumerate() {
+        rp.set_vertex_buffer(slot as u32, buffer.slice(..));
+    }
+    rp.set_index_buffer(pooled.indices.slice(..), wgpu::IndexFormat::Uint32);
+    for run in &batched.runs {
+        rp.set_bind_group(1, &bind1[run.bind1], if dynamic { &[0] } else { &[] });
+        if batched.multi_draw {
+            rp.multi_draw_indexed_indirect(args, run.offset, run.count);
+        } else {
+            for i in 0..u64::from(run.count) {
+                rp.draw_indexed_indirect(args, run.offset + crate::buffers::DRAW_ARGS_BYTES * i);
+            }
         }
     }
 }

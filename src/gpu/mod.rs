@@ -15,6 +15,7 @@ mod frame;
 mod image_texels;
 mod indirect;
 mod live;
+mod mesh_pool;
 mod mipgen;
 mod params;
 mod pass_binding;

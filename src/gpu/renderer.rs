@@ -31,6 +31,10 @@ pub struct RenderOptions {
     /// The device can view a texture in the other sRGB-ness of its format (not GL), so such
     /// textures may share memory.
     pub srgb_views: bool,
+    /// Draw consecutive indirect batches that share a material group with one
+    /// `multi_draw_indexed_indirect` (wgpu loops where the driver lacks it); `false` records
+    /// one `draw_indexed_indirect` per batch (the fallback, for comparing the two).
+    pub multi_draw: bool,
 }
 
 impl Default for RenderOptions {
@@ -42,6 +46,7 @@ impl Default for RenderOptions {
             inspectable: false,
             depth_load: true,
             srgb_views: true,
+            multi_draw: true,
         }
     }
 }

@@ -51,6 +51,8 @@ pub(super) struct SceneBuffers {
     pub(super) lights: Vec<(Mat4, wgpu::Buffer)>,
     /// Per scheduled pass.
     pub(super) passes: Vec<PassScene>,
+    /// Every mesh in one set of buffers, where a pass draws indirectly.
+    pub(super) pool: Option<super::mesh_pool::MeshPool>,
     /// Objects whose matrices change from frame to frame.
     spinning: Vec<usize>,
     /// Lights that follow an animation.
@@ -99,13 +101,25 @@ impl SceneBuffers {
         let mut batch_of = vec![0u32; scene.objects.len()];
         let mut rows: Vec<[u32; 8]> = Vec::with_capacity(all.len());
         let mut first = 0u32;
+        // Batches name their meshes in the pool, which indirect draws bind.
+        let offsets = super::mesh_pool::mesh_offsets(&scene.meshes);
         for (b, batch) in all.iter().enumerate() {
             for &o in &batch.objects {
                 batch_of[o] = b as u32;
             }
             let count = batch.objects.len() as u32;
             let index_count = scene.meshes[batch.mesh].indices.len() as u32;
-            rows.push([index_count, 0, 0, first, count, batch.mesh as u32, batch.material as u32, 0]);
+            let (first_index, base_vertex) = offsets[batch.mesh];
+            rows.push([
+                index_count,
+                first_index,
+                base_vertex as u32,
+                first,
+                count,
+                batch.mesh as u32,
+                batch.material as u32,
+                0,
+            ]);
             first += count;
         }
         let batch_buffer = storage(device, "scene batches", bytemuck::cast_slice(&rows));
@@ -116,6 +130,7 @@ impl SceneBuffers {
             instances: Vec::new(),
             lights: Vec::new(),
             passes: Vec::new(),
+            pool: None,
             spinning: (0..scene.objects.len()).filter(|&o| scene.objects[o].spin != Vec3::ZERO).collect(),
             moving_lights: (0..scene.lights.len()).filter(|&l| scene.animation.light(l).is_some()).collect(),
             batch_of,
@@ -169,6 +184,12 @@ impl SceneBuffers {
                 }
             }
             out.passes.push(ps);
+        }
+        let indirect = compiled.plan.order.iter().any(|&p| {
+            matches!(&compiled.graph.desc.passes[p], PassDesc::Render(r) if matches!(r.draw, Draw::Indirect { .. }))
+        });
+        if indirect {
+            out.pool = Some(super::mesh_pool::MeshPool::new(device, &scene.meshes));
         }
         out
     }
