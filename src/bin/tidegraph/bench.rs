@@ -26,6 +26,10 @@ pub struct Args {
     /// Give every texture its own memory.
     #[arg(long)]
     no_reuse: bool,
+    /// Record one indirect draw per batch instead of one multi-draw per run of batches
+    /// (the fallback loop).
+    #[arg(long)]
+    no_multi_draw: bool,
     /// Alternate graph frames with frames of the hand-written baseline (the showcase only)
     /// and report the ratios graph / hand-written.
     #[arg(long)]
@@ -45,7 +49,11 @@ pub fn run_cli(args: Args) -> u8 {
         };
         let graph =
             args.input.graph.clone().or(args.input.file.clone()).unwrap_or_else(|| "graphs/gpu_culling.ron".into());
-        let options = RenderOptions { reuse: !args.no_reuse, ..RenderOptions::for_adapter(&ctx.info) };
+        let options = RenderOptions {
+            reuse: !args.no_reuse,
+            multi_draw: !args.no_multi_draw,
+            ..RenderOptions::for_adapter(&ctx.info)
+        };
         return crate::stress::run_stress(
             &ctx,
             &graph,
@@ -72,7 +80,11 @@ pub fn run_cli(args: Args) -> u8 {
         Ok(c) => c,
         Err(code) => return code,
     };
-    let options = RenderOptions { reuse: !args.no_reuse, ..RenderOptions::for_adapter(&ctx.info) };
+    let options = RenderOptions {
+        reuse: !args.no_reuse,
+        multi_draw: !args.no_multi_draw,
+        ..RenderOptions::for_adapter(&ctx.info)
+    };
     let baseline = if args.against_baseline {
         match against_baseline(&ctx, compiled.clone(), args.size, args.frames.max(1), args.warmup, options)
             .and_then(|b| no_device_errors(&ctx, "the frames against the baseline").map(|()| b))
