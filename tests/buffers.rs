@@ -5,6 +5,12 @@
 
 mod common;
 
+// One test binary for buffers: copies with buffer ends, and history and kept buffers.
+#[path = "buffers/copies.rs"]
+mod copies;
+#[path = "buffers/history.rs"]
+mod history;
+
 use tidegraph::buffers::{plan_buffer_memory, BufferNode, BATCH_BYTES, INSTANCE_BYTES, LIGHT_BYTES};
 use tidegraph::plan::Lifetime;
 

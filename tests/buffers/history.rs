@@ -2,7 +2,7 @@
 //! `PreviousBuffer`), and history and persistent contents kept across a rebuild where their
 //! descriptions did not change, reset where they did.
 
-mod common;
+use crate::{common, gpu_or_skip};
 
 use tidegraph::gpu::Renderer;
 use tidegraph::{Frame, GpuContext};

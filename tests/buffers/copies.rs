@@ -2,7 +2,7 @@
 //! textures. The bytes read back are compared with what the test computes from the fill
 //! pattern itself.
 
-mod common;
+use crate::{common, gpu_or_skip};
 
 /// What `copy_fill.wgsl` writes: byte j is j % 251.
 fn source_byte(j: usize) -> u8 {
