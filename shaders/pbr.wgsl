@@ -2,8 +2,10 @@
 // Schlick Fresnel; base colour, metallic-roughness, normal (tangent space), occlusion and
 // emissive textures; every light of the frame; alpha mask and blend; double-sided materials;
 // the frame's clip plane (hardware clip distances where the adapter has them, a discard
-// otherwise), so that reflection and refraction passes can draw with it. With `HDR` defined
-// (by a graph's option) it writes linear light for a later tone map instead of its own curve.
+// otherwise), so that reflection and refraction passes can draw with it; with `SHADOWS` and
+// `SHADOW_CUBE` defined, light views' shadow maps as shaders/lit.wgsl reads them. With `HDR`
+// defined (by a graph's option) it writes linear light for a later tone map instead of its
+// own curve.
 #ifdef CLIP_DISTANCES
 enable clip_distances;
 #endif
@@ -22,6 +24,22 @@ enable clip_distances;
 @group(1) @binding(9) var occlusion_sampler: sampler;
 @group(1) @binding(10) var emissive_map: texture_2d<f32>;
 @group(1) @binding(11) var emissive_sampler: sampler;
+#ifdef SHADOWS
+// Every directional and spot light view's shadow map, one layer per `TgShadows` matrix, as
+// shaders/lit.wgsl binds them.
+@group(0) @binding(10) var shadow_map: texture_depth_2d_array;
+#endif
+#ifdef SHADOW_CUBE
+// A point light's cube shadow map.
+@group(0) @binding(12) var shadow_cube: texture_depth_cube;
+#endif
+#ifdef SHADOWS
+@group(0) @binding(11) var shadow_sampler: sampler_comparison;
+#else
+#ifdef SHADOW_CUBE
+@group(0) @binding(11) var shadow_sampler: sampler_comparison;
+#endif
+#endif
 
 struct PbrParams {
     // Multiplies the light reaching the camera before the tone curve.
@@ -103,6 +121,62 @@ fn fresnel_schlick(v_h: f32, f0: vec3f) -> vec3f {
     return f0 + (1.0 - f0) * pow(1.0 - v_h, 5.0);
 }
 
+// How much of light `light` reaches `p` (normal `n`): 1 where no light view of it casts a
+// shadow there. 3x3 percentage-closer filtering on the comparison sampler; the same lookup
+// as shaders/lit.wgsl's.
+fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
+    var lit = 1.0;
+    for (var k = 0u; k < frame.shadows.count.x; k++) {
+        let c = frame.shadows.casters[k];
+        if c.index.z != light {
+            continue;
+        }
+        let texel = c.params.z;
+        // Pushed out along the normal by a texel and a half, against self-shadowing; a spot or
+        // cube texel widens with the distance from the light.
+        var offset = c.params.w * 1.5;
+        if c.index.w != 1u {
+            offset *= distance(p, frame.lights[light].position.xyz);
+        }
+        let q = p + n * offset;
+#ifdef SHADOWS
+        if c.index.w == 1u || c.index.w == 2u {
+            let dist = -(frame.view * vec4f(p, 1.0)).z;
+            let i = tg_cascade(c, dist);
+            let s = tg_shadow_coord(frame.shadows, c, i, q);
+            if all(s.xy > vec2f(0.0)) && all(s.xy < vec2f(1.0)) && s.z < 1.0 {
+                var sum = 0.0;
+                for (var y = -1; y <= 1; y++) {
+                    for (var x = -1; x <= 1; x++) {
+                        let at = s.xy + vec2f(f32(x), f32(y)) * texel;
+                        sum += textureSampleCompareLevel(shadow_map, shadow_sampler, at, c.index.x + i, s.z);
+                    }
+                }
+                lit *= sum / 9.0;
+            }
+        }
+#endif
+#ifdef SHADOW_CUBE
+        if c.index.w == 3u {
+            let cube = tg_cube_coord(frame.shadows, c, q);
+            var sum = 0.0;
+            let d = normalize(cube.xyz);
+            // Two directions across the direction, a texel apart at unit distance.
+            let t = normalize(cross(d, select(vec3f(0.0, 1.0, 0.0), vec3f(1.0, 0.0, 0.0), abs(d.y) > 0.9)));
+            let b = cross(d, t);
+            for (var y = -1; y <= 1; y++) {
+                for (var x = -1; x <= 1; x++) {
+                    let dir = d + (t * f32(x) + b * f32(y)) * texel * 2.0;
+                    sum += textureSampleCompareLevel(shadow_cube, shadow_sampler, dir, cube.w);
+                }
+            }
+            lit *= sum / 9.0;
+        }
+#endif
+    }
+    return lit;
+}
+
 @fragment
 fn fs_main(in: FsIn, @builtin(front_facing) front: bool) -> @location(0) vec4f {
     let t = material.textures;
@@ -134,6 +208,8 @@ fn fs_main(in: FsIn, @builtin(front_facing) front: bool) -> @location(0) vec4f {
     if !front {
         n = -n;
     }
+    // The surface's own normal, facing the viewer, for the shadow lookup's offset.
+    let geometric = n;
     if t[2].v.w > 0.5 {
         let tg = normalize(tangent - n * dot(n, tangent));
         let b = cross(n, tg) * in.tangent.w;
@@ -166,7 +242,7 @@ fn fs_main(in: FsIn, @builtin(front_facing) front: bool) -> @location(0) vec4f {
         let f = fresnel_schlick(max(dot(v, h), 0.0), f0);
         let spec = ggx(max(dot(n, h), 0.0), a) * smith_schlick(n_v, n_l, roughness) * f / (4.0 * n_v * n_l);
         let diffuse = (1.0 - f) * (1.0 - metallic) * base.rgb / PI;
-        lit += (diffuse + spec) * radiance * n_l;
+        lit += (diffuse + spec) * radiance * n_l * shadow(i, in.world, geometric);
     }
     let occlusion = mix(1.0, ao, material.params.w * t[3].v.w);
     // Light from the sky and the ground: diffuse by the normal, specular by the reflection.

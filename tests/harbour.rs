@@ -29,13 +29,60 @@ fn graph() -> std::path::PathBuf {
     common::repo().join(GRAPH)
 }
 
-/// The first frame's view-projection. The camera jitters (`jitter: 8`): the first frame by
-/// the Halton (2, 3) point 1 less one half, (0, -1/6) output pixels, y down.
+/// The first frame's view-projection at 3 s, where the camera's path passes its written eye.
+/// The camera jitters (`jitter: 8`): the first frame by the Halton (2, 3) point 1 less one
+/// half, (0, -1/6) pixels of the pass's target, y down.
 fn view_proj(size: (u32, u32)) -> Mat4 {
-    let jitter = Mat4::from_translation(Vec3::new(0.0, (1.0 / 6.0) * 2.0 / SIZE.1 as f32, 0.0));
+    let jitter = Mat4::from_translation(Vec3::new(0.0, (1.0 / 6.0) * 2.0 / size.1 as f32, 0.0));
     jitter
         * Mat4::perspective_rh(FOV_Y.to_radians(), size.0 as f32 / size.1 as f32, NEAR, FAR)
         * Mat4::look_at_rh(EYE, TARGET, Vec3::Y)
+}
+
+/// The scene's camera path (`animations`): its eye's keys, looped over 24 s, cubic with
+/// Catmull-Rom tangents (one-sided at the ends).
+const CAMERA_KEYS: [(f32, Vec3); 6] = [
+    (0.0, Vec3::new(6.0, 3.3, 12.0)),
+    (3.0, EYE),
+    (9.0, Vec3::new(9.0, 3.7, 10.0)),
+    (15.0, Vec3::new(7.5, 3.9, 12.5)),
+    (21.0, Vec3::new(5.0, 3.2, 12.5)),
+    (24.0, Vec3::new(6.0, 3.3, 12.0)),
+];
+
+/// The eye at `t` seconds, by the cubic Hermite basis, written out here.
+fn eye_at(t: f32) -> Vec3 {
+    let k = CAMERA_KEYS;
+    let t = t.rem_euclid(24.0);
+    let i = k.iter().rposition(|&(time, _)| time <= t).unwrap().min(k.len() - 2);
+    let tangent = |j: usize| {
+        let (a, b) = (j.saturating_sub(1), (j + 1).min(k.len() - 1));
+        (k[b].1 - k[a].1) / (k[b].0 - k[a].0)
+    };
+    let (dt, u) = (k[i + 1].0 - k[i].0, (t - k[i].0) / (k[i + 1].0 - k[i].0));
+    let (u2, u3) = (u * u, u * u * u);
+    k[i].1 * (2.0 * u3 - 3.0 * u2 + 1.0)
+        + tangent(i) * ((u3 - 2.0 * u2 + u) * dt)
+        + k[i + 1].1 * (-2.0 * u3 + 3.0 * u2)
+        + tangent(i + 1) * ((u3 - u2) * dt)
+}
+
+/// The camera's view-projection at `t` seconds, without jitter.
+fn camera_view_proj(t: f32, size: (u32, u32)) -> Mat4 {
+    Mat4::perspective_rh(FOV_Y.to_radians(), size.0 as f32 / size.1 as f32, NEAR, FAR)
+        * Mat4::look_at_rh(eye_at(t), TARGET, Vec3::Y)
+}
+
+#[test]
+fn the_camera_path_is_the_scenes_and_passes_the_written_eye_at_3_s() {
+    let text = std::fs::read_to_string(common::repo().join("assets/scenes/harbour.ron")).unwrap();
+    let keys = "times: [0.0, 3.0, 9.0, 15.0, 21.0, 24.0],\n                values: [(6.0, 3.3, 12.0), (7.0, 3.4, 11.5), (9.0, 3.7, 10.0), (7.5, 3.9, 12.5), (5.0, 3.2, 12.5), (6.0, 3.3, 12.0)],\n                interpolation: Cubic,";
+    assert!(text.contains(keys), "the scene's camera keys are not the ones this test follows");
+    assert!(text.contains("eye: (7.0, 3.4, 11.5), target: (-1.0, 0.5, -3.0)"));
+    assert_eq!(eye_at(3.0), EYE);
+    // Smooth where the loop closes: the same velocity either side of 24 s.
+    let v = |t: f32| (eye_at(t + 1e-2) - eye_at(t - 1e-2)) / 2e-2;
+    assert!((v(24.0 - 0.02) - v(0.02)).length() < 0.02, "{} then {}", v(23.98), v(0.02));
 }
 
 /// Pixel position of a world point.
@@ -71,7 +118,7 @@ fn depth_positions(r: &tidegraph::Renderer, name: &str) -> (Vec<Vec3>, (u32, u32
 #[test]
 fn every_configuration_validates() {
     let report = tidegraph::check_all_configurations(graph()).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(report.checked, 32, "five boolean options, every combination");
+    assert_eq!(report.checked, 128, "seven boolean options, every combination");
 }
 
 #[test]
@@ -85,6 +132,11 @@ fn the_plan_has_gltf_models_a_history_texture_and_a_mip_pyramid() {
     }
     for pass in ["bright", "down3", "up0", "composite"] {
         assert!(running.contains(&pass), "{pass} does not run");
+    }
+    // Light views expand into a pass per cascade and per cube face.
+    for (view, count) in [("sun_shadow[", 3), ("lantern_shadow[", 6)] {
+        let n = running.iter().filter(|p| p.starts_with(view)).count();
+        assert_eq!(n, count, "{view}...] passes: {running:?}");
     }
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_tidegraph"))
         .args(["plan", "--json", "--size", "256x144", GRAPH])
@@ -210,7 +262,7 @@ fn the_frame_is_hdr_and_the_bloom_pyramid_holds_the_sun_and_the_lantern() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
-fn history_accumulates_and_the_turning_boat_has_motion() {
+fn history_accumulates_the_turning_boat_moves_and_the_quay_moves_with_the_camera() {
     let ctx = gpu_or_skip!();
     let compiled = common::compile(&graph(), None);
     let mut r = tidegraph::Renderer::with_options(
@@ -221,15 +273,14 @@ fn history_accumulates_and_the_turning_boat_has_motion() {
         RenderOptions { reuse: false, ..Default::default() },
     )
     .unwrap();
+    let time = |i: u32| 3.0 + i as f32 / 30.0;
     let mut frames = Vec::new();
     for i in 0..8 {
-        let img = tidegraph::headless::render_frame(ctx, &mut r, &Frame { time: 3.0 + i as f32 / 30.0, camera: None })
-            .unwrap();
+        let img = tidegraph::headless::render_frame(ctx, &mut r, &Frame { time: time(i), camera: None }).unwrap();
         frames.push(img);
     }
     let motion = read_rg16f(ctx, r.texture("motion").unwrap());
-    // The blue boat turns at 5 degrees a second about its origin: its bow moves on screen,
-    // the still quay does not.
+    // The blue boat turns at 5 degrees a second about its origin: its bow moves on screen.
     let at = |p: Vec3| {
         let (x, y) = project(p, SIZE);
         motion[(y as u32 * SIZE.0 + x as u32) as usize]
@@ -239,9 +290,26 @@ fn history_accumulates_and_the_turning_boat_has_motion() {
         0.3,
         0.8 + 1.9 * (-35f32 + 5.0 * 3.2).to_radians().cos(),
     ));
-    let quay = at(Vec3::new(-8.0, 0.81, -10.0));
     assert!(bow[0].hypot(bow[1]) > 1e-4, "no motion at the boat's bow: {bow:?}");
-    assert!(quay[0].hypot(quay[1]) < 1e-5, "motion on the still quay: {quay:?}");
+    // The still quay moves on screen only as the camera does: its motion vector is where the
+    // last frame's camera (unjittered) saw it less where this frame's does.
+    let uv = |vp: Mat4, p: Vec3| {
+        let c = vp * p.extend(1.0);
+        glam::Vec2::new(c.x / c.w * 0.5 + 0.5, 0.5 - c.y / c.w * 0.5)
+    };
+    let (now, before) = (camera_view_proj(time(7), SIZE), camera_view_proj(time(6), SIZE));
+    for q in [Vec3::new(-8.0, 0.81, -10.0), Vec3::new(-12.0, 0.81, -8.0), Vec3::new(4.0, 0.81, -8.0)] {
+        let want = uv(now, q) - uv(before, q);
+        let (x, y) = (uv(now, q) * glam::Vec2::new(SIZE.0 as f32, SIZE.1 as f32)).into();
+        let got = motion[(y as u32 * SIZE.0 + x as u32) as usize];
+        let got = glam::Vec2::new(got[0], got[1]);
+        // A slow camera: hundredths of a texel in a frame, far more than half floats resolve.
+        assert!(want.length() > 0.02 / SIZE.0 as f32, "the camera hardly moves at {q}: {want}");
+        assert!(
+            (got - want).length() < 0.1 * want.length() + 2e-5,
+            "motion at the quay's {q}: {got}, the camera's {want}"
+        );
+    }
     // The eighth frame holds eight jittered samples: it differs from the first.
     let differing = frames[0].pixels().zip(frames[7].pixels()).filter(|(a, b)| a != b).count();
     assert!(differing > 100, "frame 8 equals frame 1 in all but {differing} pixels");
@@ -249,22 +317,277 @@ fn history_accumulates_and_the_turning_boat_has_motion() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
-fn every_configuration_renders() {
+fn every_configuration_of_the_views_and_every_shadow_setting_renders() {
+    // Every combination of the five options that change the views, without shadows; and each
+    // of the other three shadow settings with the rest at their defaults. (All 128 validate,
+    // above; rendering each would spend a minute of CI on shadow maps, whose sizes are fixed.)
     let ctx = gpu_or_skip!();
     let names = ["hdr", "water_detail", "reflection", "quay_reflection", "half_res_reflection"];
-    let mut pictures = std::collections::HashSet::new();
+    let mut settings = Vec::new();
     for mask in 0..(1u32 << names.len()) {
-        let mut s = Settings::none();
+        let mut s = Settings::none().set("shadows", false).set("lantern_shadow", false);
         for (i, n) in names.iter().enumerate() {
             s = s.set(n, mask & (1 << i) != 0);
         }
-        let compiled = tidegraph::compile_with(&graph(), None, &s).unwrap_or_else(|e| panic!("{mask:05b}: {e}"));
+        settings.push((format!("{mask:05b}"), s));
+    }
+    for (sun, lantern) in [(true, true), (true, false), (false, true)] {
+        settings.push((
+            format!("shadows={sun} lantern_shadow={lantern}"),
+            Settings::none().set("shadows", sun).set("lantern_shadow", lantern),
+        ));
+    }
+    let mut pictures = std::collections::HashSet::new();
+    for (what, s) in &settings {
+        let compiled = tidegraph::compile_with(&graph(), None, s).unwrap_or_else(|e| panic!("{what}: {e}"));
         let (_, img) = common::render_with(ctx, compiled, (64, 36), 3.0, RenderOptions::default());
-        assert!(common::distinct_colors(&img) > 50, "configuration {mask:05b} is flat");
+        assert!(common::distinct_colors(&img) > 50, "configuration {what} is flat");
         pictures.insert(img.into_raw());
     }
     // Every option changes the picture somewhere (half-size reflections with both off do not).
-    assert!(pictures.len() >= 28, "only {} distinct pictures of 32 configurations", pictures.len());
+    assert!(pictures.len() >= settings.len() - 4, "only {} distinct pictures of {}", pictures.len(), settings.len());
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn shadows_take_light_away_in_the_frame_and_the_reflection() {
+    // Shadows only ever remove light: with them, the HDR colour and the reflection are darker
+    // on the whole, and visibly so in many places.
+    let ctx = gpu_or_skip!();
+    let render = |on: bool| {
+        let s = Settings::none().set("shadows", on).set("lantern_shadow", on);
+        let compiled = tidegraph::compile_with(&graph(), None, &s).unwrap_or_else(|e| panic!("{e}"));
+        common::render_with(ctx, compiled, SIZE, 3.0, RenderOptions { reuse: false, ..Default::default() }).0
+    };
+    let (with, without) = (render(true), render(false));
+    for name in ["color", "reflection"] {
+        let (a, b) = (common::texture(ctx, &with, name), common::texture(ctx, &without, name));
+        let mean = |i: &image::RgbaImage| i.pixels().map(common::luminance).sum::<f32>() / i.pixels().len() as f32;
+        let darker =
+            a.pixels().zip(b.pixels()).filter(|(p, q)| common::luminance(p) + 8.0 < common::luminance(q)).count();
+        let lighter =
+            a.pixels().zip(b.pixels()).filter(|(p, q)| common::luminance(p) > common::luminance(q) + 8.0).count();
+        assert!(mean(&a) < mean(&b), "{name}: {} with shadows, {} without", mean(&a), mean(&b));
+        assert!(darker > a.pixels().len() / 500, "{name}: only {darker} texels visibly darker");
+        assert!(lighter < darker / 10, "{name}: {lighter} texels lighter, {darker} darker");
+    }
+}
+
+// --- shadows by position ------------------------------------------------------------------
+
+/// The direction the scene's sun shines along.
+fn sun() -> Vec3 {
+    Vec3::new(0.819, -0.208, 0.54).normalize()
+}
+
+/// The scene file with `edits` made, in a temporary folder with its paths made absolute: the
+/// shipped graph rendered over it, with an occluder taken out or a test surface added.
+fn scene_variant(edits: &[(&str, &str)]) -> common::TempGraph {
+    let mut text = std::fs::read_to_string(common::repo().join("assets/scenes/harbour.ron")).unwrap();
+    for (from, to) in edits {
+        assert!(text.contains(from), "`{from}` is not in the harbour's scene");
+        text = text.replace(from, to);
+    }
+    common::temp_files(&[("harbour.ron", &text.replace("\"../", "\"{repo}/assets/"))])
+}
+
+/// The size the shadows are checked at: a pile's shadow a few texels wide.
+const SHADOW_SIZE: (u32, u32) = (384, 216);
+
+/// The shipped graph over `scene`, one frame at 3 s, where the camera's path passes its
+/// written eye.
+fn render_scene(scene: &common::TempGraph) -> tidegraph::Renderer {
+    let ctx = common::gpu().unwrap();
+    let compiled = common::compile(&graph(), Some(&scene.path));
+    common::render_with(ctx, compiled, SHADOW_SIZE, 3.0, RenderOptions { reuse: false, ..Default::default() }).0
+}
+
+/// Linear luminance per texel of a colour texture (HDR, or 8-bit sRGB decoded), row by row.
+fn luminances(r: &tidegraph::Renderer, name: &str) -> (Vec<f32>, (u32, u32)) {
+    let ctx = common::gpu().unwrap();
+    let t = r.texture(name).unwrap_or_else(|| panic!("no texture {name}"));
+    let size = (t.width(), t.height());
+    let lum = |c: [f32; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    let lum = if t.format() == wgpu::TextureFormat::Rgba16Float {
+        read_rgba16f(ctx, t).iter().map(|p| lum([p[0], p[1], p[2]])).collect()
+    } else {
+        let linear = |c: u8| ((f32::from(c) / 255.0 + 0.055) / 1.055).powf(2.4);
+        common::texture(ctx, r, name).pixels().map(|p| lum([linear(p[0]), linear(p[1]), linear(p[2])])).collect()
+    };
+    (lum, size)
+}
+
+fn depth_of(r: &tidegraph::Renderer, name: &str) -> Vec<f32> {
+    let ctx = common::gpu().unwrap();
+    read_depth(&ctx.device, &ctx.queue, r.texture(name).unwrap()).unwrap()
+}
+
+/// The scene's line that places `name`, with its line break.
+fn scene_line(name: &str) -> String {
+    let text = std::fs::read_to_string(common::repo().join("assets/scenes/harbour.ron")).unwrap();
+    text.lines().find(|l| l.contains(&format!("(name: \"{name}\""))).unwrap().to_string() + "\n"
+}
+
+/// One view of one shadow: `name` (a colour texture) of the scene with the occluder over the
+/// same without it, at world points.
+struct Ratio {
+    with: (Vec<f32>, (u32, u32)),
+    without: Vec<f32>,
+}
+
+impl Ratio {
+    fn new(with: &tidegraph::Renderer, without: &tidegraph::Renderer, name: &str) -> Ratio {
+        Ratio { with: luminances(with, name), without: luminances(without, name).0 }
+    }
+
+    /// With over without at the texel a world point projects to.
+    fn at(&self, p: Vec3) -> f32 {
+        let (lum, size) = &self.with;
+        let (x, y) = project(p, *size);
+        assert!(x >= 0.0 && y >= 0.0 && x < size.0 as f32 && y < size.1 as f32, "{p} is off screen");
+        let i = (y as u32 * size.0 + x as u32) as usize;
+        lum[i] / self.without[i].max(1e-4)
+    }
+}
+
+/// Where `p` shows in a depth texture seen from the camera: the world position of the texel it
+/// projects to.
+fn seen_at(depth: &[f32], size: (u32, u32), p: Vec3) -> Option<Vec3> {
+    let (x, y) = project(p, size);
+    if x < 0.0 || y < 0.0 || x >= size.0 as f32 || y >= size.1 as f32 {
+        return None;
+    }
+    let i = (y as u32 * size.0 + x as u32) as usize;
+    let ndc = Vec4::new(
+        (x.floor() + 0.5) / size.0 as f32 * 2.0 - 1.0,
+        1.0 - (y.floor() + 0.5) / size.1 as f32 * 2.0,
+        depth[i],
+        1.0,
+    );
+    let w = view_proj(size).inverse() * ndc;
+    (depth[i] < 1.0).then(|| w.truncate() / w.w)
+}
+
+/// Where the ray from `p` along `dir`, from `t` on, first passes behind what a depth texture
+/// shows: the surface it meets, as the camera sees it (the sea bed's height is not known here).
+fn march(depth: &[f32], size: (u32, u32), p: Vec3, dir: Vec3, mut t: f32) -> Option<Vec3> {
+    while t < 30.0 {
+        let q = p + dir * t;
+        if let Some(s) = seen_at(depth, size, q) {
+            if (q - EYE).length() > (s - EYE).length() {
+                return Some(s);
+            }
+        }
+        t += 0.02;
+    }
+    None
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn the_suns_shadows_fall_where_its_direction_casts_them_in_the_frame_and_the_refraction() {
+    // Each occluder's shadow is cast here along the scene's sun direction onto a known surface;
+    // there the frame (or the refraction) is darker with the occluder than without it, and
+    // beside the shadow it is the same. A shadow cast towards the sun's side, or turned, is
+    // found lit where it should be dark.
+    let _ = gpu_or_skip!();
+    let size = SHADOW_SIZE;
+    let across = sun().cross(Vec3::Y).normalize();
+    let shipped = render_scene(&scene_variant(&[]));
+    // The crate on the pier's deck (0.72 m high, on the deck's top at 0.95): its middle cast
+    // onto the deck.
+    let without = render_scene(&scene_variant(&[(&scene_line("crate_d"), "")]));
+    let deck = Ratio::new(&shipped, &without, "color");
+    let mid = Vec3::new(-3.7, 0.95 + 0.36, 1.6);
+    let s = mid + sun() * ((0.95 - mid.y) / sun().y);
+    let seen = seen_at(&depth_of(&shipped, "depth"), size, s).unwrap();
+    assert!((seen - s).length() < 0.3, "the shadow's place {s} is hidden ({seen} is seen)");
+    assert!(deck.at(s) < 0.8, "crate_d: no shadow on the deck at {s} ({})", deck.at(s));
+    // Its shadow is as wide as the crate's diagonal, about 1 m.
+    for side in [-0.8f32, 0.8] {
+        let beside = s + across * side;
+        assert!(deck.at(beside) > 0.9, "crate_d: shadowed beside its shadow at {beside} ({})", deck.at(beside));
+    }
+    // The refraction: the pier's nearest two piles (0.13 m in radius) cast onto the sea bed,
+    // whose height is found by marching along the sun through the refraction's depth.
+    let without = render_scene(&scene_variant(&[(&scene_line("pier"), "")]));
+    let refraction = Ratio::new(&shipped, &without, "refraction");
+    let depth = depth_of(&shipped, "refraction_depth");
+    // Along each pile's shadow (cast from several heights of it) and along a line beside it.
+    // So low a sun grazes the sea bed, and its noise turns some facets away, which then have
+    // no sunlight for a shadow to take: the medians.
+    let median = |pile: Vec3| {
+        let mut r: Vec<f32> = [-2.2f32, -2.0, -1.8, -1.6, -1.4]
+            .iter()
+            .filter_map(|&h| march(&depth, size, Vec3::new(pile.x, h, pile.z), sun(), 0.3))
+            .inspect(|s| assert!(s.y < -1.0, "the shadow ray from {pile} meets {s}, not the sea bed"))
+            .map(|s| refraction.at(s))
+            .collect();
+        assert!(r.len() >= 3, "only {} of the shadow of the pile at {pile} in view", r.len());
+        r.sort_by(f32::total_cmp);
+        r[r.len() / 2]
+    };
+    for pile in [Vec3::new(-1.9, 0.0, 3.4), Vec3::new(-4.1, 0.0, 3.4)] {
+        let (on, beside) = (median(pile), median(pile + across * 0.5));
+        assert!(on < 0.8, "pile at {pile}: no shadow along its cast on the sea bed ({on})");
+        assert!(beside > 0.95, "pile at {pile}: shadowed beside its shadow ({beside})");
+    }
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn the_reflection_shows_the_suns_shadow_mirrored_where_mirroring_puts_it() {
+    // The harbour's camera looks towards its low sun, so what it sees lit stands nearly edge-on
+    // to the sun, and the mirror sees undersides: a test wall is added, standing in the water,
+    // turned to face both the sun and the camera, with a box between it and the sun (off to
+    // the right, where neither boat hides its mirror image).
+    let _ = gpu_or_skip!();
+    let size = SHADOW_SIZE;
+    let n = glam::Quat::from_rotation_y((-47f32).to_radians()) * Vec3::Z;
+    assert!(n.dot(-sun()) > 0.2 && n.dot(EYE - Vec3::new(7.5, 1.0, -4.2)) > 0.0, "the wall faces {n}");
+    let wall = r#"(name: "wall", mesh: "box", material: "white", translation: (7.5, 1.0, -4.2), rotation: (0.0, -47.0, 0.0), scale: (2.0, 2.0, 0.1), tags: ["solid"]),"#;
+    // The middle of the wall's face, and the box 3 m from it towards the sun.
+    let w = Vec3::new(7.5, 1.0, -4.2) + n * 0.05;
+    let o = w - sun() * 3.0;
+    let occluder = format!(
+        r#"(name: "box", mesh: "box", material: "white", translation: ({}, {}, {}), scale: (0.8, 0.8, 0.8), tags: ["solid"]),"#,
+        o.x, o.y, o.z
+    );
+    let variant = |objects: &str| {
+        scene_variant(&[
+            (
+                "(name: \"plane\", shape: Plane(size: 1.0)),",
+                "(name: \"plane\", shape: Plane(size: 1.0)), (name: \"box\", shape: Cube(size: 1.0)),",
+            ),
+            (
+                "(name: \"water\", uv_scale: 5.0),",
+                "(name: \"water\", uv_scale: 5.0), (name: \"white\", roughness: 0.9),",
+            ),
+            ("    ],\n    models: [", &format!("        {objects}\n    ],\n    models: [")),
+        ])
+    };
+    let with = render_scene(&variant(&format!("{wall} {occluder}")));
+    let without = render_scene(&variant(wall));
+    // Above and below the shadow on the wall (the box's shadow is about 0.9 m tall there).
+    let beside = [w + Vec3::Y * 0.7, w - Vec3::Y * 0.7];
+    // The frame: the shadow on the wall itself.
+    let frame = Ratio::new(&with, &without, "color");
+    assert!(frame.at(w) < 0.8, "no shadow on the wall at {w} ({})", frame.at(w));
+    for b in beside {
+        assert!(frame.at(b) > 0.95, "the wall is shadowed at {b} ({})", frame.at(b));
+    }
+    // The reflection draws the world mirrored across the water (y = 0): the wall's shadow lies
+    // at (x, -y, z), where unmirrored shadow look-ups would find nothing between the mirrored
+    // wall and the sun.
+    let m = |p: Vec3| Vec3::new(p.x, 2.0 * WATER_Y - p.y, p.z);
+    let (rw, rh) = (size.0 / 2, size.1 / 2);
+    let seen = seen_at(&depth_of(&with, "reflection_depth"), (rw, rh), m(w)).unwrap();
+    assert!((seen - m(w)).length() < 0.4, "the mirrored wall at {} is hidden ({seen} is seen)", m(w));
+    let reflection = Ratio::new(&with, &without, "reflection");
+    assert!(reflection.at(m(w)) < 0.8, "no mirrored shadow at {} ({})", m(w), reflection.at(m(w)));
+    for b in beside {
+        assert!(reflection.at(m(b)) > 0.95, "the mirrored wall is shadowed at {} ({})", m(b), reflection.at(m(b)));
+    }
 }
 
 /// The top-level `passes: [...]` items of the graph text, and the text around them.
@@ -308,7 +631,7 @@ fn the_frame_is_the_same_whatever_order_the_passes_are_written_in() {
     let ctx = gpu_or_skip!();
     let text = std::fs::read_to_string(graph()).unwrap();
     let (head, items, tail) = split_passes(&text);
-    assert_eq!(items.len(), 17, "the passes of the file");
+    assert_eq!(items.len(), 19, "the passes of the file");
     let (_, shipped) = common::render(ctx, &graph(), None, SIZE, 3.0);
     let mut reversed = items.clone();
     reversed.reverse();
