@@ -143,7 +143,7 @@ fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
         if c.index.w == 1u || c.index.w == 2u {
             let dist = -(frame.view * vec4f(p, 1.0)).z;
             let i = tg_cascade(c, dist);
-            let s = tg_shadow_coord(frame.shadows, c, i, q);
+            let s = tg_shadow_coord(frame.shadows.matrices[c.index.x + i], q);
             if all(s.xy > vec2f(0.0)) && all(s.xy < vec2f(1.0)) && s.z < 1.0 {
                 var sum = 0.0;
                 for (var y = -1; y <= 1; y++) {
@@ -158,7 +158,7 @@ fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
 #endif
 #ifdef SHADOW_CUBE
         if c.index.w == 3u {
-            let cube = tg_cube_coord(frame.shadows, c, q);
+            let cube = tg_cube_coord(frame.shadows.matrices[c.index.x], c, q);
             var sum = 0.0;
             let d = normalize(cube.xyz);
             // Two directions across the direction, a texel apart at unit distance.
