@@ -122,8 +122,8 @@ fn fresnel_schlick(v_h: f32, f0: vec3f) -> vec3f {
 }
 
 // How much of light `light` reaches `p` (normal `n`): 1 where no light view of it casts a
-// shadow there. 3x3 percentage-closer filtering on the comparison sampler; the same lookup
-// as shaders/lit.wgsl's.
+// shadow there. 3x3 percentage-closer filtering on the comparison sampler (the prelude's);
+// the same look-up as shaders/lit.wgsl's.
 fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
     var lit = 1.0;
     for (var k = 0u; k < frame.shadows.count.x; k++) {
@@ -145,32 +145,14 @@ fn shadow(light: u32, p: vec3f, n: vec3f) -> f32 {
             let i = tg_cascade(c, dist);
             let s = tg_shadow_coord(frame.shadows.matrices[c.index.x + i], q);
             if all(s.xy > vec2f(0.0)) && all(s.xy < vec2f(1.0)) && s.z < 1.0 {
-                var sum = 0.0;
-                for (var y = -1; y <= 1; y++) {
-                    for (var x = -1; x <= 1; x++) {
-                        let at = s.xy + vec2f(f32(x), f32(y)) * texel;
-                        sum += textureSampleCompareLevel(shadow_map, shadow_sampler, at, c.index.x + i, s.z);
-                    }
-                }
-                lit *= sum / 9.0;
+                lit *= tg_pcf(shadow_map, shadow_sampler, s, c.index.x + i, texel);
             }
         }
 #endif
 #ifdef SHADOW_CUBE
         if c.index.w == 3u {
             let cube = tg_cube_coord(frame.shadows.matrices[c.index.x], c, q);
-            var sum = 0.0;
-            let d = normalize(cube.xyz);
-            // Two directions across the direction, a texel apart at unit distance.
-            let t = normalize(cross(d, select(vec3f(0.0, 1.0, 0.0), vec3f(1.0, 0.0, 0.0), abs(d.y) > 0.9)));
-            let b = cross(d, t);
-            for (var y = -1; y <= 1; y++) {
-                for (var x = -1; x <= 1; x++) {
-                    let dir = d + (t * f32(x) + b * f32(y)) * texel * 2.0;
-                    sum += textureSampleCompareLevel(shadow_cube, shadow_sampler, dir, cube.w);
-                }
-            }
-            lit *= sum / 9.0;
+            lit *= tg_pcf_cube(shadow_cube, shadow_sampler, cube, texel * 2.0);
         }
 #endif
     }
