@@ -153,6 +153,8 @@ pub enum Code {
     TemplateDepth,
     /// Two items of one kind with one name, one of them named by an include's prefix.
     PrefixCollision,
+    /// Two items of one kind with one name, one of them made by a template instance.
+    InstanceCollision,
     /// Keyframe times that are not increasing (or negative, or not finite).
     KeyframeOrder,
     /// A track whose times and values differ in number, or that has no keys.
@@ -277,6 +279,7 @@ impl Code {
             TemplateCycle => "E0807",
             TemplateDepth => "E0808",
             PrefixCollision => "E0809",
+            InstanceCollision => "E0810",
             KeyframeOrder => "E1030",
             KeyframeCount => "E1031",
             CameraDepthRange => "E1032",

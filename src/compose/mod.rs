@@ -12,6 +12,7 @@
 mod conditional_inputs;
 pub mod configs;
 pub mod expr;
+mod instance_collisions;
 mod light_instances;
 pub mod options;
 mod part;
@@ -31,7 +32,7 @@ use serde::Deserialize;
 
 use crate::desc::{GraphDesc, PassDesc, PipelineDesc, SamplerDesc, TextureDesc, TextureKind};
 use crate::diag::{Code, Diagnostic, Diagnostics, Source};
-use crate::load::{ItemOrigin, Origins, Parsed, Unit};
+use crate::load::{ItemOrigin, MadeBy, NamedAt, Origins, Parsed, Unit};
 use crate::names::did_you_mean;
 use subst::{substitute, Reference, Substituted};
 use templates::{ParamKind, TemplateDef};
@@ -52,6 +53,20 @@ pub struct Composition {
     pub defines: Vec<String>,
     /// The template instances: (instance, template).
     pub instances: Vec<(String, String)>,
+    /// For each of `instances`, the instance whose template holds it, if it is nested.
+    pub instance_parents: Vec<Option<usize>>,
+    /// The passes and textures instances made, by name: the index in `instances` of the
+    /// innermost instance that made each.
+    pub made_by: MadeByName,
+}
+
+/// What template instances made, by item name.
+#[derive(Clone, Debug, Default)]
+pub struct MadeByName {
+    /// Pass names to instance indices.
+    pub passes: BTreeMap<String, usize>,
+    /// Texture names to instance indices.
+    pub textures: BTreeMap<String, usize>,
 }
 
 /// A pass left out of this configuration.
@@ -149,8 +164,9 @@ fn own_names(u: &FileUnit, scope: &Scope<'_>) -> BTreeSet<String> {
 }
 
 /// Two items of one kind with one name, one of them renamed by an include's prefix: located
-/// at the later, with where the other is and what the name was written as.
-fn collisions(units: &[FileUnit], items: &Items, diags: &mut Diagnostics) {
+/// at the later, with where the other is and what the name was written as; else one of them
+/// made by a template instance: located where the instance's name was written.
+fn collisions(units: &[FileUnit], items: &Items, instances: &Instances, diags: &mut Diagnostics) {
     let prefixed = |o: &ItemOrigin| units.iter().find(|u| Arc::ptr_eq(&u.unit, &o.unit)).filter(|u| u.auto_prefix);
     let mut check = |kind: &str, named: Vec<(&str, &ItemOrigin)>| {
         for (i, (name, o)) in named.iter().enumerate() {
@@ -175,6 +191,7 @@ fn collisions(units: &[FileUnit], items: &Items, diags: &mut Diagnostics) {
     check("samplers", items.samplers.iter().map(|(s, o)| (s.name.as_str(), o)).collect());
     check("pipelines", items.pipelines.iter().map(|(p, o)| (p.name(), o)).collect());
     check("passes", items.passes.iter().map(|(p, o)| (p.name(), o)).collect());
+    instance_collisions::check(items, instances, &|a, b| prefixed(a).or(prefixed(b)).is_some(), diags);
 }
 
 /// A parameter's value in one instance: in a value position, and inside a string.
@@ -183,6 +200,8 @@ struct Arg {
     kind: ParamKind,
     value: String,
     plain: String,
+    /// Where a name it holds was written: the argument, or the outer one it passed through.
+    at: Option<Arc<NamedAt>>,
 }
 
 /// What `$` references can name in one piece of text.
@@ -251,9 +270,25 @@ impl Scope<'_> {
     }
 
     fn substitute(&self, unit: &Unit, text: &str) -> Result<Substituted, Diagnostics> {
-        substitute(text, &mut |r| self.resolve(r)).map_err(|errors| {
-            Diagnostics(errors.into_iter().map(|e| part::error_at(unit, e.code, e.at, e.message)).collect())
+        self.substitute_noting(unit, text).map(|(s, _)| s)
+    }
+
+    /// As `substitute`, with the place of the name the text takes from a template parameter:
+    /// a parameter other than `name` first (`"$reflection"`), else `name` (`"${name}_depth"`).
+    fn substitute_noting(&self, unit: &Unit, text: &str) -> Result<(Substituted, Option<Arc<NamedAt>>), Diagnostics> {
+        let mut read = Vec::new();
+        let s = substitute(text, &mut |r| {
+            if !r.is_expr {
+                read.push(r.text.to_owned());
+            }
+            self.resolve(r)
         })
+        .map_err(|errors| {
+            Diagnostics(errors.into_iter().map(|e| part::error_at(unit, e.code, e.at, e.message)).collect())
+        })?;
+        let arg = |n: &String| self.args.iter().find(|a| &a.name == n && a.at.is_some());
+        let from = read.iter().filter(|n| *n != "name").find_map(arg).or_else(|| read.iter().find_map(arg));
+        Ok((s, from.and_then(|a| a.at.clone())))
     }
 }
 
@@ -309,7 +344,7 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
             }
         })
         .collect();
-    let mut instances = Vec::new();
+    let mut instances = Instances::default();
     let expander = Expander { units: &units, templates: &templates, options: &options, root: &root, own: &own };
     for (ui, u) in units.iter().enumerate() {
         if u.templates_only {
@@ -338,7 +373,7 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
         }
         items.append(made);
     }
-    collisions(&units, &items, &mut diags);
+    collisions(&units, &items, &instances, &mut diags);
     let disabled = apply_enabled(&mut items, &options, &mut diags);
     let Some(mut desc) = head else {
         return Err(diags);
@@ -364,7 +399,7 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
         let origin = &items.passes[i].1;
         for (now, &(written, inside)) in kept.iter().enumerate() {
             let path = format!("{}.inputs[{written}]{}", origin.path, if inside { ".input" } else { "" });
-            let o = ItemOrigin { unit: origin.unit.clone(), path, notes: origin.notes.clone() };
+            let o = ItemOrigin { path, ..origin.clone() };
             origins.items.insert(format!("passes[{i}].inputs[{now}]"), o);
         }
     }
@@ -374,6 +409,17 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
         origins.items.insert(key, o);
     };
     let mut pass_origins = BTreeMap::new();
+    let mut made_by = MadeByName::default();
+    for (t, o) in &items.textures {
+        if let Some(m) = &o.made_by {
+            made_by.textures.insert(t.name.clone(), m.instance);
+        }
+    }
+    for (p, o) in &items.passes {
+        if let Some(m) = &o.made_by {
+            made_by.passes.insert(p.name().to_owned(), m.instance);
+        }
+    }
     desc.textures = items.textures.into_iter().enumerate().map(|(i, (t, o))| (record("textures", i, o), t).1).collect();
     desc.samplers = items.samplers.into_iter().enumerate().map(|(i, (s, o))| (record("samplers", i, o), s).1).collect();
     desc.pipelines =
@@ -401,7 +447,9 @@ pub fn compose(source: Source, settings: &Settings) -> Result<Composed, Diagnost
         origins: pass_origins,
         files: units.iter().map(|u| u.unit.source.path.clone()).collect(),
         defines,
-        instances,
+        instances: instances.list,
+        instance_parents: instances.parents,
+        made_by,
     };
     Ok(Composed { parsed, composition })
 }
@@ -510,7 +558,7 @@ fn expand_file(
     if u.auto_prefix {
         subst = prefix::apply(&subst.text, names, &u.prefix).after(subst);
     }
-    let origin = |path: String| ItemOrigin { unit: u.unit.clone(), path, notes: u.notes.clone() };
+    let origin = |path: String| ItemOrigin { unit: u.unit.clone(), path, notes: u.notes.clone(), made_by: None };
     let changed = subst.changed();
     let text = subst.text.clone();
     let sub = changed.then_some(&subst);
@@ -583,6 +631,17 @@ struct Step {
     template: String,
     /// "in `pond_reflection`, an instance of template `...` at file:line:col".
     note: String,
+    /// Its index in the list of instances.
+    instance: usize,
+}
+
+/// The instances expanded so far, in order.
+#[derive(Default)]
+struct Instances {
+    /// (instance, template).
+    list: Vec<(String, String)>,
+    /// The instance each is nested in.
+    parents: Vec<Option<usize>>,
 }
 
 /// What expanding instances reads: the files, their templates, the options.
@@ -606,7 +665,7 @@ impl Expander<'_> {
         outer: &Scope<'_>,
         chain: &[Step],
         items: &mut Items,
-        instances: &mut Vec<(String, String)>,
+        instances: &mut Instances,
     ) -> Result<(), Diagnostics> {
         let here = &self.units[inst.unit];
         let path = |field: &str| format!("{}instances[{}].{field}", inst.at, inst.index);
@@ -657,19 +716,27 @@ impl Expander<'_> {
             );
             return Err(Diagnostics(vec![with_chain(d)]));
         }
-        let name = if chain.is_empty() {
-            inst.name.clone()
+        let written = || Arc::new(NamedAt { unit: here.unit.clone(), at: inst.name_at.clone() });
+        let (name, named_at) = if chain.is_empty() {
+            (inst.name.clone(), written())
         } else {
-            // Inside a template the name is usually derived: `"${name}_reflection"`.
+            // Inside a template the name is usually derived: `"${name}_reflection"`, or a
+            // parameter's (`"$reflection"`); it is then named where that was written.
             let text = part::cut(&here.unit, inst.name_at.clone(), &[]);
-            let s = outer
-                .substitute(&here.unit, &text)
+            let (s, from) = outer
+                .substitute_noting(&here.unit, &text)
                 .map_err(|e| Diagnostics(e.0.into_iter().map(with_chain).collect()))?;
-            ron::from_str::<String>(s.text.trim()).unwrap_or_else(|_| inst.name.clone())
+            let name = ron::from_str::<String>(s.text.trim()).unwrap_or_else(|_| inst.name.clone());
+            (name, from.unwrap_or_else(written))
         };
         let mut errors = Vec::new();
-        let mut args =
-            vec![Arg { name: "name".into(), kind: ParamKind::Name, value: format!("{name:?}"), plain: name.clone() }];
+        let mut args = vec![Arg {
+            name: "name".into(),
+            kind: ParamKind::Name,
+            value: format!("{name:?}"),
+            plain: name.clone(),
+            at: Some(named_at.clone()),
+        }];
         for (key, key_at, value_at) in &inst.args {
             let Some(param) = def.params.iter().find(|p| &p.name == key && p.name != "name") else {
                 let names: Vec<&str> = def.params.iter().skip(1).map(|p| p.name.as_str()).collect();
@@ -690,20 +757,21 @@ impl Expander<'_> {
             };
             // Typed arguments pass through: `$plane` in a value position is `"pond"` here.
             let text = part::cut(&here.unit, value_at.clone(), &[]);
-            let raw = match outer.substitute(&here.unit, &text) {
-                Ok(s) => s.text.trim().to_owned(),
+            let (raw, from) = match outer.substitute_noting(&here.unit, &text) {
+                Ok((s, from)) => (s.text.trim().to_owned(), from),
                 Err(e) => {
                     errors.extend(e.0);
                     continue;
                 }
             };
+            let at = from.or_else(|| Some(Arc::new(NamedAt { unit: here.unit.clone(), at: value_at.clone() })));
             match param.kind.check(&raw) {
                 Ok((_, plain)) if param.kind == ParamKind::Name && self.own[inst.unit].contains(&plain) => {
                     // A name of the prefixed file's own: the prefixed item.
                     let plain = format!("{}{plain}", here.prefix);
-                    args.push(Arg { name: key.clone(), kind: param.kind, value: format!("{plain:?}"), plain })
+                    args.push(Arg { name: key.clone(), kind: param.kind, value: format!("{plain:?}"), plain, at })
                 }
-                Ok((value, plain)) => args.push(Arg { name: key.clone(), kind: param.kind, value, plain }),
+                Ok((value, plain)) => args.push(Arg { name: key.clone(), kind: param.kind, value, plain, at }),
                 Err(e) => errors.push(part::error_at(
                     &here.unit,
                     Code::ParameterType,
@@ -712,16 +780,46 @@ impl Expander<'_> {
                 )),
             }
         }
+        let home = &self.units[def.unit];
         for p in def.params.iter().skip(1) {
             if args.iter().any(|a| a.name == p.name) || inst.args.iter().any(|(k, _, _)| *k == p.name) {
                 continue;
             }
-            match &p.default {
-                Some(d) => match p.kind.check(d) {
-                    Ok((value, plain)) => args.push(Arg { name: p.name.clone(), kind: p.kind, value, plain }),
+            match (&p.default, &p.default_at) {
+                // A default that uses `$name` or the options: read in this instance.
+                (Some(d), Some(d_at)) if d.contains('$') => {
+                    let scope = Scope { options: self.options, args: &args[..1], prefix: &home.prefix };
+                    let text = part::cut(&home.unit, d_at.clone(), &[]);
+                    let in_default = |d: Diagnostic| {
+                        d.with_note(format!(
+                            "in the default of parameter `{}`, for `{name}`, an instance of template `{}` at {}",
+                            p.name,
+                            def.name,
+                            here.unit.place(&path("name"))
+                        ))
+                    };
+                    match scope.substitute_noting(&home.unit, &text) {
+                        Ok((s, from)) => match p.kind.check(s.text.trim()) {
+                            Ok((value, plain)) => {
+                                args.push(Arg { name: p.name.clone(), kind: p.kind, value, plain, at: from })
+                            }
+                            Err(e) => errors.push(in_default(part::error_at(
+                                &home.unit,
+                                Code::ParameterType,
+                                d_at.clone(),
+                                format!("the default of parameter `{}`: {e}", p.name),
+                            ))),
+                        },
+                        Err(e) => errors.extend(e.0.into_iter().map(in_default)),
+                    }
+                }
+                (Some(d), _) => match p.kind.check(d) {
+                    Ok((value, plain)) => {
+                        args.push(Arg { name: p.name.clone(), kind: p.kind, value, plain, at: None })
+                    }
                     Err(e) => errors.push(here.unit.error(Code::ParameterType, &path("template"), e)),
                 },
-                None => errors.push(here.unit.error(
+                (None, _) => errors.push(here.unit.error(
                     Code::UnknownParameter,
                     &path("name"),
                     format!("instance `{name}` does not give parameter `{}` of template `{}`", p.name, def.name),
@@ -731,7 +829,6 @@ impl Expander<'_> {
         if !errors.is_empty() {
             return Err(Diagnostics(errors.into_iter().map(with_chain).collect()));
         }
-        let home = &self.units[def.unit];
         let scope = Scope { options: self.options, args: &args, prefix: &home.prefix };
         let text = part::cut(&home.unit, def.item.clone(), &def.head);
         let note = format!("in `{name}`, an instance of template `{}` at {}", def.name, here.unit.place(&path("name")));
@@ -746,7 +843,16 @@ impl Expander<'_> {
         let mut notes = vec![note.clone()];
         notes.extend(chain.iter().rev().map(|s| s.note.clone()));
         notes.extend(home.notes.iter().cloned());
-        let origin = |p: String| ItemOrigin { unit: home.unit.clone(), path: p, notes: notes.clone() };
+        let me = instances.list.len();
+        instances.list.push((name, def.name.clone()));
+        instances.parents.push(chain.last().map(|s| s.instance));
+        let made_by = MadeBy { instance: me, named_at };
+        let origin = |p: String| ItemOrigin {
+            unit: home.unit.clone(),
+            path: p,
+            notes: notes.clone(),
+            made_by: Some(made_by.clone()),
+        };
         let (mut textures, mut pipelines) = (body.textures, body.pipelines);
         rebase_paths(&home.unit.source.path, &self.root.source.path, &mut textures, &mut pipelines);
         push_all(
@@ -758,10 +864,11 @@ impl Expander<'_> {
             &format!("templates[{}].", def.index),
             &origin,
         );
-        instances.push((name, def.name.clone()));
-        let mut inner =
-            chain.iter().map(|s| Step { template: s.template.clone(), note: s.note.clone() }).collect::<Vec<_>>();
-        inner.push(Step { template: def.name.clone(), note });
+        let mut inner = chain
+            .iter()
+            .map(|s| Step { template: s.template.clone(), note: s.note.clone(), instance: s.instance })
+            .collect::<Vec<_>>();
+        inner.push(Step { template: def.name.clone(), note, instance: me });
         let mut errors = Diagnostics::default();
         for nested in &def.instances {
             if let Err(e) = self.instantiate(nested, &scope, &inner, items, instances) {

@@ -78,8 +78,11 @@ pub struct ParamDecl {
     pub name: String,
     /// Its type.
     pub kind: ParamKind,
-    /// Its default, as written, if it has one.
+    /// Its default, as written, if it has one. It may use `$name` and the options
+    /// (`"${name}_reflection"`): it is then checked with each instance.
     pub default: Option<String>,
+    /// Where the default is written.
+    pub default_at: Option<Range<usize>>,
 }
 
 /// A template as a file declares it.
@@ -181,7 +184,7 @@ pub fn templates_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<T
         };
         let fields = skim::struct_fields(src, open);
         let mut name = None;
-        let mut params = vec![ParamDecl { name: "name".into(), kind: ParamKind::Name, default: None }];
+        let mut params = vec![ParamDecl { name: "name".into(), kind: ParamKind::Name, default: None, default_at: None }];
         let mut head = Vec::new();
         let mut nested = Vec::new();
         for f in &fields {
@@ -267,7 +270,7 @@ fn params_of(u: &FileUnit, field: &skim::Field, diags: &mut Diagnostics) -> Vec<
             ));
             continue;
         };
-        if let Some(d) = &default {
+        if let Some(d) = default.as_ref().filter(|d| !part::text(&u.unit, d).contains('$')) {
             if let Err(e) = kind.check(&part::text(&u.unit, d)) {
                 diags.push(part::error_at(
                     &u.unit,
@@ -278,7 +281,8 @@ fn params_of(u: &FileUnit, field: &skim::Field, diags: &mut Diagnostics) -> Vec<
                 continue;
             }
         }
-        out.push(ParamDecl { name, kind, default: default.map(|d| part::text(&u.unit, &d)) });
+        let text = default.as_ref().map(|d| part::text(&u.unit, d));
+        out.push(ParamDecl { name, kind, default: text, default_at: default });
     }
     out
 }

@@ -5,7 +5,7 @@ mod origin;
 mod ron_file;
 mod spans;
 
-pub use origin::{ItemOrigin, Origins, Unit};
+pub use origin::{ItemOrigin, MadeBy, NamedAt, Origins, Unit};
 pub use ron_file::{parse_file, parse_str, read_source, Parsed};
 pub use spans::SpanMap;
 

@@ -64,6 +64,26 @@ pub struct ItemOrigin {
     pub path: String,
     /// Lines added to every message about it.
     pub notes: Vec<String>,
+    /// The template instance that made it, if one did.
+    pub made_by: Option<MadeBy>,
+}
+
+/// The template instance that made an item, and where the name it goes by was decided.
+#[derive(Clone, Debug)]
+pub struct MadeBy {
+    /// The instance's index in the composition's list of instances.
+    pub instance: usize,
+    /// Where the instance's name was written: its `name`, or the argument it came from.
+    pub named_at: Arc<NamedAt>,
+}
+
+/// A place in a file's text where a name was written.
+#[derive(Debug)]
+pub struct NamedAt {
+    /// The file.
+    pub unit: Arc<Unit>,
+    /// The written value's byte range.
+    pub at: std::ops::Range<usize>,
 }
 
 /// The origins of a composed graph's items, by their path in the composed graph.
