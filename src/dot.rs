@@ -1,5 +1,6 @@
 //! The graph in Graphviz DOT: passes as boxes, textures as ellipses, buffers as cylinders,
-//! culled and disabled passes dashed.
+//! culled and disabled passes dashed; what a template instance made inside a box labelled
+//! with its name and template, nested as the instances are.
 
 use std::fmt::Write;
 
@@ -11,9 +12,30 @@ pub fn to_dot(c: &Compiled) -> String {
     let g = &c.graph;
     let mut out = String::from("digraph tidegraph {\n  rankdir=LR;\n  node [fontname=\"Helvetica\"];\n");
     let (tex, pass) = (|t: usize| g.textures.name(t), |p: usize| g.passes.name(p));
+    let made = &c.composition.made_by;
+    // Each node's declaration goes to the instance that made it (`None`: the graph's own).
+    let mut decls: Vec<(Option<usize>, String)> = Vec::new();
     for i in 0..g.texture_nodes.len() {
         let shape = if i == g.output { "doubleoctagon" } else { "ellipse" };
-        let _ = writeln!(out, "  \"tex:{}\" [label=\"{}\", shape={shape}];", tex(i), tex(i));
+        let line = format!("\"tex:{}\" [label=\"{}\", shape={shape}];", tex(i), tex(i));
+        decls.push((made.textures.get(tex(i)).copied(), line));
+    }
+    for p in 0..g.pass_nodes.len() {
+        let culled = c.plan.culled.contains(&p);
+        let style = if culled { ", style=dashed, color=gray" } else { "" };
+        let pos = c.plan.order.iter().position(|&o| o == p).map(|i| format!("{}. ", i + 1)).unwrap_or_default();
+        let line = format!("\"pass:{}\" [label=\"{pos}{}\", shape=box{style}];", pass(p), pass(p));
+        decls.push((made.passes.get(pass(p)).copied(), line));
+    }
+    for (owner, line) in &decls {
+        if owner.is_none() {
+            let _ = writeln!(out, "  {line}");
+        }
+    }
+    for (i, parent) in c.composition.instance_parents.iter().enumerate() {
+        if parent.is_none() {
+            cluster(c, i, &decls, 1, &mut out);
+        }
     }
     for b in 0..g.buffers.len() {
         let name = g.buffers.name(b);
@@ -28,10 +50,6 @@ pub fn to_dot(c: &Compiled) -> String {
         }
     }
     for (p, node) in g.pass_nodes.iter().enumerate() {
-        let culled = c.plan.culled.contains(&p);
-        let style = if culled { ", style=dashed, color=gray" } else { "" };
-        let pos = c.plan.order.iter().position(|&o| o == p).map(|i| format!("{}. ", i + 1)).unwrap_or_default();
-        let _ = writeln!(out, "  \"pass:{}\" [label=\"{pos}{}\", shape=box{style}];", pass(p), pass(p));
         for r in &node.reads {
             let _ = writeln!(out, "  \"tex:{}\" -> \"pass:{}\";", tex(r.texture), pass(p));
         }
@@ -58,4 +76,21 @@ pub fn to_dot(c: &Compiled) -> String {
     }
     out.push_str("}\n");
     out
+}
+
+/// Instance `i`'s box: the nodes it made, then the boxes of the instances its template holds.
+fn cluster(c: &Compiled, i: usize, decls: &[(Option<usize>, String)], depth: usize, out: &mut String) {
+    let (name, template) = &c.composition.instances[i];
+    let pad = "  ".repeat(depth);
+    let _ = writeln!(out, "{pad}subgraph \"cluster_{name}\" {{");
+    let _ = writeln!(out, "{pad}  label=\"{name}: {template}\"; style=rounded; color=gray;");
+    for (_, line) in decls.iter().filter(|(owner, _)| *owner == Some(i)) {
+        let _ = writeln!(out, "{pad}  {line}");
+    }
+    for (j, parent) in c.composition.instance_parents.iter().enumerate() {
+        if *parent == Some(i) {
+            cluster(c, j, decls, depth + 1, out);
+        }
+    }
+    let _ = writeln!(out, "{pad}}}");
 }

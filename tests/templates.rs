@@ -218,3 +218,129 @@ fn a_name_the_prefix_makes_twice_is_located() {
     assert!(e.contains("the other is at ") && e.contains("twice.ron:6:"), "{e}");
     assert!(e.contains("included from "), "{e}");
 }
+
+fn tidegraph_cli(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_tidegraph")).args(args).current_dir(common::repo()).output().unwrap()
+}
+
+fn pairs(v: &[(&str, &str)]) -> Vec<(String, String)> {
+    v.iter().map(|(a, b)| (a.to_string(), b.to_string())).collect()
+}
+
+#[test]
+fn one_planar_water_per_plane_makes_its_refraction_and_reflection() {
+    // The pool names its textures as the water pass reads them; the pond takes the default
+    // names, derived from its own.
+    let water = common::compile(&common::repo().join("graphs/water.ron"), None);
+    let comp = &water.composition;
+    let want =
+        pairs(&[("pool", "planar_water"), ("refraction", "planar_refraction"), ("reflection", "planar_reflection")]);
+    assert_eq!(comp.instances, want);
+    assert_eq!(comp.instance_parents, [None, Some(0), Some(0)]);
+    let textures: Vec<&str> = water.graph.desc.textures.iter().map(|t| t.name.as_str()).collect();
+    for t in ["reflection", "reflection_depth", "refraction", "refraction_depth"] {
+        assert!(textures.contains(&t), "{t} missing from {textures:?}");
+        assert_eq!(comp.made_by.textures[t], if t.starts_with("refl") { 2 } else { 1 }, "{t}");
+    }
+    let ponds = common::compile(&common::repo().join("graphs/ponds.ron"), None);
+    let comp = &ponds.composition;
+    let want = pairs(&[
+        ("pond", "planar_water"),
+        ("pond_refraction", "planar_refraction"),
+        ("pond_reflection", "planar_reflection"),
+        ("mirror_reflection", "planar_reflection"),
+    ]);
+    assert_eq!(comp.instances, want);
+    assert_eq!(comp.instance_parents, [None, Some(0), Some(0), None]);
+    // The pond's passes say which instance made them, and in which instance that stands.
+    let origin = &comp.origins["pond_reflection"];
+    let inner = origin.find("in `pond_reflection`, an instance of template `planar_reflection` at ");
+    let outer = origin.find("in `pond`, an instance of template `planar_water` at ");
+    assert!(origin.contains("graphs/ponds.ron:10:42; included from"), "{origin}");
+    assert!(inner.is_some() && outer.is_some() && inner < outer, "{origin}");
+}
+
+#[test]
+fn plan_and_dot_show_instances_nested() {
+    let o = tidegraph_cli(&["plan", "graphs/water.ron", "--json"]);
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let instances = json["instances"].as_array().unwrap();
+    let of = |n: &str| instances.iter().find(|i| i["name"] == n).unwrap_or_else(|| panic!("{instances:?}")).clone();
+    assert_eq!(of("pool")["in"], serde_json::Value::Null);
+    assert_eq!(of("reflection")["in"], "pool");
+    assert_eq!(of("refraction")["template"], "planar_refraction");
+    let dot = String::from_utf8_lossy(&tidegraph_cli(&["dot", "graphs/water.ron"]).stdout).into_owned();
+    let line = |needle: &str| dot.lines().position(|l| l.contains(needle)).unwrap_or_else(|| panic!("{needle}: {dot}"));
+    let indent = |i: usize| dot.lines().nth(i).unwrap().len() - dot.lines().nth(i).unwrap().trim_start().len();
+    let (pool, reflection, pass) = (
+        line("subgraph \"cluster_pool\""),
+        line("subgraph \"cluster_reflection\""),
+        line("\"pass:reflection\" [label"),
+    );
+    // The reflection's box inside the pool's, its pass inside its own box.
+    assert!(pool < reflection && reflection < pass, "{dot}");
+    assert_eq!((indent(pool), indent(reflection), indent(pass)), (2, 4, 6), "{dot}");
+    assert!(dot.contains("label=\"reflection: planar_reflection\""), "{dot}");
+    assert_eq!(indent(line("\"pass:water\" [label")), 2, "the water pass is the graph's own: {dot}");
+}
+
+/// The water graph with its pool instance's arguments edited, compiled: the error text.
+fn water_error(edits: &[(&str, &str)]) -> (String, String) {
+    let g = common::shipped_variant("water.ron", edits);
+    let text = std::fs::read_to_string(&g.path).unwrap();
+    (tidegraph::compile(&g.path, None).unwrap_err().to_string(), text)
+}
+
+/// `line:col` of the first occurrence of `needle` in `text`, plus `skip` characters.
+fn place(text: &str, needle: &str, skip: usize) -> String {
+    let at = text.find(needle).unwrap() + skip;
+    let line = text[..at].lines().count() + usize::from(text[..at].ends_with('\n'));
+    let col = at - text[..at].rfind('\n').map_or(0, |n| n + 1) + 1;
+    format!("{line}:{col}")
+}
+
+#[test]
+fn a_name_argument_that_collides_is_located_where_it_was_given() {
+    // The reflection named as the refraction already is.
+    let (e, text) = water_error(&[("\"reflection\": \"reflection\",", "\"reflection\": \"refraction\",")]);
+    let at = place(&text, "\"reflection\": \"refraction\"", "\"reflection\": ".len());
+    let first = e.lines().next().unwrap();
+    assert!(
+        first.ends_with(&format!(
+            "water.ron:{at}: error[E0810]: instance `refraction` of template `planar_reflection` makes names other items already have: texture `refraction`, texture `refraction_depth`, pass `refraction`"
+        )),
+        "{e}"
+    );
+    assert!(e.contains("the other texture `refraction` is at "), "{e}");
+    assert!(e.contains("in `pool`, an instance of template `planar_water`"), "{e}");
+    // Once, for the three names the argument made.
+    assert_eq!(e.matches("error[").count(), 1, "{e}");
+}
+
+#[test]
+fn a_name_parameter_is_checked_like_the_others() {
+    let (e, text) = water_error(&[("\"reflection\": \"reflection\",", "\"reflektion\": \"reflection\",")]);
+    let at = place(&text, "\"reflektion\"", 0);
+    assert!(
+        e.lines()
+            .next()
+            .unwrap()
+            .ends_with(&format!("water.ron:{at}: error[E0802]: template `planar_water` has no parameter `reflektion`")),
+        "{e}"
+    );
+    assert!(e.contains("did you mean `reflection`?"), "{e}");
+    let (e, text) = water_error(&[("\"refraction\": \"refraction\",", "\"refraction\": 2,")]);
+    let at = place(&text, "\"refraction\": 2", "\"refraction\": ".len());
+    assert!(
+        e.lines().next().unwrap().ends_with(&format!(
+            "water.ron:{at}: error[E0803]: parameter `refraction` of template `planar_water`: `2` is not a name (a string)"
+        )),
+        "{e}"
+    );
+    // A default that names no parameter, found with the instance that reads it.
+    let (e, _) = water_error(&[
+        ("default: \"${name}_refraction\"", "default: \"${nam}_refraction\""),
+        ("\"refraction\": \"refraction\",", ""),
+    ]);
+    assert!(e.contains("error[E0805]: `$nam` names no option or template parameter; did you mean `name`?"), "{e}");
+}

@@ -814,9 +814,7 @@ impl Expander<'_> {
                     }
                 }
                 (Some(d), _) => match p.kind.check(d) {
-                    Ok((value, plain)) => {
-                        args.push(Arg { name: p.name.clone(), kind: p.kind, value, plain, at: None })
-                    }
+                    Ok((value, plain)) => args.push(Arg { name: p.name.clone(), kind: p.kind, value, plain, at: None }),
                     Err(e) => errors.push(here.unit.error(Code::ParameterType, &path("template"), e)),
                 },
                 (None, _) => errors.push(here.unit.error(

@@ -184,7 +184,8 @@ pub fn templates_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<T
         };
         let fields = skim::struct_fields(src, open);
         let mut name = None;
-        let mut params = vec![ParamDecl { name: "name".into(), kind: ParamKind::Name, default: None, default_at: None }];
+        let mut params =
+            vec![ParamDecl { name: "name".into(), kind: ParamKind::Name, default: None, default_at: None }];
         let mut head = Vec::new();
         let mut nested = Vec::new();
         for f in &fields {

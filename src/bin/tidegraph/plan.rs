@@ -81,7 +81,9 @@ pub fn run(args: Args) -> u8 {
             "options": options,
             "pass_origins": origins,
             "disabled": disabled,
-            "instances": comp.instances.iter().map(|(i, t)| serde_json::json!({"name": i, "template": t})).collect::<Vec<_>>(),
+            "instances": comp.instances.iter().zip(&comp.instance_parents).map(|((i, t), p)| {
+                serde_json::json!({"name": i, "template": t, "in": p.map(|p| comp.instances[p].0.clone())})
+            }).collect::<Vec<_>>(),
             "textures": textures,
             "slots": memory.slots().map(|m| m.iter().map(|&t| g.desc.textures[t].name.clone()).collect::<Vec<_>>()).collect::<Vec<_>>(),
             "naive_bytes": memory.naive_bytes,
