@@ -5,7 +5,7 @@
 //! `tests/gltf/` (a hierarchy with non-uniform scale, u16 and u32 indices, a normal-mapped
 //! quad, alpha mask and blend, a file without normals or tangents, embedded and `.glb`,
 //! node animations with linear, cubic and step channels and an orthographic camera), broken
-//! variants under `tests/bad/`, and `assets/models/spheres.glb`.
+//! variants under `tests/bad/`, `assets/models/spheres.glb` and `assets/models/buoy.glb`.
 
 use std::f32::consts::{PI, TAU};
 use std::path::Path;
@@ -259,6 +259,28 @@ fn spheres() -> Vec<u8> {
     glb(&finish(&b, root, None), &b.bin)
 }
 
+/// A buoy that floats with its origin at the waterline: a magenta ball of radius 0.6 centred
+/// 0.15 above the origin (a unit sphere under a node's scale), and a pale mast from its top.
+/// Magenta, a colour nothing in the pool has, so that tests find it by its pixels.
+fn buoy() -> Vec<u8> {
+    let mut b = Buffers::default();
+    let (ball, mast) = (primitive(&mut b, &sphere(24, 12), false, 0), primitive(&mut b, &cube(), false, 1));
+    let root = json!({
+        "scenes": [{"nodes": [0]}],
+        "nodes": [
+            {"name": "buoy", "translation": [0.0, 0.15, 0.0], "children": [1, 2]},
+            {"name": "ball", "mesh": 0, "scale": [0.6, 0.6, 0.6]},
+            {"name": "mast", "mesh": 1, "translation": [0.0, 0.95, 0.0], "scale": [0.1, 0.8, 0.1]}
+        ],
+        "meshes": [{"name": "ball", "primitives": [ball]}, {"name": "mast", "primitives": [mast]}],
+        "materials": [
+            {"name": "magenta", "pbrMetallicRoughness": {"baseColorFactor": [0.9, 0.02, 0.7, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.5}},
+            {"name": "mast", "pbrMetallicRoughness": {"baseColorFactor": [0.85, 0.85, 0.8, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.7}}
+        ]
+    });
+    glb(&finish(&b, root, None), &b.bin)
+}
+
 /// A quad whose material samples its base colour with `TEXCOORD_1`, which the mesh lacks: a
 /// file that loads, but that no pipeline reading `Uv1` can draw.
 fn needs_uv1() -> Value {
@@ -390,6 +412,7 @@ fn main() {
     let anim = animated(false);
     write(&tests.join("animated.gltf"), &pretty(&anim));
     write(&root.join("assets/models/spheres.glb"), &spheres());
+    write(&root.join("assets/models/buoy.glb"), &buoy());
     let bad_dir = root.join("tests/bad");
     bad(&bad_dir, &h);
     bad_animations(&bad_dir, &anim);

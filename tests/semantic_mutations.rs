@@ -379,10 +379,13 @@ fn graph_for(file: &str) -> String {
     let mut graphs: Vec<PathBuf> =
         std::fs::read_dir(common::repo().join("graphs")).unwrap().map(|e| e.unwrap().path()).collect();
     graphs.sort();
-    let g = graphs
-        .iter()
-        .find(|g| std::fs::read_to_string(g).unwrap().contains(&format!("scenes/{scene}\"")))
-        .unwrap_or_else(|| panic!("no shipped graph draws {file}"));
+    let Some(g) = graphs.iter().find(|g| std::fs::read_to_string(g).unwrap().contains(&format!("scenes/{scene}\"")))
+    else {
+        // A scene no graph names says which graph draws it (`--graph graphs/water.ron`).
+        let text = std::fs::read_to_string(common::repo().join(file)).unwrap();
+        let at = text.find("--graph graphs/").unwrap_or_else(|| panic!("no shipped graph draws {file}")) + 8;
+        return text[at..].split_whitespace().next().unwrap().trim_end_matches('`').to_owned();
+    };
     format!("graphs/{}", g.file_name().unwrap().to_string_lossy())
 }
 
@@ -434,7 +437,12 @@ fn run(dir: &Path, m: &Mutant, render: bool) -> Outcome {
     }
     let out = dir.join("mutant.png");
     let _ = std::fs::remove_file(&out);
-    let r = tidegraph(dir, &["render", "--graph", &graph, "--size", "32x18", "--out", out.to_str().unwrap()]);
+    let mut args = vec!["render", "--graph", &graph, "--size", "32x18", "--out", out.to_str().unwrap()];
+    // A mutated scene is drawn as such, whether or not its graph names it.
+    if m.file.starts_with("assets/scenes/") {
+        args.extend(["--scene", m.file.as_str()]);
+    }
+    let r = tidegraph(dir, &args);
     let stderr = String::from_utf8_lossy(&r.stderr);
     // The windowing libraries' own complaint about XDG_RUNTIME_DIR is not tidegraph's message.
     let message = stderr.lines().find(|l| l.starts_with("error") && !l.contains("XDG_RUNTIME_DIR"));
