@@ -231,6 +231,91 @@ fn the_project_file_sets_options_and_set_overrides_them() {
     };
     assert_eq!(plan(&[]), (serde_json::json!("false"), serde_json::json!("report")));
     assert_eq!(plan(&["--set", "reflection=true"]), (serde_json::json!("true"), serde_json::json!("report")));
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_tidegraph")).args(args).current_dir(project.path()).output().unwrap()
+    };
+    // They reach dot too.
+    let dot = String::from_utf8_lossy(&run(&["dot", "graphs/water.ron"]).stdout).into_owned();
+    assert!(dot.contains("disabled: reflection=false"), "{dot}");
+    // The project's options serve every graph that declares them: a graph without them is
+    // not refused for them, while `--set` of an option the graph lacks still is.
+    let o = run(&["validate", "graphs/ponds.ron", "graphs/water.ron"]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(&["validate", "graphs/ponds.ron", "--set", "reflection=false"]);
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("error[E0805]: unknown option `reflection`"));
+    // A value of the wrong type for a graph that declares the option is refused.
+    std::fs::write(&file, "Project(default_graph: \"graphs/water.ron\", options: {\"reflection\": \"maybe\"})")
+        .unwrap();
+    let o = run(&["validate", "graphs/water.ron"]);
+    assert_eq!(o.status.code(), Some(2), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("error[E0804]"), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn the_project_files_options_reach_render() {
+    gpu_or_skip!();
+    let project = common::project_copy();
+    let run = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_tidegraph")).args(args).current_dir(project.path()).output().unwrap();
+        assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::read(project.path().join("out.png")).unwrap()
+    };
+    let render = ["render", "--size", "64x36", "--out", "out.png"];
+    let plain = run(&render);
+    let set = run(&[&render[..], &["--set", "reflection=false"]].concat());
+    assert!(plain != set, "reflection=false changes nothing");
+    std::fs::write(
+        project.path().join("tidegraph.ron"),
+        "Project(default_graph: \"graphs/water.ron\", options: {\"reflection\": false})",
+    )
+    .unwrap();
+    assert!(run(&render) == set, "the project's reflection=false is not what render drew");
+    assert!(run(&[&render[..], &["--set", "reflection=true"]].concat()) == plain, "--set does not win");
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_viewer_control_changes_one_option_and_keeps_the_others() {
+    use tidegraph::reload::{LiveGraph, ReloadOutcome};
+    let ctx = gpu_or_skip!();
+    let g = common::shipped_variant("water.ron", &[]);
+    let text = std::fs::read_to_string(&g.path).unwrap();
+    // Settings as a project file gives them.
+    let project = Settings::none().set_where_declared("reflection", "false");
+    let mut live = LiveGraph::with_settings(ctx, &g.path, None, SIZE, RenderOptions::default(), &project).unwrap();
+    let value = |live: &LiveGraph, n: &str| {
+        let options = &live.renderer().compiled().composition.options;
+        options.iter().find(|o| o.decl.name == n).map(|o| o.value.to_string())
+    };
+    // What the overlay does when a control changes.
+    assert!(matches!(live.set_option(ctx, "fresnel", false), ReloadOutcome::Reloaded { .. }));
+    assert_eq!(value(&live, "fresnel").as_deref(), Some("false"));
+    assert_eq!(value(&live, "reflection").as_deref(), Some("false"), "the project's value was lost");
+    assert!(live.renderer().compiled().composition.disabled.iter().any(|d| d.name == "reflection"));
+    // The options no one set follow their defaults as the file is edited.
+    let edited = text.replace(
+        "(name: \"sun_specular\", type: Bool, default: true,",
+        "(name: \"sun_specular\", type: Bool, default: false,",
+    );
+    std::fs::write(&g.path, &edited).unwrap();
+    assert!(matches!(live.reload(ctx), ReloadOutcome::Reloaded { .. }));
+    assert_eq!(value(&live, "sun_specular").as_deref(), Some("false"), "an edited default was not followed");
+    assert_eq!(value(&live, "fresnel").as_deref(), Some("false"));
+    // An edit that removes the option the control set still reloads.
+    let removed = edited
+        .replace(
+            "(name: \"fresnel\", type: Bool, default: true, doc: \"Schlick Fresnel instead of the fixed blend\"),",
+            "",
+        )
+        .replace("$(fresnel && technique == full)", "true");
+    assert!(removed.len() < edited.len() - 50 && !removed.contains("$(fresnel"));
+    std::fs::write(&g.path, &removed).unwrap();
+    let outcome = live.reload(ctx);
+    assert!(matches!(outcome, ReloadOutcome::Reloaded { .. }), "{outcome:?}");
+    assert_eq!(value(&live, "fresnel"), None);
+    assert_eq!(value(&live, "reflection").as_deref(), Some("false"));
 }
 
 #[test]

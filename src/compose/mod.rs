@@ -520,7 +520,7 @@ fn set_options(
         .collect();
     let mut out = Vec::new();
     for decl in plain {
-        let value = match settings.0.get(&decl.name) {
+        let value = match settings.values.get(&decl.name) {
             Some(text) => match decl.kind.parse(text) {
                 Ok(v) => v,
                 Err(e) => {

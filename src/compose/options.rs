@@ -180,7 +180,14 @@ impl OptionDecl {
 
 /// Option values set by name, as text: from `--set`, the project file or the API.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Settings(pub BTreeMap<String, String>);
+pub struct Settings {
+    /// Values by option name.
+    pub values: BTreeMap<String, String>,
+    /// The names whose values apply only to graphs that declare them: a project file's serve
+    /// every graph the project runs, and a viewer's choice should not break a later edit that
+    /// removes the option. Other names are errors where no option has them.
+    pub where_declared: std::collections::BTreeSet<String>,
+}
 
 impl Settings {
     /// No option set: every option takes its default.
@@ -190,22 +197,39 @@ impl Settings {
 
     /// Sets `name` to a value written as text.
     pub fn set(mut self, name: &str, value: impl ToString) -> Settings {
-        self.0.insert(name.to_owned(), value.to_string());
+        self.values.insert(name.to_owned(), value.to_string());
+        self.where_declared.remove(name);
+        self
+    }
+
+    /// Sets `name` for graphs that declare it; others ignore it.
+    pub fn set_where_declared(mut self, name: &str, value: impl ToString) -> Settings {
+        self.values.insert(name.to_owned(), value.to_string());
+        self.where_declared.insert(name.to_owned());
         self
     }
 
     /// Parses `name=value`.
     pub fn parse_assignment(&mut self, text: &str) -> Result<(), String> {
         let (name, value) = text.split_once('=').ok_or_else(|| format!("`{text}` is not NAME=VALUE"))?;
-        self.0.insert(name.trim().to_owned(), value.trim().to_owned());
+        *self = std::mem::take(self).set(name.trim(), value.trim());
         Ok(())
     }
 
     /// `self` with `over`'s values taking precedence.
     pub fn overridden_by(&self, over: &Settings) -> Settings {
-        let mut out = self.clone();
-        out.0.extend(over.0.iter().map(|(k, v)| (k.clone(), v.clone())));
-        out
+        over.values.iter().fold(self.clone(), |s, (k, v)| {
+            if over.where_declared.contains(k) {
+                s.set_where_declared(k, v)
+            } else {
+                s.set(k, v)
+            }
+        })
+    }
+
+    /// Whether `name` applies only where a graph declares it.
+    pub fn where_declared(&self, name: &str) -> bool {
+        self.where_declared.contains(name)
     }
 }
 
@@ -229,9 +253,9 @@ pub fn describe(options: &[OptionState]) -> String {
 /// The unknown names of `settings`, each with a "did you mean".
 pub fn unknown_settings(decls: &[OptionDecl], settings: &Settings) -> Vec<String> {
     settings
-        .0
+        .values
         .keys()
-        .filter(|k| !decls.iter().any(|d| &d.name == *k))
+        .filter(|k| !settings.where_declared(k) && !decls.iter().any(|d| &d.name == *k))
         .map(|k| {
             let names: Vec<&str> = decls.iter().map(|d| d.name.as_str()).collect();
             match did_you_mean(k, names.iter().copied()) {

@@ -104,6 +104,15 @@ impl LiveGraph {
         }
     }
 
+    /// Rebuilds with one option changed and the others as the running state has them (set,
+    /// or left to their defaults, so that a default edited in the file is followed), as the
+    /// viewer's controls do. The value holds for graphs that declare the option, so a later
+    /// edit that removes it still reloads.
+    pub fn set_option(&mut self, ctx: &GpuContext, name: &str, value: impl ToString) -> ReloadOutcome {
+        let settings = self.renderer.compiled().settings.clone().set_where_declared(name, value);
+        self.set_options(ctx, &settings)
+    }
+
     /// The running renderer.
     pub fn renderer(&self) -> &Renderer {
         &self.renderer

@@ -6,7 +6,6 @@ use std::sync::Arc;
 
 use tidegraph::compose::{Kind, OptionState, Value};
 use tidegraph::gpu::PassTiming;
-use tidegraph::Settings;
 use winit::window::Window;
 
 /// What the overlay shows.
@@ -31,8 +30,8 @@ pub struct Overlay {
     renderer: egui_wgpu::Renderer,
     /// Toggled with F1.
     pub visible: bool,
-    /// Option values a control asked for, until the viewer applies them.
-    pub requested: Option<Settings>,
+    /// The option a control changed and its value, until the viewer applies it.
+    pub requested: Option<(String, Value)>,
 }
 
 impl Overlay {
@@ -179,8 +178,8 @@ fn timeline_window(ctx: &egui::Context, t: &crate::timeline::Timeline) {
     });
 }
 
-/// A control per option; the settings with the one changed, if one was.
-fn options_window(ctx: &egui::Context, options: &[OptionState]) -> Option<Settings> {
+/// A control per option; the option changed and its new value, if one was.
+fn options_window(ctx: &egui::Context, options: &[OptionState]) -> Option<(String, Value)> {
     if options.is_empty() {
         return None;
     }
@@ -220,12 +219,7 @@ fn options_window(ctx: &egui::Context, options: &[OptionState]) -> Option<Settin
         ui.small("each change rebuilds the graph, keeping pipelines and persistent textures");
     });
     let (i, v) = changed?;
-    Some(
-        options
-            .iter()
-            .enumerate()
-            .fold(Settings::none(), |s, (j, o)| s.set(&o.decl.name, if i == j { &v } else { &o.value })),
-    )
+    Some((options[i].decl.name.clone(), v))
 }
 
 fn error_window(ctx: &egui::Context, message: &str) {

@@ -11,7 +11,8 @@ pub const PROJECT_FILE: &str = "tidegraph.ron";
 #[serde(rename = "Project", deny_unknown_fields)]
 struct Project {
     default_graph: String,
-    /// Option values for every graph the project runs; `--set` overrides them.
+    /// Option values for every graph the project runs that declares them (others ignore
+    /// them); `--set` overrides them.
     #[serde(default)]
     options: std::collections::BTreeMap<String, tidegraph::compose::Value>,
 }
@@ -23,7 +24,7 @@ pub fn settings() -> Result<tidegraph::Settings, String> {
         return Ok(tidegraph::Settings::none());
     }
     let parsed = tidegraph::load::parse_file::<Project>(path, "Project").map_err(|d| d.to_string())?;
-    Ok(parsed.value.options.iter().fold(tidegraph::Settings::none(), |s, (k, v)| s.set(k, v)))
+    Ok(parsed.value.options.iter().fold(tidegraph::Settings::none(), |s, (k, v)| s.set_where_declared(k, v)))
 }
 
 /// The graph to use: the one given, else the project's default. `Err` holds the message.

@@ -305,10 +305,10 @@ impl State {
         }
     }
 
-    /// Rebuilds with the option values the overlay asked for; a failure keeps the running
-    /// state and prints why.
-    fn set_options(&mut self, settings: &tidegraph::Settings) {
-        match self.live.set_options(&self.ctx, settings) {
+    /// Rebuilds with the option value the overlay asked for, the others as they were; a
+    /// failure keeps the running state and prints why.
+    fn set_option(&mut self, name: &str, value: &tidegraph::compose::Value) {
+        match self.live.set_option(&self.ctx, name, value) {
             ReloadOutcome::Reloaded { ms, .. } => {
                 println!(
                     "options set in {ms:.1} ms: {}",
@@ -386,8 +386,8 @@ impl State {
         self.overlay.draw(&self.window, &self.ctx.device, &self.ctx.queue, &mut encoder, &view, &readout);
         self.ctx.queue.submit([encoder.finish()]);
         self.ctx.queue.present(surface);
-        if let Some(settings) = self.overlay.requested.take() {
-            self.set_options(&settings);
+        if let Some((name, value)) = self.overlay.requested.take() {
+            self.set_option(&name, &value);
         }
         for e in self.ctx.take_uncaptured() {
             // Said once: a broken state would otherwise repeat it every frame.
