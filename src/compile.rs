@@ -125,24 +125,29 @@ pub fn compile_source(source: Source, scene: Option<&Path>) -> Result<Compiled, 
 
 /// [`compile_source`] with options set.
 pub fn compile_source_with(source: Source, scene: Option<&Path>, settings: &Settings) -> Result<Compiled, Diagnostics> {
-    compile_cached(source, scene, settings, &mut ShaderCache::default())
+    compile_cached(source, scene, settings, &[], &mut ShaderCache::default())
 }
 
 /// Shaders already loaded, by file and defines: every configuration of one graph shares them.
 #[derive(Default)]
 pub struct ShaderCache(BTreeMap<(PathBuf, Vec<String>), Result<ShaderInfo, Diagnostics>>);
 
+/// Compiles with `capabilities` defined in every shader, so that the graph is validated
+/// against that variant's bindings and stages (with none, against the plain variant, each
+/// other combination only compiled).
 fn compile_cached(
     source: Source,
     scene: Option<&Path>,
     settings: &Settings,
+    capabilities: &[&str],
     cache: &mut ShaderCache,
 ) -> Result<Compiled, Diagnostics> {
     let graph_path = source.path.clone();
     let graph_path = graph_path.as_path();
     let composed = compose(source, settings)?;
     let (parsed, composition) = (composed.parsed, composed.composition);
-    let defines: Vec<&str> = composition.defines.iter().map(String::as_str).collect();
+    let mut defines: Vec<&str> = composition.defines.iter().map(String::as_str).collect();
+    defines.extend(capabilities);
     let mut diags = Diagnostics::default();
 
     let scene_path = match scene {
@@ -169,7 +174,7 @@ fn compile_cached(
         if shaders.contains_key(path) {
             continue;
         }
-        let key = (path.clone(), composition.defines.clone());
+        let key = (path.clone(), defines.iter().map(|d| d.to_string()).collect());
         let result = if let Some(r) = cache.0.get(&key) {
             r.clone()
         } else if crate::source::is_file(path) {
@@ -210,8 +215,13 @@ fn compile_cached(
 /// What [`check_all_configurations`] checked.
 #[derive(Clone, Debug)]
 pub struct ConfigurationReport {
-    /// How many configurations.
+    /// How many configurations of the options.
     pub checked: usize,
+    /// The capability defines the graph's shaders test: each configuration is validated
+    /// once per combination of them.
+    pub capabilities: Vec<String>,
+    /// How many validations that made: configurations times capability combinations.
+    pub validations: usize,
     /// Every combination, or every pair of values.
     pub coverage: crate::compose::configs::Coverage,
     /// How many options the graph declares.
@@ -221,36 +231,63 @@ pub struct ConfigurationReport {
 }
 
 /// Validates every configuration of a graph's options (every combination where there are
-/// few, else a covering set with every pair of values), each with its shaders compiled for
-/// every combination of the capability defines they test. A failure's errors carry a note
-/// naming the configuration's option values.
+/// few, else a covering set with every pair of values), each once per combination of the
+/// capability defines its shaders test (`CLIP_DISTANCES`, `DEPTH_LOAD`: what the adapter
+/// decides), against that variant's bindings and stages. A failure's errors carry a note
+/// naming the configuration's option values and capability defines.
 pub fn check_all_configurations(path: impl AsRef<Path>) -> Result<ConfigurationReport, Diagnostics> {
     let path = path.as_ref();
     let source = read_source(path, "Graph")?;
     let mut cache = ShaderCache::default();
-    let first = compile_cached(source.clone(), None, &Settings::none(), &mut cache)?;
+    let first = compile_cached(source.clone(), None, &Settings::none(), &[], &mut cache)?;
     let options = first.composition.options.clone();
     let (rows, coverage) = crate::compose::configs::configurations(&options);
+    let capabilities: Vec<&str> = crate::shader::CAPABILITIES
+        .into_iter()
+        .filter(|c| first.shaders.values().any(|s| s.source.text.contains(c)))
+        .collect();
+    let sets: Vec<Vec<&str>> = (0..1u32 << capabilities.len())
+        .map(|mask| capabilities.iter().enumerate().filter(|(i, _)| mask & (1 << i) != 0).map(|(_, c)| *c).collect())
+        .collect();
     let mut failures = Diagnostics::default();
     for row in &rows {
         let settings = crate::compose::configs::settings(&options, row);
-        if let Err(errors) = compile_cached(source.clone(), None, &settings, &mut cache) {
+        let before = failures.0.len();
+        for set in &sets {
+            let Err(errors) = compile_cached(source.clone(), None, &settings, set, &mut cache) else { continue };
             let states: Vec<_> = options
                 .iter()
                 .zip(row)
                 .map(|(o, v)| crate::compose::OptionState { decl: o.decl.clone(), value: v.clone() })
                 .collect();
             let name = crate::compose::options::describe(&states);
+            let caps = capabilities
+                .iter()
+                .map(|c| format!("{c} {}", if set.contains(c) { "defined" } else { "undefined" }))
+                .collect::<Vec<_>>();
+            let caps = if caps.is_empty() { String::new() } else { format!(", with {}", caps.join(" and ")) };
             for mut d in errors.0 {
-                d.notes.push(format!("in the configuration {name}"));
-                failures.push(d);
+                let note = format!("in the configuration {name}{caps}");
+                // One error found under several capability combinations is reported once.
+                let seen = &failures.0[before..];
+                if !seen.iter().any(|f| f.message == d.message && f.location == d.location && f.file == d.file) {
+                    d.notes.push(note);
+                    failures.push(d);
+                }
             }
         }
     }
     if failures.has_errors() {
         return Err(failures);
     }
-    Ok(ConfigurationReport { checked: rows.len(), coverage, options: options.len(), warnings: first.warnings })
+    Ok(ConfigurationReport {
+        checked: rows.len(),
+        capabilities: capabilities.iter().map(|c| c.to_string()).collect(),
+        validations: rows.len() * sets.len(),
+        coverage,
+        options: options.len(),
+        warnings: first.warnings,
+    })
 }
 
 /// Checks a graph file and everything it uses, as `tidegraph validate` does, and returns its

@@ -524,3 +524,33 @@ fn a_shader_error_only_under_an_options_define_is_found_by_every_configuration()
     assert!(e.contains("in the configuration warm=true, encoding=Rgba8Unorm"), "{e}");
     assert!(!e.contains("warm=false"), "{e}");
 }
+
+#[test]
+fn every_configuration_is_validated_under_each_capability_define() {
+    // Under DEPTH_LOAD (every backend but GL) the shader reads a binding the graph does not
+    // give: the plain variant validates, the adapter's would be refused by wgpu.
+    let shader = TINT_SHADER.replace(
+        "@fragment\nfn fs_main() -> @location(0) vec4f {\n",
+        "#ifdef DEPTH_LOAD\n@group(0) @binding(1) var<uniform> shade: vec4f;\n#endif\n@fragment\nfn fs_main() -> @location(0) vec4f {\n#ifdef DEPTH_LOAD\n    if shade.x > 2.0 { discard; }\n#endif\n",
+    );
+    assert!(shader.contains("binding(1)"));
+    let t = common::temp_files(&[("tint.ron", TINT_GRAPH), ("tint.wgsl", &shader)]);
+    assert!(tidegraph::check(&t.path).is_ok(), "the plain variant is valid");
+    let e = tidegraph::check_all_configurations(&t.path).unwrap_err().to_string();
+    assert!(e.contains("error[E0506]") && e.contains("`shade` (group 0, binding 1)"), "{e}");
+    assert!(e.contains("in the configuration warm=false, encoding=Rgba8Unorm, with DEPTH_LOAD defined"), "{e}");
+    assert!(!e.contains("DEPTH_LOAD undefined"), "{e}");
+    // The graph's own shader, with no capability define: one validation per configuration.
+    let t = common::temp_files(&[("tint.ron", TINT_GRAPH), ("tint.wgsl", TINT_SHADER)]);
+    let r = tidegraph::check_all_configurations(&t.path).unwrap();
+    assert_eq!((r.checked, r.validations), (4, 4));
+    assert!(r.capabilities.is_empty());
+    // The water's shaders test both: four validations per configuration.
+    let r = tidegraph::check_all_configurations(common::repo().join("graphs/water.ron")).unwrap();
+    assert_eq!(r.capabilities, ["CLIP_DISTANCES", "DEPTH_LOAD"]);
+    assert_eq!(r.validations, 4 * r.checked);
+    let o = tidegraph(&["validate", "--all-configurations", "graphs/water.ron"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    let want = format!("each with and without CLIP_DISTANCES and DEPTH_LOAD: {} validation(s))", r.validations);
+    assert!(out.contains(&want), "{out}");
+}

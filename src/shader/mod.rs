@@ -22,6 +22,9 @@ pub const CLIP_DISTANCES: &str = "CLIP_DISTANCES";
 /// every backend but GL.
 pub const DEPTH_LOAD: &str = "DEPTH_LOAD";
 
+/// Every define the adapter decides (none of the graph's options sets them).
+pub const CAPABILITIES: [&str; 2] = [CLIP_DISTANCES, DEPTH_LOAD];
+
 /// A loaded, validated shader.
 #[derive(Clone, Debug)]
 pub struct ShaderInfo {
@@ -80,7 +83,9 @@ impl ShaderInfo {
     /// [`ShaderInfo::load_with`] for WGSL text in memory.
     pub fn from_source_with(source: Source, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
         // Every combination of the capability names the shader tests must compile.
-        let used: Vec<&str> = [CLIP_DISTANCES, DEPTH_LOAD].into_iter().filter(|d| source.text.contains(d)).collect();
+        // (Those `extra` fixes are not varied.)
+        let used: Vec<&str> =
+            CAPABILITIES.into_iter().filter(|d| source.text.contains(d) && !extra.contains(d)).collect();
         let (plain, info) = compile(&source, extra)?;
         let (mut bindings, entry_points) = reflect::reflect(&plain, &info, &source.text);
         for mask in 1..(1u32 << used.len()) {

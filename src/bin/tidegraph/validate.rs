@@ -23,9 +23,13 @@ pub fn run(files: &[PathBuf], set: &[String], all_configurations: bool) -> u8 {
                     tidegraph::compose::configs::Coverage::Every => "every combination",
                     tidegraph::compose::configs::Coverage::Pairs => "every pair of values of any two options",
                 };
+                let caps = match r.capabilities.as_slice() {
+                    [] => "no capability defines tested by its shaders".to_owned(),
+                    c => format!("each with and without {}", c.join(" and ")),
+                };
                 let detail = format!(
-                    " ({} configuration(s) checked: {how} of {} option(s), each with its shaders compiled for every combination of the capability defines they test)",
-                    r.checked, r.options
+                    " ({} configuration(s) checked: {how} of {} option(s); {caps}: {} validation(s))",
+                    r.checked, r.options, r.validations
                 );
                 (r.warnings, detail)
             })
