@@ -23,9 +23,10 @@ fn shipped() -> Vec<PathBuf> {
 }
 
 /// One in this many mutations of the harbour's files is checked: they are a third of the
-/// shipped bytes, and each valid mutant loads glTF models and compiles PBR shaders.
+/// shipped bytes, and each valid mutant loads glTF models and compiles PBR shaders. The
+/// buoy's scene is the pool's kinds of value again, with a model: sampled as well.
 fn step(path: &Path) -> usize {
-    if path.file_name().is_some_and(|n| n.to_string_lossy().contains("harbour")) {
+    if path.file_name().is_some_and(|n| ["harbour", "buoy"].iter().any(|s| n.to_string_lossy().contains(s))) {
         4
     } else {
         1
