@@ -86,6 +86,7 @@ pub(super) fn check(
         let Some(shader) = shader_of(pi) else { continue };
         let pipeline = &g.pipelines[pi];
         let mut provided: Vec<((u32, u32), Provided, String)> = Vec::new();
+        let mut unresolved: Vec<(u32, u32)> = Vec::new();
         for (j, u) in pipeline.uniforms().iter().enumerate() {
             let at = format!("pipelines[{pi}].uniforms[{j}]");
             match (u, pass) {
@@ -160,8 +161,13 @@ pub(super) fn check(
                     graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::Read(b)))
                 }
             };
-            if let Some(what) = what {
-                provided.push(((0, input.binding()), what, at));
+            match what {
+                Some(what) => provided.push(((0, input.binding()), what, at)),
+                // Naming nothing is its own error; the binding is not missing as well.
+                None if !matches!(input, Input::When { .. }) => {
+                    unresolved.push((0, input.binding()));
+                }
+                None => {}
             }
         }
         if !has_params && !pass.params().is_empty() {
@@ -242,7 +248,7 @@ pub(super) fn check(
         }
         filtering_samplers(parsed, pass, &shader, &provided, g, diags);
         for (slot, decl) in &shader.bindings {
-            if !seen.contains_key(slot) {
+            if !seen.contains_key(slot) && !unresolved.contains(slot) {
                 let hint = match slot {
                     (0, 0) => "add `Frame` to the pipeline's `uniforms`".to_string(),
                     (1, 0) => "add `Object` to the pipeline's `uniforms`".to_string(),
