@@ -15,39 +15,16 @@ use serde_json::json;
 use tidegraph::GpuContext;
 use wgpu::util::DeviceExt;
 
+// The glTF writer the asset generators use.
+#[path = "../examples/gltf_writer/mod.rs"]
+mod gltf_writer;
+
+use gltf_writer::{glb, png, Buffers};
+
 /// Quads per edge: 707^2 * 2 = 999,698 triangles.
 const EDGE: usize = 707;
 const IMAGE: u32 = 2560;
 const IMAGES: usize = 4;
-
-fn glb(json: &serde_json::Value, bin: &[u8]) -> Vec<u8> {
-    let mut j = serde_json::to_vec(json).unwrap();
-    while !j.len().is_multiple_of(4) {
-        j.push(b' ');
-    }
-    let total = 28 + j.len() + bin.len();
-    let mut out = Vec::with_capacity(total);
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(j.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&j);
-    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(bin);
-    out
-}
-
-/// Appends `bytes` as a buffer view (4-byte aligned) and returns its index.
-fn view(bin: &mut Vec<u8>, views: &mut Vec<serde_json::Value>, bytes: &[u8]) -> usize {
-    while !bin.len().is_multiple_of(4) {
-        bin.push(0);
-    }
-    views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": bytes.len()}));
-    bin.extend_from_slice(bytes);
-    views.len() - 1
-}
 
 fn grid_file(dir: &Path, tangents: bool) -> PathBuf {
     let n = EDGE + 1;
@@ -81,11 +58,11 @@ fn grid_file(dir: &Path, tangents: bool) -> PathBuf {
             }
         }
     }
-    let (mut bin, mut views) = (Vec::new(), Vec::new());
-    let vp = view(&mut bin, &mut views, &pos);
-    let vn = view(&mut bin, &mut views, &nrm);
-    let vu = view(&mut bin, &mut views, &uv);
-    let vi = view(&mut bin, &mut views, &idx);
+    let mut b = Buffers::default();
+    let vp = b.view(&pos);
+    let vn = b.view(&nrm);
+    let vu = b.view(&uv);
+    let vi = b.view(&idx);
     let mut accessors = vec![
         json!({"bufferView": vp, "componentType": 5126, "count": n * n, "type": "VEC3", "min": [-0.5, 0.0, -0.5], "max": [0.5, 0.0, 0.5]}),
         json!({"bufferView": vn, "componentType": 5126, "count": n * n, "type": "VEC3"}),
@@ -94,7 +71,7 @@ fn grid_file(dir: &Path, tangents: bool) -> PathBuf {
     ];
     let mut attributes = json!({"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2});
     if tangents {
-        let vt = view(&mut bin, &mut views, &tan);
+        let vt = b.view(&tan);
         accessors.push(json!({"bufferView": vt, "componentType": 5126, "count": n * n, "type": "VEC4"}));
         attributes["TANGENT"] = json!(4);
     }
@@ -103,38 +80,36 @@ fn grid_file(dir: &Path, tangents: bool) -> PathBuf {
         "scenes": [{"nodes": [0]}],
         "nodes": [{"mesh": 0}],
         "meshes": [{"primitives": [{"attributes": attributes, "indices": 3}]}],
-        "buffers": [{"byteLength": bin.len()}],
-        "bufferViews": views,
+        "buffers": [{"byteLength": b.bin.len()}],
+        "bufferViews": b.views,
         "accessors": accessors,
     });
     let path = dir.join(if tangents { "grid.glb" } else { "grid_no_tangents.glb" });
-    std::fs::write(&path, glb(&root, &bin)).unwrap();
+    std::fs::write(&path, glb(&root, &b.bin)).unwrap();
     path
 }
 
 fn texture_file(dir: &Path) -> PathBuf {
-    let (mut bin, mut views) = (Vec::new(), Vec::new());
+    let mut b = Buffers::default();
     let mut images = Vec::new();
     for k in 0..IMAGES as u32 {
         // Smooth colour with some texture-like detail, so it compresses as photographs do not
         // and as most baked textures do.
-        let img = image::RgbaImage::from_fn(IMAGE, IMAGE, |x, y| {
+        let image = png(IMAGE, IMAGE, |x, y| {
             let h = (x.wrapping_mul(2_654_435_761) ^ y.wrapping_mul(40_503) ^ k) >> 28;
-            image::Rgba([(x / 10) as u8, (y / 10) as u8, (128 + h * 8) as u8, 255])
+            [(x / 10) as u8, (y / 10) as u8, (128 + h * 8) as u8, 255]
         });
-        let mut png = std::io::Cursor::new(Vec::new());
-        img.write_to(&mut png, image::ImageFormat::Png).unwrap();
-        let v = view(&mut bin, &mut views, &png.into_inner());
+        let v = b.view(&image);
         images.push(json!({"bufferView": v, "mimeType": "image/png"}));
     }
     let root = json!({
         "asset": {"version": "2.0"},
         "images": images,
-        "buffers": [{"byteLength": bin.len()}],
-        "bufferViews": views,
+        "buffers": [{"byteLength": b.bin.len()}],
+        "bufferViews": b.views,
     });
     let path = dir.join("textures.glb");
-    std::fs::write(&path, glb(&root, &bin)).unwrap();
+    std::fs::write(&path, glb(&root, &b.bin)).unwrap();
     path
 }
 

@@ -38,28 +38,12 @@ const LIGHT: &str = r#"
 }
 "#;
 
-fn graph(shader: &str, draw: &str) -> String {
-    format!(
-        r#"Graph(
-    scene: "scene.ron",
-    output: "frame",
-    textures: [(name: "frame", format: Rgba8Unorm, size: Fixed({w}, {h})), (name: "depth", format: Depth32Float, size: Fixed({w}, {h}))],
-    pipelines: [Render(name: "p", shader: "{shader}", depth: (format: Depth32Float),
-        vertex_layout: Attributes([(semantic: Position, location: 0)]),
-        targets: [(format: Rgba8Unorm)], uniforms: [Frame, Object])],
-    passes: [Render(name: "draw", pipeline: "p", color: [(texture: "frame", load: Clear(0.0, 0.0, 0.0, 1.0))], depth: (texture: "depth"), draw: {draw})],
-)"#,
-        w = SIZE.0,
-        h = SIZE.1
-    )
-}
-
 fn files(shader: &str, scene: &str) -> common::TempGraph {
     let (name, text) = match shader {
         "motion" => ("motion.wgsl", MOTION),
         _ => ("flat.wgsl", common::FLAT_WGSL),
     };
-    let g = graph(name, "Objects()");
+    let g = common::draw_graph(name, SIZE, "Clear(0.0, 0.0, 0.0, 1.0)", "Objects()");
     common::temp_files(&[("graph.ron", &g), ("scene.ron", scene), (name, text)])
 }
 

@@ -28,20 +28,9 @@ const SCREEN_MOTION: &str = r#"
 }
 "#;
 
+/// The one-pass graph drawing the scene's objects with `shader`, `pass_extra` appended to the pass.
 fn graph(shader: &str, pass_extra: &str, clear: &str) -> String {
-    format!(
-        r#"Graph(
-    scene: "scene.ron",
-    output: "frame",
-    textures: [(name: "frame", format: Rgba8Unorm, size: Fixed({w}, {h})), (name: "depth", format: Depth32Float, size: Fixed({w}, {h}))],
-    pipelines: [Render(name: "p", shader: "{shader}", depth: (format: Depth32Float),
-        vertex_layout: Attributes([(semantic: Position, location: 0)]),
-        targets: [(format: Rgba8Unorm)], uniforms: [Frame, Object])],
-    passes: [Render(name: "draw", pipeline: "p", color: [(texture: "frame", load: {clear})], depth: (texture: "depth"), draw: Objects(){pass_extra})],
-)"#,
-        w = SIZE.0,
-        h = SIZE.1
-    )
+    common::draw_graph(shader, SIZE, clear, &format!("Objects(){pass_extra}"))
 }
 
 fn files(shader: &str, scene: &str, pass_extra: &str) -> common::TempGraph {

@@ -25,6 +25,25 @@ pub const FLAT_WGSL: &str = r#"
 @fragment fn fs_main() -> @location(0) vec4f { return object.color; }
 "#;
 
+/// A graph of one render pass drawing into a `size` Rgba8Unorm target with depth: `shader`
+/// (reading positions at location 0, with `Frame` and `Object`), the colour target loaded with
+/// `load`, and `draw` as the pass's `draw` and any fields after it.
+pub fn draw_graph(shader: &str, size: (u32, u32), load: &str, draw: &str) -> String {
+    format!(
+        r#"Graph(
+    scene: "scene.ron",
+    output: "frame",
+    textures: [(name: "frame", format: Rgba8Unorm, size: Fixed({w}, {h})), (name: "depth", format: Depth32Float, size: Fixed({w}, {h}))],
+    pipelines: [Render(name: "p", shader: "{shader}", depth: (format: Depth32Float),
+        vertex_layout: Attributes([(semantic: Position, location: 0)]),
+        targets: [(format: Rgba8Unorm)], uniforms: [Frame, Object])],
+    passes: [Render(name: "draw", pipeline: "p", color: [(texture: "frame", load: {load})], depth: (texture: "depth"), draw: {draw})],
+)"#,
+        w = size.0,
+        h = size.1
+    )
+}
+
 pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
