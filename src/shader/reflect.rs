@@ -231,6 +231,7 @@ pub fn reflect(
     let mut layouter = naga::proc::Layouter::default();
     let sizes_ok = layouter.update(module.to_ctx()).is_ok();
     let mut bindings = BTreeMap::new();
+    let mut users_of = users(module, info);
     for (handle, var) in module.global_variables.iter() {
         let Some(rb) = &var.binding else { continue };
         let ty = &module.types[var.ty];
@@ -277,7 +278,7 @@ pub fn reflect(
             },
         };
         let offset = module.global_variables.get_span(handle).to_range().map_or(0, |r| r.start);
-        let used_by = users(module, info).remove(&(rb.group, rb.binding)).unwrap_or_default();
+        let used_by = users_of.remove(&(rb.group, rb.binding)).unwrap_or_default();
         let name = var.name.clone().unwrap_or_default();
         bindings.insert((rb.group, rb.binding), ShaderBinding { name, kind, offset, used_by });
     }
