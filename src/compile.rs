@@ -30,6 +30,9 @@ pub struct Compiled {
     pub composition: Composition,
     /// The settings it was compiled with, kept for rebuilds.
     pub settings: Settings,
+    /// Where each value of the graph was written: what [`Compiled::check_size`] locates its
+    /// errors with.
+    pub located: std::sync::Arc<crate::load::Parsed<()>>,
 }
 
 impl Compiled {
@@ -54,6 +57,18 @@ impl Compiled {
 }
 
 impl Compiled {
+    /// The checks that need an output size: mip levels that a `Scale` or `Output` texture's
+    /// chain has at this size, and the levels views reach in chains whose length depends on
+    /// it. Each error is located where the user wrote the value, as validation's are.
+    pub fn check_size(&self, size: (u32, u32)) -> Result<(), Diagnostics> {
+        let diags = crate::validate::check_at_size(&self.located, &self.graph, size, &|t| self.texture_extent(t, size));
+        if diags.has_errors() {
+            Err(diags)
+        } else {
+            Ok(())
+        }
+    }
+
     /// A texture's size at an output size: an image's own size, else its size description's.
     pub fn texture_extent(&self, t: usize, output: (u32, u32)) -> (u32, u32) {
         match &self.graph.image_paths[t] {
@@ -199,9 +214,10 @@ fn compile_cached(
     let (result, found) = validate(parsed, scene.as_ref(), shader_paths, &shaders);
     diags.extend(found);
     match (result, scene) {
-        (Some((graph, plan)), Some(scene)) if !diags.has_errors() => Ok(Compiled {
-            graph,
-            plan,
+        (Some(v), Some(scene)) if !diags.has_errors() => Ok(Compiled {
+            graph: v.graph,
+            plan: v.plan,
+            located: v.located,
             scene,
             shaders: shaders.into_iter().filter_map(|(k, v)| v.ok().map(|v| (k, v))).collect(),
             warnings: diags,
@@ -236,6 +252,15 @@ pub struct ConfigurationReport {
 /// decides), against that variant's bindings and stages. A failure's errors carry a note
 /// naming the configuration's option values and capability defines.
 pub fn check_all_configurations(path: impl AsRef<Path>) -> Result<ConfigurationReport, Diagnostics> {
+    check_all_configurations_at(path, None)
+}
+
+/// [`check_all_configurations`], each configuration also checked at an output size
+/// ([`Compiled::check_size`]) where one is given.
+pub fn check_all_configurations_at(
+    path: impl AsRef<Path>,
+    size: Option<(u32, u32)>,
+) -> Result<ConfigurationReport, Diagnostics> {
     let path = path.as_ref();
     let source = read_source(path, "Graph")?;
     let mut cache = ShaderCache::default();
@@ -254,7 +279,8 @@ pub fn check_all_configurations(path: impl AsRef<Path>) -> Result<ConfigurationR
         let settings = crate::compose::configs::settings(&options, row);
         let before = failures.0.len();
         for set in &sets {
-            let Err(errors) = compile_cached(source.clone(), None, &settings, set, &mut cache) else { continue };
+            let compiled = compile_cached(source.clone(), None, &settings, set, &mut cache);
+            let Err(errors) = compiled.and_then(|c| size.map_or(Ok(()), |s| c.check_size(s))) else { continue };
             let states: Vec<_> = options
                 .iter()
                 .zip(row)
@@ -322,6 +348,12 @@ pub fn check_file(path: &Path) -> Result<Diagnostics, Diagnostics> {
 
 /// [`check_file`] with a graph's options set.
 pub fn check_file_with(path: &Path, settings: &Settings) -> Result<Diagnostics, Diagnostics> {
+    check_file_at(path, settings, None)
+}
+
+/// [`check_file_with`], a graph also checked at an output size ([`Compiled::check_size`])
+/// where one is given.
+pub fn check_file_at(path: &Path, settings: &Settings, size: Option<(u32, u32)>) -> Result<Diagnostics, Diagnostics> {
     let text = crate::source::read(path).map_err(|e| {
         Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
     })?;
@@ -330,7 +362,11 @@ pub fn check_file_with(path: &Path, settings: &Settings) -> Result<Diagnostics, 
     }
     match sniff(&String::from_utf8_lossy(&text)) {
         FileKind::Scene => load_scene(path).map(|_| Diagnostics::default()),
-        FileKind::Graph => check_with(path, settings),
+        FileKind::Graph => {
+            let c = compile_with(path, None, settings)?;
+            size.map_or(Ok(()), |s| c.check_size(s))?;
+            Ok(c.warnings)
+        }
     }
 }
 

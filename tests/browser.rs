@@ -5,7 +5,8 @@
 //!
 //! Needs `chromium` (or `TIDEGRAPH_CHROMIUM=path`), the `wasm32-unknown-unknown` target and
 //! `wasm-bindgen-cli` of the lock file's version; without them the tests fail and say what
-//! to install. `TIDEGRAPH_SKIP_BROWSER_TESTS=1` skips them, saying so.
+//! to install. `TIDEGRAPH_SKIP_BROWSER_TESTS=1` when building the tests reports them as ignored, with
+//! that reason (`build.rs`), as `TIDEGRAPH_SKIP_GPU_TESTS=1` does for the GPU tests.
 
 mod common;
 
@@ -47,15 +48,6 @@ const PAGE_TIMEOUT: Duration = Duration::from_secs(240);
 
 // --- tools -------------------------------------------------------------------------------
 
-/// Whether the browser tests are skipped on purpose (said on stderr).
-fn skipped() -> bool {
-    let skip = std::env::var(SKIP_ENV).as_deref() == Ok("1");
-    if skip {
-        eprintln!("SKIPPED ({SKIP_ENV}=1): browser test");
-    }
-    skip
-}
-
 fn chromium() -> PathBuf {
     if let Some(p) = std::env::var_os("TIDEGRAPH_CHROMIUM") {
         return PathBuf::from(p);
@@ -68,7 +60,7 @@ fn chromium() -> PathBuf {
         }
     }
     panic!(
-        "no Chromium for the browser tests: apt-get install chromium (or set TIDEGRAPH_CHROMIUM=path; \
+        "no Chromium for the browser tests: tools/prerequisites.sh installs it (or set TIDEGRAPH_CHROMIUM=path; \
          {SKIP_ENV}=1 skips them)"
     );
 }
@@ -346,10 +338,8 @@ fn the_flip_comparison_can_fail() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+#[cfg_attr(tidegraph_skip_browser, ignore = "TIDEGRAPH_SKIP_BROWSER_TESTS=1: browser test skipped")]
 fn every_shipped_graph_renders_in_chromium_as_on_lavapipe() {
-    if skipped() {
-        return;
-    }
     let ctx = gpu_or_skip!();
     let graphs = shipped_graphs();
     assert!(graphs.iter().any(|g| g == "graphs/water.ron"), "graphs/ lists {graphs:?}");
@@ -390,10 +380,8 @@ fn every_shipped_graph_renders_in_chromium_as_on_lavapipe() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+#[cfg_attr(tidegraph_skip_browser, ignore = "TIDEGRAPH_SKIP_BROWSER_TESTS=1: browser test skipped")]
 fn a_missing_graph_url_is_named_in_the_page_and_the_console() {
-    if skipped() {
-        return;
-    }
     let report = run_page("graph=graphs/no_such_graph.ron&size=32x32");
     assert!(!report.ok());
     let url = format!("http://127.0.0.1:{}/graphs/no_such_graph.ron", server().port);
@@ -412,10 +400,8 @@ fn a_missing_graph_url_is_named_in_the_page_and_the_console() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+#[cfg_attr(tidegraph_skip_browser, ignore = "TIDEGRAPH_SKIP_BROWSER_TESTS=1: browser test skipped")]
 fn a_wgsl_error_is_shown_located_in_the_page_and_the_console() {
-    if skipped() {
-        return;
-    }
     // mirror_floor.ron with its floor shader swapped for a copy with a misspelt type on a
     // known line.
     let repo = common::repo();
@@ -459,10 +445,8 @@ fn a_wgsl_error_is_shown_located_in_the_page_and_the_console() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+#[cfg_attr(tidegraph_skip_browser, ignore = "TIDEGRAPH_SKIP_BROWSER_TESTS=1: browser test skipped")]
 fn a_broken_reload_keeps_the_last_good_frame_and_shows_why() {
-    if skipped() {
-        return;
-    }
     let repo = common::repo();
     let graph = std::fs::read_to_string(repo.join("graphs/mirror_floor.ron")).unwrap();
     let shader = std::fs::read_to_string(repo.join("shaders/mirror.wgsl")).unwrap();

@@ -214,3 +214,59 @@ fn plan_and_dot_take_the_same_graph_arguments_as_render() {
     let o = tidegraph(&["plan", "graphs/water.ron", "--graph", "graphs/water.ron"]);
     assert_eq!(o.status.code(), Some(2), "a positional graph and --graph together: {}", text(&o));
 }
+
+/// What an output size decides is checked at that size: a view of level 8 of a half-size
+/// full chain is fine at 1280x720 and invalid input at 64x36, reported located with exit 1 by
+/// `plan --size`, `validate --size` and `render --size` alike (once `render` failed with
+/// exit 3 and no location, and `plan` accepted it).
+#[test]
+fn size_dependent_errors_are_located_invalid_input() {
+    let graph = "tests/graphs/regressions/scale_mip_8.ron";
+    let at = "tests/graphs/regressions/scale_mip_8.ron:17:";
+    let ok = tidegraph(&["plan", graph, "--size", "1280x720"]);
+    assert_eq!(ok.status.code(), Some(0), "{}", text(&ok));
+    let out = std::env::temp_dir().join("tidegraph-scale-mip-8.png");
+    for args in [
+        vec!["plan", graph, "--size", "64x36"],
+        vec!["validate", graph, "--size", "64x36"],
+        vec!["validate", graph, "--size", "64x36", "--all-configurations"],
+        vec!["render", "--graph", graph, "--size", "64x36", "--out", out.to_str().unwrap()],
+    ] {
+        let o = tidegraph(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", text(&o));
+        let t = text(&o);
+        assert!(t.contains(at) && t.contains("error[E0703]"), "{args:?}: {t}");
+        assert!(t.contains("`chain` has 6 mip level(s) at 32x18 (for an output of 64x36)"), "{args:?}: {t}");
+    }
+    assert!(!out.exists(), "no picture is written");
+}
+
+/// Output into a closed pipe ends quietly, as `cat` ends: no panic, no "Broken pipe" message,
+/// killed by SIGPIPE (or exit 0 where the output fitted the pipe before it closed).
+#[cfg(unix)]
+#[test]
+fn writing_into_a_closed_pipe_ends_quietly() {
+    use std::os::unix::process::ExitStatusExt;
+    for args in [&["validate", "--all-configurations", "graphs/water.ron"][..], &["plan", "graphs/harbour.ron"][..]] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_tidegraph"))
+            .args(args)
+            .current_dir(common::repo())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert!(!stderr.contains("panicked") && !stderr.contains("Broken pipe"), "{args:?}: {stderr}");
+        assert!(
+            o.status.signal() == Some(SIGPIPE) || o.status.code() == Some(0),
+            "{args:?}: {:?} {stderr}",
+            o.status
+        );
+    }
+}
+
+/// SIGPIPE's number on Linux and the BSDs.
+#[cfg(unix)]
+const SIGPIPE: i32 = 13;

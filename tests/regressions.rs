@@ -126,3 +126,19 @@ fn colour_target_limits_are_located_errors() {
         assert!(e.contains("error[E0600]") && e.contains(message), "{file}: {e}");
     }
 }
+
+/// A texture whose level 0 only a copy writes, then `GenerateMips`: validated, it once failed
+/// at render with a raw wgpu error, since usage inference left out that mip generation draws
+/// into the levels. The 1x1 level is the mean of the copied 8x8 ramps and checkerboard
+/// (`fill.wgsl`: red and green (x + 0.5) / 16, blue 0 or 1), about (0.25, 0.25, 0.5).
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_copied_level_0_gets_its_mips_generated() {
+    let ctx = gpu_or_skip!();
+    let (_, out) = common::render(ctx, &regression("copy_then_mips.ron"), None, (1, 1), 0.0);
+    let want = [0.25 * 255.0, 0.25 * 255.0, 0.5 * 255.0, 255.0];
+    for (c, (&got, want)) in out.get_pixel(0, 0).0.iter().zip(want).enumerate() {
+        // Three levels of 8-bit rounding at most.
+        assert!((f32::from(got) - want).abs() <= 3.0, "channel {c}: {got}, expected about {want}");
+    }
+}

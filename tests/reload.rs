@@ -277,3 +277,36 @@ fn watch_mode_reloads_reports_and_recovers_without_ever_writing_a_partial_png() 
     run.expect("reloaded", &out);
     assert!(run.child.try_wait().unwrap().is_none(), "watch mode must not exit on its own");
 }
+
+/// Every file a graph's scene reads is followed, whatever its kind: a placed `.glb` model,
+/// and a glTF file with its `.bin` buffer and a JPEG image (once, only `ron`, `wgsl`, `png`
+/// and `jpg` files were).
+#[test]
+fn the_watcher_follows_gltf_files_their_buffers_and_jpeg_images() {
+    let dir = common::project_copy();
+    let buoy = tidegraph::compile(&dir.path().join("graphs/water.ron"), Some(&dir.path().join("assets/scenes/buoy.ron")))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let glb = dir.path().join("assets/models/buoy.glb");
+    assert!(buoy.files().contains(&glb), "{:?}", buoy.files());
+
+    let models = dir.path().join("assets/models");
+    let gltf = std::fs::read_to_string(common::repo().join("tests/gltf/alpha.gltf")).unwrap();
+    assert!(gltf.contains("\"alpha.png\""));
+    std::fs::write(models.join("alpha.gltf"), gltf.replace("\"alpha.png\"", "\"alpha.jpeg\"")).unwrap();
+    std::fs::copy(common::repo().join("tests/gltf/alpha.bin"), models.join("alpha.bin")).unwrap();
+    let png = image::open(common::repo().join("tests/gltf/alpha.png")).unwrap().to_rgb8();
+    png.save_with_format(models.join("alpha.jpeg"), image::ImageFormat::Jpeg).unwrap();
+    let c = tidegraph::compile(&dir.path().join("graphs/pbr.ron"), Some(&models.join("alpha.gltf")))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let files = c.files();
+    let mut w = Watcher::new(Duration::from_millis(30)).unwrap();
+    w.watch_files(&files).unwrap();
+    w.watch_files(&buoy.files()).unwrap();
+    for f in [glb, models.join("alpha.gltf"), models.join("alpha.bin"), models.join("alpha.jpeg")] {
+        assert!(files.contains(&f) || f.ends_with("buoy.glb"), "{} is not among {files:?}", f.display());
+        let bytes = std::fs::read(&f).unwrap();
+        std::fs::write(&f, &bytes).unwrap();
+        let changes = w.wait(Duration::from_secs(5)).unwrap_or_else(|| panic!("no change seen to {}", f.display()));
+        assert!(changes.paths.contains(&f.canonicalize().unwrap()), "{}: {:?}", f.display(), changes.paths);
+    }
+}

@@ -503,3 +503,73 @@ pub enum Dispatch {
         offset: u64,
     },
 }
+
+/// One use of a view of a texture by a pass, and where it is written in the pass.
+#[derive(Clone, Copy, Debug)]
+pub struct ViewUseOf<'a> {
+    /// The texture's name.
+    pub texture: &'a str,
+    /// The part of it.
+    pub view: &'a ViewDesc,
+    /// How the pass uses it.
+    pub usage: ViewUse,
+    /// Where, in the pass (`color[0]`, `depth`, `inputs[2]`, `from`, `to`).
+    pub at: ViewAt,
+}
+
+/// Where a view use is written in its pass.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum ViewAt {
+    Color(usize),
+    Depth,
+    Input(usize),
+    From,
+    To,
+}
+
+impl std::fmt::Display for ViewAt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ViewAt::Color(j) => write!(f, "color[{j}]"),
+            ViewAt::Depth => f.write_str("depth"),
+            ViewAt::Input(j) => write!(f, "inputs[{j}]"),
+            ViewAt::From => f.write_str("from"),
+            ViewAt::To => f.write_str("to"),
+        }
+    }
+}
+
+impl PassDesc {
+    /// Every view of a texture the pass names: attachments, sampled and storage inputs, and
+    /// copy ends.
+    pub fn view_uses(&self) -> Vec<ViewUseOf<'_>> {
+        fn of<'a>(texture: &'a str, view: &'a ViewDesc, usage: ViewUse, at: ViewAt) -> ViewUseOf<'a> {
+            ViewUseOf { texture, view, usage, at }
+        }
+        let mut out = Vec::new();
+        if let PassDesc::Render(r) = self {
+            for (j, c) in r.color.iter().enumerate() {
+                out.push(of(&c.texture, &c.view, ViewUse::Attachment, ViewAt::Color(j)));
+            }
+            if let Some(d) = &r.depth {
+                out.push(of(&d.texture, &d.view, ViewUse::Attachment, ViewAt::Depth));
+            }
+        }
+        for (j, i) in self.inputs().iter().enumerate() {
+            match i {
+                Input::Texture { texture, view, .. } => out.push(of(texture, view, ViewUse::Sampled, ViewAt::Input(j))),
+                Input::Storage { texture, view, .. } => out.push(of(texture, view, ViewUse::Storage, ViewAt::Input(j))),
+                _ => {}
+            }
+        }
+        if let PassDesc::Copy(c) = self {
+            for (end, at) in [(&c.from, ViewAt::From), (&c.to, ViewAt::To)] {
+                if let Some(texture) = end.texture() {
+                    out.push(of(texture, end.view(), ViewUse::Copy, at));
+                }
+            }
+        }
+        out
+    }
+}

@@ -57,7 +57,7 @@ impl TextureDesc {
     /// (the depth counts for 3D).
     pub fn mip_count(&self, (w, h): (u32, u32)) -> u32 {
         match self.mips {
-            Mips::Levels(n) => n,
+            Mips::Levels(n) => n.min(MAX_MIPS),
             Mips::Full => full_chain(self.max_edge((w, h))),
         }
     }
@@ -81,7 +81,7 @@ impl TextureDesc {
         (0..self.mip_count((w, h)))
             .map(|m| {
                 let (mw, mh) = mip_extent((w, h), m);
-                let md = if is_3d { (self.layer_count() >> m).max(1) } else { 1 };
+                let md = if is_3d { self.layer_count().checked_shr(m).unwrap_or(0).max(1) } else { 1 };
                 u64::from(mw) * u64::from(mh) * u64::from(md)
             })
             .sum::<u64>()
@@ -95,10 +95,16 @@ pub fn full_chain(edge: u32) -> u32 {
     32 - edge.max(1).leading_zeros()
 }
 
-/// The extent of mip level `m` (each edge halved, rounded down, at least 1).
+/// The extent of mip level `m` (each edge halved, rounded down, at least 1; at level 32 and
+/// beyond, which no texture has, 1x1).
 pub fn mip_extent((w, h): (u32, u32), m: u32) -> (u32, u32) {
-    ((w >> m).max(1), (h >> m).max(1))
+    let halve = |e: u32| e.checked_shr(m).unwrap_or(0).max(1);
+    (halve(w), halve(h))
 }
+
+/// The most mip levels any texture can have: a full chain of a 2^31 edge. Validation refuses
+/// more, so sizes and byte counts never loop over an absurd count.
+pub const MAX_MIPS: u32 = 32;
 
 /// A texture's dimension.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord, Deserialize)]
@@ -283,6 +289,16 @@ mod tests {
         assert_eq!(full_chain(65), 7);
         assert_eq!(full_chain(1280), 11);
         assert_eq!(mip_extent((64, 16), 5), (2, 1));
+        // Shifts of 32 and more would overflow: such levels are 1x1.
+        assert_eq!(mip_extent((1280, 720), 40), (1, 1));
+    }
+
+    #[test]
+    fn absurd_level_counts_are_bounded() {
+        let t = tex(Dimension::D2, None, Mips::Levels(4_000_000_000), Format::R8Unorm);
+        assert_eq!(t.mip_count((64, 64)), MAX_MIPS);
+        // 64x64 + ... + 1x1 (7 levels), then 25 levels of 1x1: finite, and fast.
+        assert_eq!(t.bytes_at((64, 64)), 4096 + 1024 + 256 + 64 + 16 + 4 + 1 + 25);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 
 use serde::Deserialize;
 
-use super::{Dimension, Mips, SizeDesc, TextureDesc};
+use super::{Dimension, Mips, SizeDesc, TextureDesc, MAX_MIPS};
 
 /// Which part of a texture a pass uses; everything, seen as the texture's own dimension, by
 /// default.
@@ -116,6 +116,14 @@ impl ViewDesc {
     pub fn resolve(&self, tex: &TextureDesc, usage: ViewUse) -> Result<View, ViewError> {
         let mips_total = tex.known_mips();
         let layers_total = tex.array_layers();
+        // No texture has a level past 31: refused first, so the arithmetic below stays small.
+        if let Some(m) = self.mip.or(self.mips.map(|(_, last)| last)).filter(|&m| m >= MAX_MIPS) {
+            let field = if self.mip.is_some() { "mip" } else { "mips" };
+            return Err(out_of_range(
+                field,
+                format!("`{}` cannot have mip level {m}: no texture has more than {MAX_MIPS} levels", tex.name),
+            ));
+        }
         let mips = match (self.mip, self.mips) {
             (Some(_), Some(_)) => return Err(bad("mips", "give `mip` or `mips`, not both".into())),
             (Some(m), None) => (m, 1),
@@ -125,8 +133,9 @@ impl ViewDesc {
             (None, Some((a, b))) => (a, b - a + 1),
             (None, None) => (0, mips_total.unwrap_or(u32::MAX)),
         };
-        if let (Some(total), true) = (mips_total, mips.1 != u32::MAX) {
-            let last = mips.0 + mips.1 - 1;
+        // A count of 0 is refused with the texture (E0702), not once per view.
+        if let (Some(total @ 1..), true) = (mips_total, mips.1 != u32::MAX) {
+            let last = (mips.0 + mips.1).saturating_sub(1);
             if last >= total {
                 let field = if self.mip.is_some() { "mip" } else { "mips" };
                 return Err(out_of_range(
@@ -156,19 +165,25 @@ impl ViewDesc {
             (_, Some((a, b)), _) if b < a => {
                 return Err(bad("layers", format!("layers ({a}, {b}) run backwards; give (first, last)")))
             }
-            (_, Some((a, b)), _) => (a, b - a + 1),
+            // Saturated: a count past `layers_total` is refused just below, by its last layer.
+            (_, Some((a, b)), _) => (a, (b - a).saturating_add(1)),
             (_, _, Some(f)) => (f as u32, 1),
             _ => (0, layers_total),
         };
-        if layers.0 + layers.1 > layers_total {
+        // In 64 bits: `layer: 4294967295` reaches past any count.
+        let last = match self.layers {
+            Some((_, b)) => u64::from(b),
+            None => (u64::from(layers.0) + u64::from(layers.1)).saturating_sub(1),
+        };
+        if layers_total > 0 && last >= u64::from(layers_total) {
             let field = if self.layer.is_some() { "layer" } else { "layers" };
             return Err(out_of_range(
                 field,
                 format!(
                     "`{}` has {layers_total} layer(s) (0 to {}); the view reaches layer {}",
                     tex.name,
-                    layers_total - 1,
-                    layers.0 + layers.1 - 1
+                    layers_total.saturating_sub(1),
+                    last
                 ),
             ));
         }
@@ -221,4 +236,52 @@ impl ViewDesc {
 fn square(tex: &TextureDesc) -> bool {
     matches!(tex.dimension, Dimension::Cube | Dimension::CubeArray)
         || matches!(tex.size, SizeDesc::Fixed(w, h) if w == h)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::desc::Format;
+
+    fn tex(dimension: Dimension, layers: Option<u32>, mips: Mips) -> TextureDesc {
+        TextureDesc {
+            name: "t".into(),
+            format: Format::Rgba8Unorm,
+            size: SizeDesc::Output,
+            samples: 1,
+            kind: Default::default(),
+            dimension,
+            layers,
+            mips,
+        }
+    }
+
+    #[test]
+    fn the_largest_indices_are_out_of_range_not_overflows() {
+        let array = tex(Dimension::D2Array, Some(4), Mips::Full);
+        let cases = [
+            ViewDesc { mip: Some(u32::MAX), ..Default::default() },
+            ViewDesc { mips: Some((0, u32::MAX)), ..Default::default() },
+            ViewDesc { layer: Some(u32::MAX), ..Default::default() },
+            ViewDesc { layers: Some((0, u32::MAX)), ..Default::default() },
+            ViewDesc { layers: Some((u32::MAX, u32::MAX)), ..Default::default() },
+        ];
+        for v in cases {
+            let e = v.resolve(&array, ViewUse::Sampled).expect_err("out of range");
+            assert!(e.out_of_range, "{v:?}: {e:?}");
+            assert!(e.message.contains("4294967295"), "{v:?}: {}", e.message);
+        }
+        // Known counts still give their ranges.
+        let four = tex(Dimension::D2Array, Some(4), Mips::Levels(3));
+        let e = ViewDesc { layers: Some((2, 4)), ..Default::default() }.resolve(&four, ViewUse::Sampled).unwrap_err();
+        assert!(e.message.contains("reaches layer 4"), "{}", e.message);
+        let e = ViewDesc { mip: Some(3), ..Default::default() }.resolve(&four, ViewUse::Sampled).unwrap_err();
+        assert!(e.message.contains("reaches level 3"), "{}", e.message);
+    }
+
+    #[test]
+    fn zero_counts_leave_their_error_to_the_texture() {
+        let none = tex(Dimension::D2Array, Some(0), Mips::Levels(0));
+        assert!(ViewDesc::default().resolve(&none, ViewUse::Sampled).is_ok());
+    }
 }

@@ -94,6 +94,15 @@ pub enum GpuError {
         /// The feature.
         feature: &'static str,
     },
+    /// The graph is invalid at this output size (a mip level its chain does not have there):
+    /// located diagnostics, as [`crate::Compiled::check_size`] gives them.
+    #[error("the graph is invalid at {}x{}:\n{diagnostics}", size.0, size.1)]
+    InvalidAtSize {
+        /// The output size.
+        size: (u32, u32),
+        /// What is wrong, located.
+        diagnostics: crate::diag::Diagnostics,
+    },
     /// The output size is zero or not supported.
     #[error("output size {0}x{1} is not supported (each side must be between 1 and {2})")]
     BadSize(u32, u32, u32),

@@ -226,6 +226,7 @@ impl Renderer {
         options: RenderOptions,
     ) -> Result<Renderer, GpuError> {
         check_size(device, size)?;
+        compiled.check_size(size).map_err(|diagnostics| GpuError::InvalidAtSize { size, diagnostics })?;
         let clip_distances =
             device.features().contains(wgpu::Features::CLIP_DISTANCES) && options.hardware_clip_distances;
         super::error::scoped(device, "creating the graph's pipelines and resources", || {
@@ -359,6 +360,7 @@ impl Renderer {
             return Ok(());
         }
         check_size(device, size)?;
+        self.compiled.check_size(size).map_err(|diagnostics| GpuError::InvalidAtSize { size, diagnostics })?;
         self.size = size;
         super::error::scoped(device, "resizing the graph's textures", || self.build_sized(device, None))
     }
@@ -460,6 +462,8 @@ impl Renderer {
         queue: &wgpu::Queue,
         compiled: Compiled,
     ) -> Result<Renderer, GpuError> {
+        let size = self.size;
+        compiled.check_size(size).map_err(|diagnostics| GpuError::InvalidAtSize { size, diagnostics })?;
         super::error::scoped(device, "rebuilding the graph", || {
             Self::build(device, queue, compiled, self.size, self.clip_distances, self.options, Some(self))
         })

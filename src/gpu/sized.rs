@@ -67,6 +67,10 @@ impl Renderer {
                     attachment[lookup(&g.textures, "texture", name)?] = true;
                 }
             }
+            // Mip generation draws each level from the one above.
+            if let PassDesc::GenerateMips(m) = pass {
+                attachment[lookup(&g.textures, "texture", &m.texture)?] = true;
+            }
         }
         let mut usage = usages(&g.desc.textures, &g.pass_nodes, &storage, &attachment, &copied);
         // Last frame's copy is sampled, though `Previous` orders nothing (so is no read of
@@ -283,20 +287,9 @@ impl Renderer {
 }
 
 /// The textures a pass uses through views, with how it uses each.
-fn view_uses(pass: &PassDesc) -> Vec<(&str, &ViewDesc, ViewUse)> {
-    let mut out: Vec<(&str, &ViewDesc, ViewUse)> = Vec::new();
-    if let PassDesc::Render(r) = pass {
-        out.extend(r.color.iter().map(|c| (c.texture.as_str(), &c.view, ViewUse::Attachment)));
-        out.extend(r.depth.iter().map(|d| (d.texture.as_str(), &d.view, ViewUse::Attachment)));
-    }
-    for i in pass.inputs() {
-        match i {
-            Input::Texture { texture, view, .. } => out.push((texture, view, ViewUse::Sampled)),
-            Input::Storage { texture, view, .. } => out.push((texture, view, ViewUse::Storage)),
-            _ => {}
-        }
-    }
-    out
+/// The attachment, sampled and storage views a pass names (copies make their own).
+fn view_uses(pass: &PassDesc) -> impl Iterator<Item = (&str, &ViewDesc, ViewUse)> {
+    pass.view_uses().into_iter().filter(|u| u.usage != ViewUse::Copy).map(|u| (u.texture, u.view, u.usage))
 }
 
 /// Whether a use needs a depth-only view: shaders sample the depth of a depth-stencil format.

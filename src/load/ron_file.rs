@@ -184,6 +184,13 @@ impl<T> Parsed<T> {
         Parsed { value, source, duplicate_keys, spans, origins: None }
     }
 
+    /// The value, and the rest: what locates a path of it in the text, for checks made later
+    /// (at an output size) on the value moved elsewhere.
+    pub fn into_parts(self) -> (T, Parsed<()>) {
+        let Parsed { value, source, duplicate_keys, spans, origins } = self;
+        (value, Parsed { value: (), source, duplicate_keys, spans, origins })
+    }
+
     /// Where each value stands in the text.
     pub fn spans(&self) -> &SpanMap {
         self.spans.get_or_init(|| SpanMap::scan(&self.source.text))

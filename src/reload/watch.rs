@@ -15,14 +15,18 @@ use notify_debouncer_full::{new_debouncer, DebounceEventResult, Debouncer, Recom
 /// metadata events, short enough to feel immediate.
 pub const DEFAULT_DEBOUNCE: Duration = Duration::from_millis(30);
 
-/// The extensions whose changes matter: graphs and scenes, shaders, images.
-const RELEVANT: [&str; 4] = ["ron", "wgsl", "png", "jpg"];
+/// Files of these kinds matter even before a graph uses them: an edit that fixes a graph may
+/// be the file it names and could not read (a new include, a new shader).
+const SOURCES: [&str; 2] = ["ron", "wgsl"];
 
 /// A debounced watcher over the folders of a set of files.
 pub struct Watcher {
     debouncer: Debouncer<RecommendedWatcher, RecommendedCache>,
     events: Receiver<DebounceEventResult>,
     folders: BTreeSet<PathBuf>,
+    /// Every file given to [`Watcher::watch_files`], normalised: whatever its kind (a glTF
+    /// file, its buffers and images, a JPEG), a change to it is reported.
+    files: BTreeSet<PathBuf>,
     ignored: BTreeSet<PathBuf>,
 }
 
@@ -40,13 +44,17 @@ impl Watcher {
     pub fn new(debounce: Duration) -> Result<Watcher, String> {
         let (tx, events) = std::sync::mpsc::channel();
         let debouncer = new_debouncer(debounce, Some(debounce / 3), tx).map_err(|e| e.to_string())?;
-        Ok(Watcher { debouncer, events, folders: BTreeSet::new(), ignored: BTreeSet::new() })
+        Ok(Watcher { debouncer, events, folders: BTreeSet::new(), files: BTreeSet::new(), ignored: BTreeSet::new() })
     }
 
-    /// Watches the folders of `files` (in addition to those already watched).
+    /// Watches `files` through their folders (in addition to those already watched): a
+    /// change to any of them is reported, and so is one to any graph, scene or shader source
+    /// in those folders.
     pub fn watch_files(&mut self, files: &[PathBuf]) -> Result<(), String> {
         for f in files {
-            let folder = normalise(f).parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."));
+            let file = normalise(f);
+            let folder = file.parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."));
+            self.files.insert(file);
             if self.folders.contains(&folder) || !folder.is_dir() {
                 continue;
             }
@@ -82,7 +90,8 @@ impl Watcher {
                 for p in &e.event.paths {
                     let p = normalise(p);
                     let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-                    let relevant = p.extension().is_some_and(|x| RELEVANT.iter().any(|r| x == *r));
+                    let source = p.extension().is_some_and(|x| SOURCES.iter().any(|r| x == *r));
+                    let relevant = source || self.files.contains(&p);
                     if relevant && !name.starts_with('.') && !self.ignored.contains(&p) {
                         paths.insert(p);
                         first = Some(first.map_or(e.time, |f: Instant| f.min(e.time)));

@@ -1,6 +1,7 @@
 //! Every check of a graph against itself, its scene and its shaders. All errors are collected,
 //! each located in the file it concerns. Nothing here needs a GPU.
 
+mod at_size;
 mod bindings;
 mod buffer_copies;
 mod buffers;
@@ -20,6 +21,7 @@ mod viewport;
 pub use buffer_copies::{described as buffer_copy_described, fault_code as buffer_copy_code, texel_bytes};
 pub use buffers::BufferUses;
 pub use copies::{compatible as copy_compatible, described as copy_described};
+pub use at_size::check as check_at_size;
 pub use name_index::Names;
 
 use std::collections::BTreeMap;
@@ -99,7 +101,7 @@ pub fn validate(
     scene: Option<&Scene>,
     shader_paths: Vec<PathBuf>,
     shaders: &BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>>,
-) -> (Option<(Graph, Plan)>, Diagnostics) {
+) -> (Option<Validated>, Diagnostics) {
     let mut diags = Diagnostics::default();
     let mut graph = names::resolve(&parsed, &mut diags);
     graph.shader_paths = shader_paths;
@@ -122,9 +124,21 @@ pub fn validate(
     }
     match schedule::plan(&parsed, &graph, &mut diags) {
         Some(plan) => {
-            graph.desc = parsed.value;
-            (Some((graph, plan)), diags)
+            let (desc, located) = parsed.into_parts();
+            graph.desc = desc;
+            (Some(Validated { graph, plan, located: std::sync::Arc::new(located) }), diags)
         }
         None => (None, diags),
     }
+}
+
+/// What validation gives for a graph without errors.
+#[derive(Debug)]
+pub struct Validated {
+    /// The resolved graph.
+    pub graph: Graph,
+    /// Its schedule.
+    pub plan: Plan,
+    /// Where each of its values was written, for checks made later at an output size.
+    pub located: std::sync::Arc<Parsed<()>>,
 }

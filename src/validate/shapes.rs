@@ -1,7 +1,7 @@
 //! Texture shapes: dimension, layers and mip levels that can exist, and that fit the
 //! texture's size where the size is known without an output (`Fixed`).
 
-use crate::desc::{full_chain, Dimension, GraphDesc, Mips, SizeDesc, TextureDesc, TextureKind};
+use crate::desc::{full_chain, Dimension, GraphDesc, Mips, SizeDesc, TextureDesc, TextureKind, MAX_MIPS};
 use crate::diag::{Code, Diagnostics};
 use crate::load::Parsed;
 
@@ -80,6 +80,11 @@ pub(super) fn check_shape(parsed: &Parsed<GraphDesc>, i: usize, t: &TextureDesc,
         Mips::Levels(0) => {
             diags.push(parsed.error(Code::BadValue, &at("mips"), format!("texture `{name}` has 0 mip levels")))
         }
+        Mips::Levels(n) if n > MAX_MIPS => diags.push(parsed.error(
+            Code::MipsBeyondChain,
+            &at("mips"),
+            format!("texture `{name}` asks for {n} mip levels; no texture has more than {MAX_MIPS}"),
+        )),
         Mips::Levels(n) => {
             if let SizeDesc::Fixed(w, h) = t.size {
                 let chain = full_chain(t.max_edge((w, h)));

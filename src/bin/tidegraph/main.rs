@@ -51,6 +51,10 @@ enum Command {
         /// are few, else every pair of values).
         #[arg(long)]
         all_configurations: bool,
+        /// Also check what depends on the output size (mip chains of `Output` and `Scale`
+        /// textures) at this size.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<(u32, u32)>,
     },
     /// Show the schedule: pass order, culled passes and texture lifetimes.
     Plan(plan::Args),
@@ -66,16 +70,37 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    quiet_headless_environment();
     let cli = Cli::parse();
     let code = match cli.command {
         Command::Render(args) => render::run(args),
-        Command::Validate { files, set, all_configurations } => validate::run(&files, &set, all_configurations),
+        Command::Validate { files, set, all_configurations, size } => {
+            validate::run(&files, &set, all_configurations, size)
+        }
         Command::Plan(args) => plan::run(args),
         Command::Dot { input } => dot::run(&input),
         Command::View(args) => view::run(args),
         Command::Bench(args) => bench::run_cli(args),
     };
     ExitCode::from(code)
+}
+
+/// Sets up the process before any thread starts. Rust ignores SIGPIPE, so printing into a
+/// closed pipe (`tidegraph plan X | head -1`) would panic; restored, the pipe's reader
+/// ending ends this process quietly with the usual status, as it ends `cat`. And without a
+/// desktop session (no `XDG_RUNTIME_DIR`), Mesa's Vulkan device-select layer, which only
+/// orders GPUs for a display, would print an error for each instance it sees: it is turned
+/// off there.
+fn quiet_headless_environment() {
+    #[cfg(unix)]
+    // SAFETY: called first in `main`, before any other thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() && std::env::var_os("NODEVICE_SELECT").is_none() {
+        // Before any other thread exists to read the environment.
+        std::env::set_var("NODEVICE_SELECT", "1");
+    }
 }
 
 /// Parses `WxH`.

@@ -20,6 +20,10 @@ pub fn run(args: Args) -> u8 {
         Ok((_, c)) => c,
         Err(code) => return code,
     };
+    if let Err(d) = c.check_size(args.size) {
+        eprint!("{d}");
+        return crate::EXIT_INVALID;
+    }
     let g = &c.graph;
     let plan = &c.plan;
     let memory = c.memory_plan(args.size, !args.no_reuse);

@@ -60,6 +60,10 @@ pub fn run(args: Args) -> u8 {
         Ok(g) => g,
         Err(code) => return code,
     };
+    if let Err(d) = compiled.check_size(args.size) {
+        eprint!("{d}");
+        return crate::EXIT_INVALID;
+    }
     // A dump reads every texture after the frame, so each needs memory of its own.
     let reuse = !args.no_reuse && args.dump.is_none();
     let planned = compiled.memory_plan(args.size, reuse).planned_bytes;

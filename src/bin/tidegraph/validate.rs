@@ -1,10 +1,10 @@
-//! `tidegraph validate FILE... [--set NAME=VALUE]... [--all-configurations]`
+//! `tidegraph validate FILE... [--set NAME=VALUE]... [--all-configurations] [--size WxH]`
 
 use std::path::PathBuf;
 
 use crate::{EXIT_INVALID, EXIT_USAGE};
 
-pub fn run(files: &[PathBuf], set: &[String], all_configurations: bool) -> u8 {
+pub fn run(files: &[PathBuf], set: &[String], all_configurations: bool, size: Option<(u32, u32)>) -> u8 {
     let settings = match crate::settings_or_report(set) {
         Ok(s) => s,
         Err(code) => return code,
@@ -18,7 +18,7 @@ pub fn run(files: &[PathBuf], set: &[String], all_configurations: bool) -> u8 {
         }
         let graph = tidegraph::compile::sniff_file(f) == Some(tidegraph::compile::FileKind::Graph);
         let result = if graph && all_configurations {
-            tidegraph::check_all_configurations(f).map(|r| {
+            tidegraph::compile::check_all_configurations_at(f, size).map(|r| {
                 let how = match r.coverage {
                     tidegraph::compose::configs::Coverage::Every => "every combination",
                     tidegraph::compose::configs::Coverage::Pairs => "every pair of values of any two options",
@@ -34,7 +34,7 @@ pub fn run(files: &[PathBuf], set: &[String], all_configurations: bool) -> u8 {
                 (r.warnings, detail)
             })
         } else {
-            tidegraph::compile::check_file_with(f, &settings).map(|w| (w, String::new()))
+            tidegraph::compile::check_file_at(f, &settings, size).map(|w| (w, String::new()))
         };
         match result {
             Ok((warnings, detail)) => {
