@@ -94,6 +94,7 @@ impl Compiled {
     /// [`Compiled::memory_plan`] for a device that can (`srgb_views`) or cannot (GL) view a
     /// texture in the other sRGB-ness of its format: without, only equal formats share.
     pub fn memory_plan_for(&self, output: (u32, u32), reuse: bool, srgb_views: bool) -> MemoryPlan {
+        let partly = self.graph.partly_written();
         let nodes: Vec<MemoryNode> = self
             .graph
             .desc
@@ -101,7 +102,8 @@ impl Compiled {
             .iter()
             .enumerate()
             .map(|(t, desc)| {
-                let shareable = desc.kind == TextureKind::Transient && t != self.graph.output;
+                // Texels no pass writes keep what the texture held: never another's.
+                let shareable = desc.kind == TextureKind::Transient && t != self.graph.output && !partly[t];
                 let (w, h) = self.texture_extent(t, output);
                 MemoryNode {
                     key: shareable.then(|| CompatKey {

@@ -39,6 +39,9 @@ pub enum Code {
     OutputNotWritten,
     /// A pass uses a pipeline of the wrong kind, or a resource in a way it cannot be used.
     WrongUse,
+    /// A pass reads a part of a transient texture (a mip level, a layer) that no pass writes
+    /// this frame, between parts that are written.
+    PartNotWritten,
     /// An attachment's format differs from what its pipeline declares.
     FormatMismatch,
     /// An attachment's sample count differs from what its pipeline declares.
@@ -226,6 +229,7 @@ impl Code {
             AmbiguousWriteOrder => "E0302",
             OutputNotWritten => "E0303",
             WrongUse => "E0304",
+            PartNotWritten => "E0305",
             FormatMismatch => "E0400",
             SampleCountMismatch => "E0401",
             DepthMismatch => "E0402",

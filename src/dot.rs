@@ -55,7 +55,11 @@ pub fn to_dot(c: &Compiled) -> String {
         }
         for &(w, mode) in &node.writes {
             let t = w.texture;
-            let label = if mode == WriteMode::Load { " [label=\"load\"]" } else { "" };
+            let label = match mode {
+                WriteMode::Load => " [label=\"load\"]",
+                WriteMode::Partial => " [label=\"partial\"]",
+                WriteMode::Clear => "",
+            };
             let _ = writeln!(out, "  \"pass:{}\" -> \"tex:{}\"{label};", pass(p), tex(t));
         }
         for &a in &node.after {

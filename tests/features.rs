@@ -232,6 +232,32 @@ fn a_fixed_dispatch_writes_exactly_the_texels_its_workgroups_cover() {
     assert_marked(&img, (3 * 4, 2 * 4), 255);
 }
 
+/// A storage write that reaches part of its texture is a partial write: the scheduler orders
+/// it as one, and memory reuse keeps the texture apart, so the texels it leaves hold the
+/// zeroes a new texture starts with, never the red of `filler` that lived before it (once,
+/// every storage write counted as writing everything, and they did with reuse on).
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_partial_storage_write_keeps_its_texture_out_of_shared_memory() {
+    let ctx = gpu_or_skip!();
+    let compiled = common::compile(&graph("partial_storage.ron"), None);
+    let t = |n: &str| *compiled.graph.textures.get(n).unwrap();
+    let mark = compiled.graph.passes.get("c_mark").copied().unwrap();
+    let (w, mode) = compiled.graph.pass_nodes[mark].writes[0];
+    assert_eq!((w.texture, mode), (t("partial"), tidegraph::plan::WriteMode::Partial));
+    let memory = compiled.memory_plan((16, 16), true);
+    let slot = memory.slot_of[t("partial")].unwrap();
+    assert_eq!(memory.slot(slot), &[t("partial")], "`partial` shares no memory");
+    let mut frames = Vec::new();
+    for reuse in [true, false] {
+        let options = RenderOptions { reuse, ..Default::default() };
+        let (_, img) = common::render_with(ctx, compiled.clone(), (16, 16), 0.0, options);
+        assert_marked(&img, (8, 8), 255);
+        frames.push(img);
+    }
+    assert_eq!(frames[0], frames[1], "memory reuse changes no pixel");
+}
+
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn a_cover_dispatch_of_an_image_covers_the_image_not_the_output() {
@@ -401,6 +427,21 @@ fn transient_attachments_change_no_pixel() {
     let ring = ((to_pixel(0.5, 3.5) + to_pixel(1.0, 5.0)) * 0.5) as u32;
     assert_eq!(px(&img_plain, size.0 / 2, size.1 / 2), [0, 255, 0, 255], "the near box is in front");
     assert_eq!(px(&img_plain, ring, size.1 / 2), [0, 0, 255, 255], "the far box shows around it, at x = {ring}");
+}
+
+/// A pass that writes only a persistent texture no pass reads this frame is kept (once it was
+/// culled as if its result died with the frame): after 3 frames the tally holds 3 steps.
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_pass_writing_only_a_persistent_texture_is_not_culled() {
+    let ctx = gpu_or_skip!();
+    let (mut r, _) = render("persistent_unread.ron", (8, 8));
+    assert!(r.compiled().plan.culled.is_empty(), "culled: {:?}", r.compiled().plan.culled);
+    for frame in 2..=3 {
+        render_frame(ctx, &mut r, &Frame { time: frame as f32, camera: None }).unwrap();
+    }
+    let tally = common::texture(ctx, &r, "tally");
+    assert!(tally.pixels().all(|p| p.0 == [48, 24, 0, 255]), "{:?}", tally.get_pixel(0, 0));
 }
 
 #[test]

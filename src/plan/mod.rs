@@ -46,10 +46,22 @@ pub struct TextureNode {
 /// How a pass writes a texture.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum WriteMode {
-    /// Defines the whole contents (a cleared attachment, a storage write).
+    /// Defines the whole contents (a cleared attachment, a storage write over all of it).
     Clear,
-    /// Adds to the contents an earlier pass wrote (a loaded attachment).
+    /// Writes some of the contents and leaves the rest as it was (a storage write whose
+    /// dispatch may not reach every texel): ordered as a load, but needing no earlier clear.
+    Partial,
+    /// Adds to the contents an earlier pass wrote (a loaded attachment, a `read_write`
+    /// storage texture).
     Load,
+}
+
+impl WriteMode {
+    /// Whether what was there before survives the write, so that it is ordered after the
+    /// clear and among the other such writes.
+    pub fn keeps(self) -> bool {
+        self != WriteMode::Clear
+    }
 }
 
 /// A part of a texture: mip levels and layers, each as (first, count). Ordering works on
@@ -71,6 +83,14 @@ impl Sub {
     pub fn new(mips: (u32, u32), layers: (u32, u32)) -> Sub {
         let c = |v: u32| v.min(u32::from(u16::MAX)) as u16;
         Sub { mips: (c(mips.0), c(mips.1)), layers: (c(layers.0), c(layers.1)) }
+    }
+
+    /// Whether this part holds every mip level and layer of `other` (a count of `u16::MAX`
+    /// reaches the end).
+    pub fn contains(&self, other: &Sub) -> bool {
+        let end = |(first, count): (u16, u16)| u32::from(first) + u32::from(count);
+        let holds = |a: (u16, u16), b: (u16, u16)| a.0 <= b.0 && (a.1 == u16::MAX || end(a) >= end(b) && b.1 != u16::MAX);
+        holds(self.mips, other.mips) && holds(self.layers, other.layers)
     }
 
     /// Whether two parts share a mip level of a layer.

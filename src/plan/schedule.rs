@@ -26,7 +26,10 @@ pub type Dependencies = Csr<(), (), petgraph::Directed, u32>;
 struct Access {
     pass: u32,
     sub: Sub,
+    /// What was there before survives (a load or a partial write).
     load: bool,
+    /// It reads what was there, so something must have written it (a load).
+    reads: bool,
 }
 
 /// Orders, culls and measures lifetimes. `names` is the passes' order by name, the
@@ -64,14 +67,14 @@ pub fn schedule(
     let readers = Lists::from_counts(
         read_counts,
         passes.iter().enumerate().flat_map(|(p, pass)| {
-            pass.reads.iter().map(move |r| (r.texture, Access { pass: p as u32, sub: r.sub, load: false }))
+            pass.reads.iter().map(move |r| (r.texture, Access { pass: p as u32, sub: r.sub, load: false, reads: true }))
         }),
     );
     let writers = Lists::from_counts(
         write_counts,
         passes.iter().enumerate().flat_map(|(p, pass)| {
             pass.writes.iter().map(move |&(w, mode)| {
-                (w.texture, Access { pass: p as u32, sub: w.sub, load: mode == WriteMode::Load })
+                (w.texture, Access { pass: p as u32, sub: w.sub, load: mode.keeps(), reads: mode == WriteMode::Load })
             })
         }),
     );
@@ -92,6 +95,9 @@ pub fn schedule(
         }
         for l in ws.iter().filter(|l| l.load) {
             any_loads = true;
+            if !l.reads {
+                continue;
+            }
             let cleared = ws.iter().any(|c| !c.load && c.pass != l.pass && c.sub.overlaps(&l.sub));
             if !cleared && matches!(residency, Residency::Transient | Residency::History) {
                 errors.push(PlanError::LoadWithoutClear { texture: t, pass: l.pass as usize });
@@ -121,7 +127,7 @@ pub fn schedule(
             let me = p as u32;
             let meets = |a: &&Access| a.pass != me && a.sub.overlaps(&w.sub);
             next.extend(readers.of(w.texture).iter().filter(meets).map(|a| a.pass));
-            if mode == WriteMode::Clear {
+            if !mode.keeps() {
                 next.extend(writers.of(w.texture).iter().filter(|a| a.load).filter(meets).map(|a| a.pass));
             }
         }
@@ -151,9 +157,10 @@ pub fn schedule(
         ambiguous_loads(&graph, &order, &writers, textures.len(), &mut errors);
     }
 
-    // Culling, in reverse order: a pass is kept if it writes the output or a history
-    // texture (the next frame reads it), or precedes a kept pass. Kahn's order left every
-    // indegree at zero: the array serves as the flags.
+    // Culling, in reverse order: a pass is kept if it writes the output or a resource whose
+    // contents outlive the frame (persistent and history ones: a later frame reads them), or
+    // precedes a kept pass. Kahn's order left every indegree at zero: the array serves as
+    // the flags.
     let keep = &mut indegree;
     let mut any = false;
     for w in writers.of(output) {
@@ -161,7 +168,7 @@ pub fn schedule(
         any = true;
     }
     for (t, node) in textures.iter().enumerate() {
-        if matches!(node.residency, Residency::History | Residency::HistoryBuffer) {
+        if matches!(node.residency, Residency::Persistent | Residency::History | Residency::HistoryBuffer) {
             for w in writers.of(t) {
                 keep[w.pass as usize] = 1;
             }
@@ -325,6 +332,45 @@ mod tests {
         assert_eq!(plan.order, vec![0, 2]);
         assert_eq!(plan.culled, vec![1]);
         assert_eq!(plan.unread, vec![1]);
+    }
+
+    #[test]
+    fn writers_of_what_outlives_the_frame_are_kept() {
+        // Only a persistent texture is written (an accumulation a later frame reads): once
+        // culled, as if it were transient.
+        let mut t = tex(&["acc", "out"]);
+        t[0].residency = Residency::Persistent;
+        let passes = vec![pass("accumulate", &[], &[(0, Load)]), pass("final", &[], &[(1, Clear)])];
+        let plan = schedule(&t, &passes, 1).unwrap();
+        assert_eq!(plan.order, vec![0, 1], "the accumulation runs");
+        assert!(plan.culled.is_empty());
+        t[0].residency = Residency::Transient;
+        let passes = vec![pass("dead", &[], &[(0, Clear)]), pass("final", &[], &[(1, Clear)])];
+        assert_eq!(schedule(&t, &passes, 1).unwrap().culled, vec![0], "a transient's writer still goes");
+    }
+
+    #[test]
+    fn partial_writes_follow_the_clear_need_none_and_are_ordered_among_themselves() {
+        let t = tex(&["a", "out"]);
+        // A partial write needs no clear before it (its texels left keep what was there).
+        let passes = vec![pass("a_part", &[], &[(0, Partial)]), pass("b_final", &[0], &[(1, Clear)])];
+        let plan = schedule(&t, &passes, 1).unwrap();
+        assert_eq!(plan.order, vec![0, 1]);
+        // After a clear, it follows it.
+        let passes = vec![
+            pass("a_part", &[], &[(0, Partial)]),
+            pass("b_clear", &[], &[(0, Clear)]),
+            pass("c_final", &[0], &[(1, Clear)]),
+        ];
+        assert_eq!(schedule(&t, &passes, 1).unwrap().order, vec![1, 0, 2]);
+        // Two partial writes of one part, unordered, are ambiguous: which wins where they meet?
+        let passes = vec![
+            pass("a_part", &[], &[(0, Partial)]),
+            pass("b_part", &[], &[(0, Partial)]),
+            pass("c_final", &[0], &[(1, Clear)]),
+        ];
+        let err = schedule(&t, &passes, 1).unwrap_err();
+        assert!(matches!(err[..], [PlanError::AmbiguousLoads { texture: 0, .. }]), "{err:?}");
     }
 
     #[test]

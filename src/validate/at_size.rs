@@ -41,6 +41,9 @@ pub fn check(parsed: &Parsed<()>, graph: &Graph, size: (u32, u32), extent: &dyn 
             }
         })
         .collect();
+    // What reaches the end of a chain whose length this size decides.
+    let unknown = |t: usize| textures[t].known_mips().is_none();
+    super::coverage::check(parsed, graph, &graph.desc, &|t| levels[t], &unknown, &mut diags);
     for (p, pass) in graph.desc.passes.iter().enumerate() {
         for u in pass.view_uses() {
             let Some(&t) = graph.textures.get(u.texture) else { continue };

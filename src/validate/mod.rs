@@ -6,6 +6,7 @@ mod bindings;
 mod buffer_copies;
 mod buffers;
 mod copies;
+mod coverage;
 mod generate_mips;
 mod history;
 mod history_buffers;
@@ -15,6 +16,7 @@ mod names;
 mod passes;
 mod schedule;
 mod shapes;
+mod storage_modes;
 mod vertex;
 mod viewport;
 
@@ -71,6 +73,20 @@ pub struct Graph {
 }
 
 impl Graph {
+    /// Per texture: whether a pass writes only part of a level or layer of it (a storage
+    /// write that may not reach every texel) that no pass writes whole, so that the texels
+    /// left are what the texture held.
+    pub fn partly_written(&self) -> Vec<bool> {
+        use crate::plan::WriteMode;
+        let mut partly = vec![false; self.texture_nodes.len()];
+        let writes = || self.pass_nodes.iter().flat_map(|p| &p.writes);
+        for (w, _) in writes().filter(|(_, m)| *m == WriteMode::Partial) {
+            let whole = writes().any(|(c, m)| *m == WriteMode::Clear && c.texture == w.texture && c.sub.contains(&w.sub));
+            partly[w.texture] |= !whole;
+        }
+        partly
+    }
+
     /// Why a culled pass does not run, in words.
     pub fn why_culled(&self, pass: usize) -> String {
         let output = self.textures.name(self.output);
@@ -89,7 +105,7 @@ impl Graph {
 /// then moves the description itself into `Graph::desc` (left empty here).
 pub fn build_graph(parsed: &Parsed<GraphDesc>) -> (Graph, Diagnostics) {
     let mut diags = Diagnostics::default();
-    let graph = names::resolve(parsed, &mut diags);
+    let graph = names::resolve(parsed, None, &mut diags);
     (graph, diags)
 }
 
@@ -103,7 +119,8 @@ pub fn validate(
     shaders: &BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>>,
 ) -> (Option<Validated>, Diagnostics) {
     let mut diags = Diagnostics::default();
-    let mut graph = names::resolve(&parsed, &mut diags);
+    let storage = storage_modes::StorageModes { desc: &parsed.value, shader_paths: &shader_paths, shaders };
+    let mut graph = names::resolve(&parsed, Some(&storage), &mut diags);
     graph.shader_paths = shader_paths;
     if let Some(scene) = scene {
         names::check_scene_names(&parsed, scene, &mut diags);
@@ -119,6 +136,7 @@ pub fn validate(
     generate_mips::check(&parsed, &graph, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);
     light_views::check(&parsed, &graph, scene, &mut diags);
+    coverage::check(&parsed, &graph, &parsed.value, &|t| parsed.value.textures[t].known_mips(), &|_| true, &mut diags);
     if diags.has_errors() {
         return (None, diags);
     }

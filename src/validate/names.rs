@@ -11,10 +11,13 @@ use crate::names::did_you_mean;
 use crate::plan::{NameOrder, PassNode, Residency, Sub, TextureNode, Use, WriteMode};
 use crate::scene::Scene;
 
+use super::storage_modes::StorageModes;
 use super::Graph;
 
 /// Builds the look-up tables, reporting duplicates and unknown names.
-pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Graph {
+/// `storage` judges how much of its view each storage write covers; without it (a graph
+/// built without its shaders), every storage write is whole.
+pub(super) fn resolve(parsed: &Parsed<GraphDesc>, storage: Option<&StorageModes>, diags: &mut Diagnostics) -> Graph {
     let g = &parsed.value;
     let textures = table(parsed, diags, "textures", g.textures.iter().map(|t| t.name.as_str()));
     let samplers = table(parsed, diags, "samplers", g.samplers.iter().map(|t| t.name.as_str()));
@@ -73,9 +76,10 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                         node.reads.push(use_of(parsed, t, view, ViewUse::Sampled, &at(), diags));
                     }
                 }
-                Input::Storage { texture, view, .. } => {
+                Input::Storage { binding, texture, view } => {
                     if let Some(t) = lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at())) {
-                        node.writes.push((use_of(parsed, t, view, ViewUse::Storage, &at(), diags), WriteMode::Clear));
+                        let mode = storage.map_or(WriteMode::Clear, |s| s.mode(i, *binding, &g.textures[t], view));
+                        node.writes.push((use_of(parsed, t, view, ViewUse::Storage, &at(), diags), mode));
                     }
                 }
                 Input::Sampler { sampler, .. } => {
