@@ -136,6 +136,10 @@ pub fn validate(
     generate_mips::check(&parsed, &graph, &mut diags);
     vertex::check(&parsed, &graph, scene, shaders, &mut diags);
     light_views::check(&parsed, &graph, scene, &mut diags);
+    if diags.has_errors() {
+        return (None, diags);
+    }
+    // Like the schedule, only of a graph whose passes are as meant (light views expanded).
     coverage::check(&parsed, &graph, &parsed.value, &|t| parsed.value.textures[t].known_mips(), &|_| true, &mut diags);
     if diags.has_errors() {
         return (None, diags);
