@@ -259,11 +259,7 @@ fn writing_into_a_closed_pipe_ends_quietly() {
         let o = child.wait_with_output().unwrap();
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert!(!stderr.contains("panicked") && !stderr.contains("Broken pipe"), "{args:?}: {stderr}");
-        assert!(
-            o.status.signal() == Some(SIGPIPE) || o.status.code() == Some(0),
-            "{args:?}: {:?} {stderr}",
-            o.status
-        );
+        assert!(o.status.signal() == Some(SIGPIPE) || o.status.code() == Some(0), "{args:?}: {:?} {stderr}", o.status);
     }
 }
 

@@ -284,8 +284,9 @@ fn watch_mode_reloads_reports_and_recovers_without_ever_writing_a_partial_png() 
 #[test]
 fn the_watcher_follows_gltf_files_their_buffers_and_jpeg_images() {
     let dir = common::project_copy();
-    let buoy = tidegraph::compile(&dir.path().join("graphs/water.ron"), Some(&dir.path().join("assets/scenes/buoy.ron")))
-        .unwrap_or_else(|e| panic!("{e}"));
+    let buoy =
+        tidegraph::compile(&dir.path().join("graphs/water.ron"), Some(&dir.path().join("assets/scenes/buoy.ron")))
+            .unwrap_or_else(|e| panic!("{e}"));
     let glb = dir.path().join("assets/models/buoy.glb");
     assert!(buoy.files().contains(&glb), "{:?}", buoy.files());
 

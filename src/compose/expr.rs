@@ -1,5 +1,6 @@
 //! The expression language of `enabled` and `$( )`: option names, `true`/`false`, numbers,
-//! 'text', `!`, `&&`, `||`, `==`, `!=`, `<`, `<=`, `>`, `>=`, `c ? a : b`, parentheses.
+//! 'text', `!`, `&&`, `||`, `==`, `!=`, `<`, `<=`, `>`, `>=`, `+`, `-`, `*`, `/` (numbers
+//! only; `-x` too), `c ? a : b`, parentheses.
 //!
 //! Names are resolved and types checked when parsing, so a mistake is reported at its place
 //! before any configuration is built. A bare word compared with a choice option is one of
@@ -55,6 +56,14 @@ pub enum Op {
     Gt,
     /// `>=`
     Ge,
+    /// `+`
+    Add,
+    /// `-`
+    Sub,
+    /// `*`
+    Mul,
+    /// `/`
+    Div,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -81,7 +90,7 @@ fn lex(text: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
                 i += 1;
             }
             out.push((Tok::Word(text[start..i].to_owned()), start..i));
-        } else if c.is_ascii_digit() || (c == b'-' && b.get(i + 1).is_some_and(u8::is_ascii_digit)) {
+        } else if c.is_ascii_digit() {
             i += 1;
             while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.') {
                 i += 1;
@@ -102,7 +111,8 @@ fn lex(text: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
         } else {
             let two = text.get(i..i + 2).unwrap_or("");
             let sym = ["&&", "||", "==", "!=", "<=", ">="].into_iter().find(|s| *s == two);
-            let sym = sym.or_else(|| ["!", "<", ">", "(", ")", "?", ":"].into_iter().find(|s| s.as_bytes()[0] == c));
+            let one = ["!", "<", ">", "(", ")", "?", ":", "+", "-", "*", "/"];
+            let sym = sym.or_else(|| one.into_iter().find(|s| s.as_bytes()[0] == c));
             let Some(sym) = sym else {
                 let ch = text[i..].chars().next().unwrap_or('?');
                 return Err(err(i..i + ch.len_utf8(), format!("unexpected `{ch}`")));
@@ -240,10 +250,10 @@ impl Parser<'_> {
 
     fn compare(&mut self) -> Result<Checked, ExprError> {
         let ops = [("==", Op::Eq), ("!=", Op::Ne), ("<=", Op::Le), (">=", Op::Ge), ("<", Op::Lt), (">", Op::Gt)];
-        let left = self.unary(None)?;
+        let left = self.sum(None)?;
         let Some(&(sym, op)) = ops.iter().find(|(s, _)| self.peek_sym(s)) else { return Ok(left) };
         self.pos += 1;
-        let right = self.unary(Some(&left.1))?;
+        let right = self.sum(Some(&left.1))?;
         // A bare word on the left of a choice option: read it again as a value.
         let left = match (&left.0, &right.1) {
             (Expr::Lit(Value::Text(w)), Ty::Text(Some(values))) => {
@@ -266,9 +276,46 @@ impl Parser<'_> {
         Ok((Expr::Bin(op, Box::new(left.0), Box::new(right.0)), Ty::Bool, at))
     }
 
+    /// `a + b`, `a - b`, above `a * b` and `a / b`: numbers only. `other` is as for
+    /// [`Parser::unary`].
+    fn sum(&mut self, other: Option<&Ty>) -> Result<Checked, ExprError> {
+        self.arithmetic(&[("+", Op::Add), ("-", Op::Sub)], other, Self::product)
+    }
+
+    fn product(&mut self, other: Option<&Ty>) -> Result<Checked, ExprError> {
+        self.arithmetic(&[("*", Op::Mul), ("/", Op::Div)], other, Self::unary)
+    }
+
+    fn arithmetic(
+        &mut self,
+        ops: &[(&'static str, Op)],
+        other: Option<&Ty>,
+        next: fn(&mut Self, Option<&Ty>) -> Result<Checked, ExprError>,
+    ) -> Result<Checked, ExprError> {
+        let mut left = next(self, other)?;
+        while let Some(&(sym, op)) = ops.iter().find(|(s, _)| self.peek_sym(s)) {
+            self.pos += 1;
+            let right = next(self, None)?;
+            want(&left, &Ty::Num, &format!("`{sym}`"))?;
+            want(&right, &Ty::Num, &format!("`{sym}`"))?;
+            let at = left.2.start..right.2.end;
+            left = (Expr::Bin(op, Box::new(left.0), Box::new(right.0)), Ty::Num, at);
+        }
+        Ok(left)
+    }
+
     /// `other`: the type of the left side of a comparison, so that a bare word on the right
     /// of a choice option is one of its values.
     fn unary(&mut self, other: Option<&Ty>) -> Result<Checked, ExprError> {
+        if self.peek_sym("-") {
+            let start = self.here().start;
+            self.pos += 1;
+            let e = self.unary(None)?;
+            want(&e, &Ty::Num, "`-`")?;
+            let at = start..e.2.end;
+            let zero = Box::new(Expr::Lit(Value::Number(0.0)));
+            return Ok((Expr::Bin(Op::Sub, zero, Box::new(e.0)), Ty::Num, at));
+        }
         if self.peek_sym("!") {
             let start = self.here().start;
             self.pos += 1;
@@ -351,6 +398,15 @@ pub fn eval(e: &Expr, value: &dyn Fn(&str) -> Value) -> Value {
         Expr::Not(a) => Value::Bool(!eval(a, value).truthy()),
         Expr::Bin(Op::And, a, b) => Value::Bool(eval(a, value).truthy() && eval(b, value).truthy()),
         Expr::Bin(Op::Or, a, b) => Value::Bool(eval(a, value).truthy() || eval(b, value).truthy()),
+        Expr::Bin(op @ (Op::Add | Op::Sub | Op::Mul | Op::Div), a, b) => {
+            let (x, y) = (eval(a, value).number(), eval(b, value).number());
+            Value::Number(match op {
+                Op::Add => x + y,
+                Op::Sub => x - y,
+                Op::Mul => x * y,
+                _ => x / y,
+            })
+        }
         Expr::Bin(op, a, b) => {
             let (a, b) = (eval(a, value), eval(b, value));
             Value::Bool(match op {
@@ -429,6 +485,22 @@ mod tests {
         assert_eq!(run("technique != 'full' && scale < 0.75"), Ok(Value::Bool(true)));
         assert_eq!(run("fresnel ? scale : 1"), Ok(Value::Number(0.5)));
         assert_eq!(run("(false || fresnel) && !(scale >= 1)"), Ok(Value::Bool(true)));
+    }
+
+    #[test]
+    fn arithmetic_binds_tighter_than_comparison_and_products_than_sums() {
+        assert_eq!(run("scale * 4 + 1"), Ok(Value::Number(3.0)));
+        assert_eq!(run("1 + scale * 4"), Ok(Value::Number(3.0)));
+        assert_eq!(run("(1 + scale) * 4"), Ok(Value::Number(6.0)));
+        assert_eq!(run("8 / 2 / 2 - 1"), Ok(Value::Number(1.0)));
+        assert_eq!(run("-scale + 1"), Ok(Value::Number(0.5)));
+        assert_eq!(run("2-1"), Ok(Value::Number(1.0)));
+        assert_eq!(run("scale * 2 == 1 && fresnel"), Ok(Value::Bool(true)));
+        assert_eq!(run("fresnel ? scale + 1 : 0"), Ok(Value::Number(1.5)));
+        let e = run("fresnel + 1").unwrap_err();
+        assert!(e.message.contains("`+` needs a number, this is a boolean"), "{}", e.message);
+        assert_eq!(e.at, 0..7);
+        assert!(run("1 +").unwrap_err().message.contains("too early"));
     }
 
     #[test]

@@ -19,6 +19,9 @@ mod texture;
 mod view;
 mod viewport;
 
+#[cfg(test)]
+mod docs_examples;
+
 pub use animation::*;
 pub use buffer::*;
 pub use buffer_copy::*;

@@ -25,6 +25,9 @@ pub enum Residency {
     Transient,
     /// Contents carry over to the next frame.
     Persistent,
+    /// Contents are defined when its lifetime starts (a buffer's initial contents) and do
+    /// not outlive the frame: loads need no clearing pass, and nothing keeps its writers.
+    Initialized,
     /// Loaded from a file; never written.
     Image,
     /// Written every frame and read the next (two copies): its writers are kept like the
@@ -89,7 +92,8 @@ impl Sub {
     /// reaches the end).
     pub fn contains(&self, other: &Sub) -> bool {
         let end = |(first, count): (u16, u16)| u32::from(first) + u32::from(count);
-        let holds = |a: (u16, u16), b: (u16, u16)| a.0 <= b.0 && (a.1 == u16::MAX || end(a) >= end(b) && b.1 != u16::MAX);
+        let holds =
+            |a: (u16, u16), b: (u16, u16)| a.0 <= b.0 && (a.1 == u16::MAX || end(a) >= end(b) && b.1 != u16::MAX);
         holds(self.mips, other.mips) && holds(self.layers, other.layers)
     }
 

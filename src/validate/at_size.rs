@@ -11,7 +11,12 @@ use super::Graph;
 
 /// Every size-dependent error of `graph` at the output size `size`; `extent` gives a
 /// texture's size there.
-pub fn check(parsed: &Parsed<()>, graph: &Graph, size: (u32, u32), extent: &dyn Fn(usize) -> (u32, u32)) -> Diagnostics {
+pub fn check(
+    parsed: &Parsed<()>,
+    graph: &Graph,
+    size: (u32, u32),
+    extent: &dyn Fn(usize) -> (u32, u32),
+) -> Diagnostics {
     let mut diags = Diagnostics::default();
     let textures = &graph.desc.textures;
     let (w, h) = size;

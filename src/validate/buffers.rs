@@ -126,7 +126,8 @@ pub(super) fn resolve(
             let residency = match g.buffers[b].kind {
                 BufferKind::History => Residency::HistoryBuffer,
                 _ if data => Residency::Image,
-                _ => Residency::Persistent,
+                BufferKind::Persistent => Residency::Persistent,
+                BufferKind::Transient => Residency::Initialized,
             };
             TextureNode { residency }
         })

@@ -47,7 +47,8 @@ pub(super) fn check<T>(
 fn reads(graph: &Graph, desc: &GraphDesc, p: usize, pass: &PassDesc) -> Vec<(usize, Sub, String)> {
     let mut out = Vec::new();
     let node = &graph.pass_nodes[p];
-    let loaded = |t: usize, sub: Sub| node.writes.iter().any(|(w, m)| *m == WriteMode::Load && w.texture == t && w.sub == sub);
+    let loaded =
+        |t: usize, sub: Sub| node.writes.iter().any(|(w, m)| *m == WriteMode::Load && w.texture == t && w.sub == sub);
     for u in pass.view_uses() {
         let Some(&t) = graph.textures.get(u.texture) else { continue };
         let Ok(v) = u.view.resolve(&desc.textures[t], u.usage) else { continue };

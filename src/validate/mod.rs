@@ -20,10 +20,10 @@ mod storage_modes;
 mod vertex;
 mod viewport;
 
+pub use at_size::check as check_at_size;
 pub use buffer_copies::{described as buffer_copy_described, fault_code as buffer_copy_code, texel_bytes};
 pub use buffers::BufferUses;
 pub use copies::{compatible as copy_compatible, described as copy_described};
-pub use at_size::check as check_at_size;
 pub use name_index::Names;
 
 use std::collections::BTreeMap;
@@ -81,7 +81,8 @@ impl Graph {
         let mut partly = vec![false; self.texture_nodes.len()];
         let writes = || self.pass_nodes.iter().flat_map(|p| &p.writes);
         for (w, _) in writes().filter(|(_, m)| *m == WriteMode::Partial) {
-            let whole = writes().any(|(c, m)| *m == WriteMode::Clear && c.texture == w.texture && c.sub.contains(&w.sub));
+            let whole =
+                writes().any(|(c, m)| *m == WriteMode::Clear && c.texture == w.texture && c.sub.contains(&w.sub));
             partly[w.texture] |= !whole;
         }
         partly

@@ -8,7 +8,9 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use crate::desc::{mip_extent, Dimension, Dispatch, GraphDesc, PassDesc, PipelineDesc, SizeDesc, TextureDesc, ViewDesc, ViewUse};
+use crate::desc::{
+    mip_extent, Dimension, Dispatch, GraphDesc, PassDesc, PipelineDesc, SizeDesc, TextureDesc, ViewDesc, ViewUse,
+};
 use crate::diag::Diagnostics;
 use crate::plan::WriteMode;
 use crate::shader::{BindingKind, ShaderInfo};

@@ -179,11 +179,12 @@ fn drawn_from_shipped_files(compiled: &tidegraph::Compiled) -> Result<(), String
         }
     };
     if let Some(o) = compiled.composition.options.iter().find(|o| !drawn(o)) {
-        let wanted =
-            if o.decl.name == "shadows" { "false (`--set shadows=false`)".into() } else { o.decl.default.to_string() };
+        let wanted = if o.decl.name == "shadows" { "false".to_string() } else { o.decl.default.to_string() };
         return Err(format!(
-            "option `{}` is set to {}; the hand-written baseline draws the default configuration with shadows=false ({wanted})",
-            o.decl.name, o.value
+            "option `{name}` is {value}, but the hand-written baseline draws the showcase's default configuration \
+             without the sun's shadow map: add `--set {name}={wanted}`",
+            name = o.decl.name,
+            value = o.value
         ));
     }
     // With the graph and scene unchanged, the files they name are known by name.
