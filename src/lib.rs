@@ -43,6 +43,7 @@ pub mod uniforms;
 pub mod validate;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod world;
 
 pub use compile::{
     check, check_all_configurations, check_file, check_source, check_with, compile, compile_source,
@@ -52,3 +53,4 @@ pub use compose::Settings;
 pub use diag::{Code, Diagnostic, Diagnostics};
 
 pub use gpu::{Frame, GpuContext, GpuError, Renderer};
+pub use world::{World, WorldError};

@@ -119,6 +119,7 @@ fn add_model(scene: &mut Scene, model: Model, prefix: &str, transform: Mat4, tag
             spin: Vec3::ZERO,
             tags: tags.to_vec(),
             bounds: world_bounds(&world, model.meshes[obj.mesh].bounds()),
+            visible: true,
         });
     }
     scene.meshes.extend(model.meshes);
@@ -280,6 +281,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
                 spin: Vec3::from(o.spin),
                 tags: o.tags.clone(),
                 bounds: world_bounds(&world, meshes_data[mesh].bounds()),
+                visible: true,
             }
         })
         .collect();
@@ -392,7 +394,7 @@ fn light(l: &LightDesc) -> Light {
     }
 }
 
-fn world_bounds(m: &Mat4, (lo, hi): (Vec3, Vec3)) -> (Vec3, Vec3) {
+pub(crate) fn world_bounds(m: &Mat4, (lo, hi): (Vec3, Vec3)) -> (Vec3, Vec3) {
     let mut wlo = Vec3::splat(f32::INFINITY);
     let mut whi = Vec3::splat(f32::NEG_INFINITY);
     for i in 0..8 {

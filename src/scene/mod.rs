@@ -13,6 +13,7 @@ pub mod projection;
 mod tangents;
 
 pub use camera::Camera;
+pub(crate) use load::world_bounds;
 pub use load::{frame_bounds, is_gltf, load_scene, load_scene_source, scene_from_model};
 pub use mesh::{MeshData, Vertex};
 pub use orbit::Orbit;
@@ -177,6 +178,8 @@ pub struct Object {
     pub tags: Vec<String>,
     /// World-space bounds: min and max corner.
     pub bounds: (Vec3, Vec3),
+    /// Whether passes draw it (a world's hidden and removed objects are not).
+    pub visible: bool,
 }
 
 impl Object {
@@ -257,7 +260,7 @@ impl Scene {
     /// reaching the side of the plane `touches` names (judged from their world bounds), with
     /// one of the alpha modes `alpha` names (all when none).
     pub fn selected<'s>(&'s self, sel: &'s Selection) -> impl Iterator<Item = usize> + 's {
-        self.objects.iter().enumerate().filter_map(move |(o, obj)| {
+        self.objects.iter().enumerate().filter(|(_, obj)| obj.visible).filter_map(move |(o, obj)| {
             let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
             let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
             let side = sel.touches.as_ref().is_none_or(|s| {
