@@ -73,7 +73,7 @@ impl MeshBuilder {
             return Err(bad(format!("{len} {what} values for {n} positions")));
         }
         let indices = self.indices.clone().unwrap_or_else(|| (0..n as u32).collect());
-        if indices.len() % 3 != 0 {
+        if !indices.len().is_multiple_of(3) {
             return Err(bad(format!("{} indices are not whole triangles", indices.len())));
         }
         if let Some(i) = indices.iter().find(|&&i| i as usize >= n) {
