@@ -541,6 +541,17 @@ impl std::fmt::Display for ViewAt {
 }
 
 impl PassDesc {
+    /// The objects a render pass draws one by one (`draw: Objects(..)`), if it does.
+    pub fn selection(&self) -> Option<&Selection> {
+        match self {
+            PassDesc::Render(r) => match &r.draw {
+                Draw::Objects(s) => Some(s),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
     /// Every view of a texture the pass names: attachments, sampled and storage inputs, and
     /// copy ends.
     pub fn view_uses(&self) -> Vec<ViewUseOf<'_>> {

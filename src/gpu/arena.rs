@@ -8,6 +8,7 @@ use smallvec::SmallVec;
 use super::params::{params_size, write_params};
 use crate::compile::Compiled;
 use crate::desc::{Draw, PassDesc};
+use crate::scene::Scene;
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
 /// Where a scheduled pass's uniforms live in the arena.
@@ -31,7 +32,7 @@ pub(super) struct Layout {
 /// Every scheduled pass's slots, and the arena's initial bytes (parameter blocks written;
 /// the rest is written per frame, or once for objects that do not move), its length a
 /// multiple of `align`.
-pub(super) fn layout(compiled: &Compiled, align: u64) -> Layout {
+pub(super) fn layout(compiled: &Compiled, scene: &Scene, align: u64) -> Layout {
     let up = |x: u64| x.div_ceil(align) * align;
     let cursor = std::cell::Cell::new(0u64);
     let take = |bytes: u64| {
@@ -49,9 +50,9 @@ pub(super) fn layout(compiled: &Compiled, align: u64) -> Layout {
         let instanced = pass.inputs().iter().any(|i| matches!(i, crate::desc::Input::SceneInstances { .. }));
         if let PassDesc::Render(r) = pass {
             if let (Draw::Objects(sel), false) = (&r.draw, instanced) {
-                for o in compiled.scene.selected(sel) {
+                for o in scene.selected(sel) {
                     // Static objects get their offsets after the per-frame part.
-                    let at = if compiled.scene.moves(o) {
+                    let at = if scene.moves(o) {
                         let at = take(std::mem::size_of::<ObjectUniforms>() as u64);
                         moving.push((o, at));
                         at

@@ -178,15 +178,20 @@ impl PassTransforms {
 
     /// An object's uniforms in this pass, at `time` and (for `prev_world`) `prev_time`.
     pub fn object_uniforms(&self, scene: &Scene, object: usize, time: f32, prev_time: f32) -> ObjectUniforms {
+        self.object_block(scene, object, scene.world_at(object, time), scene.world_at(object, prev_time))
+    }
+
+    /// An object's uniforms in this pass with its world matrix now and last frame.
+    pub fn object_block(&self, scene: &Scene, object: usize, now: Mat4, before: Mat4) -> ObjectUniforms {
         let o = &scene.objects[object];
         let m = scene.materials.get(o.material);
-        let world = self.world * scene.world_at(object, time);
+        let world = self.world * now;
         ObjectUniforms {
             world: world.to_cols_array_2d(),
             normal_world: world.inverse().transpose().to_cols_array_2d(),
             color: m.map_or([1.0; 4], |m| m.color),
             material: m.map_or([32.0, 0.5, 1.0, 0.0], |m| [m.shininess, m.specular, m.uv_scale, m.emissive]),
-            prev_world: (self.world * scene.world_at(object, prev_time)).to_cols_array_2d(),
+            prev_world: (self.world * before).to_cols_array_2d(),
         }
     }
 }

@@ -26,10 +26,12 @@ mod record;
 mod renderer;
 mod resources;
 mod scene_buffers;
+mod scene_state;
 pub mod shadow;
 mod sized;
 mod timing;
 mod vertex;
+mod world_sync;
 
 pub use blit::Blitter;
 pub use context::GpuContext;

@@ -239,7 +239,7 @@ impl Renderer {
         let (mut bind1, mut draws, mut blended) = (SmallVec::new(), SmallVec::new(), SmallVec::<[DrawItem; 4]>::new());
         let mut by_material: HashMap<usize, usize> = HashMap::new();
         for &(o, offset) in &self.slots[k].objects {
-            let obj = &self.compiled.scene.objects[o];
+            let obj = &self.world.scene().objects[o];
             let next = bind1.len();
             let index = *by_material.entry(obj.material).or_insert(next);
             if index == next {
@@ -254,17 +254,17 @@ impl Renderer {
                 bind1.push(group);
             }
             let item = DrawItem {
+                object: o,
                 mesh: obj.mesh,
                 bind1: index,
                 offset: if wants_object { offset as u32 } else { 0 },
                 centre: (obj.bounds.0 + obj.bounds.1) * 0.5,
-                moving: self.compiled.scene.moves(o).then(|| {
-                    let (lo, hi) = self.compiled.scene.meshes[obj.mesh].bounds();
+                moving: self.world.scene().moves(o).then(|| {
+                    let (lo, hi) = self.world.scene().meshes[obj.mesh].bounds();
                     (o, (lo + hi) * 0.5)
                 }),
             };
-            let blend =
-                self.compiled.scene.materials.get(obj.material).is_some_and(|m| m.pbr.alpha == AlphaMode::Blend);
+            let blend = self.world.scene().materials.get(obj.material).is_some_and(|m| m.pbr.alpha == AlphaMode::Blend);
             if blend {
                 blended.push(item);
             } else {
@@ -288,7 +288,7 @@ impl Renderer {
         wants_object: bool,
     ) -> Result<wgpu::BindGroup, GpuError> {
         let index = material;
-        let material = &self.compiled.scene.materials[material];
+        let material = &self.world.scene().materials[material];
         let mut entries = Vec::new();
         if wants_object {
             entries.push(wgpu::BindGroupEntry {

@@ -22,7 +22,10 @@ impl Renderer {
         target: Option<&wgpu::TextureView>,
     ) {
         let frame_start = web_time::Instant::now();
-        let scene = &self.compiled.scene;
+        if let Err(e) = self.sync_world(queue) {
+            self.world_error = Some(e.to_string());
+        }
+        let scene = self.world.scene();
         let prev_time = self.clock.previous.as_ref().map_or(frame.time, |p| p.time);
         let shadows = super::shadow::ShadowTable::build(
             &self.transforms,

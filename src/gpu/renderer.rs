@@ -9,7 +9,7 @@ use super::pipeline_cache::{build_pipelines, PipelineCache};
 use super::resources::{create_sampler, decode_image, upload_image, GpuMesh, GpuTexture, MaterialImages};
 use super::GpuError;
 use crate::compile::Compiled;
-use crate::desc::{MaterialBinding, PipelineDesc, TextureKind};
+use crate::desc::TextureKind;
 use crate::shader::{CLIP_DISTANCES, DEPTH_LOAD};
 
 /// Choices made when realizing a graph.
@@ -66,6 +66,14 @@ impl RenderOptions {
 /// A graph realized on a device.
 pub struct Renderer {
     pub(super) compiled: Compiled,
+    /// The device it was built on: world changes create buffers between frames.
+    pub(super) device: wgpu::Device,
+    /// What it draws.
+    pub(super) world: crate::world::World,
+    /// The world (its id) and revision the GPU side was last brought up to.
+    pub(super) synced: (u64, u64),
+    /// Why the world's last changes could not be drawn (the last synced state is drawn).
+    pub(super) world_error: Option<String>,
     pub(super) size: (u32, u32),
     pub(super) clip_distances: bool,
     pub(super) options: RenderOptions,
@@ -98,6 +106,13 @@ pub struct Renderer {
     pub(super) passes: Vec<GpuPass>,
     pub(super) transforms: Vec<PassTransforms>,
     pub(super) slots: Vec<PassSlots>,
+    /// Per scheduled pass, per object slot: the offset of its `TgObject` block in the arena
+    /// (`u64::MAX` where the pass does not draw it).
+    pub(super) blocks: Vec<Vec<u64>>,
+    /// Per object slot: its world matrix as last drawn (the next frame's `prev_world`).
+    pub(super) drawn: Vec<glam::Mat4>,
+    /// Objects moved last frame: their blocks are written once more, `prev_world` catching up.
+    pub(super) settling: Vec<usize>,
     pub(super) arena: wgpu::Buffer,
     pub(super) arena_cpu: Vec<u8>,
     /// How many bytes from the arena's start change from frame to frame.
@@ -196,6 +211,8 @@ pub(super) struct GpuPass {
 }
 
 pub(super) struct DrawItem {
+    /// The object's slot.
+    pub(super) object: usize,
     pub(super) mesh: usize,
     pub(super) bind1: usize,
     pub(super) offset: u32,
@@ -257,67 +274,26 @@ impl Renderer {
         let (pipelines, pipeline_cache, pipelines_built) =
             build_pipelines(device, &compiled, defines, previous.map(|p| &p.pipeline_cache))?;
 
-        let scene = &compiled.scene;
-        let meshes = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
+        // The world the application changed stays across a rebuild; else the scene's.
+        let world = match previous {
+            Some(p) if p.world.revision() > 0 => p.world.clone(),
+            _ => crate::world::World::from_scene(compiled.scene.clone()),
+        };
         let samplers = g.samplers.iter().map(|s| create_sampler(device, s)).collect();
         let mipgen = super::mipgen::MipGenerator::new(device);
-        let mut images = Vec::new();
-        for (t, path) in g.textures.iter().zip(&compiled.graph.image_paths) {
-            images.push(match path {
-                Some(p) => {
-                    let img = decode_image(p)?;
-                    let mips = t.mip_count((img.width(), img.height()));
-                    Some(upload_image(
-                        device,
-                        queue,
-                        &t.name,
-                        &img,
-                        t.format,
-                        wgpu::TextureUsages::TEXTURE_BINDING
-                            | wgpu::TextureUsages::COPY_DST
-                            | wgpu::TextureUsages::COPY_SRC,
-                        (mips > 1).then_some((mips, &mipgen)),
-                    )?)
-                }
-                None => None,
-            });
-        }
-
-        let transforms: Vec<PassTransforms> =
-            compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
+        let images = graph_images(device, queue, &compiled, &mipgen)?;
         let kept = previous.map(|p| super::buffers::Previous { buffers: &p.buffers, parity: p.parity });
         let buffers = super::buffers::GpuBuffers::new(device, queue, &compiled, options.reuse, kept)?;
-        let scene_buffers = super::scene_buffers::SceneBuffers::new(device, &compiled, &transforms);
-        let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
-        let super::arena::Layout { slots, bytes: mut arena_cpu, per_frame } = super::arena::layout(&compiled, align);
-        super::frame::write_static_objects(&compiled.scene, &transforms, &slots, &mut arena_cpu);
-        let arena = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("tidegraph uniforms"),
-            size: arena_cpu.len() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        // Frames upload only the part before `per_frame`; the static objects' blocks go now.
-        queue.write_buffer(&arena, 0, &arena_cpu);
-
+        let state = super::scene_state::SceneState::new(device, queue, &compiled, world.scene(), &mipgen)?;
         let compiled_passes = compiled.plan.order.len();
-        let mut materials = MaterialImages::new(device, queue)?;
-        for p in &g.pipelines {
-            let PipelineDesc::Render(p) = p else { continue };
-            for m in &p.material {
-                let MaterialBinding::Texture { slot, srgb, .. } = m else { continue };
-                let srgb = srgb.unwrap_or(crate::desc::srgb_slot(slot));
-                for mat in &scene.materials {
-                    if let Some(path) = mat.textures.get(slot) {
-                        materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i), &mipgen)?;
-                    }
-                }
-            }
-        }
-        materials.prepare(device, &scene.materials);
+        let synced = (world.id(), world.revision());
         let mut r = Renderer {
+            device: device.clone(),
+            world,
+            synced,
+            world_error: None,
             mipgen,
-            materials,
+            materials: state.materials,
             compiled,
             size,
             clip_distances,
@@ -333,17 +309,20 @@ impl Renderer {
             clock: Default::default(),
             sub_view_index: Default::default(),
             samplers,
-            meshes,
+            meshes: state.meshes,
+            blocks: state.blocks,
+            drawn: state.drawn,
+            settling: Vec::new(),
             pipelines,
             passes: Vec::new(),
-            transforms,
-            slots,
-            arena,
-            arena_cpu,
-            per_frame,
+            transforms: state.transforms,
+            slots: state.slots,
+            arena: state.arena,
+            arena_cpu: state.arena_cpu,
+            per_frame: state.per_frame,
             uploads: Uploads::default(),
             buffers,
-            scene_buffers,
+            scene_buffers: state.scene_buffers,
             pipeline_cache,
             pipelines_built,
             timer: None,
@@ -491,4 +470,29 @@ fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), GpuError> {
         return Err(GpuError::BadSize(size.0, size.1, limit));
     }
     Ok(())
+}
+
+/// The graph's image textures, each converted to its declared format, with its levels.
+fn graph_images(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    compiled: &Compiled,
+    mipgen: &super::mipgen::MipGenerator,
+) -> Result<Vec<Option<GpuTexture>>, GpuError> {
+    let g = &compiled.graph.desc;
+    let mut images = Vec::new();
+    for (t, path) in g.textures.iter().zip(&compiled.graph.image_paths) {
+        images.push(match path {
+            Some(p) => {
+                let img = decode_image(p)?;
+                let mips = t.mip_count((img.width(), img.height()));
+                let usage = wgpu::TextureUsages::TEXTURE_BINDING
+                    | wgpu::TextureUsages::COPY_DST
+                    | wgpu::TextureUsages::COPY_SRC;
+                Some(upload_image(device, queue, &t.name, &img, t.format, usage, (mips > 1).then_some((mips, mipgen)))?)
+            }
+            None => None,
+        });
+    }
+    Ok(images)
 }

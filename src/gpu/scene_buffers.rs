@@ -95,8 +95,12 @@ fn world_box(scene: &Scene, o: usize, world: Mat4) -> (Vec3, Vec3) {
 
 impl SceneBuffers {
     /// The scene's buffers for the passes that bind them.
-    pub(super) fn new(device: &wgpu::Device, compiled: &Compiled, transforms: &[PassTransforms]) -> SceneBuffers {
-        let scene = &compiled.scene;
+    pub(super) fn new(
+        device: &wgpu::Device,
+        compiled: &Compiled,
+        scene: &Scene,
+        transforms: &[PassTransforms],
+    ) -> SceneBuffers {
         let all = batches(scene, 0..scene.objects.len());
         let mut batch_of = vec![0u32; scene.objects.len()];
         let mut rows: Vec<[u32; 8]> = Vec::with_capacity(all.len());
@@ -194,6 +198,34 @@ impl SceneBuffers {
         out
     }
 
+    /// Rewrites the records of objects the application moved, in every objects buffer, in
+    /// runs of consecutive objects; `drawn` holds each one's world matrix as last drawn
+    /// (its `prev_world`). `objects` is sorted.
+    pub(super) fn write_moved(&self, queue: &wgpu::Queue, scene: &Scene, objects: &[usize], drawn: &[Mat4]) {
+        let mut run: Vec<InstanceData> = Vec::new();
+        for (_, buffer, tr) in &self.objects {
+            let mut first = 0;
+            for (i, &o) in objects.iter().enumerate() {
+                if o >= self.batch_of.len() {
+                    continue;
+                }
+                if !run.is_empty() && objects[i - 1] + 1 != o {
+                    queue.write_buffer(buffer, first as u64 * INSTANCE_BYTES, bytemuck::cast_slice(&run));
+                    run.clear();
+                }
+                if run.is_empty() {
+                    first = o;
+                }
+                let block = tr.object_block(scene, o, scene.objects[o].world, drawn[o]);
+                run.push(instance_with(scene, tr, o, &self.batch_of, block));
+            }
+            if !run.is_empty() {
+                queue.write_buffer(buffer, first as u64 * INSTANCE_BYTES, bytemuck::cast_slice(&run));
+                run.clear();
+            }
+        }
+    }
+
     /// Rewrites the moving objects of every objects buffer, and the animated lights of every
     /// lights buffer, for this frame's time.
     pub(super) fn update(&self, queue: &wgpu::Queue, scene: &Scene, time: f32, prev_time: f32) {
@@ -221,10 +253,20 @@ fn scene_light(scene: &Scene, l: usize, lights: &Mat4, time: f32) -> LightUnifor
 }
 
 fn instance(scene: &Scene, tr: &PassTransforms, o: usize, batch_of: &[u32], time: f32, prev_time: f32) -> InstanceData {
+    instance_with(scene, tr, o, batch_of, tr.object_uniforms(scene, o, time, prev_time))
+}
+
+fn instance_with(
+    scene: &Scene,
+    tr: &PassTransforms,
+    o: usize,
+    batch_of: &[u32],
+    object: ObjectUniforms,
+) -> InstanceData {
     let obj = &scene.objects[o];
     let (lo, hi) = world_box(scene, o, tr.world);
     InstanceData {
-        object: tr.object_uniforms(scene, o, time, prev_time),
+        object,
         bounds_min: lo.extend(0.0).into(),
         bounds_max: hi.extend(0.0).into(),
         ids: [obj.mesh as u32, obj.material as u32, batch_of[o], scene.meshes[obj.mesh].indices.len() as u32],

@@ -24,11 +24,18 @@ impl Renderer {
             _ => self.clock.reset(),
         }
         self.parity = 0;
+        self.bind_passes(device)
+    }
+
+    /// Every pass's bind groups and attachments, for both parities where the graph has
+    /// history (the parity the next frame writes is kept).
+    pub(super) fn bind_passes(&mut self, device: &wgpu::Device) -> Result<(), GpuError> {
         // A material's group 1 depends on the pipeline description and the material only, so
         // passes drawing with one pipeline (its state overrides aside) share it: fewer objects
         // for the device to track, as a hand-written program would have.
         let mut material_groups = HashMap::new();
-        let has_history = any_history;
+        let has_history = self.history.iter().any(Option::is_some) || self.buffers.has_history();
+        let next = self.parity;
         let mut sets = [Vec::new(), Vec::new()];
         for (parity, set) in sets.iter_mut().enumerate().take(if has_history { 2 } else { 1 }) {
             self.parity = parity;
@@ -36,7 +43,7 @@ impl Renderer {
                 set.push(self.gpu_pass(device, k, &mut material_groups)?);
             }
         }
-        self.parity = 0;
+        self.parity = next;
         let [even, odd] = sets;
         self.passes = even;
         self.passes_odd = odd;

@@ -260,20 +260,25 @@ impl Scene {
     /// reaching the side of the plane `touches` names (judged from their world bounds), with
     /// one of the alpha modes `alpha` names (all when none).
     pub fn selected<'s>(&'s self, sel: &'s Selection) -> impl Iterator<Item = usize> + 's {
-        self.objects.iter().enumerate().filter(|(_, obj)| obj.visible).filter_map(move |(o, obj)| {
-            let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
-            let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
-            let side = sel.touches.as_ref().is_none_or(|s| {
-                let side = match s {
-                    PlaneSide::Above(_) => Side::Above,
-                    PlaneSide::Below(_) => Side::Below,
-                };
-                self.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
-            });
-            let alpha = sel.alpha.is_empty()
-                || self.materials.get(obj.material).is_some_and(|m| sel.alpha.contains(&m.pbr.alpha));
-            (tagged && !excluded && side && alpha).then_some(o)
-        })
+        (0..self.objects.len()).filter(move |&o| self.selects(sel, o))
+    }
+
+    /// Whether a selection draws object `o` (see [`Scene::selected`]); hidden objects it
+    /// never does.
+    pub fn selects(&self, sel: &Selection, o: usize) -> bool {
+        let obj = &self.objects[o];
+        let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
+        let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
+        let side = sel.touches.as_ref().is_none_or(|s| {
+            let side = match s {
+                PlaneSide::Above(_) => Side::Above,
+                PlaneSide::Below(_) => Side::Below,
+            };
+            self.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
+        });
+        let alpha =
+            sel.alpha.is_empty() || self.materials.get(obj.material).is_some_and(|m| sel.alpha.contains(&m.pbr.alpha));
+        obj.visible && tagged && !excluded && side && alpha
     }
 
     /// The camera of that name.

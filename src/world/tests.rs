@@ -115,6 +115,6 @@ fn a_scene_fills_a_world_slot_for_index() {
     for (i, n) in names.iter().enumerate() {
         assert_eq!(w.object_named(n).map(|h| h.index()), Some(i), "{n}");
     }
-    assert!(w.camera_named("main").is_some());
-    assert!(w.plane_named("water").is_some());
+    assert!(w.scene().cameras.iter().all(|c| w.camera_named(&c.name).is_some()));
+    assert!(!w.scene().planes.is_empty() && w.scene().planes.keys().all(|n| w.plane_named(n).is_some()));
 }

@@ -1,0 +1,108 @@
+//! What a renderer makes of the world it draws: the meshes on the device, the materials'
+//! images and factors, each pass's transforms (mirrors, clip planes, cameras), the uniform
+//! arena with every drawn object's `TgObject` block, and the scene's storage buffers. Made
+//! when the renderer is built, and again when the world changes in a way a move does not
+//! cover (see `world_sync.rs`); the graph's pipelines, textures and buffers stay.
+
+use glam::Mat4;
+
+use super::arena::{layout, Layout, PassSlots};
+use super::frame::{write_static_objects, PassTransforms};
+use super::mipgen::MipGenerator;
+use super::resources::{GpuMesh, MaterialImages};
+use super::scene_buffers::SceneBuffers;
+use super::GpuError;
+use crate::compile::Compiled;
+use crate::desc::{MaterialBinding, PipelineDesc};
+use crate::scene::Scene;
+
+/// The scene-dependent half of a renderer.
+pub(super) struct SceneState {
+    pub(super) meshes: Vec<GpuMesh>,
+    pub(super) materials: MaterialImages,
+    pub(super) transforms: Vec<PassTransforms>,
+    pub(super) slots: Vec<PassSlots>,
+    pub(super) blocks: Vec<Vec<u64>>,
+    pub(super) drawn: Vec<Mat4>,
+    pub(super) arena: wgpu::Buffer,
+    pub(super) arena_cpu: Vec<u8>,
+    pub(super) per_frame: usize,
+    pub(super) scene_buffers: SceneBuffers,
+}
+
+impl SceneState {
+    /// Everything of `scene` that the graph's passes draw and bind.
+    pub(super) fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        compiled: &Compiled,
+        scene: &Scene,
+        mipgen: &MipGenerator,
+    ) -> Result<SceneState, GpuError> {
+        let g = &compiled.graph.desc;
+        let meshes = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
+        let transforms: Vec<PassTransforms> =
+            compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
+        let scene_buffers = SceneBuffers::new(device, compiled, scene, &transforms);
+        let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
+        let Layout { slots, bytes: mut arena_cpu, per_frame } = layout(compiled, scene, align);
+        write_static_objects(scene, &transforms, &slots, &mut arena_cpu);
+        let arena = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("tidegraph uniforms"),
+            size: arena_cpu.len() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        // Frames upload only the part before `per_frame`; the static objects' blocks go now.
+        queue.write_buffer(&arena, 0, &arena_cpu);
+        let blocks = slots
+            .iter()
+            .map(|s| {
+                let mut b = vec![u64::MAX; scene.objects.len()];
+                for &(o, at) in &s.objects {
+                    b[o] = at;
+                }
+                b
+            })
+            .collect();
+        let drawn = (0..scene.objects.len()).map(|o| scene.world_at(o, 0.0)).collect();
+        let materials = material_images(device, queue, compiled, scene, mipgen)?;
+        Ok(SceneState {
+            meshes,
+            materials,
+            transforms,
+            slots,
+            blocks,
+            drawn,
+            arena,
+            arena_cpu,
+            per_frame,
+            scene_buffers,
+        })
+    }
+}
+
+/// The images of every material slot some pipeline binds, and every material's factors.
+fn material_images(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    compiled: &Compiled,
+    scene: &Scene,
+    mipgen: &MipGenerator,
+) -> Result<MaterialImages, GpuError> {
+    let mut materials = MaterialImages::new(device, queue)?;
+    for p in &compiled.graph.desc.pipelines {
+        let PipelineDesc::Render(p) = p else { continue };
+        for m in &p.material {
+            let MaterialBinding::Texture { slot, srgb, .. } = m else { continue };
+            let srgb = srgb.unwrap_or(crate::desc::srgb_slot(slot));
+            for mat in &scene.materials {
+                if let Some(path) = mat.textures.get(slot) {
+                    materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i), mipgen)?;
+                }
+            }
+        }
+    }
+    materials.prepare(device, &scene.materials);
+    Ok(materials)
+}

@@ -1,0 +1,147 @@
+//! Bringing the GPU side up to the world: at each frame, the changes the world's journal
+//! holds since the renderer last drew it. Moves (the common case, every frame for many
+//! objects) rewrite only the moved objects' blocks and records, in runs of consecutive
+//! bytes; any other change builds the scene-dependent half again (see `scene_state.rs`),
+//! keeping pipelines, textures and the graph's buffers.
+
+use super::renderer::Renderer;
+use super::GpuError;
+use crate::world::{ItemKind, What, World};
+
+impl Renderer {
+    /// The world it draws.
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// The world it draws, to change: the next frame draws the changes.
+    pub fn world_mut(&mut self) -> &mut World {
+        &mut self.world
+    }
+
+    /// Draws another world from the next frame on (the whole of it is synced then).
+    pub fn set_world(&mut self, world: World) {
+        self.world = world;
+    }
+
+    /// Why the world's latest changes are not drawn, where the device refused what they
+    /// need (the last state that could be drawn is drawn meanwhile).
+    pub fn world_error(&self) -> Option<&str> {
+        self.world_error.as_deref()
+    }
+
+    /// Hands the world over (to another renderer, or a thread that changes it), leaving an
+    /// empty one.
+    pub fn take_world(&mut self) -> World {
+        std::mem::take(&mut self.world)
+    }
+
+    /// Brings the GPU side up to the world. A failure (the device refusing a buffer) keeps
+    /// the last synced state, and is tried again next frame.
+    pub(super) fn sync_world(&mut self, queue: &wgpu::Queue) -> Result<(), GpuError> {
+        let (id, revision) = self.synced;
+        let changes = if id == self.world.id() { self.world.changes_since(revision) } else { None };
+        let moves = changes.filter(|c| c.iter().all(|c| c.kind == ItemKind::Object && c.what == What::Moved));
+        let done = match (changes, moves) {
+            (Some(_), Some(moved)) => {
+                let mut objects: Vec<usize> = moved.iter().map(|c| c.index as usize).collect();
+                let moved_now = objects.clone();
+                objects.extend_from_slice(&self.settling);
+                let done = self.apply_moves(queue, objects);
+                self.settling = moved_now;
+                done
+            }
+            _ => false,
+        };
+        if !done {
+            self.rebuild_scene(queue)?;
+        }
+        self.synced = (self.world.id(), self.world.revision());
+        self.world_error = None;
+        Ok(())
+    }
+
+    /// Rewrites the blocks and scene records of moved objects (and of those moved last
+    /// frame, whose `prev_world` catches up); `false` where a move changes what a pass
+    /// draws (a selection by plane side), which a rebuild handles.
+    fn apply_moves(&mut self, queue: &wgpu::Queue, mut objects: Vec<usize>) -> bool {
+        if objects.is_empty() {
+            return true;
+        }
+        objects.sort_unstable();
+        objects.dedup();
+        let scene = self.world.scene();
+        for (k, &p) in self.compiled.plan.order.iter().enumerate() {
+            let Some(sel) = self.compiled.graph.desc.passes[p].selection().filter(|s| s.touches.is_some()) else {
+                continue;
+            };
+            if objects.iter().any(|&o| scene.selects(sel, o) != (self.blocks[k].get(o) != Some(&u64::MAX))) {
+                return false;
+            }
+        }
+        let stride = self.block_stride();
+        for k in 0..self.slots.len() {
+            let tr = &self.transforms[k];
+            let mut run: Option<(usize, usize)> = None;
+            for &o in &objects {
+                let at = self.blocks[k].get(o).copied().unwrap_or(u64::MAX);
+                if at == u64::MAX || at < self.per_frame as u64 {
+                    continue;
+                }
+                let at = at as usize;
+                let u = tr.object_block(scene, o, scene.objects[o].world, self.drawn[o]);
+                let bytes = bytemuck::bytes_of(&u);
+                self.arena_cpu[at..at + bytes.len()].copy_from_slice(bytes);
+                run = match run {
+                    Some((start, end)) if end == at => Some((start, at + stride)),
+                    Some((start, end)) => {
+                        queue.write_buffer(&self.arena, start as u64, &self.arena_cpu[start..end]);
+                        Some((at, at + stride))
+                    }
+                    None => Some((at, at + stride)),
+                };
+            }
+            if let Some((start, end)) = run {
+                let end = end.min(self.arena_cpu.len());
+                queue.write_buffer(&self.arena, start as u64, &self.arena_cpu[start..end]);
+            }
+        }
+        self.scene_buffers.write_moved(queue, scene, &objects, &self.drawn);
+        for gp in self.passes.iter_mut().chain(self.passes_odd.iter_mut()) {
+            for d in &mut gp.draws[gp.blend_from..] {
+                if objects.binary_search(&d.object).is_ok() {
+                    d.centre = scene.objects[d.object].bounds.0.midpoint(scene.objects[d.object].bounds.1);
+                }
+            }
+        }
+        for &o in &objects {
+            self.drawn[o] = scene.objects[o].world;
+        }
+        true
+    }
+
+    /// The distance between consecutive `TgObject` blocks of the arena.
+    fn block_stride(&self) -> usize {
+        let align = u64::from(self.device.limits().min_uniform_buffer_offset_alignment).max(16);
+        (std::mem::size_of::<crate::uniforms::ObjectUniforms>() as u64).div_ceil(align) as usize * align as usize
+    }
+
+    /// Builds the scene-dependent half again from the world, and every pass's bind groups.
+    fn rebuild_scene(&mut self, queue: &wgpu::Queue) -> Result<(), GpuError> {
+        let device = self.device.clone();
+        let state =
+            super::scene_state::SceneState::new(&device, queue, &self.compiled, self.world.scene(), &self.mipgen)?;
+        self.meshes = state.meshes;
+        self.materials = state.materials;
+        self.transforms = state.transforms;
+        self.slots = state.slots;
+        self.blocks = state.blocks;
+        self.drawn = state.drawn;
+        self.arena = state.arena;
+        self.arena_cpu = state.arena_cpu;
+        self.per_frame = state.per_frame;
+        self.scene_buffers = state.scene_buffers;
+        self.settling.clear();
+        self.bind_passes(&device)
+    }
+}
