@@ -69,6 +69,37 @@ impl Compiled {
         }
     }
 
+    /// What the graph's passes need of the objects and lights they draw: a world checks its
+    /// changes against it (see [`crate::world::DrawNeeds`]).
+    pub fn draw_needs(&self) -> crate::world::DrawNeeds {
+        use crate::desc::{Draw, PassDesc, PipelineDesc, Selection};
+        let g = &self.graph.desc;
+        let passes = self
+            .plan
+            .order
+            .iter()
+            .filter_map(|&p| {
+                let PassDesc::Render(r) = &g.passes[p] else { return None };
+                let selection = match &r.draw {
+                    Draw::Objects(s) => s.clone(),
+                    // Indirect draws draw every batch, so every object.
+                    Draw::Indirect { .. } => Selection::default(),
+                    Draw::FullScreen => return None,
+                };
+                let PipelineDesc::Render(pipe) = &g.pipelines[*self.graph.pipelines.get(&r.pipeline)?] else {
+                    return None;
+                };
+                Some(crate::world::PassNeeds {
+                    pass: r.name.clone(),
+                    pipeline: pipe.name.clone(),
+                    selection,
+                    attributes: pipe.vertex_layout.attributes().iter().map(|a| a.semantic).collect(),
+                })
+            })
+            .collect();
+        crate::world::DrawNeeds { passes, light_limit: crate::uniforms::MAX_LIGHTS }
+    }
+
     /// A texture's size at an output size: an image's own size, else its size description's.
     pub fn texture_extent(&self, t: usize, output: (u32, u32)) -> (u32, u32) {
         match &self.graph.image_paths[t] {

@@ -121,7 +121,7 @@ fn a_world_moves_between_renderers() {
     w.add_object(ObjectSpec::new(cube, red).tagged(["solid"])).unwrap();
     let world: World = a.take_world();
     let mut b = renderer(&t);
-    b.set_world(world);
+    b.set_world(world).map_err(|(_, e)| e).unwrap();
     assert!(is_red(&frame(&mut b), pixel_of(Vec3::ZERO)));
 }
 
@@ -194,4 +194,146 @@ fn a_still_world_uploads_the_frame_block_and_moving_k_objects_uploads_k_blocks()
         assert_eq!(settled, k as u64 * block);
         assert_eq!(writes(&draw(&mut r)), [frame_bytes]);
     }
+}
+
+/// The water graph at 256x144 with its pool, and things added to the pool from code.
+const WATER: (u32, u32) = (256, 144);
+
+fn water() -> Renderer {
+    let ctx = common::gpu().unwrap();
+    let c = common::compile(&common::repo().join("graphs/water.ron"), None);
+    Renderer::with_options(&ctx.device, &ctx.queue, c, WATER, RenderOptions { reuse: false, ..Default::default() })
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The pool's camera (assets/scenes/pool.ron's "main") at an aspect.
+fn pool_view_proj(aspect: f32) -> Mat4 {
+    Mat4::perspective_rh(50f32.to_radians(), aspect, 0.1, 60.0)
+        * Mat4::look_at_rh(Vec3::new(0.0, 4.2, 10.5), Vec3::new(0.0, 0.3, 0.0), Vec3::Y)
+}
+
+/// Pixel bounds of a sphere's surface points that `keep` selects, moved by `place`.
+fn sphere_bounds(
+    c: Vec3,
+    r: f32,
+    size: (u32, u32),
+    keep: impl Fn(Vec3) -> bool,
+    place: impl Fn(Vec3) -> Vec3,
+) -> [f32; 4] {
+    let vp = pool_view_proj(size.0 as f32 / size.1 as f32);
+    let mut b = [f32::MAX, f32::MAX, f32::MIN, f32::MIN];
+    for i in 0..=48 {
+        for j in 0..96 {
+            let (t, f) = (std::f32::consts::PI * i as f32 / 48.0, std::f32::consts::TAU * j as f32 / 96.0);
+            let p = c + r * Vec3::new(t.sin() * f.cos(), t.cos(), t.sin() * f.sin());
+            if keep(p) {
+                let ndc = vp.project_point3(place(p));
+                let (x, y) = ((ndc.x * 0.5 + 0.5) * size.0 as f32, (0.5 - ndc.y * 0.5) * size.1 as f32);
+                b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+            }
+        }
+    }
+    b
+}
+
+/// Bounds (min x, min y, max x, max y) of the magenta pixels, edges included.
+fn magenta_bounds(img: &Image) -> Option<[f32; 4]> {
+    let px: Vec<(u32, u32)> = img
+        .enumerate_pixels()
+        .filter(|(_, _, p)| {
+            let (r, g, b) = (u32::from(p[0]), u32::from(p[1]), u32::from(p[2]));
+            r > 70 && b > 50 && r > 2 * g + 30 && b > 2 * g + 20
+        })
+        .map(|(x, y, _)| (x, y))
+        .collect();
+    (px.len() > 30).then(|| {
+        let f = |s: fn(&(u32, u32)) -> u32, max: bool| {
+            let v = px.iter().map(s);
+            (if max { v.max().unwrap() + 1 } else { v.min().unwrap() }) as f32
+        };
+        [f(|p| p.0, false), f(|p| p.1, false), f(|p| p.0, true), f(|p| p.1, true)]
+    })
+}
+
+fn inside(got: [f32; 4], want: [f32; 4], slack: f32) -> bool {
+    got[0] >= want[0] - slack && got[1] >= want[1] - slack && got[2] <= want[2] + slack && got[3] <= want[3] + slack
+}
+
+/// A magenta ball added from code across the waterline: in the frame where it projects, in
+/// the reflection mirrored below the plane, in the refraction only its submerged part, as the
+/// water graph's mirror and clip put them (computed here with glam).
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn an_object_added_to_the_water_is_reflected_and_refracted_where_mirroring_predicts() {
+    let ctx = gpu_or_skip!();
+    let mut r = water();
+    let (c, radius) = (Vec3::new(0.9, 0.25, 3.2), 0.55);
+    let w = r.world_mut();
+    let ball = w.add_mesh(tidegraph::scene::MeshData::generate(
+        "ball",
+        &tidegraph::desc::Shape::Sphere { radius: 1.0, segments: 32, rings: 16 },
+    ));
+    let mut magenta = w.material(w.material_named("red").unwrap()).unwrap().clone();
+    magenta.name = "magenta".into();
+    magenta.color = [1.0, 0.0, 1.0, 1.0];
+    magenta.textures.clear();
+    let magenta = w.add_material(magenta);
+    let at = Mat4::from_translation(c) * Mat4::from_scale(Vec3::splat(radius));
+    w.add_object(ObjectSpec::new(ball, magenta).named("buoy").at(at).tagged(["solid"])).unwrap();
+    let frame = render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    let (reflection, refraction) = (common::texture(ctx, &r, "reflection"), common::texture(ctx, &r, "refraction"));
+
+    let whole = sphere_bounds(c, radius, WATER, |_| true, |p| p);
+    let got = magenta_bounds(&frame).expect("the ball is drawn in the frame");
+    assert!(inside(got, whole, 2.0), "frame: {got:?} outside {whole:?}");
+    let size = reflection.dimensions();
+    let mirrored = sphere_bounds(c, radius, size, |p| p.y >= 0.0, |p| Vec3::new(p.x, -p.y, p.z));
+    let got = magenta_bounds(&reflection).expect("the ball is drawn in the reflection");
+    assert!(inside(got, mirrored, 1.5), "reflection: {got:?} outside its mirror image {mirrored:?}");
+    let upright = sphere_bounds(c, radius, size, |p| p.y >= 0.0, |p| p);
+    assert!(got[3] > upright[3] + 2.0, "reflection {got:?} not below the upright ball {upright:?}");
+    let under = sphere_bounds(c, radius, refraction.dimensions(), |p| p.y <= 0.08, |p| p);
+    let got = magenta_bounds(&refraction).expect("the ball is drawn in the refraction");
+    assert!(inside(got, under, 1.5), "refraction: {got:?} outside its submerged part {under:?}");
+    assert!(whole[1] < under[1] - 4.0, "the test cannot tell a clipped ball: {whole:?} vs {under:?}");
+}
+
+/// A pillar added from code onto a slab added from code casts its shadow where the pool's
+/// sun (direction (-0.35, -0.8, -0.5)) puts it: darker there than without the pillar, the
+/// same beside it.
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn an_object_added_from_code_casts_its_shadow_where_the_sun_puts_it() {
+    let ctx = gpu_or_skip!();
+    let mut r = water();
+    let w = r.world_mut();
+    let (cube, stone) = (w.mesh_named("cube").unwrap(), w.material_named("stone").unwrap());
+    let top = 0.6;
+    let slab = Mat4::from_translation(Vec3::new(-1.0, top - 0.1, 3.0)) * Mat4::from_scale(Vec3::new(4.0, 0.2, 2.5));
+    w.add_object(ObjectSpec::new(cube, stone).at(slab).tagged(["solid"])).unwrap();
+    let without = render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    let base = Vec3::new(-0.4, top, 3.4);
+    let height = 1.2;
+    let pillar =
+        Mat4::from_translation(base + Vec3::Y * height * 0.5) * Mat4::from_scale(Vec3::new(0.25, height, 0.25));
+    r.world_mut().add_object(ObjectSpec::new(cube, stone).at(pillar).tagged(["solid"])).unwrap();
+    let with = render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    // The shadow of the pillar's upper half lands along the sun's direction on the slab.
+    let sun = Vec3::new(-0.35, -0.8, -0.5).normalize();
+    let from = base + Vec3::Y * height * 0.7;
+    let shadow = from + sun * ((top - from.y) / sun.y);
+    let beside = shadow + Vec3::new(0.0, 0.0, 0.9);
+    let px = |p: Vec3| {
+        let ndc = pool_view_proj(WATER.0 as f32 / WATER.1 as f32).project_point3(p);
+        (((ndc.x * 0.5 + 0.5) * WATER.0 as f32) as u32, ((0.5 - ndc.y * 0.5) * WATER.1 as f32) as u32)
+    };
+    let luma = |img: &Image, p: Vec3| {
+        let (x, y) = px(p);
+        let q = img.get_pixel(x, y).0;
+        0.2126 * f32::from(q[0]) + 0.7152 * f32::from(q[1]) + 0.0722 * f32::from(q[2])
+    };
+    let (a, b) = (luma(&with, shadow), luma(&without, shadow));
+    assert!(a < 0.8 * b, "in the shadow: {a} with the pillar, {b} without");
+    let (a, b) = (luma(&with, beside), luma(&without, beside));
+    assert!((a - b).abs() <= 0.05 * b + 2.0, "beside the shadow: {a} with the pillar, {b} without");
 }

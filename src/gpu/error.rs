@@ -103,6 +103,13 @@ pub enum GpuError {
         /// What is wrong, located.
         diagnostics: crate::diag::Diagnostics,
     },
+    /// The world holds items the graph cannot draw (after a rebuild with a changed graph, or
+    /// a world from elsewhere).
+    #[error("the world does not fit the graph: {}", errors.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("; "))]
+    World {
+        /// Each item's error.
+        errors: Vec<crate::world::WorldError>,
+    },
     /// The output size is zero or not supported.
     #[error("output size {0}x{1} is not supported (each side must be between 1 and {2})")]
     BadSize(u32, u32, u32),

@@ -275,10 +275,14 @@ impl Renderer {
             build_pipelines(device, &compiled, defines, previous.map(|p| &p.pipeline_cache))?;
 
         // The world the application changed stays across a rebuild; else the scene's.
-        let world = match previous {
+        let mut world = match previous {
             Some(p) if p.world.revision() > 0 => p.world.clone(),
             _ => crate::world::World::from_scene(compiled.scene.clone()),
         };
+        let errors = world.set_needs(std::sync::Arc::new(compiled.draw_needs()));
+        if !errors.is_empty() {
+            return Err(GpuError::World { errors });
+        }
         let samplers = g.samplers.iter().map(|s| create_sampler(device, s)).collect();
         let mipgen = super::mipgen::MipGenerator::new(device);
         let images = graph_images(device, queue, &compiled, &mipgen)?;

@@ -6,7 +6,7 @@
 
 use super::renderer::Renderer;
 use super::GpuError;
-use crate::world::{ItemKind, What, World};
+use crate::world::{ItemKind, What, World, WorldError};
 
 impl Renderer {
     /// The world it draws.
@@ -19,9 +19,15 @@ impl Renderer {
         &mut self.world
     }
 
-    /// Draws another world from the next frame on (the whole of it is synced then).
-    pub fn set_world(&mut self, world: World) {
+    /// Draws another world from the next frame on (the whole of it is synced then). A world
+    /// holding items this graph cannot draw is refused, and handed back with the errors.
+    pub fn set_world(&mut self, mut world: World) -> Result<(), (World, Vec<WorldError>)> {
+        let errors = world.set_needs(std::sync::Arc::new(self.compiled.draw_needs()));
+        if !errors.is_empty() {
+            return Err((world, errors));
+        }
         self.world = world;
+        Ok(())
     }
 
     /// Why the world's latest changes are not drawn, where the device refused what they

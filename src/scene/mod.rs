@@ -25,7 +25,7 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3};
 
-use crate::desc::{AlphaMode, PlaneSide, Selection, Side};
+use crate::desc::{AlphaMode, PlaneSide, Selection, Semantic, Side};
 
 /// A scene ready to draw.
 #[derive(Clone, Debug)]
@@ -266,19 +266,40 @@ impl Scene {
     /// Whether a selection draws object `o` (see [`Scene::selected`]); hidden objects it
     /// never does.
     pub fn selects(&self, sel: &Selection, o: usize) -> bool {
-        let obj = &self.objects[o];
+        self.selects_object(sel, &self.objects[o], true)
+    }
+
+    /// Whether a selection draws `obj`; without `sides`, whatever side of a plane it is on
+    /// (what it may draw once the object moves).
+    pub fn selects_object(&self, sel: &Selection, obj: &Object, sides: bool) -> bool {
         let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
         let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
-        let side = sel.touches.as_ref().is_none_or(|s| {
-            let side = match s {
-                PlaneSide::Above(_) => Side::Above,
-                PlaneSide::Below(_) => Side::Below,
-            };
-            self.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
-        });
+        let side = !sides
+            || sel.touches.as_ref().is_none_or(|s| {
+                let side = match s {
+                    PlaneSide::Above(_) => Side::Above,
+                    PlaneSide::Below(_) => Side::Below,
+                };
+                self.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
+            });
         let alpha =
             sel.alpha.is_empty() || self.materials.get(obj.material).is_some_and(|m| sel.alpha.contains(&m.pbr.alpha));
         obj.visible && tagged && !excluded && side && alpha
+    }
+
+    /// Whether an object's mesh cannot feed an attribute to a pipeline that reads it.
+    /// Texture coordinates a mesh lacks are fed as zeros (uv0) or as uv0 (uv1): only a
+    /// material that samples with that set needs the real ones.
+    pub fn lacks(&self, obj: &Object, s: Semantic) -> bool {
+        let mesh = &self.meshes[obj.mesh];
+        let samples = |set: u32| {
+            self.materials.get(obj.material).is_some_and(|m| m.texture_info.values().any(|t| t.texcoord == set))
+        };
+        match s {
+            Semantic::Uv0 => !mesh.has(s) && samples(0),
+            Semantic::Uv1 => !mesh.has(s) && samples(1),
+            _ => !mesh.has(s),
+        }
     }
 
     /// The camera of that name.

@@ -39,17 +39,7 @@ pub(super) fn check(
         for o in scene.selected(sel) {
             let obj = &scene.objects[o];
             let mesh = &scene.meshes[obj.mesh];
-            // Texture coordinates a mesh lacks are fed as zeros (uv0) or as uv0 (uv1): only
-            // a material that samples with that set needs the real ones.
-            let needs = |set: u32| {
-                scene.materials.get(obj.material).is_some_and(|m| m.texture_info.values().any(|t| t.texcoord == set))
-            };
-            let missing = |s: Semantic| match s {
-                Semantic::Uv0 => !mesh.has(s) && needs(0),
-                Semantic::Uv1 => !mesh.has(s) && needs(1),
-                _ => !mesh.has(s),
-            };
-            if let Some(a) = wanted.iter().find(|a| missing(a.semantic)) {
+            if let Some(a) = wanted.iter().find(|a| scene.lacks(obj, a.semantic)) {
                 diags.push(
                     parsed
                         .error(

@@ -38,7 +38,11 @@ impl World {
     pub fn set_mesh(&mut self, id: MeshId, mesh: MeshData) -> Result<(), WorldError> {
         let m = self.live_mesh(id)?;
         let bounds = mesh.bounds();
-        self.scene.meshes[m] = mesh;
+        let old = std::mem::replace(&mut self.scene.meshes[m], mesh);
+        if let Err(e) = self.check_users(|o| o.mesh == m) {
+            self.scene.meshes[m] = old;
+            return Err(e);
+        }
         self.note(ItemKind::Mesh, m, What::Changed);
         for o in 0..self.scene.objects.len() {
             let obj = &mut self.scene.objects[o];
@@ -48,6 +52,11 @@ impl World {
             }
         }
         Ok(())
+    }
+
+    /// Checks every live object that `uses` a changed mesh or material.
+    fn check_users(&self, uses: impl Fn(&crate::scene::Object) -> bool) -> Result<(), WorldError> {
+        self.scene.objects.iter().filter(|o| !o.name.is_empty() && uses(o)).try_for_each(|o| self.check_object(o))
     }
 
     /// A mesh's data.
@@ -83,7 +92,11 @@ impl World {
     /// Replaces a material: its factors and textures, for every object of it.
     pub fn set_material(&mut self, id: MaterialId, material: Material) -> Result<(), WorldError> {
         let m = self.live_material(id)?;
-        self.scene.materials[m] = material;
+        let old = std::mem::replace(&mut self.scene.materials[m], material);
+        if let Err(e) = self.check_users(|o| o.material == m) {
+            self.scene.materials[m] = old;
+            return Err(e);
+        }
         self.note(ItemKind::Material, m, What::Changed);
         Ok(())
     }

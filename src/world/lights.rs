@@ -55,6 +55,8 @@ impl World {
         if let Some(n) = spec.name.as_ref().filter(|n| self.scene.light_names.contains_key(*n)) {
             return Err(WorldError::Duplicate { kind: "light", name: n.clone() });
         }
+        let slots = if self.lights.count() < self.lights.len() { self.lights.len() } else { self.lights.len() + 1 };
+        self.check_lights(slots)?;
         let shown = if spec.enabled { spec.light } else { dark(spec.light) };
         let (id, new): (LightId, bool) = self.lights.take();
         if new {

@@ -16,6 +16,7 @@ mod handle;
 mod journal;
 mod lights;
 mod mesh_builder;
+mod needs;
 mod objects;
 
 pub use error::WorldError;
@@ -23,6 +24,7 @@ pub use handle::Handle;
 pub use journal::{Change, ItemKind, What};
 pub use lights::LightSpec;
 pub use mesh_builder::MeshBuilder;
+pub use needs::{DrawNeeds, PassNeeds};
 pub use objects::{GroupSpec, ObjectSpec};
 
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -82,6 +84,8 @@ pub struct World {
     plane_names: Vec<String>,
     /// Textures the application made, by the key material textures name them with.
     gpu_textures: std::collections::BTreeMap<std::path::PathBuf, wgpu::Texture>,
+    /// What the graph drawing it needs of its items, checked at each change.
+    needs: Option<std::sync::Arc<DrawNeeds>>,
     journal: Journal,
 }
 
@@ -109,6 +113,7 @@ impl World {
             planes: Slots::full(plane_names.len()),
             plane_names,
             gpu_textures: Default::default(),
+            needs: None,
             journal: Journal::default(),
             scene,
         }

@@ -90,6 +90,7 @@ impl World {
             bounds,
             visible: spec.visible,
         };
+        self.check_object(&object)?;
         let (id, new): (ObjectId, bool) = self.objects.take();
         if new {
             self.scene.objects.push(object);
@@ -144,6 +145,7 @@ impl World {
     /// Shows or hides an object.
     pub fn set_visible(&mut self, id: ObjectId, visible: bool) -> Result<(), WorldError> {
         let o = self.live_object(id)?;
+        self.check_object(&Object { visible, ..self.scene.objects[o].clone() })?;
         self.scene.objects[o].visible = visible;
         self.note(ItemKind::Object, o, What::Changed);
         Ok(())
@@ -156,7 +158,9 @@ impl World {
         tags: impl IntoIterator<Item = S>,
     ) -> Result<(), WorldError> {
         let o = self.live_object(id)?;
-        self.scene.objects[o].tags = tags.into_iter().map(Into::into).collect();
+        let tags: Vec<String> = tags.into_iter().map(Into::into).collect();
+        self.check_object(&Object { tags: tags.clone(), ..self.scene.objects[o].clone() })?;
+        self.scene.objects[o].tags = tags;
         self.note(ItemKind::Object, o, What::Changed);
         Ok(())
     }
@@ -165,6 +169,7 @@ impl World {
     pub fn set_object_look(&mut self, id: ObjectId, mesh: MeshId, material: MaterialId) -> Result<(), WorldError> {
         let o = self.live_object(id)?;
         let (mesh, material) = (self.live_mesh(mesh)?, self.live_material(material)?);
+        self.check_object(&Object { mesh, material, ..self.scene.objects[o].clone() })?;
         let obj = &mut self.scene.objects[o];
         obj.mesh = mesh;
         obj.material = material;
