@@ -1,13 +1,24 @@
-//! Files to descriptions: reading, RON parsing with located errors, and the value spans that
-//! later checks point at.
+//! Files to descriptions. Each RON file is read once into a tree that keeps where every
+//! value was written ([`tree`], read by [`reader`]); descriptions are deserialized from the
+//! tree by serde ([`de`]); and every message, from reading to the last check, takes its
+//! place from the tree ([`lookup`]).
 
+mod cursor;
+mod de;
+mod de_access;
+mod de_any;
+mod de_error;
+pub(crate) mod lookup;
+mod number;
 mod origin;
+pub(crate) mod reader;
 mod ron_file;
-mod spans;
+mod strings;
+pub(crate) mod tree;
 
-pub use origin::{ItemOrigin, MadeBy, NamedAt, Origins, Unit};
+pub(crate) use origin::{ItemOrigin, MadeBy, NamedAt, Unit};
+pub(crate) use ron_file::{de_diagnostic, parse_node, parse_unit, read_diagnostic};
 pub use ron_file::{parse_file, parse_str, read_source, Parsed};
-pub use spans::SpanMap;
 
 use std::path::{Path, PathBuf};
 

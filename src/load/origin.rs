@@ -1,67 +1,107 @@
-//! Where each item of a composed graph was written: the file, the path of the item in that
-//! file, and notes (the include chain, the template instance), so that a check of the
-//! composed graph points at the user's own text.
+//! A file read once ([`Unit`]: its text and its tree), and where each item of a composed
+//! graph came from ([`ItemOrigin`]: the file its nodes' spans are in, the include chain, the
+//! template instance), so that a message about any node points at the user's own text.
 
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
-use rustc_hash::FxHashMap;
-
-use super::SpanMap;
+use super::lookup;
+use super::reader::{read, Read, ReadError};
+use super::tree::{Node, Span};
 use crate::diag::{Code, Diagnostic, Location, Source};
 
-/// One file's text with its spans, scanned on first use.
+/// One file: its text, and the tree read from it (or why it could not be read).
 #[derive(Debug)]
 pub struct Unit {
     /// The text as written.
     pub source: Source,
-    /// The text the spans are scanned from: the source with anything the scanner would
-    /// misread (expressions) masked, at the same offsets.
-    scan: String,
-    spans: OnceLock<SpanMap>,
+    /// The tree, or the reading error (reported where the file is needed).
+    pub read: Result<Read, ReadError>,
 }
 
 impl Unit {
-    /// A file's text; `scan` is the same text with expressions masked.
-    pub fn new(source: Source, scan: String) -> Arc<Unit> {
-        Arc::new(Unit { source, scan, spans: OnceLock::new() })
+    /// Reads `source`; `refs` reads `$` references (graph files).
+    pub fn read(source: Source, refs: bool) -> Arc<Unit> {
+        let read = read(&source.text, refs);
+        Arc::new(Unit { source, read })
     }
 
-    /// The masked text.
-    pub fn scan_text(&self) -> &str {
-        &self.scan
+    /// The tree's root, if the file could be read.
+    pub fn root(&self) -> Option<&Node> {
+        self.read.as_ref().ok().map(|r| &r.root)
     }
 
-    /// Where each value stands.
-    pub fn spans(&self) -> &SpanMap {
-        self.spans.get_or_init(|| SpanMap::scan(&self.scan))
+    /// The location of `len` bytes at `start`, using the line and column a span knows.
+    pub fn locate(&self, start: usize, len: usize) -> Location {
+        self.source.locate(start, len.max(1))
     }
 
-    /// A diagnostic at the value stored under `path` (or its nearest recorded ancestor).
+    /// The location of a node's head (its name, its opening bracket, or the scalar).
+    pub fn locate_node(&self, node: &Node) -> Location {
+        let (start, len) = node.head();
+        self.locate_known(node.span, start, len)
+    }
+
+    /// A location at `start` (inside `span`, whose line and column are known).
+    fn locate_known(&self, span: Span, start: usize, len: usize) -> Location {
+        if span.start as usize != start || span.line == 0 {
+            return self.locate(start, len);
+        }
+        let chars = self.source.text.get(start..start + len).map_or(1, |s| s.chars().count());
+        Location { line: span.line as usize, col: span.col as usize, len: chars.max(1) }
+    }
+
+    /// A diagnostic at `len` bytes from `start`.
+    pub fn error_at(&self, code: Code, start: usize, len: usize, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::at(code, &self.source, self.locate(start, len), message)
+    }
+
+    /// A diagnostic covering a node's whole span (a value as written, such as a name).
+    pub fn error_over(&self, code: Code, span: Span, message: impl Into<String>) -> Diagnostic {
+        let loc = self.locate_known(span, span.start as usize, span.len());
+        Diagnostic::at(code, &self.source, loc, message)
+    }
+
+    /// A diagnostic at a node's head.
+    pub fn error_on(&self, code: Code, node: &Node, message: impl Into<String>) -> Diagnostic {
+        Diagnostic::at(code, &self.source, self.locate_node(node), message)
+    }
+
+    /// A diagnostic at the value under `path` in this file's own tree (or its nearest
+    /// ancestor that exists).
     pub fn error(&self, code: Code, path: &str, message: impl Into<String>) -> Diagnostic {
-        let location = match self.spans().find(path) {
-            Some(span) => self.source.locate(span.offset, span.len),
-            None => Location { line: 1, col: 1, len: 1 },
-        };
-        Diagnostic::at(code, &self.source, location, message)
+        match self.root() {
+            Some(root) => {
+                let found = lookup::find(root, path);
+                let loc = match found.key {
+                    Some(k) => self.locate_known(k, k.start as usize, k.len()),
+                    None => self.locate_node(found.node),
+                };
+                Diagnostic::at(code, &self.source, loc, message)
+            }
+            None => Diagnostic::at(code, &self.source, Location { line: 1, col: 1, len: 1 }, message),
+        }
     }
 
-    /// The `file:line:col` of a path, for notes.
-    pub fn place(&self, path: &str) -> String {
-        let loc = self
-            .spans()
-            .find(path)
-            .map_or(Location { line: 1, col: 1, len: 1 }, |s| self.source.locate(s.offset, s.len));
+    /// `file:line:col` of a node, for notes.
+    pub fn place_of(&self, node: &Node) -> String {
+        let loc = self.locate_node(node);
         format!("{}:{}:{}", self.source.path.display(), loc.line, loc.col)
+    }
+
+    /// `file:line:col` of the value under `path`, for notes.
+    pub fn place(&self, path: &str) -> String {
+        match self.root() {
+            Some(root) => self.place_of(lookup::find(root, path).node),
+            None => format!("{}:1:1", self.source.path.display()),
+        }
     }
 }
 
-/// Where one item (`passes[3]`) of the composed graph comes from.
+/// Where one item (a texture, a pass) of a composed graph comes from.
 #[derive(Clone, Debug)]
 pub struct ItemOrigin {
-    /// The file.
+    /// The file its nodes' spans are in.
     pub unit: Arc<Unit>,
-    /// The item's path in that file (`templates[0].passes[1]`).
-    pub path: String,
     /// Lines added to every message about it.
     pub notes: Vec<String>,
     /// The template instance that made it, if one did.
@@ -82,31 +122,6 @@ pub struct MadeBy {
 pub struct NamedAt {
     /// The file.
     pub unit: Arc<Unit>,
-    /// The written value's byte range.
-    pub at: std::ops::Range<usize>,
-}
-
-/// The origins of a composed graph's items, by their path in the composed graph.
-#[derive(Clone, Debug, Default)]
-pub struct Origins {
-    /// `passes[3]` to where it was written.
-    pub items: FxHashMap<String, ItemOrigin>,
-}
-
-impl Origins {
-    /// A diagnostic at `path` of the composed graph, placed where its item was written.
-    pub fn error(&self, code: Code, path: &str, message: String) -> Option<Diagnostic> {
-        let mut end = path.find(']')? + 1;
-        // A finer origin (an input of a pass whose conditional inputs were resolved) wins.
-        if let Some(inner) = path[end..].find(']').map(|e| end + e + 1) {
-            if self.items.contains_key(&path[..inner]) {
-                end = inner;
-            }
-        }
-        let origin = self.items.get(&path[..end])?;
-        let rest = &path[end..];
-        let mut d = origin.unit.error(code, &format!("{}{rest}", origin.path), message);
-        d.notes.extend(origin.notes.iter().cloned());
-        Some(d)
-    }
+    /// The written value's span.
+    pub at: Span,
 }

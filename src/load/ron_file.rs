@@ -1,18 +1,23 @@
-//! RON text to description types, with every parser error located and coded.
+//! RON files to description types: each file read once into a tree ([`super::reader`]),
+//! the description deserialized from the tree ([`super::de`]), and every error (reading,
+//! deserializing, and any later check's) located from the tree, with the codes and words
+//! users know.
 
 use std::path::Path;
-use std::sync::OnceLock;
+use std::sync::Arc;
 
 use serde::de::DeserializeOwned;
 
-use super::SpanMap;
+use super::de::from_node;
+use super::de_error::{DeError, What};
+use super::lookup;
+use super::origin::Unit;
+use super::reader::{ReadError, Why, MAX_DEPTH};
+use super::tree::Node;
 use crate::diag::{Code, Diagnostic, Diagnostics, Location, Source};
 use crate::names::did_you_mean;
 
-/// Nesting deeper than this is refused (and never overflows the stack).
-const RECURSION_LIMIT: usize = 64;
-
-/// A parsed file: the value, its text, and where each value stands in the text.
+/// A parsed file: the value, its text, and the tree that says where each value stands.
 #[derive(Clone, Debug)]
 pub struct Parsed<T> {
     /// The description.
@@ -21,10 +26,10 @@ pub struct Parsed<T> {
     pub source: Source,
     /// Map keys given twice, by path (`passes[3].params.tint`): errors serde cannot see.
     pub duplicate_keys: Vec<String>,
-    /// Where each value stands: scanned when the first message needs a place.
-    spans: OnceLock<SpanMap>,
-    /// For a composed graph (includes, templates, options): where each item was written.
-    pub origins: Option<std::sync::Arc<super::Origins>>,
+    /// The file, and for a composed graph the tree of what composition made (each item
+    /// noting the file it was written in).
+    unit: Arc<Unit>,
+    composed: Option<Arc<Node>>,
 }
 
 /// Reads and parses a RON file. `what` names the expected top-level value in messages.
@@ -64,83 +69,54 @@ pub fn read_source(path: &Path, what: &str) -> Result<Source, Diagnostics> {
     Ok(Source::new(path, text))
 }
 
-/// Parses RON text already read.
+/// Parses RON text already read (without `$` references: those are graph composition's).
 pub fn parse_str<T: DeserializeOwned>(source: Source, what: &str) -> Result<Parsed<T>, Diagnostics> {
-    if SpanMap::is_blank(&source.text) {
-        let empty = if source.text.trim().is_empty() { "empty" } else { "only comments" };
-        return Err(Diagnostics(vec![Diagnostic::file(
-            Code::BadFile,
-            &source.path,
-            format!("the file is {empty}; expected a {what}"),
-        )]));
-    }
-    let options = ron::Options::default()
-        .with_default_extension(
-            ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES | ron::extensions::Extensions::IMPLICIT_SOME,
-        )
-        .with_recursion_limit(RECURSION_LIMIT);
-    match options.from_str::<T>(&source.text) {
-        Ok(value) => Ok(Parsed::new(value, source)),
-        Err(err) => Err(Diagnostics(vec![ron_diagnostic(&source, &err, what)])),
-    }
+    parse_unit(Unit::read(source, false), what)
 }
 
-fn ron_diagnostic(source: &Source, err: &ron::error::SpannedError, what: &str) -> Diagnostic {
-    use ron::Error as E;
-    let start = err.span.start;
-    let end = err.span.end;
-    let len = if end.line == start.line && end.col > start.col { end.col - start.col } else { 1 };
-    let mut location = Location { line: start.line.max(1), col: start.col.max(1), len };
-    // RON sometimes reports the position just before a value: step over the blanks.
-    if let Some(text) = source.line(location.line) {
-        let skip = text.chars().skip(location.col - 1).take_while(|c| c.is_whitespace()).count();
-        if location.col - 1 + skip < text.chars().count() {
-            location.col += skip;
+/// Deserializes a file already read.
+pub(crate) fn parse_unit<T: DeserializeOwned>(unit: Arc<Unit>, what: &str) -> Result<Parsed<T>, Diagnostics> {
+    let read = unit.read.as_ref().map_err(|e| Diagnostics(vec![read_diagnostic(&unit, e, what)]))?;
+    let value = from_node(&read.root, read.explicit_struct_names).map_err(|e| Diagnostics(vec![de_diagnostic(&unit, &e)]))?;
+    let duplicate_keys = if read.duplicate_keys { lookup::duplicate_keys(&read.root) } else { Vec::new() };
+    Ok(Parsed { value, source: unit.source.clone(), duplicate_keys, unit, composed: None })
+}
+
+/// Deserializes one node of a file (a section, an include, a template's body).
+pub(crate) fn parse_node<T: DeserializeOwned>(unit: &Unit, node: &Node) -> Result<T, Diagnostic> {
+    let explicit = unit.read.as_ref().is_ok_and(|r| r.explicit_struct_names);
+    from_node(node, explicit).map_err(|e| de_diagnostic(unit, &e))
+}
+
+/// A reading error as a diagnostic.
+pub(crate) fn read_diagnostic(unit: &Unit, e: &ReadError, what: &str) -> Diagnostic {
+    let (code, message) = match &e.why {
+        Why::Blank => {
+            let empty = if unit.source.text.trim().is_empty() { "empty" } else { "only comments" };
+            return Diagnostic::file(Code::BadFile, &unit.source.path, format!("the file is {empty}; expected a {what}"));
         }
-    }
-    let (code, message, help) = match &err.code {
-        E::NoSuchStructField { expected, found, outer } => (
-            Code::UnknownField,
-            format!("unknown field `{found}`{}", outer_text(outer)),
-            Some(suggest(found, expected)),
-        ),
-        E::MissingStructField { field, outer } => {
-            (Code::MissingField, format!("missing field `{field}`{}", outer_text(outer)), None)
-        }
-        E::DuplicateStructField { field, outer } => {
-            (Code::DuplicateField, format!("field `{field}` appears twice{}", outer_text(outer)), None)
-        }
-        E::NoSuchEnumVariant { expected, found, outer } => (
-            Code::UnknownVariant,
-            format!("unknown variant `{found}`{}", outer_text(outer)),
-            Some(suggest(found, expected)),
-        ),
-        E::ExceededRecursionLimit => (Code::TooDeep, format!("nesting deeper than {RECURSION_LIMIT} levels"), None),
-        E::Eof => (Code::Syntax, format!("unexpected end of file in this {what}"), None),
-        E::InvalidValueForType { .. }
-        | E::ExpectedDifferentLength { .. }
-        | E::Message(_)
-        | E::ExpectedBoolean
-        | E::ExpectedFloat
-        | E::ExpectedInteger
-        | E::ExpectedString
-        | E::IntegerOutOfBounds
-        | E::ExpectedArray
-        | E::ExpectedMap
-        | E::ExpectedOption
-        | E::ExpectedUnit
-        | E::ExpectedStructLike
-        | E::ExpectedNamedStructLike(_)
-        | E::ExpectedDifferentStructName { .. } => (Code::WrongType, lower_first(&err.code.to_string()), None),
-        other => (Code::Syntax, lower_first(&other.to_string()), None),
+        Why::Eof => (Code::Syntax, format!("unexpected end of file in this {what}")),
+        Why::Syntax(m) => (Code::Syntax, m.clone()),
+        Why::TooDeep => (Code::TooDeep, format!("nesting deeper than {MAX_DEPTH} levels")),
+        Why::Reference(m) => (Code::ExpressionSyntax, m.clone()),
     };
-    let mut d = Diagnostic::at(code, source, location, message);
+    unit.error_at(code, e.at, e.len, message)
+}
+
+/// A deserialization error as a diagnostic, with ron's codes and a "did you mean".
+pub(crate) fn de_diagnostic(unit: &Unit, e: &DeError) -> Diagnostic {
+    let (code, help) = match &e.what {
+        What::UnknownField { found, expected, .. } => (Code::UnknownField, Some(suggest(found, expected))),
+        What::MissingField { .. } => (Code::MissingField, None),
+        What::DuplicateField { .. } => (Code::DuplicateField, None),
+        What::UnknownVariant { found, expected, .. } => (Code::UnknownVariant, Some(suggest(found, expected))),
+        What::WrongType(_) => (Code::WrongType, None),
+        What::Syntax(_) => (Code::Syntax, None),
+    };
+    let (start, len) = e.at.unwrap_or((0, 1));
+    let mut d = unit.error_at(code, start, len, e.to_string());
     d.help = help;
     d
-}
-
-fn outer_text(outer: &Option<String>) -> String {
-    outer.as_ref().map(|o| format!(" in `{o}`")).unwrap_or_default()
 }
 
 fn suggest(found: &str, expected: &[&str]) -> String {
@@ -150,55 +126,35 @@ fn suggest(found: &str, expected: &[&str]) -> String {
     }
 }
 
-fn lower_first(s: &str) -> String {
-    let mut c = s.chars();
-    match c.next() {
-        Some(f) => f.to_lowercase().chain(c).collect(),
-        None => String::new(),
-    }
-}
-
 impl<T> Parsed<T> {
-    /// A value parsed from `source`.
-    pub fn new(value: T, source: Source) -> Parsed<T> {
-        let spans = OnceLock::new();
-        // Repeated keys are reported with their place: the full scan they need is kept.
-        let duplicate_keys = if SpanMap::has_duplicate_keys(&source.text) {
-            let map = SpanMap::scan(&source.text);
-            let keys = map.duplicate_keys.clone();
-            let _ = spans.set(map);
-            keys
-        } else {
-            Vec::new()
-        };
-        Parsed { value, source, duplicate_keys, spans, origins: None }
+    /// A composed graph's description, located through the tree composition made: each of
+    /// its items notes the file it was written in.
+    pub(crate) fn composed(value: T, root: Arc<Unit>, tree: Node, duplicate_keys: Vec<String>) -> Parsed<T> {
+        let source = root.source.clone();
+        Parsed { value, source, duplicate_keys, unit: root, composed: Some(Arc::new(tree)) }
     }
 
-    /// [`Parsed::new`] with the spans scanned from `scan`, the text with what the scanner
-    /// would misread masked at the same offsets.
-    pub fn with_scan_text(value: T, source: Source, scan: &str) -> Parsed<T> {
-        let map = SpanMap::scan(scan);
-        let duplicate_keys = map.duplicate_keys.clone();
-        let spans = OnceLock::new();
-        let _ = spans.set(map);
-        Parsed { value, source, duplicate_keys, spans, origins: None }
-    }
-
-    /// Where each value stands in the text.
-    pub fn spans(&self) -> &SpanMap {
-        self.spans.get_or_init(|| SpanMap::scan(&self.source.text))
-    }
-
-    /// A diagnostic at the value stored under `path` (or its nearest recorded ancestor).
+    /// A diagnostic at the value stored under `path` (or its nearest ancestor that exists),
+    /// in the file that value was written in, with the notes of the item it belongs to.
     pub fn error(&self, code: Code, path: &str, message: impl Into<String>) -> Diagnostic {
-        let message = message.into();
-        if let Some(d) = self.origins.as_ref().and_then(|o| o.error(code, path, message.clone())) {
-            return d;
-        }
-        let location = match self.spans().find(path) {
-            Some(span) => self.source.locate(span.offset, span.len),
-            None => Location { line: 1, col: 1, len: 1 },
+        let Some(root) = self.composed.as_deref().or(self.unit.root()) else {
+            return Diagnostic::at(code, &self.source, Location { line: 1, col: 1, len: 1 }, message);
         };
-        Diagnostic::at(code, &self.source, location, message)
+        let found = lookup::find(root, path);
+        let unit = found.origin.map_or(&self.unit, |o| &o.unit);
+        let mut d = match found.key {
+            Some(k) => unit.error_over(code, k, message),
+            None => unit.error_on(code, found.node, message),
+        };
+        if let Some(o) = found.origin {
+            d.notes.extend(o.notes.iter().cloned());
+        }
+        d
+    }
+
+    /// The node under `path`, or its nearest ancestor that exists.
+    pub(crate) fn node(&self, path: &str) -> Option<&Node> {
+        let root = self.composed.as_deref().or(self.unit.root())?;
+        Some(lookup::find(root, path).node)
     }
 }
