@@ -1,87 +1,58 @@
 //! An include's `prefix` put on the names of the included file: every string that names one
 //! of the file's own textures, samplers, pipelines, passes or templates, where a name or a
-//! reference to one stands (`name`, `texture`, `sampler`, `pipeline`, `resolve`, `after`,
-//! `template`), gets the prefix, so that the file is written with plain names and still
-//! stays apart from its includer. Strings elsewhere (tags, planes, slots, shader paths,
-//! parameter keys) are left alone, as are names the file does not declare: those are the
-//! includer's.
+//! reference to one stands (the value of a field `name`, `texture`, `sampler`, `pipeline`,
+//! `resolve`, `after` or `template`, or a string in a list that is such a value), gets the
+//! prefix, so that the file is written with plain names and still stays apart from its
+//! includer. Strings elsewhere (tags, planes, slots, shader paths, parameter keys) are left
+//! alone, as are names the file does not declare: those are the includer's. Done on the
+//! tree, so every value keeps its place.
 
 use std::collections::BTreeSet;
 
-use super::skim;
-use super::subst::Substituted;
+use crate::load::tree::{Kind, Node};
 
 /// The fields whose string values are names of graph items or templates.
 const KEYS: [&str; 7] = ["name", "texture", "sampler", "pipeline", "resolve", "after", "template"];
 
-/// `text` with `prefix` put on every string in a name position whose contents are in
-/// `names`, and the map back to `text`'s offsets.
-pub fn apply(text: &str, names: &BTreeSet<String>, prefix: &str) -> Substituted {
-    let at = insertions(text.as_bytes(), names);
-    Substituted::with_insertions(text, &at, prefix)
+/// Puts `prefix` on every string in a name position of `node` whose text is in `names`.
+pub fn apply(node: &mut Node, names: &BTreeSet<String>, prefix: &str) {
+    match &mut node.kind {
+        Kind::Struct(_, fields) => {
+            for f in fields {
+                if KEYS.contains(&&*f.name) {
+                    name_value(&mut f.value, names, prefix);
+                }
+                apply(&mut f.value, names, prefix);
+            }
+        }
+        Kind::Tuple(_, items) | Kind::List(items) => items.iter_mut().for_each(|n| apply(n, names, prefix)),
+        Kind::Map(entries) => entries.iter_mut().for_each(|e| apply(&mut e.value, names, prefix)),
+        _ => {}
+    }
 }
 
-/// The offsets (just past an opening quote) where the prefix goes.
-fn insertions(src: &[u8], names: &BTreeSet<String>) -> Vec<usize> {
-    let mut out = Vec::new();
-    // Each open group with the field it is the value of: a list's strings take its field.
-    let mut groups: Vec<Option<String>> = Vec::new();
-    let mut key: Option<String> = None;
-    let mut pos = 0;
-    while pos < src.len() {
-        let next = skim::skip_ws(src, pos);
-        if next != pos {
-            pos = next;
-            continue;
-        }
-        let c = src[pos];
-        match c {
-            b'"' => {
-                let end = skim::string_end(src, pos);
-                let field = key.take().or_else(|| groups.last().cloned().flatten());
-                let inside = std::str::from_utf8(&src[pos + 1..end.saturating_sub(1).max(pos + 1)]).unwrap_or("");
-                if field.is_some_and(|f| KEYS.contains(&f.as_str())) && names.contains(inside) {
-                    out.push(pos + 1);
+/// A name position's value: a string, or a list whose strings are names.
+fn name_value(value: &mut Node, names: &BTreeSet<String>, prefix: &str) {
+    match &mut value.kind {
+        Kind::Str(s) if names.contains(&**s) => *s = format!("{prefix}{s}").into(),
+        Kind::List(items) => {
+            for item in items {
+                if let Kind::Str(s) = &mut item.kind {
+                    if names.contains(&**s) {
+                        *s = format!("{prefix}{s}").into();
+                    }
                 }
-                pos = end;
-            }
-            b'(' | b'[' | b'{' => {
-                // A list takes the field; a struct's own fields start afresh.
-                groups.push(if c == b'[' { key.take() } else { None });
-                key = None;
-                pos += 1;
-            }
-            b')' | b']' | b'}' => {
-                groups.pop();
-                key = None;
-                pos += 1;
-            }
-            _ if c.is_ascii_alphabetic() || c == b'_' => {
-                let n = src[pos..].iter().take_while(|c| c.is_ascii_alphanumeric() || **c == b'_').count();
-                let after = skim::skip_ws(src, pos + n);
-                if src.get(after) == Some(&b':') && src.get(after + 1) != Some(&b':') {
-                    key = Some(String::from_utf8_lossy(&src[pos..pos + n]).into_owned());
-                    pos = after + 1;
-                } else {
-                    // A variant (`Texture(`) or a value token: a field's value that is not a string.
-                    key = None;
-                    pos += n;
-                }
-            }
-            _ => {
-                if c == b',' {
-                    key = None;
-                }
-                pos += 1;
             }
         }
+        _ => {}
     }
-    out
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::load::print::to_ron;
+    use crate::load::reader::read;
 
     #[test]
     fn prefixes_declared_names_in_name_positions_only() {
@@ -89,12 +60,9 @@ mod tests {
         let text = r#"(textures: [(name: "half")], passes: [Render(name: "blur", pipeline: "lit",
             color: [(texture: "half")], inputs: [Texture(binding: 1, texture: "frame")],
             draw: Objects(tags: ["blur"]), after: ["main", "blur"], params: {"half": 1.0})])"#;
-        let s = apply(text, &names, "sky_");
-        let want = r#"(textures: [(name: "sky_half")], passes: [Render(name: "sky_blur", pipeline: "sky_lit",
-            color: [(texture: "sky_half")], inputs: [Texture(binding: 1, texture: "frame")],
-            draw: Objects(tags: ["blur"]), after: ["main", "sky_blur"], params: {"half": 1.0})])"#;
-        assert_eq!(s.text, want);
-        // Offsets map back: `draw` stands where it was written.
-        assert_eq!(s.original(s.text.find("draw").unwrap()), text.find("draw").unwrap());
+        let mut node = read(text, false).unwrap().root;
+        apply(&mut node, &names, "sky_");
+        let want = r#"(textures: [(name: "sky_half")], passes: [Render(name: "sky_blur", pipeline: "sky_lit", color: [(texture: "sky_half")], inputs: [Texture(binding: 1, texture: "frame")], draw: Objects(tags: ["blur"]), after: ["main", "sky_blur"], params: {"half": 1.0})])"#;
+        assert_eq!(to_ron(&node), want);
     }
 }

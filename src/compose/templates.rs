@@ -1,13 +1,14 @@
-//! Templates and their instances: a template is a set of textures, samplers, pipelines and
-//! passes written once with typed parameters (`$plane`, `${name}_depth`); an instance gives
-//! the parameters values and is expanded into plain items.
+//! Templates and their instances, read from a file's tree: a template is a set of textures,
+//! samplers, pipelines and passes written once with typed parameters (`$plane`,
+//! `${name}_depth`); an instance gives the parameters values and is expanded into plain
+//! items (`expand.rs`).
 
-use std::ops::Range;
-
-use super::part;
-use super::skim;
 use super::units::FileUnit;
-use crate::diag::{Code, Diagnostics};
+use crate::diag::{Code, Diagnostic, Diagnostics};
+use crate::load::lookup::key_text;
+use crate::load::print::to_ron;
+use crate::load::tree::{Field, Kind, Node, Span};
+use crate::load::{parse_node, Unit};
 use crate::names::did_you_mean;
 
 /// What a template parameter holds.
@@ -52,22 +53,25 @@ impl ParamKind {
         }
     }
 
-    /// Checks an argument written as RON: `Ok((in a value position, inside a string))`.
-    pub fn check(self, raw: &str) -> Result<(String, String), String> {
-        let raw = raw.trim();
-        let fail = |_| format!("`{raw}` is not {}", self.describe());
-        let plain = match self {
-            ParamKind::Name | ParamKind::Plane => ron::from_str::<String>(raw).map_err(fail)?,
-            ParamKind::Number => ron::from_str::<f64>(raw).map_err(fail)?.to_string(),
-            ParamKind::Bool => ron::from_str::<bool>(raw).map_err(fail)?.to_string(),
-            ParamKind::Size => ron::from_str::<crate::desc::SizeDesc>(raw).map(|_| raw.to_owned()).map_err(fail)?,
-            ParamKind::Format => ron::from_str::<crate::desc::Format>(raw).map(|_| raw.to_owned()).map_err(fail)?,
-            ParamKind::Color => match ron::from_str::<crate::desc::ParamValue>(raw) {
-                Ok(crate::desc::ParamValue::Vector(v)) if (2..=4).contains(&v.len()) => raw.to_owned(),
-                _ => return Err(format!("`{raw}` is not {}", self.describe())),
-            },
+    /// Checks an argument: `Ok((in a value position, inside a string))`.
+    pub fn check(self, value: &Node) -> Result<(Node, String), String> {
+        use crate::load::tree::Kind as K;
+        let raw = to_ron(value);
+        let fail = || format!("`{raw}` is not {}", self.describe());
+        let read = |ok: bool| if ok { Ok(raw.clone()) } else { Err(fail()) };
+        let de = |v: &Node| crate::load::parse_value::<crate::desc::ParamValue>(v);
+        let plain = match (self, &value.kind) {
+            (ParamKind::Name | ParamKind::Plane, K::Str(s)) => s.to_string(),
+            (ParamKind::Bool, K::Bool(b)) => b.to_string(),
+            (ParamKind::Number, _) => crate::load::parse_value::<f64>(value).map_err(|_| fail())?.to_string(),
+            (ParamKind::Size, _) => read(crate::load::parse_value::<crate::desc::SizeDesc>(value).is_ok())?,
+            (ParamKind::Format, _) => read(crate::load::parse_value::<crate::desc::Format>(value).is_ok())?,
+            (ParamKind::Color, _) => {
+                read(matches!(de(value), Ok(crate::desc::ParamValue::Vector(v)) if (2..=4).contains(&v.len())))?
+            }
+            _ => return Err(fail()),
         };
-        Ok((raw.to_owned(), plain))
+        Ok((value.clone(), plain))
     }
 }
 
@@ -80,9 +84,7 @@ pub struct ParamDecl {
     pub kind: ParamKind,
     /// Its default, as written, if it has one. It may use `$name` and the options
     /// (`"${name}_reflection"`): it is then checked with each instance.
-    pub default: Option<String>,
-    /// Where the default is written.
-    pub default_at: Option<Range<usize>>,
+    pub default: Option<Node>,
 }
 
 /// A template as a file declares it.
@@ -96,13 +98,12 @@ pub struct TemplateDef {
     pub index: usize,
     /// Its parameters (`name`, the instance's name, is always there).
     pub params: Vec<ParamDecl>,
-    /// The template's text.
-    pub item: Range<usize>,
-    /// The `name`, `params` and `instances` fields, blanked before the body is parsed.
-    pub head: Vec<Range<usize>>,
     /// The instances of other templates it holds, expanded with each of its own instances.
     pub instances: Vec<InstanceDef>,
 }
+
+/// The fields of a template that are not its body.
+pub const HEAD: [&str; 3] = ["name", "params", "instances"];
 
 /// An instance as a file declares it.
 #[derive(Clone, Debug)]
@@ -118,94 +119,75 @@ pub struct InstanceDef {
     /// Where its list is: `""` at the top of the file, `templates[i].` inside a template.
     pub at: String,
     /// Its name's value, as written (inside a template it may hold `${name}`).
-    pub name_at: Range<usize>,
-    /// `(parameter, its key's range, its value's range)`.
-    pub args: Vec<(String, Range<usize>, Range<usize>)>,
+    pub name_node: Node,
+    /// `(parameter, where its key was written, its value)`.
+    pub args: Vec<(String, Span, Node)>,
 }
 
-fn string_field(u: &FileUnit, f: &skim::Field, diags: &mut Diagnostics) -> Option<String> {
-    let raw = part::text(&u.unit, &f.value);
-    match ron::from_str::<String>(raw.trim()) {
-        Ok(s) => Some(s),
-        Err(_) => {
-            diags.push(part::error_at(
-                &u.unit,
-                Code::WrongType,
-                f.value.clone(),
-                format!("`{}` must be a string", f.name),
-            ));
+/// A string field's text (a string with references is taken as written), or an error.
+fn string_field(u: &FileUnit, f: &Field, diags: &mut Diagnostics) -> Option<String> {
+    match &f.value.kind {
+        Kind::Str(s) => Some(s.to_string()),
+        Kind::Text(_) => Some(crate::load::parse_value::<String>(&f.value).unwrap_or_default()),
+        _ => {
+            diags.push(u.unit.error_over(Code::WrongType, f.value.span, format!("`{}` must be a string", f.name)));
             None
         }
     }
 }
 
-fn unknown_field(u: &FileUnit, f: &skim::Field, known: &[&str], what: &str) -> crate::diag::Diagnostic {
-    let d = part::error_at(
-        &u.unit,
-        Code::UnknownField,
-        f.name_at..f.name_at + f.name.len(),
-        format!("unknown field `{}` in {what}", f.name),
-    );
+fn unknown_field(unit: &Unit, f: &Field, known: &[&str], what: &str) -> Diagnostic {
+    let d = unit.error_over(Code::UnknownField, f.name_span, format!("unknown field `{}` in {what}", f.name));
     match did_you_mean(&f.name, known.iter().copied()) {
         Some(k) => d.with_help(format!("did you mean `{k}`?")),
         None => d.with_help(format!("expected one of: {}", known.join(", "))),
     }
 }
 
-fn items_of(u: &FileUnit, section: &str, diags: &mut Diagnostics) -> Vec<Range<usize>> {
-    let Some(field) = u.section(section) else { return Vec::new() };
-    list_of(u, field, section, diags)
+/// The items of a list, or an error saying what the section is.
+fn list<'a>(unit: &Unit, value: &'a Node, section: &str, diags: &mut Diagnostics) -> &'a [Node] {
+    match &value.kind {
+        Kind::List(items) => items,
+        _ => {
+            diags.push(unit.error_over(Code::WrongType, value.span, format!("`{section}` is a list")));
+            &[]
+        }
+    }
 }
 
-fn list_of(u: &FileUnit, field: &skim::Field, section: &str, diags: &mut Diagnostics) -> Vec<Range<usize>> {
-    let src = u.unit.source.text.as_bytes();
-    match skim::group_open(src, &field.value) {
-        Some(open) if src[open] == b'[' => skim::list_items(src, open),
-        _ => {
-            diags.push(part::error_at(&u.unit, Code::WrongType, field.value.clone(), format!("`{section}` is a list")));
-            Vec::new()
-        }
+/// A struct's fields: `(a: 1)`, `Name(a: 1)`, `()`; `None` for anything else.
+fn fields_of(node: &Node) -> Option<&[Field]> {
+    match &node.kind {
+        Kind::Struct(_, fields) => Some(fields),
+        Kind::Tuple(_, _) => Some(&[]),
+        _ => None,
     }
 }
 
 /// The templates a file declares.
 pub fn templates_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<TemplateDef> {
-    let src = u.unit.source.text.as_bytes();
+    let Some(section) = u.section("templates") else { return Vec::new() };
     let mut out = Vec::new();
-    for (index, item) in items_of(u, "templates", diags).into_iter().enumerate() {
-        let Some(open) = skim::group_open(src, &item).filter(|&o| src[o] == b'(') else {
-            diags.push(part::error_at(
-                &u.unit,
-                Code::WrongType,
-                item.clone(),
-                "a template is `(name: ..., params: [...], passes: [...])`",
-            ));
+    for (index, item) in list(&u.unit, section, "templates", diags).iter().enumerate() {
+        let Some(fields) = fields_of(item) else {
+            let message = "a template is `(name: ..., params: [...], passes: [...])`";
+            diags.push(u.unit.error_over(Code::WrongType, item.span, message));
             continue;
         };
-        let fields = skim::struct_fields(src, open);
         let mut name = None;
-        let mut params =
-            vec![ParamDecl { name: "name".into(), kind: ParamKind::Name, default: None, default_at: None }];
-        let mut head = Vec::new();
+        let mut params = vec![ParamDecl { name: "name".into(), kind: ParamKind::Name, default: None }];
         let mut nested = Vec::new();
-        for f in &fields {
-            match f.name.as_str() {
-                "name" => {
-                    name = string_field(u, f, diags);
-                    head.push(skim::field_extent(src, f));
-                }
-                "params" => {
-                    head.push(skim::field_extent(src, f));
-                    params.extend(params_of(u, f, diags));
-                }
+        for f in fields {
+            match &*f.name {
+                "name" => name = string_field(u, f, diags),
+                "params" => params.extend(params_of(u, &f.value, diags)),
                 "instances" => {
-                    head.push(skim::field_extent(src, f));
-                    let list = list_of(u, f, "instances", diags);
-                    nested = instances_in(u, unit, list, &format!("templates[{index}]."), diags);
+                    let items = list(&u.unit, &f.value, "instances", diags);
+                    nested = instances_in(u, unit, items, &format!("templates[{index}]."), diags);
                 }
                 "textures" | "samplers" | "pipelines" | "passes" => {}
                 _ => diags.push(unknown_field(
-                    u,
+                    &u.unit,
                     f,
                     &["name", "params", "instances", "textures", "samplers", "pipelines", "passes"],
                     "a template",
@@ -213,138 +195,126 @@ pub fn templates_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<T
             }
         }
         let Some(name) = name else {
-            diags.push(part::error_at(&u.unit, Code::MissingField, open..open + 1, "a template needs a `name`"));
+            diags.push(u.unit.error_at(Code::MissingField, item.span.start as usize, 1, "a template needs a `name`"));
             continue;
         };
-        out.push(TemplateDef { name, unit, index, params, item, head, instances: nested });
+        out.push(TemplateDef { name, unit, index, params, instances: nested });
     }
     out
 }
 
-fn params_of(u: &FileUnit, field: &skim::Field, diags: &mut Diagnostics) -> Vec<ParamDecl> {
-    let src = u.unit.source.text.as_bytes();
-    let Some(open) = skim::group_open(src, &field.value).filter(|&o| src[o] == b'[') else {
-        diags.push(part::error_at(
-            &u.unit,
-            Code::WrongType,
-            field.value.clone(),
-            "`params` is a list of `(name: \"...\", type: ...)`",
-        ));
+fn params_of(u: &FileUnit, value: &Node, diags: &mut Diagnostics) -> Vec<ParamDecl> {
+    let Kind::List(items) = &value.kind else {
+        let message = "`params` is a list of `(name: \"...\", type: ...)`";
+        diags.push(u.unit.error_over(Code::WrongType, value.span, message));
         return Vec::new();
     };
     let mut out = Vec::new();
-    for item in skim::list_items(src, open) {
-        let Some(open) = skim::group_open(src, &item) else { continue };
+    for item in items {
+        let Some(fields) = fields_of(item) else { continue };
         let (mut name, mut kind, mut default) = (None, None, None);
-        for f in skim::struct_fields(src, open) {
-            match f.name.as_str() {
-                "name" => name = string_field(u, &f, diags),
-                "type" => {
-                    let text = part::text(&u.unit, &f.value);
-                    match KINDS.iter().find(|(k, _)| *k == text.trim()) {
-                        Some((_, k)) => kind = Some(*k),
-                        None => {
-                            let names: Vec<&str> = KINDS.iter().map(|k| k.0).collect();
-                            let d = part::error_at(
-                                &u.unit,
-                                Code::UnknownVariant,
-                                f.value.clone(),
-                                format!("unknown parameter type `{}`", text.trim()),
-                            );
-                            diags.push(match did_you_mean(text.trim(), names.iter().copied()) {
-                                Some(k) => d.with_help(format!("did you mean `{k}`?")),
-                                None => d.with_help(format!("expected one of: {}", names.join(", "))),
-                            });
-                        }
-                    }
-                }
+        for f in fields {
+            match &*f.name {
+                "name" => name = string_field(u, f, diags),
+                "type" => kind = param_kind(&u.unit, &f.value, diags),
                 "default" => default = Some(f.value.clone()),
-                _ => diags.push(unknown_field(u, &f, &["name", "type", "default"], "a template parameter")),
+                _ => diags.push(unknown_field(&u.unit, f, &["name", "type", "default"], "a template parameter")),
             }
         }
         let (Some(name), Some(kind)) = (name, kind) else {
-            diags.push(part::error_at(
-                &u.unit,
-                Code::MissingField,
-                item.clone(),
-                "a template parameter needs a `name` and a `type`",
-            ));
+            let message = "a template parameter needs a `name` and a `type`";
+            diags.push(u.unit.error_over(Code::MissingField, item.span, message));
             continue;
         };
-        if let Some(d) = default.as_ref().filter(|d| !part::text(&u.unit, d).contains('$')) {
-            if let Err(e) = kind.check(&part::text(&u.unit, d)) {
-                diags.push(part::error_at(
-                    &u.unit,
-                    Code::ParameterType,
-                    d.clone(),
-                    format!("the default of parameter `{name}`: {e}"),
-                ));
+        if let Some(d) = default.as_ref().filter(|d| !d.has_refs()) {
+            if let Err(e) = kind.check(d) {
+                let message = format!("the default of parameter `{name}`: {e}");
+                diags.push(u.unit.error_over(Code::ParameterType, d.span, message));
                 continue;
             }
         }
-        let text = default.as_ref().map(|d| part::text(&u.unit, d));
-        out.push(ParamDecl { name, kind, default: text, default_at: default });
+        out.push(ParamDecl { name, kind, default });
     }
     out
+}
+
+fn param_kind(unit: &Unit, value: &Node, diags: &mut Diagnostics) -> Option<ParamKind> {
+    let text = to_ron(value);
+    if let Some((_, k)) = KINDS.iter().find(|(k, _)| *k == text) {
+        return Some(*k);
+    }
+    let names: Vec<&str> = KINDS.iter().map(|k| k.0).collect();
+    let d = unit.error_over(Code::UnknownVariant, value.span, format!("unknown parameter type `{text}`"));
+    diags.push(match did_you_mean(&text, names.iter().copied()) {
+        Some(k) => d.with_help(format!("did you mean `{k}`?")),
+        None => d.with_help(format!("expected one of: {}", names.join(", "))),
+    });
+    None
 }
 
 /// The instances a file declares at its top.
 pub fn instances_of(u: &FileUnit, unit: usize, diags: &mut Diagnostics) -> Vec<InstanceDef> {
-    let items = items_of(u, "instances", diags);
+    let Some(section) = u.section("instances") else { return Vec::new() };
+    let items = list(&u.unit, section, "instances", diags);
     instances_in(u, unit, items, "", diags)
 }
 
 /// The instances of one `instances` list, `at` saying where the list is.
-fn instances_in(
-    u: &FileUnit,
-    unit: usize,
-    items: Vec<Range<usize>>,
-    at: &str,
-    diags: &mut Diagnostics,
-) -> Vec<InstanceDef> {
-    let src = u.unit.source.text.as_bytes();
+fn instances_in(u: &FileUnit, unit: usize, items: &[Node], at: &str, diags: &mut Diagnostics) -> Vec<InstanceDef> {
     let mut out = Vec::new();
-    for (index, item) in items.into_iter().enumerate() {
-        let Some(open) = skim::group_open(src, &item).filter(|&o| src[o] == b'(') else {
-            diags.push(part::error_at(
-                &u.unit,
-                Code::WrongType,
-                item.clone(),
-                "an instance is `(template: \"...\", name: \"...\", args: {...})`",
-            ));
+    for (index, item) in items.iter().enumerate() {
+        let Some(fields) = fields_of(item) else {
+            let message = "an instance is `(template: \"...\", name: \"...\", args: {...})`";
+            diags.push(u.unit.error_over(Code::WrongType, item.span, message));
             continue;
         };
         let (mut name, mut template, mut args) = (None, None, Vec::new());
-        let mut name_at = open..open + 1;
-        for f in skim::struct_fields(src, open) {
-            match f.name.as_str() {
+        let mut name_node = Node::new(Span { end: item.span.start + 1, ..item.span }, Kind::Tuple(None, Vec::new()));
+        for f in fields {
+            match &*f.name {
                 "name" => {
-                    name = string_field(u, &f, diags);
-                    name_at = f.value.clone();
+                    name = string_field(u, f, diags);
+                    name_node = f.value.clone();
                 }
-                "template" => template = string_field(u, &f, diags),
-                "args" => match skim::group_open(src, &f.value).filter(|&o| src[o] == b'{') {
-                    Some(open) => args = skim::map_entries(src, open),
-                    None => diags.push(part::error_at(
-                        &u.unit,
+                "template" => template = string_field(u, f, diags),
+                "args" => match &f.value.kind {
+                    Kind::Map(entries) => {
+                        args = entries
+                            .iter()
+                            .map(|e| {
+                                let key = key_text(&e.key).map_or_else(|| to_ron(&e.key), str::to_owned);
+                                (key, e.key.span, e.value.clone())
+                            })
+                            .collect()
+                    }
+                    _ => diags.push(u.unit.error_over(
                         Code::WrongType,
-                        f.value.clone(),
+                        f.value.span,
                         "`args` is a map: `{\"plane\": \"pond\"}`",
                     )),
                 },
-                _ => diags.push(unknown_field(u, &f, &["template", "name", "args"], "an instance")),
+                _ => diags.push(unknown_field(&u.unit, f, &["template", "name", "args"], "an instance")),
             }
         }
         let (Some(name), Some(template)) = (name, template) else {
-            diags.push(part::error_at(
-                &u.unit,
-                Code::MissingField,
-                open..open + 1,
-                "an instance needs a `template` and a `name`",
-            ));
+            let message = "an instance needs a `template` and a `name`";
+            diags.push(u.unit.error_at(Code::MissingField, item.span.start as usize, 1, message));
             continue;
         };
-        out.push(InstanceDef { name, template, unit, index, at: at.to_owned(), name_at, args });
+        out.push(InstanceDef { name, template, unit, index, at: at.to_owned(), name_node, args });
     }
     out
+}
+
+/// The node of template `index` of a file, if the file has it.
+pub fn template_node<'a>(u: &'a FileUnit, index: usize) -> Option<&'a Node> {
+    match &u.section("templates")?.kind {
+        Kind::List(items) => items.get(index),
+        _ => None,
+    }
+}
+
+/// Parses a node of a file's tree as `T`, placing the error in the file.
+pub fn parse_in<T: serde::de::DeserializeOwned>(unit: &Unit, node: &Node) -> Result<T, Diagnostic> {
+    parse_node(unit, node)
 }

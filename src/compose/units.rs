@@ -1,16 +1,16 @@
-//! The files of a composed graph: the root and what it includes, read once each, with their
-//! composition sections (`options`, `includes`, `templates`, `instances`) found and the
-//! include chain kept for messages. An include cycle is a located error with its chain.
+//! The files of a composed graph: the root and what it includes, each read once into its
+//! tree, with their composition sections (`options`, `includes`, `templates`, `instances`)
+//! found in the tree and the include chain kept for messages. An include cycle is a located
+//! error with its chain.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use serde::Deserialize;
 
-use super::part;
-use super::skim::{self, Field};
 use crate::diag::{Code, Diagnostics};
-use crate::load::{normalize, read_source, resolve, Unit};
+use crate::load::tree::{Kind, Node};
+use crate::load::{normalize, parse_node, read_diagnostic, read_source, resolve, Unit};
 
 /// The top-level fields composition handles itself; the rest is a plain graph.
 pub const SECTIONS: [&str; 4] = ["options", "includes", "templates", "instances"];
@@ -18,7 +18,7 @@ pub const SECTIONS: [&str; 4] = ["options", "includes", "templates", "instances"
 /// One file of the composition.
 #[derive(Debug)]
 pub struct FileUnit {
-    /// Its text and spans.
+    /// Its text and tree.
     pub unit: Arc<Unit>,
     /// "included from ..." lines, innermost first.
     pub notes: Vec<String>,
@@ -29,20 +29,12 @@ pub struct FileUnit {
     /// Whether the prefix goes on its names by itself: it has one, and the file does not
     /// write `$prefix` (a file that does places it where it wants).
     pub auto_prefix: bool,
-    /// Its composition sections, by name.
-    pub sections: Vec<Field>,
 }
 
 impl FileUnit {
-    /// A section's field, if the file has it.
-    pub fn section(&self, name: &str) -> Option<&Field> {
-        self.sections.iter().find(|f| f.name == name)
-    }
-
-    /// The ranges to blank before parsing the rest as a graph: every section with its comma.
-    pub fn section_extents(&self) -> Vec<std::ops::Range<usize>> {
-        let src = self.unit.source.text.as_bytes();
-        self.sections.iter().map(|f| skim::field_extent(src, f)).collect()
+    /// A composition section's value, if the file has it.
+    pub fn section(&self, name: &str) -> Option<&Node> {
+        self.unit.root()?.field(name).filter(|_| SECTIONS.contains(&name))
     }
 }
 
@@ -62,22 +54,12 @@ struct IncludeDesc {
     templates_only: bool,
 }
 
-/// Reads the root and every file it includes, depth first; `Err` only when the root itself
-/// cannot be read as text (other errors are collected).
+/// Reads the root and every file it includes, depth first (errors are collected).
 pub fn collect(root: Arc<Unit>, diags: &mut Diagnostics) -> Vec<FileUnit> {
     let mut out = Vec::new();
     let mut stack = vec![normalize(&root.source.path)];
     visit(root, Vec::new(), String::new(), false, &mut stack, &mut out, diags);
     out
-}
-
-fn sections_of(unit: &Unit) -> Vec<Field> {
-    let src = unit.source.text.as_bytes();
-    skim::top_open(src)
-        .map(|open| {
-            skim::struct_fields(src, open).into_iter().filter(|f| SECTIONS.contains(&f.name.as_str())).collect()
-        })
-        .unwrap_or_default()
 }
 
 fn visit(
@@ -89,65 +71,75 @@ fn visit(
     out: &mut Vec<FileUnit>,
     diags: &mut Diagnostics,
 ) {
-    let sections = sections_of(&unit);
     let text = &unit.source.text;
     let auto_prefix = !prefix.is_empty() && !text.contains("$prefix") && !text.contains("${prefix}");
-    let file = FileUnit { unit: unit.clone(), notes: notes.clone(), prefix, templates_only, auto_prefix, sections };
-    let includes = file.section("includes").cloned();
+    let file = FileUnit { unit: unit.clone(), notes: notes.clone(), prefix, templates_only, auto_prefix };
+    let includes = file.section("includes").is_some();
     out.push(file);
-    let Some(field) = includes else { return };
-    let src = unit.source.text.as_bytes();
-    let Some(open) = skim::group_open(src, &field.value) else {
-        diags.push(part::error_at(
-            &unit,
-            Code::WrongType,
-            field.value.clone(),
-            "`includes` is a list of `(file: \"...\")`",
-        ));
+    if !includes {
         return;
+    }
+    let Some(field) = unit.root().and_then(|r| r.field("includes")) else { return };
+    let items = match &field.kind {
+        Kind::List(items) | Kind::Tuple(None, items) => items,
+        _ => {
+            diags.push(unit.error_over(Code::WrongType, field.span, "`includes` is a list of `(file: \"...\")`"));
+            return;
+        }
     };
-    for (i, item) in skim::list_items(src, open).into_iter().enumerate() {
-        let text = part::cut(&unit, item.clone(), &[]);
-        let desc: IncludeDesc = match part::parse(&unit, text, None, "Include") {
+    for (i, item) in items.iter().enumerate() {
+        let desc: IncludeDesc = match parse_node(&unit, item) {
             Ok(d) => d,
             Err(e) => {
-                diags.extend(e);
+                diags.push(e);
                 continue;
             }
         };
-        let path = normalize(&resolve(&unit.source.path, &desc.file));
+        let Some((source, path)) = included(&unit, i, &desc, stack, out, diags) else { continue };
         let here = unit.place(&format!("includes[{i}].file"));
-        if let Some(at) = stack.iter().position(|p| *p == path) {
-            let chain: Vec<String> = stack[at..].iter().chain([&path]).map(|p| p.display().to_string()).collect();
-            diags.push(
-                unit.error(
-                    Code::IncludeCycle,
-                    &format!("includes[{i}].file"),
-                    format!("`{}` includes itself", path.display()),
-                )
-                .with_note(format!("the include chain: {}", chain.join(" -> "))),
-            );
-            continue;
-        }
-        if out.iter().any(|u| normalize(&u.unit.source.path) == path && u.prefix == desc.prefix) {
-            continue;
-        }
-        let source = match read_source(&path, "Graph") {
-            Ok(s) => s,
-            Err(_) => {
-                diags.push(unit.error(
-                    Code::MissingFile,
-                    &format!("includes[{i}].file"),
-                    format!("included file `{}` cannot be read", path.display()),
-                ));
-                continue;
-            }
-        };
         let mut inner_notes = vec![format!("included from {here}")];
         inner_notes.extend(notes.iter().cloned());
+        let inner = Unit::read(source, true);
+        if let Err(e) = &inner.read {
+            diags.push(read_diagnostic(&inner, e, "Graph"));
+        }
         stack.push(path);
-        visit(super::unit(source), inner_notes, desc.prefix, templates_only || desc.templates_only, stack, out, diags);
+        visit(inner, inner_notes, desc.prefix, templates_only || desc.templates_only, stack, out, diags);
         stack.pop();
+    }
+}
+
+/// The text of include `i`, unless it is a cycle, already read with this prefix, or cannot
+/// be read.
+fn included(
+    unit: &Unit,
+    i: usize,
+    desc: &IncludeDesc,
+    stack: &[PathBuf],
+    out: &[FileUnit],
+    diags: &mut Diagnostics,
+) -> Option<(crate::diag::Source, PathBuf)> {
+    let path = normalize(&resolve(&unit.source.path, &desc.file));
+    let at = format!("includes[{i}].file");
+    if let Some(first) = stack.iter().position(|p| *p == path) {
+        let chain: Vec<String> = stack[first..].iter().chain([&path]).map(|p| p.display().to_string()).collect();
+        let message = format!("`{}` includes itself", path.display());
+        diags.push(
+            unit.error(Code::IncludeCycle, &at, message)
+                .with_note(format!("the include chain: {}", chain.join(" -> "))),
+        );
+        return None;
+    }
+    if out.iter().any(|u| normalize(&u.unit.source.path) == path && u.prefix == desc.prefix) {
+        return None;
+    }
+    match read_source(&path, "Graph") {
+        Ok(s) => Some((s, path)),
+        Err(_) => {
+            let message = format!("included file `{}` cannot be read", path.display());
+            diags.push(unit.error(Code::MissingFile, &at, message));
+            None
+        }
     }
 }
 

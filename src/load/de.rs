@@ -16,6 +16,16 @@ pub fn from_node<T: DeserializeOwned>(node: &Node, explicit: bool) -> Result<T, 
     T::deserialize(De::new(node, explicit))
 }
 
+/// Reads a `T` from the struct `node` as if the fields named in `skip` were not there (a
+/// graph file's composition sections, a template's head).
+pub fn from_node_skipping<T: DeserializeOwned>(
+    node: &Node,
+    explicit: bool,
+    skip: &'static [&'static str],
+) -> Result<T, DeError> {
+    T::deserialize(De { skip, ..De::new(node, explicit) })
+}
+
 /// One node seen as the value of some type.
 #[derive(Clone, Copy)]
 pub(super) struct De<'a> {
@@ -25,6 +35,8 @@ pub(super) struct De<'a> {
     pub newtype: bool,
     /// Every struct must be written with its name.
     pub explicit: bool,
+    /// Fields of this node's struct that are not the value's (and not its children's).
+    pub skip: &'static [&'static str],
 }
 
 /// Where a message about `node` points: its first byte.
@@ -45,11 +57,11 @@ pub(super) fn literal(pieces: &[Piece]) -> String {
 
 impl<'a> De<'a> {
     pub fn new(node: &'a Node, explicit: bool) -> De<'a> {
-        De { node, newtype: false, explicit }
+        De { node, newtype: false, explicit, skip: &[] }
     }
 
     pub fn at(self, node: &'a Node) -> De<'a> {
-        De { node, newtype: false, explicit: self.explicit }
+        De { node, newtype: false, explicit: self.explicit, skip: &[] }
     }
 
     fn wrong(&self, message: &str) -> DeError {

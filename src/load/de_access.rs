@@ -39,15 +39,16 @@ impl<'de> de::SeqAccess<'de> for Items<'de> {
 /// The fields of a struct.
 pub(super) struct Fields<'a> {
     de: De<'a>,
-    fields: &'a [Field],
-    next: usize,
+    fields: std::slice::Iter<'a, Field>,
+    /// The value of the field whose name was read last.
+    value: Option<&'a Node>,
     /// Where the last field name read was written: a field given twice is reported there.
     last_key: (usize, usize),
 }
 
 impl<'a> Fields<'a> {
     pub fn visit<V: Visitor<'a>>(d: De<'a>, fields: &'a [Field], v: V) -> Result<V::Value, DeError> {
-        let mut access = Fields { de: d, fields, next: 0, last_key: start(d.node) };
+        let mut access = Fields { de: d, fields: fields.iter(), value: None, last_key: start(d.node) };
         let result = v.visit_map(&mut access);
         result.map_err(|e| {
             let at = match e.what {
@@ -64,20 +65,21 @@ impl<'de> de::MapAccess<'de> for Fields<'de> {
     type Error = DeError;
 
     fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, DeError> {
-        let Some(field) = self.fields.get(self.next) else { return Ok(None) };
+        let skip = self.de.skip;
+        let Some(field) = self.fields.by_ref().find(|f| !skip.contains(&&*f.name)) else { return Ok(None) };
         self.last_key = (field.name_span.start as usize, field.name.len());
+        self.value = Some(&field.value);
         let key = de::value::BorrowedStrDeserializer::<DeError>::new(&field.name);
         seed.deserialize(key).map(Some).map_err(|e| e.or_at(self.last_key))
     }
 
     fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, DeError> {
-        let field = &self.fields[self.next.min(self.fields.len() - 1)];
-        self.next += 1;
-        seed.deserialize(self.de.at(&field.value)).map_err(|e| e.or_at(start(&field.value)))
+        let Some(value) = self.value.take() else { return Err(DeError::syntax("expected colon").or_at(self.last_key)) };
+        seed.deserialize(self.de.at(value)).map_err(|e| e.or_at(start(value)))
     }
 
     fn size_hint(&self) -> Option<usize> {
-        Some(self.fields.len() - self.next)
+        Some(self.fields.len())
     }
 }
 

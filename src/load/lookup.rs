@@ -63,7 +63,7 @@ pub fn find<'a>(root: &'a Node, path: &str) -> Found<'a> {
 }
 
 fn origin_of(node: &Node) -> Option<&ItemOrigin> {
-    match node.note.as_deref() {
+    match &node.note {
         Some(Note::Item(o)) => Some(o),
         _ => None,
     }
@@ -102,25 +102,39 @@ pub fn key_text(key: &Node) -> Option<&str> {
     }
 }
 
-/// The nodes that contain byte `offset`, outermost first (empty when the root does not).
+/// The nodes that contain byte `offset`, outermost first (empty when the root does not):
+/// what an editor asks about its cursor. Children are in text order, so each level is a
+/// binary search.
+#[allow(dead_code)]
 pub fn at_offset(root: &Node, offset: usize) -> Vec<&Node> {
     let mut chain = Vec::new();
     let mut node = root;
     while node.span.range().contains(&offset) {
         chain.push(node);
-        let Some(next) = children(node).find(|c| c.span.range().contains(&offset)) else { break };
+        let Some(next) = child_at(node, offset) else { break };
         node = next;
     }
     chain
 }
 
-/// A node's children in the order they were written.
-pub fn children(node: &Node) -> Box<dyn Iterator<Item = &Node> + '_> {
+/// The child of `node` whose span holds `offset`.
+fn child_at(node: &Node, offset: usize) -> Option<&Node> {
+    let holds = |n: &&Node| n.span.range().contains(&offset);
+    let offset = offset as u32;
     match &node.kind {
-        Kind::Struct(_, fields) => Box::new(fields.iter().map(|f| &f.value)),
-        Kind::Tuple(_, items) | Kind::List(items) => Box::new(items.iter()),
-        Kind::Map(entries) => Box::new(entries.iter().flat_map(|e| [&e.key, &e.value])),
-        _ => Box::new(std::iter::empty()),
+        Kind::Struct(_, fields) => {
+            let i = fields.partition_point(|f| f.value.span.end <= offset);
+            fields.get(i).map(|f| &f.value).filter(holds)
+        }
+        Kind::Tuple(_, items) | Kind::List(items) => {
+            let i = items.partition_point(|n| n.span.end <= offset);
+            items.get(i).filter(holds)
+        }
+        Kind::Map(entries) => {
+            let i = entries.partition_point(|e| e.value.span.end <= offset);
+            entries.get(i).and_then(|e| [&e.key, &e.value].into_iter().find(holds))
+        }
+        _ => None,
     }
 }
 

@@ -12,12 +12,13 @@ pub(crate) mod lookup;
 mod number;
 mod origin;
 pub(crate) mod reader;
+pub(crate) mod print;
 mod ron_file;
 mod strings;
 pub(crate) mod tree;
 
 pub(crate) use origin::{ItemOrigin, MadeBy, NamedAt, Unit};
-pub(crate) use ron_file::{de_diagnostic, parse_node, parse_unit, read_diagnostic};
+pub(crate) use ron_file::{parse_node, parse_skipping, parse_value, read_diagnostic};
 pub use ron_file::{parse_file, parse_str, read_source, Parsed};
 
 use std::path::{Path, PathBuf};

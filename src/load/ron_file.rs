@@ -88,6 +88,22 @@ pub(crate) fn parse_node<T: DeserializeOwned>(unit: &Unit, node: &Node) -> Resul
     from_node(node, explicit).map_err(|e| de_diagnostic(unit, &e))
 }
 
+/// Deserializes a node on its own (a template argument checked against its type).
+pub(crate) fn parse_value<T: DeserializeOwned>(node: &Node) -> Result<T, DeError> {
+    from_node(node, false)
+}
+
+/// Deserializes a file's struct as if the fields `skip` were not there (a graph file's
+/// composition sections).
+pub(crate) fn parse_skipping<T: DeserializeOwned>(
+    unit: &Unit,
+    node: &Node,
+    skip: &'static [&'static str],
+) -> Result<T, Diagnostic> {
+    let explicit = unit.read.as_ref().is_ok_and(|r| r.explicit_struct_names);
+    super::de::from_node_skipping(node, explicit, skip).map_err(|e| de_diagnostic(unit, &e))
+}
+
 /// A reading error as a diagnostic.
 pub(crate) fn read_diagnostic(unit: &Unit, e: &ReadError, what: &str) -> Diagnostic {
     let (code, message) = match &e.why {
@@ -127,6 +143,15 @@ fn suggest(found: &str, expected: &[&str]) -> String {
 }
 
 impl<T> Parsed<T> {
+    /// A description read from `unit` as it is, located through the unit's own tree.
+    pub(crate) fn from_unit(value: T, unit: Arc<Unit>) -> Parsed<T> {
+        let keys = match &unit.read {
+            Ok(r) if r.duplicate_keys => lookup::duplicate_keys(&r.root),
+            _ => Vec::new(),
+        };
+        Parsed { value, source: unit.source.clone(), duplicate_keys: keys, unit, composed: None }
+    }
+
     /// A composed graph's description, located through the tree composition made: each of
     /// its items notes the file it was written in.
     pub(crate) fn composed(value: T, root: Arc<Unit>, tree: Node, duplicate_keys: Vec<String>) -> Parsed<T> {
@@ -150,11 +175,5 @@ impl<T> Parsed<T> {
             d.notes.extend(o.notes.iter().cloned());
         }
         d
-    }
-
-    /// The node under `path`, or its nearest ancestor that exists.
-    pub(crate) fn node(&self, path: &str) -> Option<&Node> {
-        let root = self.composed.as_deref().or(self.unit.root())?;
-        Some(lookup::find(root, path).node)
     }
 }

@@ -32,11 +32,6 @@ impl Span {
     pub fn len(self) -> usize {
         (self.end - self.start) as usize
     }
-
-    /// Whether it covers no byte.
-    pub fn is_empty(self) -> bool {
-        self.end == self.start
-    }
 }
 
 /// One value.
@@ -47,7 +42,7 @@ pub struct Node {
     /// What it is.
     pub kind: Kind,
     /// What composition knows about where it came from, if it moved.
-    pub note: Option<Arc<Note>>,
+    pub note: Option<Note>,
 }
 
 /// The kinds of value RON has, and our references.
@@ -137,17 +132,15 @@ pub enum RefForm {
 }
 
 /// Where a node of a composed graph came from.
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub enum Note {
     /// An item (a texture, a pass) of a composed graph: the file its spans are in, and the
     /// include chain and template instance that brought it.
-    Item(ItemOrigin),
-    /// A value put in for a reference: its spans are the reference's, and `from` says what
-    /// it named (`parameter `plane` of `pond_reflection``), for tools that show it.
-    Put {
-        /// What the reference named.
-        from: Box<str>,
-    },
+    Item(Arc<ItemOrigin>),
+    /// A value put in for a reference: its spans are the reference's; this says what the
+    /// reference named (``parameter `plane` of `pond_reflection` ``), for tools such as an
+    /// editor's hover; messages keep pointing at the reference.
+    Put(#[allow(dead_code)] Arc<str>),
 }
 
 impl Node {
@@ -156,20 +149,11 @@ impl Node {
         Node { span, kind, note: None }
     }
 
-    /// The struct's or tuple's name, if it has one.
-    pub fn name(&self) -> Option<&str> {
-        match &self.kind {
-            Kind::Struct(n, _) | Kind::Tuple(n, _) => n.as_deref(),
-            Kind::Ident(n) => Some(n),
-            _ => None,
-        }
-    }
-
     /// The part of the span a message underlines: a name, an opening bracket, or the whole
     /// of a scalar. A value put in for a reference underlines the reference.
     pub fn head(&self) -> (usize, usize) {
         let start = self.span.start as usize;
-        if matches!(self.note.as_deref(), Some(Note::Put { .. })) {
+        if matches!(self.note, Some(Note::Put(_))) {
             return (start, self.span.len().max(1));
         }
         match &self.kind {
