@@ -68,6 +68,12 @@ impl<'a> De<'a> {
         DeError::wrong(message).or_at(start(self.node))
     }
 
+    /// A struct written with another struct's name: the name is underlined.
+    fn other_name(&self, expected: &str, found: &str) -> DeError {
+        let message = format!("expected struct `{expected}` but found `{found}`");
+        DeError::wrong(message).or_at((self.node.span.start as usize, found.len()))
+    }
+
     /// The value inside a newtype's parentheses, where a plain value (a string, a number,
     /// an enum) is asked for: it must be the only one there.
     fn inner(self) -> Result<De<'a>, DeError> {
@@ -106,7 +112,7 @@ impl<'a> De<'a> {
         unresolved(self.node)?;
         let named_like = |found: &str| {
             if found != name && !name.is_empty() {
-                Err(self.wrong(&format!("expected struct `{name}` but found `{found}`")))
+                Err(self.other_name(name, found))
             } else {
                 Ok(())
             }
@@ -151,7 +157,7 @@ impl<'a> De<'a> {
             Kind::Tuple(None, items) => Ok(items),
             Kind::Tuple(Some(found), items) => match name {
                 Some(n) if n == &**found || n.is_empty() => Ok(items),
-                Some(n) => Err(self.wrong(&format!("expected struct `{n}` but found `{found}`"))),
+                Some(n) => Err(self.other_name(n, found)),
                 None => Err(self.wrong(&expected())),
             },
             // ron reads `field` as a value and then finds no comma.
@@ -290,7 +296,7 @@ impl<'de> de::Deserializer<'de> for De<'de> {
                 if &**found == name {
                     v.visit_unit()
                 } else {
-                    Err(self.wrong(&format!("expected struct `{name}` but found `{found}`")))
+                    Err(self.other_name(name, found))
                 }
             }
             _ => self.deserialize_unit(v),

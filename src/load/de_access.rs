@@ -17,11 +17,20 @@ pub(super) struct Items<'a> {
 
 impl<'a> Items<'a> {
     pub fn visit<V: Visitor<'a>>(d: De<'a>, items: &'a [Node], v: V) -> Result<V::Value, DeError> {
-        v.visit_seq(Items { de: d, items: items.iter() }).map_err(|e| e.or_at(start(d.node)))
+        let mut access = Items { de: d, items: items.iter() };
+        let value = v.visit_seq(&mut access).map_err(|e| e.or_at(start(d.node)))?;
+        // A tuple's type takes as many values as it has; ron then wants the parenthesis.
+        match access.items.next() {
+            Some(extra) => {
+                let close = if matches!(d.node.kind, Kind::List(_)) { ']' } else { ')' };
+                Err(DeError::syntax(format!("expected closing `{close}`")).or_at(start(extra)))
+            }
+            None => Ok(value),
+        }
     }
 }
 
-impl<'de> de::SeqAccess<'de> for Items<'de> {
+impl<'de> de::SeqAccess<'de> for &mut Items<'de> {
     type Error = DeError;
 
     fn next_element_seed<T: DeserializeSeed<'de>>(&mut self, seed: T) -> Result<Option<T::Value>, DeError> {
