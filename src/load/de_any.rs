@@ -3,7 +3,7 @@
 //! its text, a number is an integer unless float characters reach further, `None` and
 //! `Some(...)` are options and `()` is the unit.
 
-use serde::de::Visitor;
+use serde::de::{self, DeserializeSeed, Visitor};
 
 use super::de::{literal, number_error, start, unresolved, De};
 use super::de_access::{Entries, Fields, Items};
@@ -43,10 +43,35 @@ pub(super) fn any<'de, V: Visitor<'de>>(d: De<'de>, v: V) -> Result<V::Value, De
         },
         Kind::Struct(Some(n), _) | Kind::Tuple(Some(n), _) if &**n == "Some" => v.visit_some(De { newtype: true, ..d }),
         Kind::Tuple(None, items) if items.is_empty() => v.visit_unit(),
+        // A named value is an enum to serde's content: a map from the name to the value.
+        Kind::Struct(Some(name), _) | Kind::Tuple(Some(name), _) => {
+            v.visit_map(Named { name: Some(name), value: De { newtype: true, ..d } })
+        }
         Kind::Struct(_, fields) => Fields::visit(d, fields, v),
         Kind::Tuple(_, items) | Kind::List(items) => Items::visit(d, items, v),
         Kind::Map(entries) => Entries::visit(d, entries, v),
         Kind::Ref(_) => Err(DeError::syntax("unexpected char '$'")),
     }
     .map_err(here)
+}
+
+/// `Name(...)` as a map of one entry, the name to what the parentheses hold.
+struct Named<'a> {
+    name: Option<&'a str>,
+    value: De<'a>,
+}
+
+impl<'de> de::MapAccess<'de> for Named<'de> {
+    type Error = DeError;
+
+    fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, DeError> {
+        match self.name.take() {
+            Some(name) => seed.deserialize(de::value::BorrowedStrDeserializer::<DeError>::new(name)).map(Some),
+            None => Ok(None),
+        }
+    }
+
+    fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, DeError> {
+        seed.deserialize(self.value)
+    }
 }

@@ -411,3 +411,4 @@ fn has_duplicate_keys(entries: &[Entry]) -> bool {
     keys.sort_unstable();
     keys.windows(2).any(|w| w[0] == w[1])
 }
+
