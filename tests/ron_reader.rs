@@ -31,7 +31,9 @@ fn ron_reads<T: DeserializeOwned>(text: &str) -> Result<T, String> {
 }
 
 fn we_read<T: DeserializeOwned>(path: &Path, text: &str) -> Result<T, String> {
-    tidegraph::load::parse_str::<T>(Source::new(path, text.to_owned()), "value").map(|p| p.value).map_err(|e| e.to_string())
+    tidegraph::load::parse_str::<T>(Source::new(path, text.to_owned()), "value")
+        .map(|p| p.value)
+        .map_err(|e| e.to_string())
 }
 
 /// Where the two disagree on `text`, in words.
@@ -54,7 +56,9 @@ fn check(path: &Path, text: &str) -> Option<String> {
     match top.unwrap_or("") {
         t if t.starts_with("Scene") => disagreement::<SceneDesc>(path, text),
         t if t.starts_with("Project") => disagreement::<Project>(path, text),
-        _ if text.contains('$') || ["options:", "includes:", "templates:", "instances:"].iter().any(|s| text.contains(s)) => {
+        _ if text.contains('$')
+            || ["options:", "includes:", "templates:", "instances:"].iter().any(|s| text.contains(s)) =>
+        {
             None
         }
         _ => disagreement::<GraphDesc>(path, text),

@@ -181,7 +181,8 @@ impl Expander<'_> {
         named_at: Arc<NamedAt>,
     ) -> Result<Vec<Arg>, Diagnostics> {
         let value = crate::load::tree::Node::new(named_at.at, crate::load::tree::Kind::Str(name.into()));
-        let first = Arg { name: "name".into(), kind: ParamKind::Name, value, plain: name.to_owned(), at: Some(named_at) };
+        let first =
+            Arg { name: "name".into(), kind: ParamKind::Name, value, plain: name.to_owned(), at: Some(named_at) };
         let mut args = vec![first];
         let mut errors = Vec::new();
         for (key, key_at, value) in &at.inst.args {
@@ -216,7 +217,10 @@ impl Expander<'_> {
                 None => format!("its parameters are {}", names.join(", ")),
             };
             let message = format!("template `{}` has no parameter `{key}`", def.name);
-            return Err(Diagnostics(vec![here.unit.error_over(Code::UnknownParameter, key_at, message).with_help(hint)]));
+            return Err(Diagnostics(vec![here
+                .unit
+                .error_over(Code::UnknownParameter, key_at, message)
+                .with_help(hint)]));
         };
         // Typed arguments pass through: `$plane` in a value position is `"pond"` here.
         let (node, from) = outer.substitute_noting(&here.unit, value, &[])?;
@@ -225,7 +229,8 @@ impl Expander<'_> {
             Ok((_, plain)) if param.kind == ParamKind::Name && self.own[inst.unit].contains(&plain) => {
                 // A name of the prefixed file's own: the prefixed item.
                 let plain = format!("{}{plain}", here.prefix);
-                let value = crate::load::tree::Node::new(node.span, crate::load::tree::Kind::Str(plain.as_str().into()));
+                let value =
+                    crate::load::tree::Node::new(node.span, crate::load::tree::Kind::Str(plain.as_str().into()));
                 Ok(Arg { name: key.to_owned(), kind: param.kind, value, plain, at: at_value })
             }
             Ok((value, plain)) => Ok(Arg { name: key.to_owned(), kind: param.kind, value, plain, at: at_value }),
@@ -287,8 +292,7 @@ impl Expander<'_> {
         if home.auto_prefix {
             prefix::apply(&mut node, &self.own[def.unit], &home.prefix);
         }
-        let body: TemplateBody =
-            templates::parse_in(&home.unit, &node).map_err(|d| in_body(Diagnostics(vec![d])))?;
+        let body: TemplateBody = templates::parse_in(&home.unit, &node).map_err(|d| in_body(Diagnostics(vec![d])))?;
         let mut made = Made {
             textures: body.textures,
             samplers: body.samplers,

@@ -212,7 +212,10 @@ impl Items {
                     && matches!(item.node, ItemNode::InFile(j) if j == i)
             })
         }
-        list(&self.textures, root) && list(&self.samplers, root) && list(&self.pipelines, root) && list(&self.passes, root)
+        list(&self.textures, root)
+            && list(&self.samplers, root)
+            && list(&self.pipelines, root)
+            && list(&self.passes, root)
     }
 }
 
@@ -271,7 +274,10 @@ fn noted<T>(items: &[Item<T>], list: &str) -> Vec<Node> {
     items
         .iter()
         .map(|item| {
-            let mut node = item.node(list).cloned().unwrap_or_else(|| Node::new(Default::default(), Kind::Tuple(None, Vec::new())));
+            let mut node = item
+                .node(list)
+                .cloned()
+                .unwrap_or_else(|| Node::new(Default::default(), Kind::Tuple(None, Vec::new())));
             node.note = Some(Note::Item(item.origin.clone()));
             node
         })

@@ -56,7 +56,9 @@ fn walk(node: &Node, resolve: &mut Resolve<'_>, errors: &mut Vec<SubstError>) ->
     let kind = match &node.kind {
         Kind::Ref(r) => return reference(node, r, resolve, errors),
         Kind::Text(pieces) => Kind::Str(text(pieces, resolve, errors).into()),
-        Kind::Struct(name, fields) => Kind::Struct(name.clone(), fields.iter().map(|f| field(f, resolve, errors)).collect()),
+        Kind::Struct(name, fields) => {
+            Kind::Struct(name.clone(), fields.iter().map(|f| field(f, resolve, errors)).collect())
+        }
         Kind::Tuple(name, items) => Kind::Tuple(name.clone(), items.iter().map(|n| walk(n, resolve, errors)).collect()),
         Kind::List(items) => Kind::List(items.iter().map(|n| walk(n, resolve, errors)).collect()),
         Kind::Map(entries) => Kind::Map(
@@ -103,8 +105,11 @@ fn reference(node: &Node, r: &Reference, resolve: &mut Resolve<'_>, errors: &mut
             Kind::Tuple(None, items) => Kind::Tuple(Some(name.clone()), items),
             Kind::Struct(None, fields) => Kind::Struct(Some(name.clone()), fields),
             _ => {
-                let message =
-                    format!("`{}` after `{name}` must stand for a tuple or a struct, not `{}`", r.written(), to_ron(&value));
+                let message = format!(
+                    "`{}` after `{name}` must stand for a tuple or a struct, not `{}`",
+                    r.written(),
+                    to_ron(&value)
+                );
                 errors.push(SubstError { span: r.span, code: Code::WrongType, message });
                 return node.clone();
             }
@@ -156,8 +161,10 @@ mod tests {
 
     #[test]
     fn replaces_values_texts_and_named_tuples() {
-        let (text, errors) = subst(r#"(a: $x, b: "${x}_d", c: Clear$c, d: ${f}, skip: $nope, // $not
- e: 7)"#);
+        let (text, errors) = subst(
+            r#"(a: $x, b: "${x}_d", c: Clear$c, d: ${f}, skip: $nope, // $not
+ e: 7)"#,
+        );
         assert!(errors.is_empty(), "{errors:?}");
         assert_eq!(text, r#"(a: "long", b: "long_d", c: Clear(1, 2), d: Rgba8Unorm, e: 7)"#);
     }

@@ -122,7 +122,9 @@ impl<'a> De<'a> {
                 match (found, self.newtype) {
                     (Some(found), false) => named_like(found)?,
                     (None, false) if self.explicit => {
-                        return Err(self.wrong(&format!("expected the explicit struct name `{name}`, but none was found")))
+                        return Err(
+                            self.wrong(&format!("expected the explicit struct name `{name}`, but none was found"))
+                        )
                     }
                     _ => {}
                 }
@@ -370,7 +372,9 @@ impl<'de> de::Deserializer<'de> for De<'de> {
     fn deserialize_identifier<V: Visitor<'de>>(self, v: V) -> Result<V::Value, DeError> {
         let d = self.inner()?;
         match &d.node.kind {
-            Kind::Ident(n) => v.visit_borrowed_str(n).map_err(|e: DeError| e.or_at((d.node.span.start as usize, n.len()))),
+            Kind::Ident(n) => {
+                v.visit_borrowed_str(n).map_err(|e: DeError| e.or_at((d.node.span.start as usize, n.len())))
+            }
             _ => Err(DeError::syntax("expected identifier").or_at(start(d.node))),
         }
     }
@@ -388,5 +392,92 @@ fn is_option(node: &Node) -> bool {
         Kind::Ident(n) => &**n == "None",
         Kind::Struct(Some(n), _) | Kind::Tuple(Some(n), _) => &**n == "Some",
         _ => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use serde::Deserialize;
+
+    use super::*;
+    use crate::load::de_error::What;
+    use crate::load::reader::read;
+
+    #[derive(Debug, Deserialize, PartialEq)]
+    #[serde(rename = "Thing", deny_unknown_fields)]
+    struct Thing {
+        name: String,
+        #[serde(default)]
+        size: Option<Size>,
+        #[serde(default)]
+        kind: Option<Shape>,
+        #[serde(default)]
+        pair: (u8, f32),
+        #[serde(default)]
+        at: Option<At>,
+    }
+
+    #[derive(Debug, Deserialize, PartialEq)]
+    enum Size {
+        Output,
+        Scale(f32),
+        Fixed(u32, u32),
+        Box { w: u32 },
+    }
+
+    #[derive(Debug, Default, Deserialize, PartialEq)]
+    #[serde(deny_unknown_fields)]
+    struct At {
+        x: i32,
+    }
+
+    #[derive(Debug, Deserialize, PartialEq)]
+    enum Shape {
+        Round(At),
+    }
+
+    fn de<T: DeserializeOwned>(text: &str) -> Result<T, DeError> {
+        from_node(&read(text, false).unwrap().root, false)
+    }
+
+    #[test]
+    fn reads_as_ron_with_its_two_extensions() {
+        let t: Thing =
+            de(r#"Thing(name: "a", size: Fixed(2, 3), kind: Round(x: -1), pair: (7, 1), at: (x: 2))"#).unwrap();
+        assert_eq!(t.size, Some(Size::Fixed(2, 3)));
+        // A newtype variant's struct is written inside the variant's own parentheses.
+        assert_eq!(t.kind, Some(Shape::Round(At { x: -1 })));
+        // `Some` is implied, and may be written.
+        assert_eq!(t.at, Some(At { x: 2 }));
+        let t: Thing = de(r#"(name: "b", size: Some(Scale(0.5)), at: Some(x: 4), kind: None)"#).unwrap();
+        assert_eq!((t.size, t.at, t.kind), (Some(Size::Scale(0.5)), Some(At { x: 4 }), None));
+        let t: Thing = de(r#"(name: "c", size: Box(w: 1))"#).unwrap();
+        assert_eq!(t.size, Some(Size::Box { w: 1 }));
+        let v: Vec<crate::compose::Value> = de(r#"[true, 2, "full"]"#).unwrap();
+        assert_eq!(v.len(), 3);
+        let p: crate::desc::ParamValue = de("(1, 0.5, 0)").unwrap();
+        assert_eq!(p, crate::desc::ParamValue::Vector(vec![1.0, 0.5, 0.0]));
+    }
+
+    fn fails(text: &str) -> (String, (usize, usize)) {
+        let e = de::<Thing>(text).unwrap_err();
+        (e.to_string(), e.at.unwrap())
+    }
+
+    #[test]
+    fn errors_are_rons_and_placed_at_their_nodes() {
+        assert_eq!(fails(r#"Thing(name: "a", sise: Output)"#), ("unknown field `sise` in `Thing`".into(), (17, 4)));
+        assert_eq!(fails(r#"Thing(size: Output)"#), ("missing field `name` in `Thing`".into(), (18, 1)));
+        assert_eq!(fails(r#"(name: "a", name: "b")"#), ("field `name` appears twice in `Thing`".into(), (12, 4)));
+        assert_eq!(fails(r#"(name: "a", size: Grow)"#), ("unknown variant `Grow` in `Size`".into(), (18, 4)));
+        assert_eq!(fails(r#"(name: "a", kind: Round(y: 1))"#), ("unknown field `y` in `Round`".into(), (24, 1)));
+        assert_eq!(fails(r#"(name: 1)"#), ("expected string".into(), (7, 1)));
+        assert_eq!(fails(r#"(name: "a", pair: (1, true))"#), ("expected float".into(), (22, 1)));
+        assert_eq!(fails(r#"(name: "a", pair: (300, 1))"#), ("integer is out of bounds".into(), (19, 1)));
+        assert_eq!(fails(r#"(name: "a", pair: (1, 2, 3))"#), ("expected closing `)`".into(), (25, 1)));
+        assert_eq!(fails(r#"Other(name: "a")"#), ("expected struct `Thing` but found `Other`".into(), (0, 5)));
+        assert_eq!(fails(r#"(name: "a", size: Scale)"#), ("expected opening `(`".into(), (23, 1)));
+        let e = de::<Thing>(r#"(name: "a", size: Fixed(1))"#).unwrap_err();
+        assert!(matches!(e.what, What::WrongType(ref m) if m.contains("2 elements")), "{e}");
     }
 }

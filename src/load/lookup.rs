@@ -83,9 +83,7 @@ fn child<'a>(node: &'a Node, step: Step<'_>) -> Option<(&'a Node, Span)> {
         (Kind::Map(entries), Step::Name(n)) => {
             entries.iter().rev().find(|e| key_text(&e.key) == Some(n)).map(|e| (&e.value, e.key.span))
         }
-        (Kind::Tuple(_, items) | Kind::List(items), _) => {
-            index.and_then(|i| items.get(i)).map(|n| (n, n.span))
-        }
+        (Kind::Tuple(_, items) | Kind::List(items), _) => index.and_then(|i| items.get(i)).map(|n| (n, n.span)),
         _ => None,
     };
     direct.or_else(|| match &node.kind {
@@ -193,7 +191,10 @@ mod tests {
     #[test]
     fn paths_split_into_steps() {
         let s: Vec<_> = steps("passes[3].inputs[1].texture").collect();
-        assert_eq!(s, [Step::Name("passes"), Step::Index(3), Step::Name("inputs"), Step::Index(1), Step::Name("texture")]);
+        assert_eq!(
+            s,
+            [Step::Name("passes"), Step::Index(3), Step::Name("inputs"), Step::Index(1), Step::Name("texture")]
+        );
         let s: Vec<_> = steps("params.tint@").collect();
         assert_eq!(s, [Step::Name("params"), Step::Name("tint@")]);
         assert_eq!(steps("").count(), 0);

@@ -11,15 +11,15 @@ mod de_error;
 pub(crate) mod lookup;
 mod number;
 mod origin;
-pub(crate) mod reader;
 pub(crate) mod print;
+pub(crate) mod reader;
 mod ron_file;
 mod strings;
 pub(crate) mod tree;
 
 pub(crate) use origin::{ItemOrigin, MadeBy, NamedAt, Unit};
-pub(crate) use ron_file::{parse_node, parse_skipping, parse_value, read_diagnostic};
 pub use ron_file::{parse_file, parse_str, read_source, Parsed};
+pub(crate) use ron_file::{parse_node, parse_skipping, parse_value, read_diagnostic};
 
 use std::path::{Path, PathBuf};
 

@@ -58,11 +58,8 @@ pub fn integer(text: &str, bits: u32, signed: bool) -> Result<i128, NumberError>
     if digits.starts_with('_') {
         return err("unexpected leading underscore in a number");
     }
-    let (min, max) = if signed {
-        (-(1i128 << (bits - 1)), (1i128 << (bits - 1)) - 1)
-    } else {
-        (0, (1i128 << bits) - 1)
-    };
+    let (min, max) =
+        if signed { (-(1i128 << (bits - 1)), (1i128 << (bits - 1)) - 1) } else { (0, (1i128 << bits) - 1) };
     let mut value: i128 = 0;
     for c in digits.chars().filter(|&c| c != '_') {
         value *= i128::from(base);

@@ -370,7 +370,8 @@ impl Reader<'_> {
     }
 
     fn extensions(&mut self) -> Result<bool, ReadError> {
-        const KNOWN: [&str; 4] = ["unwrap_newtypes", "implicit_some", "unwrap_variant_newtypes", "explicit_struct_names"];
+        const KNOWN: [&str; 4] =
+            ["unwrap_newtypes", "implicit_some", "unwrap_variant_newtypes", "explicit_struct_names"];
         self.c.skip_ws()?;
         if self.c.peek() != Some(b'(') {
             return Err(self.syntax("expected an `#![enable(...)]` attribute", 1));
@@ -412,3 +413,137 @@ fn has_duplicate_keys(entries: &[Entry]) -> bool {
     keys.windows(2).any(|w| w[0] == w[1])
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::load::print::to_ron;
+
+    fn root(text: &str) -> Node {
+        read(text, true).unwrap_or_else(|e| panic!("{text}: {e:?}")).root
+    }
+
+    fn error(text: &str) -> (Why, usize) {
+        let e = read(text, true).expect_err(text);
+        (e.why, e.at)
+    }
+
+    #[test]
+    fn reads_every_form() {
+        let text = r##"#![enable(implicit_some)] // attributes first
+        /* a /* nested */ comment */
+        Graph(
+            unit: Load, tuple: Fixed(1, 2), named: Scale(x: 0.5), plain: (a: 1), pair: (1, "a"),
+            empty: (), named_empty: Objects(), list: [1, 2,], map: {"k": Some(2), "n": None},
+            raw: r#"a "b""#, escaped: "\u{e9}\n", chars: ['c', '\''], numbers: [0x1F, -1_000, 2.5e-3, 3u8, inf, -NaN],
+            bytes: b"ab", flags: (true, false), raw_ident: r#type,
+        )"##;
+        let expected = r#"Graph(unit: Load, tuple: Fixed(1, 2), named: Scale(x: 0.5), plain: (a: 1), pair: (1, "a"), empty: (), named_empty: Objects(), list: [1, 2], map: {"k": Some(2), "n": None}, raw: "a \"b\"", escaped: "é\n", chars: ['c', '\''], numbers: [0x1F, -1_000, 2.5e-3, 3u8, inf, -NaN], bytes: b"ab", flags: (true, false), raw_ident: type)"#;
+        assert_eq!(to_ron(&root(text)), expected);
+    }
+
+    #[test]
+    fn spans_have_lines_and_columns() {
+        let text = "Graph(\n  // é comment\n  née: \"é\", list: [1,\n 22],\n)";
+        let r = root(text);
+        let Kind::Struct(Some(name), fields) = &r.kind else { panic!() };
+        assert_eq!((&**name, r.span.start, r.span.end), ("Graph", 0, text.len() as u32));
+        let f = &fields[0];
+        assert_eq!((f.name_span.line, f.name_span.col), (3, 3));
+        // Columns count characters: `"é"` starts after `née: `.
+        assert_eq!((f.value.span.line, f.value.span.col), (3, 8));
+        assert_eq!(&text[f.value.span.range()], "\"é\"");
+        let Kind::List(items) = &fields[1].value.kind else { panic!() };
+        assert_eq!((items[1].span.line, items[1].span.col), (4, 2));
+        assert_eq!(&text[items[1].span.range()], "22");
+        assert_eq!(&text[fields[1].value.span.range()], "[1,\n 22]");
+    }
+
+    #[test]
+    fn errors_are_located() {
+        let cases: [(&str, Why, usize); 10] = [
+            ("(a: 1 b: 2)", Why::Syntax("expected comma".into()), 6),
+            ("{\"a\" 1}", Why::Syntax("expected colon".into()), 5),
+            ("(a: 1, (b: 2))", Why::Syntax("expected identifier".into()), 7),
+            ("[1, @]", Why::Syntax("unexpected char '@'".into()), 4),
+            ("Graph(a: [1,\n", Why::Eof, 12),
+            ("(a: \"open)", Why::Syntax("expected end of string".into()), 4),
+            ("1 2", Why::Syntax("non-whitespace trailing characters".into()), 2),
+            ("  /* never closed", Why::Syntax("unclosed block comment".into()), 2),
+            ("#![enable(nothing)] 1", Why::Syntax("no RON extension named `nothing`".into()), 10),
+            ("(a: $(open", Why::Reference("`$(` without its closing `)`".into()), 4),
+        ];
+        for (text, why, at) in cases {
+            assert_eq!(error(text), (why, at), "{text}");
+        }
+        assert_eq!(error(" // only\n /* comments */ ").0, Why::Blank);
+        assert_eq!(error("").0, Why::Blank);
+    }
+
+    #[test]
+    fn references_are_nodes_in_graph_files() {
+        let r = root(r#"(a: $x, b: ${f}, c: $(p && !q), d: Clear$c, e: "${name}_d", f: "$")"#);
+        let Kind::Struct(_, fields) = &r.kind else { panic!() };
+        let forms: Vec<String> = fields
+            .iter()
+            .map(|f| match &f.value.kind {
+                Kind::Ref(r) => format!("{:?} {} {:?}", r.form, r.text, r.name),
+                Kind::Text(p) => format!("text of {}", p.len()),
+                other => format!("{other:?}"),
+            })
+            .collect();
+        assert_eq!(
+            forms,
+            ["Name x None", "Braced f None", "Expr p && !q None", "Name c Some(\"Clear\")", "text of 2", "text of 1"]
+        );
+        assert!(read("(a: $x)", true).unwrap().refs);
+        // Elsewhere `$` is what ron says it is.
+        assert_eq!(read("(a: $x)", false).unwrap_err().why, Why::Syntax("unexpected char '$'".into()));
+        assert!(matches!(&read("\"$x\"", false).unwrap().root.kind, Kind::Str(s) if &**s == "$x"));
+    }
+
+    #[test]
+    fn nesting_is_limited() {
+        let ok = format!("{}{}", "[".repeat(MAX_DEPTH), "]".repeat(MAX_DEPTH));
+        assert!(read(&ok, false).is_ok());
+        let deep = format!("(a: {}{})", "[".repeat(MAX_DEPTH), "]".repeat(MAX_DEPTH));
+        let e = read(&deep, false).unwrap_err();
+        assert_eq!((e.why, e.at), (Why::TooDeep, 4 + MAX_DEPTH - 1));
+        assert!(read(&"[".repeat(100_000), false).is_err());
+    }
+
+    #[test]
+    fn duplicate_map_keys_are_noticed() {
+        assert!(read("{\"a\": 1, \"b\": 2, \"a\": 3}", false).unwrap().duplicate_keys);
+        assert!(!read("{\"a\": 1, \"b\": {\"a\": 2}}", false).unwrap().duplicate_keys);
+    }
+
+    /// Pseudo-random text from RON's characters, and every prefix of a real file: never a
+    /// panic, and every error inside the text.
+    #[test]
+    fn garbage_never_panics() {
+        let alphabet: Vec<char> = "()[]{}:,\"'$#!/*\\ \n\tabrxe0159._-+éGraph(Some\u{85}".chars().collect();
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        for _ in 0..20_000 {
+            let len = (next() % 60) as usize;
+            let text: String = (0..len).map(|_| alphabet[(next() % alphabet.len() as u64) as usize]).collect();
+            for refs in [false, true] {
+                if let Err(e) = read(&text, refs) {
+                    assert!(e.at <= text.len(), "{text:?}: {e:?}");
+                }
+            }
+            if let Ok(r) = read(&text, true) {
+                let _ = crate::load::de::from_node::<crate::desc::GraphDesc>(&r.root, false);
+            }
+        }
+        let real = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/graphs/water.ron")).unwrap();
+        for cut in (0..real.len()).filter(|&i| real.is_char_boundary(i)) {
+            let _ = read(&real[..cut], true);
+        }
+    }
+}

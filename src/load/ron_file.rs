@@ -77,7 +77,8 @@ pub fn parse_str<T: DeserializeOwned>(source: Source, what: &str) -> Result<Pars
 /// Deserializes a file already read.
 pub(crate) fn parse_unit<T: DeserializeOwned>(unit: Arc<Unit>, what: &str) -> Result<Parsed<T>, Diagnostics> {
     let read = unit.read.as_ref().map_err(|e| Diagnostics(vec![read_diagnostic(&unit, e, what)]))?;
-    let value = from_node(&read.root, read.explicit_struct_names).map_err(|e| Diagnostics(vec![de_diagnostic(&unit, &e)]))?;
+    let value =
+        from_node(&read.root, read.explicit_struct_names).map_err(|e| Diagnostics(vec![de_diagnostic(&unit, &e)]))?;
     let duplicate_keys = if read.duplicate_keys { lookup::duplicate_keys(&read.root) } else { Vec::new() };
     Ok(Parsed { value, source: unit.source.clone(), duplicate_keys, unit, composed: None })
 }
@@ -109,7 +110,11 @@ pub(crate) fn read_diagnostic(unit: &Unit, e: &ReadError, what: &str) -> Diagnos
     let (code, message) = match &e.why {
         Why::Blank => {
             let empty = if unit.source.text.trim().is_empty() { "empty" } else { "only comments" };
-            return Diagnostic::file(Code::BadFile, &unit.source.path, format!("the file is {empty}; expected a {what}"));
+            return Diagnostic::file(
+                Code::BadFile,
+                &unit.source.path,
+                format!("the file is {empty}; expected a {what}"),
+            );
         }
         Why::Eof => (Code::Syntax, format!("unexpected end of file in this {what}")),
         Why::Syntax(m) => (Code::Syntax, m.clone()),
