@@ -12,18 +12,36 @@ use super::units::FileUnit;
 use crate::diag::{Code, Diagnostics};
 use crate::load::ItemOrigin;
 
-/// Reports the names composition made twice.
+/// Reports the names composition made twice. Where no file is prefixed and no instance
+/// made anything, composition made no name and there is nothing to look at (validation
+/// reports names written twice).
 pub(super) fn check(units: &[FileUnit], items: &Items, instances: &Instances, diags: &mut Diagnostics) {
+    if instances.list.is_empty() && !units.iter().any(|u| u.auto_prefix) {
+        return;
+    }
     let prefixed = |o: &ItemOrigin| units.iter().find(|u| Arc::ptr_eq(&u.unit, &o.unit)).filter(|u| u.auto_prefix);
     let lists = items.named();
-    for named in &lists {
-        for (i, item) in named.iter().enumerate() {
-            let Some(first) = named[..i].iter().find(|n| n.name == item.name) else { continue };
+    let firsts: Vec<Vec<Option<usize>>> = lists.iter().map(|named| earlier(named)).collect();
+    for (named, firsts) in lists.iter().zip(&firsts) {
+        for (item, first) in named.iter().zip(firsts) {
+            let Some(first) = first.map(|f| &named[f]) else { continue };
             let Some(u) = prefixed(item.origin).or(prefixed(first.origin)) else { continue };
             diags.push(prefix_collision(item, first, u));
         }
     }
-    instance_collisions::check(&lists, instances, &|a, b| prefixed(a).or(prefixed(b)).is_some(), diags);
+    let skip = |a: &ItemOrigin, b: &ItemOrigin| prefixed(a).or(prefixed(b)).is_some();
+    instance_collisions::check(&lists, &firsts, instances, &skip, diags);
+}
+
+/// For each item, the first earlier item of its list with its name, if any.
+pub(super) fn earlier(named: &[Named<'_>]) -> Vec<Option<usize>> {
+    let mut first: rustc_hash::FxHashMap<&str, usize> = Default::default();
+    let mut out = Vec::with_capacity(named.len());
+    for (i, n) in named.iter().enumerate() {
+        let f = *first.entry(n.name).or_insert(i);
+        out.push((f != i).then_some(f));
+    }
+    out
 }
 
 fn prefix_collision(item: &Named<'_>, first: &Named<'_>, u: &FileUnit) -> crate::diag::Diagnostic {

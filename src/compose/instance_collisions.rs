@@ -29,15 +29,17 @@ fn kind_of(list: &str) -> &'static str {
 
 /// Reports, once per place a name was written, the names made there that collide; `skip`
 /// says which pairs another check reports (an include's prefix).
+/// `firsts` has, for each item of `lists`, the first earlier item with its name.
 pub(super) fn check(
     lists: &[Vec<Named<'_>>; 4],
+    firsts: &[Vec<Option<usize>>],
     instances: &Instances,
     skip: &dyn Fn(&ItemOrigin, &ItemOrigin) -> bool,
     diags: &mut Diagnostics,
 ) {
     let mut taken: Vec<(&MadeBy, Vec<Taken<'_>>)> = Vec::new();
-    for named in lists {
-        find(&mut taken, named, skip);
+    for (named, firsts) in lists.iter().zip(firsts) {
+        find(&mut taken, named, firsts, skip);
     }
     for (by, list) in taken {
         let (instance, template) = &instances.list[by.instance];
@@ -66,10 +68,11 @@ pub(super) fn check(
 fn find<'a>(
     taken: &mut Vec<(&'a MadeBy, Vec<Taken<'a>>)>,
     named: &'a [Named<'a>],
+    firsts: &[Option<usize>],
     skip: &dyn Fn(&ItemOrigin, &ItemOrigin) -> bool,
 ) {
-    for (i, item) in named.iter().enumerate() {
-        let Some(other) = named[..i].iter().find(|n| n.name == item.name) else { continue };
+    for (item, first) in named.iter().zip(firsts) {
+        let Some(other) = first.map(|f| &named[f]) else { continue };
         if skip(other.origin, item.origin) {
             continue;
         }

@@ -34,10 +34,6 @@ impl<'a> Cursor<'a> {
         self.bytes().get(self.pos).copied()
     }
 
-    pub fn peek_at(&self, ahead: usize) -> Option<u8> {
-        self.bytes().get(self.pos + ahead).copied()
-    }
-
     pub fn rest(&self) -> &'a str {
         self.text.get(self.pos..).unwrap_or("")
     }
@@ -75,33 +71,54 @@ impl<'a> Cursor<'a> {
             // Only a reader going back (which it does not) would land here.
             (self.counted, self.line, self.col) = (0, 1, 1);
         }
-        for &b in &self.bytes()[self.counted..at.min(self.text.len())] {
-            if b == b'\n' {
-                self.line += 1;
-                self.col = 1;
-            } else if b & 0xC0 != 0x80 {
-                self.col += 1;
-            }
+        let between = &self.bytes()[self.counted..at.min(self.text.len())];
+        let (tail, lines) = match between.iter().rposition(|&b| b == b'\n') {
+            Some(last) => (&between[last + 1..], between[..=last].iter().filter(|&&b| b == b'\n').count()),
+            None => (between, 0),
+        };
+        if lines > 0 {
+            self.line += lines as u32;
+            self.col = 1;
         }
+        // Columns count characters: every byte that does not continue one.
+        self.col += tail.iter().filter(|&&b| b & 0xC0 != 0x80).count() as u32;
         self.counted = at.max(self.counted);
         (self.line, self.col)
     }
 
     /// Skips blanks and comments; an unclosed block comment is an error at its opening.
+    /// Inlined for the usual case (ASCII blanks, or none), which is most of a file.
+    #[inline]
     pub fn skip_ws(&mut self) -> Result<(), ReadError> {
+        let b = self.text.as_bytes();
+        while let Some(&c) = b.get(self.pos) {
+            match c {
+                b' ' | b'\t' | b'\n' | b'\r' | 0x0B | 0x0C => self.pos += 1,
+                b'/' | 0x80.. => return self.skip_comments_and_more(),
+                _ => return Ok(()),
+            }
+        }
+        Ok(())
+    }
+
+    /// [`Cursor::skip_ws`] at a comment or a character beyond ASCII.
+    #[cold]
+    fn skip_comments_and_more(&mut self) -> Result<(), ReadError> {
+        let b = self.text.as_bytes();
         loop {
-            match self.peek() {
+            match b.get(self.pos) {
                 Some(b' ' | b'\t' | b'\n' | b'\r' | 0x0B | 0x0C) => self.pos += 1,
-                Some(b'/') if self.peek_at(1) == Some(b'/') => {
+                Some(b'/') if b.get(self.pos + 1) == Some(&b'/') => {
                     self.pos = self.rest().find('\n').map_or(self.text.len(), |n| self.pos + n);
                 }
-                Some(b'/') if self.peek_at(1) == Some(b'*') => self.block_comment()?,
+                Some(b'/') if b.get(self.pos + 1) == Some(&b'*') => self.block_comment()?,
                 Some(b'/') => {
                     let after = self.text[self.pos + 1..].chars().next();
                     let why = after.map_or(Why::Eof, |c| Why::Syntax(format!("unexpected char {c:?}")));
                     return Err(ReadError::new(why, self.pos + 1, 1));
                 }
-                Some(b) if b >= 0x80 => match self.peek_char() {
+                // ron's blanks beyond ASCII.
+                Some(c) if *c >= 0x80 => match self.peek_char() {
                     Some(c @ ('\u{85}' | '\u{200E}' | '\u{200F}' | '\u{2028}' | '\u{2029}')) => {
                         self.pos += c.len_utf8()
                     }
@@ -134,8 +151,26 @@ impl<'a> Cursor<'a> {
         Ok(())
     }
 
-    /// The length of the identifier at the cursor (0 if none), without a raw `r#`.
+    /// The length of the identifier at the cursor (0 if none), without a raw `r#`: ASCII
+    /// ones byte by byte, others by Unicode's identifier characters, as ron reads them.
     pub fn ident_len(&self) -> usize {
+        let b = &self.bytes()[self.pos.min(self.text.len())..];
+        let ascii = |c: &u8| c.is_ascii_alphanumeric() || *c == b'_';
+        match b.first() {
+            Some(c) if c.is_ascii_alphabetic() || *c == b'_' => {
+                let n = b.iter().position(|c| !ascii(c)).unwrap_or(b.len());
+                if b.get(n).is_some_and(|c| *c >= 0x80) {
+                    self.unicode_ident_len()
+                } else {
+                    n
+                }
+            }
+            Some(c) if *c >= 0x80 => self.unicode_ident_len(),
+            _ => 0,
+        }
+    }
+
+    fn unicode_ident_len(&self) -> usize {
         let rest = self.rest();
         let mut chars = rest.char_indices();
         match chars.next() {

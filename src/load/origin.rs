@@ -14,6 +14,8 @@ use crate::diag::{Code, Diagnostic, Location, Source};
 pub struct Unit {
     /// The text as written.
     pub source: Source,
+    /// The path as messages print it, made once (notes name it for every item).
+    shown: String,
     /// The tree, or the reading error (reported where the file is needed).
     pub read: Result<Read, ReadError>,
 }
@@ -22,7 +24,8 @@ impl Unit {
     /// Reads `source`; `refs` reads `$` references (graph files).
     pub fn read(source: Source, refs: bool) -> Arc<Unit> {
         let read = read(&source.text, refs);
-        Arc::new(Unit { source, read })
+        let shown = source.path.display().to_string();
+        Arc::new(Unit { source, shown, read })
     }
 
     /// The tree's root, if the file could be read.
@@ -84,8 +87,17 @@ impl Unit {
 
     /// `file:line:col` of a node, for notes.
     pub fn place_of(&self, node: &Node) -> String {
-        let loc = self.locate_node(node);
-        format!("{}:{}:{}", self.source.path.display(), loc.line, loc.col)
+        use std::fmt::Write;
+        let (line, col) = if node.span.line > 0 {
+            (node.span.line as usize, node.span.col as usize)
+        } else {
+            let loc = self.locate_node(node);
+            (loc.line, loc.col)
+        };
+        let mut s = String::with_capacity(self.shown.len() + 12);
+        s.push_str(&self.shown);
+        let _ = write!(s, ":{line}:{col}");
+        s
     }
 
     /// `file:line:col` of the value under `path`, for notes.

@@ -6,7 +6,7 @@
 
 use super::cursor::Cursor;
 use super::strings;
-use super::tree::{Entry, Field, Kind, Node, RefForm, Span};
+use super::tree::{Entry, Field, Kind, Node, RefForm, SmallStr, Span};
 
 /// Nesting deeper than this is refused.
 pub const MAX_DEPTH: usize = 64;
@@ -146,7 +146,7 @@ impl Reader<'_> {
     }
 
     /// An identifier at the cursor (`r#` raw ones included), moved past.
-    fn identifier(&mut self) -> Option<Box<str>> {
+    fn identifier(&mut self) -> Option<SmallStr> {
         let raw = self.c.rest().starts_with("r#");
         if raw {
             let n = self.c.rest()[2..]
@@ -192,12 +192,12 @@ impl Reader<'_> {
 
     /// A `$` reference in a value position. A `$(` or `${` that does not close leaves no
     /// way to read on: it stops the reader (a lone `$` is kept, for composition to report).
-    fn reference(&mut self, span: Span, name: Option<Box<str>>) -> Result<Node, ReadError> {
+    fn reference(&mut self, span: Span, name: Option<SmallStr>) -> Result<Node, ReadError> {
         let at = self.c.pos;
         let end_of_text = self.c.text.len();
         let (mut reference, end) = strings::reference(&mut self.c, at, end_of_text);
         if reference.form == RefForm::Bad && matches!(self.c.bytes().get(at + 1), Some(b'(' | b'{')) {
-            return Err(ReadError::new(Why::Reference(reference.text.into()), at, end - at));
+            return Err(ReadError::new(Why::Reference(reference.text.to_string()), at, end - at));
         }
         reference.name = name;
         self.c.pos = end;
@@ -244,7 +244,7 @@ impl Reader<'_> {
     }
 
     /// `(...)`, named or not: a struct if it starts with `field:`, else a tuple.
-    fn group(&mut self, span: Span, name: Option<Box<str>>) -> Result<Node, ReadError> {
+    fn group(&mut self, span: Span, name: Option<SmallStr>) -> Result<Node, ReadError> {
         self.enter()?;
         self.c.skip_ws()?;
         let kind = if self.starts_field() {

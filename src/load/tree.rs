@@ -6,6 +6,9 @@
 use std::sync::Arc;
 
 use super::origin::ItemOrigin;
+/// Identifiers, field names and strings: those of up to 23 bytes (almost all of a graph's)
+/// are kept in place, so reading a file and dropping its tree allocates for none of them.
+pub use smol_str::SmolStr as SmallStr;
 
 /// Where a value was written: a byte range of its file, and the line and column (1-based,
 /// in characters) where it starts. The file is the tree's, or the nearest enclosing item's
@@ -52,9 +55,9 @@ pub enum Kind {
     Bool(bool),
     /// A number as written (`-1_000`, `0x1F`, `2.5e-3`, `3u8`), converted by the type that
     /// reads it, as ron does (an `f32` field parses the text as an `f32`).
-    Number(Box<str>),
+    Number(SmallStr),
     /// A string, escapes resolved.
-    Str(Box<str>),
+    Str(SmallStr),
     /// A string with `$` references in it (graph files): its pieces, in order.
     Text(Vec<Piece>),
     /// `'c'`.
@@ -62,11 +65,11 @@ pub enum Kind {
     /// `b"..."`.
     Bytes(Box<[u8]>),
     /// A bare identifier: a unit variant, a unit struct, `None`, `inf`.
-    Ident(Box<str>),
+    Ident(SmallStr),
     /// `Name(field: value, ...)` or `(field: value, ...)`.
-    Struct(Option<Box<str>>, Vec<Field>),
+    Struct(Option<SmallStr>, Vec<Field>),
     /// `Name(value, ...)`, `(value, ...)`, `Name()` and `()`; `Some(x)` is one.
-    Tuple(Option<Box<str>>, Vec<Node>),
+    Tuple(Option<SmallStr>, Vec<Node>),
     /// `[value, ...]`.
     List(Vec<Node>),
     /// `{key: value, ...}`.
@@ -79,7 +82,7 @@ pub enum Kind {
 #[derive(Clone, Debug)]
 pub struct Field {
     /// The field's name.
-    pub name: Box<str>,
+    pub name: SmallStr,
     /// Where the name was written.
     pub name_span: Span,
     /// Its value.
@@ -110,12 +113,12 @@ pub struct Reference {
     /// Which form.
     pub form: RefForm,
     /// The name, or the expression's text.
-    pub text: Box<str>,
+    pub text: SmallStr,
     /// Where the whole reference (`$name`, `${name}`, `$(...)`) was written.
     pub span: Span,
     /// The identifier written right before it (`Clear$clear`): the value is a tuple or a
     /// struct that takes this name.
-    pub name: Option<Box<str>>,
+    pub name: Option<SmallStr>,
 }
 
 /// The three forms of reference.

@@ -1,7 +1,7 @@
 //! The graph against its WGSL, both ways: every binding the graph provides must be declared by
 //! the shader with the same kind, and every binding the shader declares must be provided.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use naga::ScalarKind;
@@ -81,21 +81,23 @@ pub(super) fn check(
         }
     }
 
+    // Reused by every pass: which binding is provided where.
+    let mut seen: rustc_hash::FxHashMap<(u32, u32), At> = Default::default();
     for (i, pass) in g.passes.iter().enumerate() {
         let Some(&pi) = pass.pipeline().and_then(|n| graph.pipelines.get(n)) else { continue };
         let Some(shader) = shader_of(pi) else { continue };
         let pipeline = &g.pipelines[pi];
-        let mut provided: Vec<((u32, u32), Provided, String)> = Vec::new();
+        let mut provided: Vec<((u32, u32), Provided, At)> = Vec::new();
         let mut unresolved: Vec<(u32, u32)> = Vec::new();
         for (j, u) in pipeline.uniforms().iter().enumerate() {
-            let at = format!("pipelines[{pi}].uniforms[{j}]");
+            let at = At::Uniform(pi, j);
             match (u, pass) {
                 (Uniform::Frame, _) => provided.push(((0, 0), Provided::Frame, at)),
                 (Uniform::Object, PassDesc::Render(_)) => provided.push(((1, 0), Provided::Object, at)),
                 (Uniform::Object, _) => {
                     diags.push(parsed.error(
                         Code::WrongUse,
-                        &at,
+                        &at.to_string(),
                         "compute pipelines draw no objects; `Object` uniforms are for render pipelines",
                     ));
                 }
@@ -103,7 +105,7 @@ pub(super) fn check(
         }
         if let PipelineDesc::Render(r) = pipeline {
             for (j, m) in r.material.iter().enumerate() {
-                let at = format!("pipelines[{pi}].material[{j}]");
+                let at = At::Material(pi, j);
                 match m {
                     MaterialBinding::Texture { binding, slot, .. } => {
                         provided.push(((1, *binding), Provided::MaterialTexture(slot.clone()), at))
@@ -124,7 +126,7 @@ pub(super) fn check(
         }
         let mut has_params = false;
         for (j, input) in pass.inputs().iter().enumerate() {
-            let at = format!("passes[{i}].inputs[{j}]");
+            let at = At::Input(i, j);
             let what = match input {
                 Input::Texture { texture, view, .. } => graph
                     .textures
@@ -178,14 +180,15 @@ pub(super) fn check(
             ));
         }
 
-        let mut seen: HashMap<(u32, u32), String> = HashMap::new();
+        seen.clear();
         for (slot, what, at) in &provided {
-            if let Some(first) = seen.insert(*slot, at.clone()) {
+            let here = || at.to_string();
+            if let Some(first) = seen.insert(*slot, *at) {
                 diags.push(
                     parsed
                         .error(
                             Code::DuplicateName,
-                            at,
+                            &here(),
                             format!("group {} binding {} is bound twice in pass `{}`", slot.0, slot.1, pass.name()),
                         )
                         .with_note(format!("it is also bound by {first}")),
@@ -201,7 +204,7 @@ pub(super) fn check(
                     .collect();
                 let d = parsed.error(
                     Code::BindingNotInShader,
-                    at,
+                    &here(),
                     format!(
                         "pass `{}` binds {} at group {} binding {}, but `{}` declares nothing there",
                         pass.name(),
@@ -227,7 +230,7 @@ pub(super) fn check(
                     parsed
                         .error(
                             code,
-                            at,
+                            &here(),
                             format!(
                                 "pass `{}` binds {} at group {} binding {}, but `{}` declares `{}` there as {}",
                                 pass.name(),
@@ -294,13 +297,32 @@ pub(super) fn check(
     }
 }
 
+/// Where a provided binding was written, made a path (`passes[3].inputs[1]`) only when a
+/// message needs it: most passes have none.
+#[derive(Clone, Copy, Debug)]
+enum At {
+    Uniform(usize, usize),
+    Material(usize, usize),
+    Input(usize, usize),
+}
+
+impl std::fmt::Display for At {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            At::Uniform(p, j) => write!(f, "pipelines[{p}].uniforms[{j}]"),
+            At::Material(p, j) => write!(f, "pipelines[{p}].material[{j}]"),
+            At::Input(i, j) => write!(f, "passes[{i}].inputs[{j}]"),
+        }
+    }
+}
+
 /// A filtering sampler must not sample a texture that cannot be filtered (R32Float,
 /// Rgba32Float): found from the shader's sampling calls, located at the sampler's input.
 fn filtering_samplers(
     parsed: &Parsed<GraphDesc>,
     pass: &PassDesc,
     shader: &ShaderInfo,
-    provided: &[((u32, u32), Provided, String)],
+    provided: &[((u32, u32), Provided, At)],
     g: &GraphDesc,
     diags: &mut Diagnostics,
 ) {
@@ -319,7 +341,7 @@ fn filtering_samplers(
                 parsed
                     .error(
                         Code::FilteringSampler,
-                        sampler_at,
+                        &sampler_at.to_string(),
                         format!(
                             "pass `{}` samples texture `{}` ({:?}) with filtering sampler `{}`, but {:?} cannot be filtered",
                             pass.name(),

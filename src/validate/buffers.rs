@@ -64,10 +64,10 @@ pub(super) fn resolve(
             );
         }
     }
-    let find = |diags: &mut Diagnostics, name: &str, at: String| {
+    let find = |diags: &mut Diagnostics, name: &str, at: &dyn Fn() -> String| {
         let found = names.get(name).copied();
         if found.is_none() {
-            let d = parsed.error(Code::UnknownName, &at, format!("unknown buffer `{name}`"));
+            let d = parsed.error(Code::UnknownName, &at(), format!("unknown buffer `{name}`"));
             diags.push(match did_you_mean(name, names.keys()) {
                 Some(best) => d.with_help(format!("did you mean `{best}`?")),
                 None if names.is_empty() => d.with_help("the graph declares no buffers"),
@@ -80,40 +80,40 @@ pub(super) fn resolve(
     for (i, pass) in g.passes.iter().enumerate() {
         let mut u = BufferUses::default();
         for (j, input) in pass.inputs().iter().enumerate() {
-            let at = format!("passes[{i}].inputs[{j}].buffer");
+            let at = || format!("passes[{i}].inputs[{j}].buffer");
             match input {
                 Input::StorageBuffer { buffer, .. } | Input::UniformBuffer { buffer, .. } => {
-                    u.reads.extend(find(diags, buffer, at));
+                    u.reads.extend(find(diags, buffer, &at));
                 }
-                Input::StorageBufferReadWrite { buffer, .. } => u.writes.extend(find(diags, buffer, at)),
+                Input::StorageBufferReadWrite { buffer, .. } => u.writes.extend(find(diags, buffer, &at)),
                 // Last frame's copy: it orders nothing this frame.
                 Input::PreviousBuffer { buffer, .. } => {
-                    find(diags, buffer, at);
+                    find(diags, buffer, &at);
                 }
                 _ => {}
             }
         }
         let indirect = match pass {
             PassDesc::Render(r) => match &r.draw {
-                Draw::Indirect { buffer, .. } => Some((buffer, format!("passes[{i}].draw.buffer"))),
+                Draw::Indirect { buffer, .. } => Some((buffer, "draw.buffer")),
                 _ => None,
             },
             PassDesc::Compute(c) => match &c.dispatch {
-                Dispatch::Indirect { buffer, .. } => Some((buffer, format!("passes[{i}].dispatch.buffer"))),
+                Dispatch::Indirect { buffer, .. } => Some((buffer, "dispatch.buffer")),
                 _ => None,
             },
             PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
         };
-        if let Some((buffer, at)) = indirect {
-            u.reads.extend(find(diags, buffer, at));
+        if let Some((buffer, field)) = indirect {
+            u.reads.extend(find(diags, buffer, &|| format!("passes[{i}].{field}")));
         }
         // A copy reads its source buffer and writes its destination's bytes (keeping the rest).
         if let PassDesc::Copy(c) = pass {
             if let Some(b) = c.from.buffer() {
-                u.reads.extend(find(diags, b, format!("passes[{i}].from.buffer")));
+                u.reads.extend(find(diags, b, &|| format!("passes[{i}].from.buffer")));
             }
             if let Some(b) = c.to.buffer() {
-                u.writes.extend(find(diags, b, format!("passes[{i}].to.buffer")));
+                u.writes.extend(find(diags, b, &|| format!("passes[{i}].to.buffer")));
             }
         }
         uses.push(u);

@@ -70,12 +70,12 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
             match input {
                 Input::Texture { texture, view, .. } => {
                     if let Some(t) = lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at())) {
-                        node.reads.push(use_of(parsed, t, view, ViewUse::Sampled, &at(), diags));
+                        node.reads.push(use_of(parsed, t, view, ViewUse::Sampled, &at, diags));
                     }
                 }
                 Input::Storage { texture, view, .. } => {
                     if let Some(t) = lookup(diags, &textures, "texture", texture, &|| format!("{}.texture", at())) {
-                        node.writes.push((use_of(parsed, t, view, ViewUse::Storage, &at(), diags), WriteMode::Clear));
+                        node.writes.push((use_of(parsed, t, view, ViewUse::Storage, &at, diags), WriteMode::Clear));
                     }
                 }
                 Input::Sampler { sampler, .. } => {
@@ -93,12 +93,13 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
             PassDesc::Render(r) => {
                 for (j, c) in r.color.iter().enumerate() {
                     let mode = if c.load == LoadColor::Load { WriteMode::Load } else { WriteMode::Clear };
-                    let here = format!("passes[{i}].color[{j}]");
-                    if let Some(t) = lookup(diags, &textures, "texture", &c.texture, &|| format!("{here}.texture")) {
+                    let here = || format!("passes[{i}].color[{j}]");
+                    if let Some(t) = lookup(diags, &textures, "texture", &c.texture, &|| format!("{}.texture", here()))
+                    {
                         node.writes.push((use_of(parsed, t, &c.view, ViewUse::Attachment, &here, diags), mode));
                     }
                     if let Some(res) = &c.resolve {
-                        if let Some(t) = lookup(diags, &textures, "texture", res, &|| format!("{here}.resolve")) {
+                        if let Some(t) = lookup(diags, &textures, "texture", res, &|| format!("{}.resolve", here())) {
                             node.writes.push((t.into(), WriteMode::Clear));
                         }
                     }
@@ -106,7 +107,8 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
                 if let Some(d) = &r.depth {
                     let mode = if d.load == LoadDepth::Load { WriteMode::Load } else { WriteMode::Clear };
                     if let Some(t) = lookup(diags, &textures, "texture", &d.texture, &|| at("depth.texture")) {
-                        node.writes.push((use_of(parsed, t, &d.view, ViewUse::Attachment, &at("depth"), diags), mode));
+                        node.writes
+                            .push((use_of(parsed, t, &d.view, ViewUse::Attachment, &|| at("depth"), diags), mode));
                     }
                 }
             }
@@ -120,10 +122,10 @@ pub(super) fn resolve(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Gr
             PassDesc::Copy(c) => {
                 let mode = if c.writes_whole() { WriteMode::Clear } else { WriteMode::Load };
                 for (end, field, write) in [(&c.from, "from", false), (&c.to, "to", true)] {
-                    let here = at(field);
+                    let here = || at(field);
                     // Buffer ends are resolved with the other buffer uses.
                     let Some(name) = end.texture() else { continue };
-                    let Some(t) = lookup(diags, &textures, "texture", name, &|| format!("{here}.texture")) else {
+                    let Some(t) = lookup(diags, &textures, "texture", name, &|| format!("{}.texture", here())) else {
                         continue;
                     };
                     let u = use_of(parsed, t, end.view(), ViewUse::Copy, &here, diags);
@@ -196,14 +198,14 @@ fn use_of(
     t: usize,
     view: &ViewDesc,
     usage: ViewUse,
-    at: &str,
+    at: &dyn Fn() -> String,
     diags: &mut Diagnostics,
 ) -> Use {
     match view.resolve(&parsed.value.textures[t], usage) {
         Ok(v) => Use { texture: t, sub: Sub::new(v.mips, v.layers) },
         Err(e) => {
             let code = if e.out_of_range { Code::ViewOutOfRange } else { Code::BadView };
-            diags.push(parsed.error(code, &format!("{at}.view.{}", e.field), e.message));
+            diags.push(parsed.error(code, &format!("{}.view.{}", at(), e.field), e.message));
             t.into()
         }
     }

@@ -269,10 +269,12 @@ fn check_render(
     }
     // An attachment's size is its texture's at the view's mip level.
     let mip = |t: &TextureDesc, v: &ViewDesc| v.resolve(t, ViewUse::Attachment).map_or(0, |v| v.mips.0);
-    let mut sizes: Vec<((SizeDesc, u32), String)> = Vec::new();
+    // Each attachment's size, with its colour index (`None` for depth): paths are made only
+    // for a message.
+    let mut sizes: Vec<((SizeDesc, u32), Option<usize>)> = Vec::new();
     for (j, (c, target)) in r.color.iter().zip(&p.targets).enumerate() {
         let Some(t) = tex(&c.texture) else { continue };
-        sizes.push(((t.size, mip(t, &c.view)), format!("passes[{i}].color[{j}].texture")));
+        sizes.push(((t.size, mip(t, &c.view)), Some(j)));
         if t.format != target.format {
             diags.push(parsed.error(
                 Code::FormatMismatch,
@@ -322,7 +324,7 @@ fn check_render(
     match (&r.depth, &p.depth) {
         (Some(d), Some(state)) => {
             if let Some(t) = tex(&d.texture) {
-                sizes.push(((t.size, mip(t, &d.view)), at("depth.texture")));
+                sizes.push(((t.size, mip(t, &d.view)), None));
                 if t.format != state.format {
                     diags.push(parsed.error(
                         Code::FormatMismatch,
@@ -358,11 +360,15 @@ fn check_render(
         (None, None) => {}
     }
     if let Some((first, _)) = sizes.first() {
-        for (s, path) in &sizes[1..] {
+        for (s, j) in &sizes[1..] {
             if s != first {
+                let path = match j {
+                    Some(j) => format!("passes[{i}].color[{j}].texture"),
+                    None => at("depth.texture"),
+                };
                 diags.push(parsed.error(
                     Code::WrongUse,
-                    path,
+                    &path,
                     format!(
                         "the attachments of pass `{}` differ in size ({} and {})",
                         r.name,
