@@ -9,7 +9,7 @@ use std::sync::OnceLock;
 use libfuzzer_sys::fuzz_target;
 use tidegraph::desc::GraphDesc;
 use tidegraph::diag::Source;
-use tidegraph::load::{parse_file, resolve, Parsed};
+use tidegraph::load::{read_source, resolve, Parsed};
 use tidegraph::shader::ShaderInfo;
 
 struct Fixture {
@@ -24,7 +24,9 @@ fn fixture() -> &'static Fixture {
     F.get_or_init(|| {
         let root = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
         let path = root.join("graphs/water.ron");
-        let graph = parse_file::<GraphDesc>(&path, "Graph").expect("the showcase parses");
+        // The showcase composes (options, templates): its graph is what composition makes.
+        let source = read_source(&path, "Graph").expect("the showcase reads");
+        let graph = tidegraph::compose::compose(source, &tidegraph::Settings::none()).expect("the showcase composes").parsed;
         let scene = tidegraph::scene::load_scene(&root.join("assets/scenes/pool.ron")).expect("the scene loads");
         let lit_path = resolve(&path, "../shaders/lit.wgsl");
         let lit = ShaderInfo::load(&lit_path).expect("lit.wgsl loads");
@@ -39,7 +41,7 @@ fuzz_target!(|data: &[u8]| {
         let mut shaders = BTreeMap::new();
         shaders.insert(f.lit.0.clone(), Ok(f.lit.1.clone()));
         shaders.insert(f.target.clone(), fuzzed);
-        let graph = Parsed::new(f.graph.value.clone(), f.graph.source.clone());
+        let graph: Parsed<GraphDesc> = f.graph.clone();
         let paths = graph.value.pipelines.iter().map(|p| resolve(&graph.source.path, p.shader())).collect();
         let _ = tidegraph::validate::validate(graph, Some(&f.scene), paths, &shaders);
     }
