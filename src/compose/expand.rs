@@ -292,7 +292,7 @@ impl Expander<'_> {
         if home.auto_prefix {
             prefix::apply(&mut node, &self.own[def.unit], &home.prefix);
         }
-        let body: TemplateBody = templates::parse_in(&home.unit, &node).map_err(|d| in_body(Diagnostics(vec![d])))?;
+        let body: TemplateBody = crate::load::parse_node(&home.unit, &node).map_err(in_body)?;
         let mut made = Made {
             textures: body.textures,
             samplers: body.samplers,

@@ -240,11 +240,7 @@ pub fn rebase_paths(from: &std::path::Path, root: &std::path::Path, made: &mut M
 
 /// The composed graph's tree: the root file's own fields (`root_fields`, or those of its
 /// tree), with the item lists made of every item's node, each noting where it came from.
-pub fn composed_tree<T, S, P, Q>(
-    root: &Unit,
-    root_fields: Option<&Node>,
-    lists: (&[Item<T>], &[Item<S>], &[Item<P>], &[Item<Q>]),
-) -> Node {
+pub fn composed_tree(root: &Unit, root_fields: Option<&Node>, items: &Items) -> Node {
     let base = root_fields.or(root.root());
     let span = base.map(|b| b.span).unwrap_or_default();
     let mut fields: Vec<Field> = match base.map(|b| &b.kind) {
@@ -256,10 +252,10 @@ pub fn composed_tree<T, S, P, Q>(
         let value = Node::new(name_span, Kind::List(nodes));
         fields.push(Field { name: name.into(), name_span, value });
     };
-    list("textures", noted(lists.0, "textures"));
-    list("samplers", noted(lists.1, "samplers"));
-    list("pipelines", noted(lists.2, "pipelines"));
-    list("passes", noted(lists.3, "passes"));
+    list("textures", noted(&items.textures, "textures"));
+    list("samplers", noted(&items.samplers, "samplers"));
+    list("pipelines", noted(&items.pipelines, "pipelines"));
+    list("passes", noted(&items.passes, "passes"));
     Node::new(span, Kind::Struct(Some("Graph".into()), fields))
 }
 

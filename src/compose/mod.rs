@@ -246,7 +246,7 @@ fn declared_options(units: &[FileUnit], diags: &mut Diagnostics) -> Vec<(OptionD
         let decls: Vec<OptionDecl> = match parse_node(&u.unit, node) {
             Ok(d) => d,
             Err(e) => {
-                diags.push(e);
+                diags.extend(e);
                 continue;
             }
         };
@@ -322,7 +322,6 @@ fn expand_file(
     items: &mut Items,
 ) -> Result<Option<(GraphDesc, Option<Node>)>, Diagnostics> {
     let Some(tree) = u.unit.root() else { return Ok(None) };
-    let one = |d: Diagnostic| Diagnostics(vec![d]);
     let rewrite = u.auto_prefix || u.unit.read.as_ref().is_ok_and(|r| r.refs);
     let node = if rewrite {
         let mut node = scope.substitute(&u.unit, tree, &SECTIONS)?;
@@ -338,8 +337,7 @@ fn expand_file(
         let mut g: GraphDesc = match &node {
             Some(n) => parse_node(&u.unit, n),
             None => parse_skipping(&u.unit, tree, &SECTIONS),
-        }
-        .map_err(one)?;
+        }?;
         let made = Made {
             textures: std::mem::take(&mut g.textures),
             samplers: std::mem::take(&mut g.samplers),
@@ -353,8 +351,7 @@ fn expand_file(
     let f: Fragment = match &node {
         Some(n) => parse_node(&u.unit, n),
         None => parse_skipping(&u.unit, tree, &SECTIONS),
-    }
-    .map_err(one)?;
+    }?;
     let _ = (f.scene, f.output);
     let mut made = Made { textures: f.textures, samplers: f.samplers, pipelines: f.pipelines, passes: f.passes, node };
     rebase_paths(&u.unit.source.path, &root.source.path, &mut made);
@@ -387,10 +384,7 @@ fn finish(
         origins.insert(p.desc.name().to_owned(), p.describe("passes"));
     }
     let as_written = !rewritten && items.as_written(root);
-    let tree = (!as_written).then(|| {
-        let lists = (&items.textures[..], &items.samplers[..], &items.pipelines[..], &items.passes[..]);
-        items::composed_tree(root, root_fields.as_ref(), lists)
-    });
+    let tree = (!as_written).then(|| items::composed_tree(root, root_fields.as_ref(), &items));
     desc.textures = items.textures.into_iter().map(|i| i.desc).collect();
     desc.samplers = items.samplers.into_iter().map(|i| i.desc).collect();
     desc.pipelines = items.pipelines.into_iter().map(|i| i.desc).collect();

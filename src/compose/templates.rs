@@ -8,7 +8,7 @@ use crate::diag::{Code, Diagnostic, Diagnostics};
 use crate::load::lookup::key_text;
 use crate::load::print::to_ron;
 use crate::load::tree::{Field, Kind, Node, Span};
-use crate::load::{parse_node, Unit};
+use crate::load::Unit;
 use crate::names::did_you_mean;
 
 /// What a template parameter holds.
@@ -307,14 +307,9 @@ fn instances_in(u: &FileUnit, unit: usize, items: &[Node], at: &str, diags: &mut
 }
 
 /// The node of template `index` of a file, if the file has it.
-pub fn template_node<'a>(u: &'a FileUnit, index: usize) -> Option<&'a Node> {
+pub fn template_node(u: &FileUnit, index: usize) -> Option<&Node> {
     match &u.section("templates")?.kind {
         Kind::List(items) => items.get(index),
         _ => None,
     }
-}
-
-/// Parses a node of a file's tree as `T`, placing the error in the file.
-pub fn parse_in<T: serde::de::DeserializeOwned>(unit: &Unit, node: &Node) -> Result<T, Diagnostic> {
-    parse_node(unit, node)
 }

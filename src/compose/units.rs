@@ -91,7 +91,7 @@ fn visit(
         let desc: IncludeDesc = match parse_node(&unit, item) {
             Ok(d) => d,
             Err(e) => {
-                diags.push(e);
+                diags.extend(e);
                 continue;
             }
         };

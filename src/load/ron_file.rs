@@ -83,10 +83,11 @@ pub(crate) fn parse_unit<T: DeserializeOwned>(unit: Arc<Unit>, what: &str) -> Re
     Ok(Parsed { value, source: unit.source.clone(), duplicate_keys, unit, composed: None })
 }
 
-/// Deserializes one node of a file (a section, an include, a template's body).
-pub(crate) fn parse_node<T: DeserializeOwned>(unit: &Unit, node: &Node) -> Result<T, Diagnostic> {
+/// Deserializes one node of a file (a section, an include, a template's body); the error
+/// is one diagnostic.
+pub(crate) fn parse_node<T: DeserializeOwned>(unit: &Unit, node: &Node) -> Result<T, Diagnostics> {
     let explicit = unit.read.as_ref().is_ok_and(|r| r.explicit_struct_names);
-    from_node(node, explicit).map_err(|e| de_diagnostic(unit, &e))
+    from_node(node, explicit).map_err(|e| Diagnostics(vec![de_diagnostic(unit, &e)]))
 }
 
 /// Deserializes a node on its own (a template argument checked against its type).
@@ -100,9 +101,9 @@ pub(crate) fn parse_skipping<T: DeserializeOwned>(
     unit: &Unit,
     node: &Node,
     skip: &'static [&'static str],
-) -> Result<T, Diagnostic> {
+) -> Result<T, Diagnostics> {
     let explicit = unit.read.as_ref().is_ok_and(|r| r.explicit_struct_names);
-    super::de::from_node_skipping(node, explicit, skip).map_err(|e| de_diagnostic(unit, &e))
+    super::de::from_node_skipping(node, explicit, skip).map_err(|e| Diagnostics(vec![de_diagnostic(unit, &e)]))
 }
 
 /// A reading error as a diagnostic.

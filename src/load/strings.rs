@@ -15,7 +15,7 @@ pub(super) fn string(c: &mut Cursor<'_>, refs: bool) -> Result<Kind, ReadError> 
     let open = c.pos;
     let close = closing_quote(c.bytes(), open + 1).ok_or_else(|| syntax("expected end of string", open, 1))?;
     let raw = &c.text[open + 1..close];
-    let plain = !raw.contains('\\') && !(refs && raw.contains('$'));
+    let plain = !(raw.contains('\\') || refs && raw.contains('$'));
     let kind = if plain {
         Kind::Str(raw.into())
     } else {
