@@ -541,7 +541,7 @@ mod tests {
                 let _ = crate::load::de::from_node::<crate::desc::GraphDesc>(&r.root, false);
             }
         }
-        let real = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/graphs/water.ron")).unwrap();
+        let real = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/graphs/ponds.ron")).unwrap();
         for cut in (0..real.len()).filter(|&i| real.is_char_boundary(i)) {
             let _ = read(&real[..cut], true);
         }
