@@ -121,7 +121,7 @@ fn a_world_moves_between_renderers() {
     w.add_object(ObjectSpec::new(cube, red).tagged(["solid"])).unwrap();
     let world: World = a.take_world();
     let mut b = renderer(&t);
-    b.set_world(world).map_err(|(_, e)| e).unwrap();
+    b.set_world(world).unwrap();
     assert!(is_red(&frame(&mut b), pixel_of(Vec3::ZERO)));
 }
 

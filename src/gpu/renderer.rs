@@ -74,6 +74,8 @@ pub struct Renderer {
     pub(super) synced: (u64, u64),
     /// Why the world's last changes could not be drawn (the last synced state is drawn).
     pub(super) world_error: Option<String>,
+    /// Bytes the last sync uploaded.
+    pub(super) sync_bytes: usize,
     pub(super) size: (u32, u32),
     pub(super) clip_distances: bool,
     pub(super) options: RenderOptions,
@@ -296,6 +298,7 @@ impl Renderer {
             world,
             synced,
             world_error: None,
+            sync_bytes: 0,
             mipgen,
             materials: state.materials,
             compiled,

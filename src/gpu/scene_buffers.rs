@@ -201,8 +201,9 @@ impl SceneBuffers {
     /// Rewrites the records of objects the application moved, in every objects buffer, in
     /// runs of consecutive objects; `drawn` holds each one's world matrix as last drawn
     /// (its `prev_world`). `objects` is sorted.
-    pub(super) fn write_moved(&self, queue: &wgpu::Queue, scene: &Scene, objects: &[usize], drawn: &[Mat4]) {
+    pub(super) fn write_moved(&self, queue: &wgpu::Queue, scene: &Scene, objects: &[usize], drawn: &[Mat4]) -> usize {
         let mut run: Vec<InstanceData> = Vec::new();
+        let mut bytes = 0;
         for (_, buffer, tr) in &self.objects {
             let mut first = 0;
             for (i, &o) in objects.iter().enumerate() {
@@ -211,6 +212,7 @@ impl SceneBuffers {
                 }
                 if !run.is_empty() && objects[i - 1] + 1 != o {
                     queue.write_buffer(buffer, first as u64 * INSTANCE_BYTES, bytemuck::cast_slice(&run));
+                    bytes += std::mem::size_of_val(run.as_slice());
                     run.clear();
                 }
                 if run.is_empty() {
@@ -221,9 +223,11 @@ impl SceneBuffers {
             }
             if !run.is_empty() {
                 queue.write_buffer(buffer, first as u64 * INSTANCE_BYTES, bytemuck::cast_slice(&run));
+                bytes += std::mem::size_of_val(run.as_slice());
                 run.clear();
             }
         }
+        bytes
     }
 
     /// Rewrites the moving objects of every objects buffer, and the animated lights of every

@@ -6,7 +6,7 @@
 
 use super::renderer::Renderer;
 use super::GpuError;
-use crate::world::{ItemKind, What, World, WorldError};
+use crate::world::{ItemKind, Refused, What, World};
 
 impl Renderer {
     /// The world it draws.
@@ -21,13 +21,18 @@ impl Renderer {
 
     /// Draws another world from the next frame on (the whole of it is synced then). A world
     /// holding items this graph cannot draw is refused, and handed back with the errors.
-    pub fn set_world(&mut self, mut world: World) -> Result<(), (World, Vec<WorldError>)> {
+    pub fn set_world(&mut self, mut world: World) -> Result<(), Box<Refused>> {
         let errors = world.set_needs(std::sync::Arc::new(self.compiled.draw_needs()));
         if !errors.is_empty() {
-            return Err((world, errors));
+            return Err(Box::new(Refused { world, errors }));
         }
         self.world = world;
         Ok(())
+    }
+
+    /// Bytes the last sync uploaded (its moves' blocks and records; a rebuild's whole arena).
+    pub fn last_sync_bytes(&self) -> usize {
+        self.sync_bytes
     }
 
     /// Why the world's latest changes are not drawn, where the device refused what they
@@ -42,9 +47,15 @@ impl Renderer {
         std::mem::take(&mut self.world)
     }
 
-    /// Brings the GPU side up to the world. A failure (the device refusing a buffer) keeps
-    /// the last synced state, and is tried again next frame.
+    /// Brings the GPU side up to the world's changes (what [`Renderer::render`] does first):
+    /// call it to pay for the changes apart from recording. A failure (the device refusing
+    /// a buffer) keeps the last synced state, and is tried again at the next call.
+    pub fn sync(&mut self, queue: &wgpu::Queue) -> Result<(), GpuError> {
+        self.sync_world(queue)
+    }
+
     pub(super) fn sync_world(&mut self, queue: &wgpu::Queue) -> Result<(), GpuError> {
+        self.sync_bytes = 0;
         let (id, revision) = self.synced;
         let changes = if id == self.world.id() { self.world.changes_since(revision) } else { None };
         let moves = changes.filter(|c| c.iter().all(|c| c.kind == ItemKind::Object && c.what == What::Moved));
@@ -102,6 +113,7 @@ impl Renderer {
                     Some((start, end)) if end == at => Some((start, at + stride)),
                     Some((start, end)) => {
                         queue.write_buffer(&self.arena, start as u64, &self.arena_cpu[start..end]);
+                        self.sync_bytes += end - start;
                         Some((at, at + stride))
                     }
                     None => Some((at, at + stride)),
@@ -110,9 +122,10 @@ impl Renderer {
             if let Some((start, end)) = run {
                 let end = end.min(self.arena_cpu.len());
                 queue.write_buffer(&self.arena, start as u64, &self.arena_cpu[start..end]);
+                self.sync_bytes += end - start;
             }
         }
-        self.scene_buffers.write_moved(queue, scene, &objects, &self.drawn);
+        self.sync_bytes += self.scene_buffers.write_moved(queue, scene, &objects, &self.drawn);
         for gp in self.passes.iter_mut().chain(self.passes_odd.iter_mut()) {
             for d in &mut gp.draws[gp.blend_from..] {
                 if objects.binary_search(&d.object).is_ok() {
@@ -148,6 +161,7 @@ impl Renderer {
         self.per_frame = state.per_frame;
         self.scene_buffers = state.scene_buffers;
         self.settling.clear();
+        self.sync_bytes += self.arena_cpu.len();
         self.bind_passes(&device)
     }
 }

@@ -87,3 +87,24 @@ impl WorldError {
         WorldError::Stale { kind, handle: format!("{h:?}") }
     }
 }
+
+/// A world a renderer would not take, handed back whole with why.
+#[derive(Debug)]
+pub struct Refused {
+    /// The world, unchanged.
+    pub world: crate::world::World,
+    /// The items the graph cannot draw.
+    pub errors: Vec<WorldError>,
+}
+
+impl std::fmt::Display for Refused {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the world holds {} item(s) this graph cannot draw", self.errors.len())?;
+        for e in &self.errors {
+            write!(f, "\n  {e}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Refused {}

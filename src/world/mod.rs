@@ -19,7 +19,7 @@ mod mesh_builder;
 mod needs;
 mod objects;
 
-pub use error::WorldError;
+pub use error::{Refused, WorldError};
 pub use handle::Handle;
 pub use journal::{Change, ItemKind, What};
 pub use lights::LightSpec;
