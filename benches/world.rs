@@ -116,8 +116,15 @@ fn main() {
     let quick = std::env::args().any(|a| a == "quick" || a == "--test");
     let ctx = GpuContext::headless().expect("an adapter");
     println!("adapter: {}", ctx.describe());
+    // `moves` or `churn` alone, where named.
+    let only: Vec<String> = std::env::args().skip(1).filter(|a| a == "moves" || a == "churn").collect();
+    let runs = |what: &str| only.is_empty() || only.iter().any(|a| a == what);
     let rounds = if quick { 3 } else { 15 };
-    moves(&ctx, "graphs/gpu_culling.ron", 10_000, rounds);
-    moves(&ctx, "graphs/water.ron", if quick { 1_000 } else { 10_000 }, rounds);
-    churn(&ctx, "graphs/gpu_culling.ron", if quick { 10_000 } else { 100_000 }, 1_000, rounds.min(5));
+    if runs("moves") {
+        moves(&ctx, "graphs/gpu_culling.ron", 10_000, rounds);
+        moves(&ctx, "graphs/water.ron", if quick { 1_000 } else { 10_000 }, rounds);
+    }
+    if runs("churn") {
+        churn(&ctx, "graphs/gpu_culling.ron", if quick { 10_000 } else { 100_000 }, 1_000, rounds.min(5));
+    }
 }

@@ -337,3 +337,65 @@ fn an_object_added_from_code_casts_its_shadow_where_the_sun_puts_it() {
     let (a, b) = (luma(&with, beside), luma(&without, beside));
     assert!((a - b).abs() <= 0.05 * b + 2.0, "beside the shadow: {a} with the pillar, {b} without");
 }
+
+/// Changes the graph cannot draw are refused when they are made, as typed errors naming
+/// the item, and leave the world and its frame as they were: a mesh lacking the normals
+/// the water graph's lit passes read (it has positions only), a handle whose object was removed (its slot reused),
+/// a light past the eight a frame carries (graph-format.md, "At most 8 lights").
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn bad_changes_are_typed_errors_that_keep_the_last_frame() {
+    use tidegraph::world::{LightSpec, WorldError};
+    let ctx = gpu_or_skip!();
+    let mut r = water();
+    let before = render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    let w = r.world_mut();
+    let revision = w.revision();
+    let bare = MeshBuilder::new("bare", vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]).build().unwrap();
+    let bare = w.add_mesh(bare);
+    let red = w.material_named("red").unwrap();
+    let err = w.add_object(ObjectSpec::new(bare, red).named("flat").tagged(["solid"])).unwrap_err();
+    match &err {
+        WorldError::MissingAttribute { object, mesh, attribute, .. } => {
+            assert_eq!((object.as_str(), mesh.as_str()), ("flat", "bare"), "{err}");
+            let lacking = [tidegraph::desc::Semantic::Normal, tidegraph::desc::Semantic::Uv0];
+            assert!(lacking.contains(attribute), "{err}");
+        }
+        other => panic!("expected a missing attribute, got {other}"),
+    }
+    assert!(w.object_named("flat").is_none(), "a refused object is not added");
+
+    let first = w.object(w.objects().next().unwrap()).unwrap().mesh;
+    let cube = w.mesh_named(&w.scene().meshes[first].name.clone()).unwrap();
+    let gone =
+        w.add_object(ObjectSpec::new(cube, red).named("gone").at(Mat4::from_translation(Vec3::Y * 50.0))).unwrap();
+    w.remove_object(gone).unwrap();
+    let again =
+        w.add_object(ObjectSpec::new(cube, red).named("again").at(Mat4::from_translation(Vec3::Y * 50.0))).unwrap();
+    assert_eq!(again.index(), gone.index(), "the slot is reused");
+    let err = w.set_transform(gone, Mat4::IDENTITY).unwrap_err();
+    assert!(matches!(err, WorldError::Stale { kind: "object", .. }), "{err}");
+    assert_eq!(w.transform(again).unwrap(), Mat4::from_translation(Vec3::Y * 50.0), "the new object is untouched");
+    w.remove_object(again).unwrap();
+
+    let light = tidegraph::scene::Light::Point { position: Vec3::new(0.0, 40.0, 0.0), color: Vec3::ZERO, range: 1.0 };
+    let mut added = Vec::new();
+    let err = loop {
+        match w.add_light(LightSpec::new(light)) {
+            Ok(l) => added.push(l),
+            Err(e) => break e,
+        }
+        assert!(added.len() <= 8, "more than eight lights were taken");
+    };
+    let count = w.lights().count();
+    assert_eq!(count, 8, "lights are taken up to the limit");
+    assert!(matches!(err, WorldError::TooManyLights { limit: 8, .. }), "{err}");
+    for l in added {
+        w.remove_light(l).unwrap();
+    }
+    w.remove_mesh(bare).unwrap();
+    assert!(w.revision() > revision);
+    let after = render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    let differing = before.pixels().zip(after.pixels()).filter(|(a, b)| a != b).count();
+    assert_eq!(differing, 0, "the refused changes (and those undone) leave the frame as it was");
+}

@@ -290,7 +290,8 @@ impl Renderer {
         let images = graph_images(device, queue, &compiled, &mipgen)?;
         let kept = previous.map(|p| super::buffers::Previous { buffers: &p.buffers, parity: p.parity });
         let buffers = super::buffers::GpuBuffers::new(device, queue, &compiled, options.reuse, kept)?;
-        let state = super::scene_state::SceneState::new(device, queue, &compiled, world.scene(), &mipgen)?;
+        let assets = super::scene_state::SceneAssets::new(device, queue, &compiled, &world, &mipgen)?;
+        let state = super::scene_state::SceneState::new(device, queue, &compiled, world.scene());
         let compiled_passes = compiled.plan.order.len();
         let synced = (world.id(), world.revision());
         let mut r = Renderer {
@@ -300,7 +301,7 @@ impl Renderer {
             world_error: None,
             sync_bytes: 0,
             mipgen,
-            materials: state.materials,
+            materials: assets.materials,
             compiled,
             size,
             clip_distances,
@@ -316,7 +317,7 @@ impl Renderer {
             clock: Default::default(),
             sub_view_index: Default::default(),
             samplers,
-            meshes: state.meshes,
+            meshes: assets.meshes,
             blocks: state.blocks,
             drawn: state.drawn,
             settling: Vec::new(),

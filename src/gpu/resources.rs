@@ -235,6 +235,12 @@ impl MaterialImages {
         self.samplers.get(&info)
     }
 
+    /// Takes a texture the application made as the image at `path`, read as sRGB or not.
+    pub fn insert_app_texture(&mut self, path: &Path, srgb: bool, texture: &wgpu::Texture) {
+        let view = texture.create_view(&Default::default());
+        self.by_path.insert((path.to_path_buf(), srgb), GpuTexture { texture: texture.clone(), view });
+    }
+
     /// Loads an image file once; `decoded` is its image where the scene has decoded it
     /// already (glTF textures), which gets its full mip chain. RON materials' images keep
     /// one level, as the showcase's pictures (and its hand-written baseline) were made.

@@ -15,11 +15,32 @@ use super::GpuError;
 use crate::compile::Compiled;
 use crate::desc::{MaterialBinding, PipelineDesc};
 use crate::scene::Scene;
+use crate::world::{World, WorldError};
 
-/// The scene-dependent half of a renderer.
-pub(super) struct SceneState {
+/// The scene's meshes on the device and its materials' images and factors: made again only
+/// where a mesh or material changed (objects, lights, cameras and planes do not touch them).
+pub(super) struct SceneAssets {
     pub(super) meshes: Vec<GpuMesh>,
     pub(super) materials: MaterialImages,
+}
+
+impl SceneAssets {
+    pub(super) fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        compiled: &Compiled,
+        world: &World,
+        mipgen: &MipGenerator,
+    ) -> Result<SceneAssets, GpuError> {
+        Ok(SceneAssets {
+            meshes: world.scene().meshes.iter().map(|m| GpuMesh::new(device, m)).collect(),
+            materials: material_images(device, queue, compiled, world, mipgen)?,
+        })
+    }
+}
+
+/// The scene-dependent half of a renderer, less its assets.
+pub(super) struct SceneState {
     pub(super) transforms: Vec<PassTransforms>,
     pub(super) slots: Vec<PassSlots>,
     pub(super) blocks: Vec<Vec<u64>>,
@@ -31,16 +52,9 @@ pub(super) struct SceneState {
 }
 
 impl SceneState {
-    /// Everything of `scene` that the graph's passes draw and bind.
-    pub(super) fn new(
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        compiled: &Compiled,
-        scene: &Scene,
-        mipgen: &MipGenerator,
-    ) -> Result<SceneState, GpuError> {
+    /// Everything of `scene` but its assets that the graph's passes draw and bind.
+    pub(super) fn new(device: &wgpu::Device, queue: &wgpu::Queue, compiled: &Compiled, scene: &Scene) -> SceneState {
         let g = &compiled.graph.desc;
-        let meshes = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
         let transforms: Vec<PassTransforms> =
             compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
         let scene_buffers = SceneBuffers::new(device, compiled, scene, &transforms);
@@ -66,30 +80,20 @@ impl SceneState {
             })
             .collect();
         let drawn = (0..scene.objects.len()).map(|o| scene.world_at(o, 0.0)).collect();
-        let materials = material_images(device, queue, compiled, scene, mipgen)?;
-        Ok(SceneState {
-            meshes,
-            materials,
-            transforms,
-            slots,
-            blocks,
-            drawn,
-            arena,
-            arena_cpu,
-            per_frame,
-            scene_buffers,
-        })
+        SceneState { transforms, slots, blocks, drawn, arena, arena_cpu, per_frame, scene_buffers }
     }
 }
 
-/// The images of every material slot some pipeline binds, and every material's factors.
+/// The images of every material slot some pipeline binds (files, images held in the world,
+/// the application's textures), and every material's factors.
 fn material_images(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     compiled: &Compiled,
-    scene: &Scene,
+    world: &World,
     mipgen: &MipGenerator,
 ) -> Result<MaterialImages, GpuError> {
+    let scene = world.scene();
     let mut materials = MaterialImages::new(device, queue)?;
     for p in &compiled.graph.desc.pipelines {
         let PipelineDesc::Render(p) = p else { continue };
@@ -97,12 +101,40 @@ fn material_images(
             let MaterialBinding::Texture { slot, srgb, .. } = m else { continue };
             let srgb = srgb.unwrap_or(crate::desc::srgb_slot(slot));
             for mat in &scene.materials {
-                if let Some(path) = mat.textures.get(slot) {
-                    materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i), mipgen)?;
+                let Some(path) = mat.textures.get(slot) else { continue };
+                match world.gpu_texture(path) {
+                    Some(t) => {
+                        app_texture_fits(&mat.name, slot, srgb, t).map_err(|e| GpuError::World { errors: vec![e] })?;
+                        materials.insert_app_texture(path, srgb, t);
+                    }
+                    None => materials.load(device, queue, path, srgb, scene.images.get(path).map(|i| &**i), mipgen)?,
                 }
             }
         }
     }
     materials.prepare(device, &scene.materials);
     Ok(materials)
+}
+
+/// Whether the application's texture can stand in a material slot read as sRGB or not: a
+/// single 2D image, sampled, of the slot's colour space.
+fn app_texture_fits(material: &str, slot: &str, srgb: bool, t: &wgpu::Texture) -> Result<(), WorldError> {
+    let space = |srgb: bool| if srgb { "sRGB colours" } else { "linear data" };
+    let unfit = |reason: String| WorldError::AppTexture { material: material.into(), slot: slot.into(), reason };
+    if !t.usage().contains(wgpu::TextureUsages::TEXTURE_BINDING) {
+        return Err(unfit("it lacks the TEXTURE_BINDING usage".into()));
+    }
+    if t.dimension() != wgpu::TextureDimension::D2 || t.depth_or_array_layers() != 1 || t.sample_count() != 1 {
+        return Err(unfit(format!("it is not one single-sampled 2D image ({:?})", t.size())));
+    }
+    if t.format().is_srgb() != srgb {
+        return Err(WorldError::ColourSpace {
+            material: material.into(),
+            slot: slot.into(),
+            holds: space(t.format().is_srgb()),
+            wanted: space(srgb),
+            format: t.format(),
+        });
+    }
+    Ok(())
 }

@@ -58,6 +58,8 @@ impl Renderer {
         self.sync_bytes = 0;
         let (id, revision) = self.synced;
         let changes = if id == self.world.id() { self.world.changes_since(revision) } else { None };
+        let assets_kept =
+            changes.is_some_and(|c| c.iter().all(|c| !matches!(c.kind, ItemKind::Mesh | ItemKind::Material)));
         let moves = changes.filter(|c| c.iter().all(|c| c.kind == ItemKind::Object && c.what == What::Moved));
         let done = match (changes, moves) {
             (Some(_), Some(moved)) => {
@@ -71,7 +73,7 @@ impl Renderer {
             _ => false,
         };
         if !done {
-            self.rebuild_scene(queue)?;
+            self.rebuild_scene(queue, assets_kept)?;
         }
         self.synced = (self.world.id(), self.world.revision());
         self.world_error = None;
@@ -146,12 +148,17 @@ impl Renderer {
     }
 
     /// Builds the scene-dependent half again from the world, and every pass's bind groups.
-    fn rebuild_scene(&mut self, queue: &wgpu::Queue) -> Result<(), GpuError> {
+    /// `assets_kept`: no mesh or material changed, so theirs stay as they are.
+    fn rebuild_scene(&mut self, queue: &wgpu::Queue, assets_kept: bool) -> Result<(), GpuError> {
         let device = self.device.clone();
-        let state =
-            super::scene_state::SceneState::new(&device, queue, &self.compiled, self.world.scene(), &self.mipgen)?;
-        self.meshes = state.meshes;
-        self.materials = state.materials;
+        let scene = self.world.scene();
+        if !assets_kept {
+            let assets =
+                super::scene_state::SceneAssets::new(&device, queue, &self.compiled, &self.world, &self.mipgen)?;
+            self.meshes = assets.meshes;
+            self.materials = assets.materials;
+        }
+        let state = super::scene_state::SceneState::new(&device, queue, &self.compiled, scene);
         self.transforms = state.transforms;
         self.slots = state.slots;
         self.blocks = state.blocks;

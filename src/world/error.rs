@@ -62,6 +62,16 @@ pub enum WorldError {
         /// The texture's format.
         format: wgpu::TextureFormat,
     },
+    /// A texture the application made that cannot stand in a material slot.
+    #[error("material `{material}`: the application's texture in slot `{slot}` cannot be sampled there: {reason}")]
+    AppTexture {
+        /// The material.
+        material: String,
+        /// The slot.
+        slot: String,
+        /// Why not.
+        reason: String,
+    },
     /// More lights than the graph has room for.
     #[error("{count} lights, over the graph's limit of {limit}; these would not light anything: {}", dropped.join(", "))]
     TooManyLights {

@@ -82,6 +82,9 @@ pub struct World {
     planes: Slots,
     /// Per plane slot: its name (the scene keeps planes by name).
     plane_names: Vec<String>,
+    /// Live objects' slots by name: names are unique, and a world of 100k objects adds one
+    /// without comparing its name against every other.
+    object_names: std::collections::HashMap<String, usize>,
     /// Textures the application made, by the key material textures name them with.
     gpu_textures: std::collections::BTreeMap<std::path::PathBuf, wgpu::Texture>,
     /// What the graph drawing it needs of its items, checked at each change.
@@ -100,7 +103,12 @@ impl World {
     pub fn from_scene(scene: Scene) -> World {
         let light_values = scene.lights.iter().map(|l| (*l, true)).collect();
         let plane_names: Vec<String> = scene.planes.keys().cloned().collect();
+        let mut object_names = std::collections::HashMap::with_capacity(scene.objects.len());
+        for (i, o) in scene.objects.iter().enumerate() {
+            object_names.entry(o.name.clone()).or_insert(i);
+        }
         World {
+            object_names,
             id: next_id(),
             meshes: Slots::full(scene.meshes.len()),
             materials: Slots::full(scene.materials.len()),
@@ -190,7 +198,7 @@ impl World {
     }
     /// The live object of that name.
     pub fn object_named(&self, name: &str) -> Option<ObjectId> {
-        find_named(&self.objects, self.scene.objects.iter().map(|o| &o.name), name)
+        self.object_names.get(name).and_then(|&o| self.objects.handle(o))
     }
     /// The live camera of that name.
     pub fn camera_named(&self, name: &str) -> Option<CameraId> {

@@ -92,6 +92,7 @@ impl World {
         };
         self.check_object(&object)?;
         let (id, new): (ObjectId, bool) = self.objects.take();
+        self.object_names.insert(object.name.clone(), id.index());
         if new {
             self.scene.objects.push(object);
         } else {
@@ -106,12 +107,12 @@ impl World {
     }
 
     fn unique_object_name(&self, base: &str) -> String {
-        if !self.scene.objects.iter().any(|o| o.name == base) {
+        if !self.object_names.contains_key(base) {
             return base.to_owned();
         }
         (self.objects.len()..)
             .map(|i| format!("{base}#{i}"))
-            .find(|n| !self.scene.objects.iter().any(|o| &o.name == n))
+            .find(|n| !self.object_names.contains_key(n))
             .unwrap_or_default()
     }
 
@@ -186,6 +187,9 @@ impl World {
         obj.visible = false;
         obj.tags.clear();
         obj.spin = Vec3::ZERO;
+        if self.object_names.get(&obj.name) == Some(&o) {
+            self.object_names.remove(&obj.name);
+        }
         obj.name.clear();
         if let Some(m) = self.scene.animation.objects.get_mut(o) {
             *m = None;
