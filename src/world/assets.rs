@@ -26,8 +26,10 @@ impl World {
     pub fn add_mesh(&mut self, mesh: MeshData) -> MeshId {
         let (id, new): (MeshId, bool) = self.meshes.take();
         if new {
+            self.mesh_bounds.push(mesh.bounds());
             self.scene.meshes.push(mesh);
         } else {
+            self.mesh_bounds[id.index()] = mesh.bounds();
             self.scene.meshes[id.index()] = mesh;
         }
         self.note(ItemKind::Mesh, id.index(), What::Added);
@@ -43,6 +45,7 @@ impl World {
             self.scene.meshes[m] = old;
             return Err(e);
         }
+        self.mesh_bounds[m] = bounds;
         self.note(ItemKind::Mesh, m, What::Changed);
         for o in 0..self.scene.objects.len() {
             let obj = &mut self.scene.objects[o];

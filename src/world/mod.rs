@@ -85,6 +85,8 @@ pub struct World {
     /// Live objects' slots by name: names are unique, and a world of 100k objects adds one
     /// without comparing its name against every other.
     object_names: std::collections::HashMap<String, usize>,
+    /// Per mesh slot: its object-space bounds, so that a move does not walk its vertices.
+    mesh_bounds: Vec<(glam::Vec3, glam::Vec3)>,
     /// Textures the application made, by the key material textures name them with.
     gpu_textures: std::collections::BTreeMap<std::path::PathBuf, wgpu::Texture>,
     /// What the graph drawing it needs of its items, checked at each change.
@@ -109,6 +111,7 @@ impl World {
         }
         World {
             object_names,
+            mesh_bounds: scene.meshes.iter().map(MeshData::bounds).collect(),
             id: next_id(),
             meshes: Slots::full(scene.meshes.len()),
             materials: Slots::full(scene.materials.len()),

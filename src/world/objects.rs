@@ -79,7 +79,7 @@ impl World {
         let mesh = self.live_mesh(spec.mesh)?;
         let material = self.live_material(spec.material)?;
         let name = self.unique_object_name(if spec.name.is_empty() { "object" } else { &spec.name });
-        let bounds = crate::scene::world_bounds(&spec.transform, self.scene.meshes[mesh].bounds());
+        let bounds = crate::scene::world_bounds(&spec.transform, self.mesh_bounds[mesh]);
         let object = Object {
             name,
             mesh,
@@ -120,7 +120,7 @@ impl World {
     /// animates (or spins) stops following its animation.
     pub fn set_transform(&mut self, id: ObjectId, transform: Mat4) -> Result<(), WorldError> {
         let o = self.live_object(id)?;
-        let bounds = crate::scene::world_bounds(&transform, self.scene.meshes[self.scene.objects[o].mesh].bounds());
+        let bounds = crate::scene::world_bounds(&transform, self.mesh_bounds[self.scene.objects[o].mesh]);
         let obj = &mut self.scene.objects[o];
         obj.world = transform;
         obj.bounds = bounds;
@@ -174,7 +174,7 @@ impl World {
         let obj = &mut self.scene.objects[o];
         obj.mesh = mesh;
         obj.material = material;
-        obj.bounds = crate::scene::world_bounds(&obj.world, self.scene.meshes[mesh].bounds());
+        obj.bounds = crate::scene::world_bounds(&obj.world, self.mesh_bounds[mesh]);
         self.note(ItemKind::Object, o, What::Changed);
         Ok(())
     }
