@@ -1,13 +1,17 @@
 //! An application that owns its world: the harbour graph drawn in a window (or headless),
-//! with buoys the application adds from code, bobs on the swell every frame, and now and
-//! then takes one away and puts another in, and a lamp it carries round the harbour. The
+//! with buoys the application adds from code and bobs on the swell every frame by its own
+//! clock, taking one away and putting another in now and then, and a lamp it switches. The
 //! graph file knows none of it: the buoys are objects tagged `solid`, which its passes draw,
 //! reflect and shadow as they do the scene's own.
 //!
 //!     cargo run --release --example harbour_app
 //!     cargo run --release --example harbour_app -- --headless --frames 30 --time 2 --out app.png
 //!
-//! `--buoys N` sets how many (8; 0 draws the harbour as its files have it).
+//! In the window: B adds a buoy, X takes the last away, L switches the lamp, C cycles the
+//! scene's cameras. Headless, the graph's clock is held at `--time` (the water and the
+//! keyframes stand still) while the application's clock runs 1/30 s a frame, so that only
+//! the buoys move from frame to frame. `--buoys N` sets how many (8; 0 draws the harbour as
+//! its files have it).
 
 use std::sync::Arc;
 
@@ -51,7 +55,7 @@ impl Harbour {
         let buoys = (0..n)
             .map(|i| world.add_object(Self::spec(buoy_mesh, buoy_material, i, n, 0.0)))
             .collect::<Result<_, _>>()?;
-        let light = Light::Point { position: Vec3::new(0.0, 2.0, 0.0), color: Vec3::new(4.0, 3.0, 2.0), range: 8.0 };
+        let light = Light::Point { position: Vec3::new(1.0, 2.0, 1.0), color: Vec3::new(4.0, 3.0, 2.0), range: 8.0 };
         let lamp = world.add_light(LightSpec::new(light).named("lamp"))?;
         Ok(Harbour { buoy_mesh, buoy_material, buoys, lamp, swaps: 0 })
     }
@@ -66,7 +70,25 @@ impl Harbour {
         ObjectSpec::new(mesh, material).named(format!("buoy{i}")).at(buoy_at(i, n, t)).tagged(["solid"])
     }
 
-    /// The application's frame: every buoy moves, the lamp circles, and once a second one
+    /// Another buoy on the ring.
+    fn spawn(&mut self, world: &mut World, time: f32) -> Result<(), WorldError> {
+        let (i, n) = (self.buoys.len(), self.buoys.len() + 1);
+        self.buoys.push(world.add_object(Self::spec(self.buoy_mesh, self.buoy_material, i, n, time))?);
+        Ok(())
+    }
+
+    /// The last buoy taken away.
+    fn sink(&mut self, world: &mut World) -> Result<(), WorldError> {
+        self.buoys.pop().map_or(Ok(()), |b| world.remove_object(b))
+    }
+
+    /// The lamp on or off.
+    fn switch_lamp(&mut self, world: &mut World) -> Result<(), WorldError> {
+        let (_, on) = world.light(self.lamp)?;
+        world.set_light_enabled(self.lamp, !on)
+    }
+
+    /// The application's frame at its own `time`: every buoy moves, and once a second one
     /// buoy is taken out and a new one put in its place.
     fn update(&mut self, world: &mut World, time: f32) -> Result<(), WorldError> {
         let n = self.buoys.len();
@@ -79,8 +101,7 @@ impl Harbour {
         for (i, &b) in self.buoys.iter().enumerate() {
             world.set_transform(b, buoy_at(i, n, time))?;
         }
-        let position = Vec3::new((time * 0.5).cos() * 4.0, 2.0, (time * 0.5).sin() * 3.0);
-        world.set_light(self.lamp, Light::Point { position, color: Vec3::new(4.0, 3.0, 2.0), range: 8.0 })
+        Ok(())
     }
 }
 
@@ -119,33 +140,24 @@ fn harbour_renderer(ctx: &GpuContext, size: (u32, u32)) -> Result<Renderer, Stri
     Renderer::with_options(&ctx.device, &ctx.queue, compiled, size, RenderOptions::default()).map_err(|e| e.to_string())
 }
 
-/// `frames` frames evenly up to `time` seconds, the last written to `out`.
+/// `frames` frames of the application's clock (1/30 s each) with the graph's held at
+/// `time`, the last written to `out`.
 fn headless(o: &Options) -> Result<(), String> {
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
     let mut r = harbour_renderer(&ctx, (320, 180))?;
     let mut app = Harbour::new(r.world_mut(), o.buoys).map_err(|e| e.to_string())?;
     let mut last = None;
     for f in 1..=o.frames.max(1) {
-        let time = o.time * f as f32 / o.frames.max(1) as f32;
-        app.update(r.world_mut(), time).map_err(|e| e.to_string())?;
-        last = Some(
-            tidegraph::headless::render_frame(&ctx, &mut r, &Frame { time, camera: None })
-                .map_err(|e| e.to_string())?,
-        );
+        app.update(r.world_mut(), f as f32 / 30.0).map_err(|e| e.to_string())?;
+        let frame = Frame { time: o.time, camera: None };
+        last = Some(tidegraph::headless::render_frame(&ctx, &mut r, &frame).map_err(|e| e.to_string())?);
     }
     if let Some(e) = r.world_error() {
         return Err(format!("the world's last changes were not drawn: {e}"));
     }
     last.expect("one frame at least").save(&o.out).map_err(|e| format!("{}: {e}", o.out))?;
-    println!(
-        "{} buoys, {} swapped, {} frames to t = {} s on {}: wrote {}",
-        o.buoys,
-        app.swaps,
-        o.frames,
-        o.time,
-        ctx.describe(),
-        o.out
-    );
+    let said = format!("{} buoys, {} swapped, {} frames at t = {} s", o.buoys, app.swaps, o.frames, o.time);
+    println!("{said} on {}: wrote {}", ctx.describe(), o.out);
     Ok(())
 }
 
@@ -161,8 +173,9 @@ fn main() {
 mod window {
     use super::*;
     use winit::application::ApplicationHandler;
-    use winit::event::WindowEvent;
+    use winit::event::{ElementState, WindowEvent};
     use winit::event_loop::{ActiveEventLoop, EventLoop};
+    use winit::keyboard::{KeyCode, PhysicalKey};
     use winit::window::{Window, WindowId};
 
     struct Running {
@@ -174,6 +187,8 @@ mod window {
         blit: Blitter,
         bind: wgpu::BindGroup,
         start: std::time::Instant,
+        /// The scene camera shown (C cycles).
+        camera: usize,
     }
 
     struct App {
@@ -212,7 +227,7 @@ mod window {
             let blit = Blitter::new(&ctx.device, config.format);
             let output = renderer.compiled().graph.desc.output.clone();
             let bind = blit.bind(&ctx.device, renderer.texture(&output).ok_or("the graph has no output")?, false);
-            Ok(Running { window, surface, ctx, renderer, app, blit, bind, start: std::time::Instant::now() })
+            Ok(Running { window, surface, ctx, renderer, app, blit, bind, start: std::time::Instant::now(), camera: 0 })
         }
     }
 
@@ -223,11 +238,26 @@ mod window {
             let wgpu::CurrentSurfaceTexture::Success(frame) = self.surface.get_current_texture() else { return Ok(()) };
             let view = frame.texture.create_view(&Default::default());
             let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
-            self.renderer.render(&self.ctx.queue, &mut encoder, &Frame { time, camera: None }, None);
+            let camera = self.renderer.world().scene().cameras.get(self.camera).cloned();
+            self.renderer.render(&self.ctx.queue, &mut encoder, &Frame { time, camera }, None);
             self.blit.draw(&mut encoder, &view, &self.bind);
             self.ctx.queue.submit([encoder.finish()]);
             self.ctx.queue.present(frame);
             Ok(())
+        }
+
+        fn key(&mut self, key: KeyCode) -> Result<(), WorldError> {
+            let (world, time) = (self.renderer.world_mut(), self.start.elapsed().as_secs_f32());
+            match key {
+                KeyCode::KeyB => self.app.spawn(world, time),
+                KeyCode::KeyX => self.app.sink(world),
+                KeyCode::KeyL => self.app.switch_lamp(world),
+                KeyCode::KeyC => {
+                    self.camera = (self.camera + 1) % world.scene().cameras.len().max(1);
+                    Ok(())
+                }
+                _ => Ok(()),
+            }
         }
     }
 
@@ -248,6 +278,13 @@ mod window {
             let Some(r) = self.running.as_mut() else { return };
             match event {
                 WindowEvent::CloseRequested => event_loop.exit(),
+                WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+                    if let PhysicalKey::Code(key) = event.physical_key {
+                        if let Err(e) = r.key(key) {
+                            eprintln!("error: {e}");
+                        }
+                    }
+                }
                 WindowEvent::RedrawRequested => {
                     if let Err(e) = r.redraw() {
                         self.failure = Some(e);

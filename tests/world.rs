@@ -378,6 +378,12 @@ fn bad_changes_are_typed_errors_that_keep_the_last_frame() {
     assert_eq!(w.transform(again).unwrap(), Mat4::from_translation(Vec3::Y * 50.0), "the new object is untouched");
     w.remove_object(again).unwrap();
 
+    w.remove_mesh(bare).unwrap();
+    let after = render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    let differing = before.pixels().zip(after.pixels()).filter(|(a, b)| a != b).count();
+    assert_eq!(differing, 0, "the refused object (and the objects undone) leave the frame as it was");
+
+    let w = r.world_mut();
     let light = tidegraph::scene::Light::Point { position: Vec3::new(0.0, 40.0, 0.0), color: Vec3::ZERO, range: 1.0 };
     let mut added = Vec::new();
     let err = loop {
@@ -393,9 +399,44 @@ fn bad_changes_are_typed_errors_that_keep_the_last_frame() {
     for l in added {
         w.remove_light(l).unwrap();
     }
-    w.remove_mesh(bare).unwrap();
     assert!(w.revision() > revision);
     let after = render_frame(ctx, &mut r, &Frame::default()).unwrap();
     let differing = before.pixels().zip(after.pixels()).filter(|(a, b)| a != b).count();
-    assert_eq!(differing, 0, "the refused changes (and those undone) leave the frame as it was");
+    assert_eq!(differing, 0, "the refused light (and the dark lights undone) leave the frame as it was");
+}
+
+/// An object moved from above the water to below it leaves the reflection and enters the
+/// refraction, by the move alone: the sync uploads its blocks, not the whole arena again.
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn an_object_moved_across_the_water_changes_sides_by_a_move() {
+    let ctx = gpu_or_skip!();
+    let mut r = water();
+    let radius = 0.5;
+    let above = Mat4::from_translation(Vec3::new(0.9, 0.7, 3.2)) * Mat4::from_scale(Vec3::splat(radius));
+    let below = Mat4::from_translation(Vec3::new(0.9, -0.8, 3.2)) * Mat4::from_scale(Vec3::splat(radius));
+    let w = r.world_mut();
+    let ball = w.add_mesh(tidegraph::scene::MeshData::generate(
+        "ball",
+        &tidegraph::desc::Shape::Sphere { radius: 1.0, segments: 16, rings: 8 },
+    ));
+    let mut magenta = w.material(w.material_named("red").unwrap()).unwrap().clone();
+    magenta.name = "magenta".into();
+    magenta.color = [1.0, 0.0, 1.0, 1.0];
+    magenta.textures.clear();
+    let magenta = w.add_material(magenta);
+    let buoy = w.add_object(ObjectSpec::new(ball, magenta).named("buoy").at(above).tagged(["solid"])).unwrap();
+    render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    let rebuilt = r.last_sync_bytes();
+    let (reflection, refraction) = (common::texture(ctx, &r, "reflection"), common::texture(ctx, &r, "refraction"));
+    assert!(magenta_bounds(&reflection).is_some(), "above the water, the ball is reflected");
+    assert!(magenta_bounds(&refraction).is_none(), "above the water, the ball is not refracted");
+
+    r.world_mut().set_transform(buoy, below).unwrap();
+    render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    let moved = r.last_sync_bytes();
+    let (reflection, refraction) = (common::texture(ctx, &r, "reflection"), common::texture(ctx, &r, "refraction"));
+    assert!(magenta_bounds(&reflection).is_none(), "below the water, the ball is not reflected");
+    assert!(magenta_bounds(&refraction).is_some(), "below the water, the ball is refracted");
+    assert!(moved > 0 && moved * 8 < rebuilt, "the move uploaded {moved} bytes, a rebuild {rebuilt}");
 }

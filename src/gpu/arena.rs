@@ -15,7 +15,8 @@ use crate::uniforms::{FrameUniforms, ObjectUniforms};
 pub(super) struct PassSlots {
     pub(super) frame: u64,
     pub(super) params: Option<(u64, u64)>,
-    /// The objects it draws, each with its block's offset.
+    /// The objects it may draw (on either side of a plane its selection `touches`), each
+    /// with its block's offset.
     pub(super) objects: SmallVec<[(usize, u64); 8]>,
     /// Those of `objects` that move, whose blocks are written every frame.
     pub(super) moving: SmallVec<[(usize, u64); 4]>,
@@ -50,7 +51,11 @@ pub(super) fn layout(compiled: &Compiled, scene: &Scene, align: u64) -> Layout {
         let instanced = pass.inputs().iter().any(|i| matches!(i, crate::desc::Input::SceneInstances { .. }));
         if let PassDesc::Render(r) = pass {
             if let (Draw::Objects(sel), false) = (&r.draw, instanced) {
-                for o in scene.selected(sel) {
+                // Whatever side of a plane they are on now: a move across it only shows or
+                // hides their draw (`DrawItem::shown`).
+                let may_draw =
+                    (0..scene.objects.len()).filter(|&o| scene.selects_object(sel, &scene.objects[o], false));
+                for o in may_draw {
                     // Static objects get their offsets after the per-frame part.
                     let at = if scene.moves(o) {
                         let at = take(std::mem::size_of::<ObjectUniforms>() as u64);

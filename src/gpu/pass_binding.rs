@@ -238,6 +238,7 @@ impl Renderer {
         let wants_object = pdesc.uniforms.contains(&Uniform::Object);
         let (mut bind1, mut draws, mut blended) = (SmallVec::new(), SmallVec::new(), SmallVec::<[DrawItem; 4]>::new());
         let mut by_material: HashMap<usize, usize> = HashMap::new();
+        let selection = self.compiled.graph.desc.passes[self.compiled.plan.order[k]].selection();
         for &(o, offset) in &self.slots[k].objects {
             let obj = &self.world.scene().objects[o];
             let next = bind1.len();
@@ -263,6 +264,7 @@ impl Renderer {
                     let (lo, hi) = self.world.scene().meshes[obj.mesh].bounds();
                     (o, (lo + hi) * 0.5)
                 }),
+                shown: selection.is_none_or(|sel| self.world.scene().selects(sel, o)),
             };
             let blend = self.world.scene().materials.get(obj.material).is_some_and(|m| m.pbr.alpha == AlphaMode::Blend);
             if blend {

@@ -109,7 +109,7 @@ impl Renderer {
                         }
                         rp.draw(0..3, 0..1);
                     }
-                    for d in &gp.draws {
+                    for d in gp.draws.iter().filter(|d| d.shown) {
                         let offsets = [d.offset];
                         rp.set_bind_group(1, &gp.bind1[d.bind1], if gp.dynamic { &offsets[..] } else { &[] });
                         let mesh = &self.meshes[d.mesh];

@@ -223,6 +223,9 @@ pub(super) struct DrawItem {
     pub(super) centre: glam::Vec3,
     /// For a moving object: its index and its mesh's centre, to find `centre` each frame.
     pub(super) moving: Option<(usize, glam::Vec3)>,
+    /// Whether the pass draws it now: an object on the other side of the plane a selection
+    /// `touches` keeps its draw, hidden, until it moves across.
+    pub(super) shown: bool,
 }
 
 impl Renderer {

@@ -89,15 +89,10 @@ impl Renderer {
         }
         objects.sort_unstable();
         objects.dedup();
-        let scene = self.world.scene();
-        for (k, &p) in self.compiled.plan.order.iter().enumerate() {
-            let Some(sel) = self.compiled.graph.desc.passes[p].selection().filter(|s| s.touches.is_some()) else {
-                continue;
-            };
-            if objects.iter().any(|&o| scene.selects(sel, o) != (self.blocks[k].get(o) != Some(&u64::MAX))) {
-                return false;
-            }
+        if !self.show_across_planes(&objects) {
+            return false;
         }
+        let scene = self.world.scene();
         let stride = self.block_stride();
         for k in 0..self.slots.len() {
             let tr = &self.transforms[k];
@@ -137,6 +132,30 @@ impl Renderer {
         }
         for &o in &objects {
             self.drawn[o] = scene.objects[o].world;
+        }
+        true
+    }
+
+    /// Shows or hides the draws of moved objects in passes whose selection `touches` a
+    /// plane's side, as they now reach it or not; `false` where an instanced pass would
+    /// draw other objects (its batches are built again).
+    fn show_across_planes(&mut self, objects: &[usize]) -> bool {
+        let (g, scene) = (&self.compiled.graph.desc, self.world.scene());
+        for (k, &p) in self.compiled.plan.order.iter().enumerate() {
+            let Some(sel) = g.passes[p].selection().filter(|s| s.touches.is_some()) else { continue };
+            let instanced = g.passes[p].inputs().iter().any(|i| matches!(i, crate::desc::Input::SceneInstances { .. }));
+            if instanced {
+                // Its batches hold the objects on the plane's side when they were built.
+                if objects.iter().any(|&o| scene.selects_object(sel, &scene.objects[o], false)) {
+                    return false;
+                }
+                continue;
+            }
+            for gp in [self.passes.get_mut(k), self.passes_odd.get_mut(k)].into_iter().flatten() {
+                for d in gp.draws.iter_mut().filter(|d| objects.binary_search(&d.object).is_ok()) {
+                    d.shown = scene.selects(sel, d.object);
+                }
+            }
         }
         true
     }
