@@ -52,9 +52,10 @@ fn glb_quad_has_u32_indices_images_and_generated_tangents_along_u() {
     assert!(mesh.generated.contains(&Semantic::Tangent));
     for (v, t) in mesh.vertices.iter().zip(&mesh.tangents) {
         // u runs along +x and v along +z: the tangent is +x, and the bitangent
-        // (w times normal x tangent) points where v grows.
+        // (w times normal x tangent) points where v shrinks, towards the image's top (glTF's
+        // normal maps have +y up; its texture coordinates start at the top).
         assert!(near(Vec3::from_slice(&t[..3]), Vec3::X), "{t:?}");
-        assert!(near(Vec3::from(v.normal).cross(Vec3::X) * t[3], Vec3::Z), "{t:?}");
+        assert!(near(Vec3::from(v.normal).cross(Vec3::X) * t[3], Vec3::NEG_Z), "{t:?}");
     }
     assert_eq!(m.images.len(), 2);
     assert_eq!(m.images[0].1.width(), 4);

@@ -18,6 +18,41 @@ pub struct Vertex {
     pub uv: [f32; 2],
 }
 
+/// What a mesh's indices list.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Primitives {
+    /// Three indices per triangle.
+    #[default]
+    Triangles,
+    /// Two per line segment (glTF lines, strips and loops as segments).
+    Lines,
+    /// One per point.
+    Points,
+}
+
+impl Primitives {
+    /// Points 0, lines 1, triangles 2: a pipeline draws the meshes of at least its own rank
+    /// (a line pipeline draws a triangle mesh's indices as lines, as it always has; a
+    /// triangle pipeline cannot draw lines).
+    pub fn rank(self) -> u8 {
+        match self {
+            Primitives::Points => 0,
+            Primitives::Lines => 1,
+            Primitives::Triangles => 2,
+        }
+    }
+}
+
+/// One morph target's displacements, per vertex (each list empty where the target does not
+/// move that attribute).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MorphTarget {
+    /// Position displacements.
+    pub positions: Vec<[f32; 3]>,
+    /// Normal displacements.
+    pub normals: Vec<[f32; 3]>,
+}
+
 /// A triangle mesh on the CPU: named attribute streams, one entry per vertex.
 #[derive(Clone, Debug, Default)]
 pub struct MeshData {
@@ -37,6 +72,19 @@ pub struct MeshData {
     pub has_uv0: bool,
     /// The attributes computed here rather than read from the source.
     pub generated: Vec<Semantic>,
+    /// Triangles, lines or points.
+    pub primitives: Primitives,
+    /// Morph targets, whose displacements the vertices already hold times `weights`.
+    pub targets: Vec<MorphTarget>,
+    /// The morph target weights applied to the vertices.
+    pub weights: Vec<f32>,
+    /// Skinned meshes: up to four joints per vertex (indices into the skin's joints).
+    pub joints: Vec<[u32; 4]>,
+    /// Skinned meshes: each joint's weight.
+    pub joint_weights: Vec<[f32; 4]>,
+    /// A warning to give where no pass draws this mesh (a glTF file's points and lines,
+    /// located at their primitive).
+    pub undrawn_warning: Option<crate::diag::Diagnostic>,
 }
 
 impl MeshData {
@@ -58,12 +106,81 @@ impl MeshData {
         m
     }
 
-    /// Fills what the source left out: tangents (MikkTSpace).
+    /// Fills what the source left out: tangents (MikkTSpace; vertices where a mirrored
+    /// texture layout meets itself are split, one per frame). Points and lines have no
+    /// surface to follow: any tangent perpendicular to the normal.
     pub fn finish(&mut self) {
         if self.tangents.len() != self.vertices.len() {
-            self.tangents = super::tangents::generate(self);
+            if self.primitives == Primitives::Triangles {
+                super::tangents::generate_into(self);
+            } else {
+                self.tangents = self.vertices.iter().map(|v| super::tangents::perpendicular(v.normal)).collect();
+            }
             self.generated.push(Semantic::Tangent);
         }
+    }
+
+    /// Appends a copy of vertex `i`, every stream of it, and returns the copy's index.
+    pub fn duplicate_vertex(&mut self, i: usize) -> u32 {
+        fn copy<T: Copy>(stream: &mut Vec<T>, i: usize) {
+            if let Some(&x) = stream.get(i) {
+                stream.push(x);
+            }
+        }
+        self.vertices.push(self.vertices[i]);
+        copy(&mut self.uv1, i);
+        copy(&mut self.colors, i);
+        copy(&mut self.tangents, i);
+        copy(&mut self.joints, i);
+        copy(&mut self.joint_weights, i);
+        for t in &mut self.targets {
+            copy(&mut t.positions, i);
+            copy(&mut t.normals, i);
+        }
+        (self.vertices.len() - 1) as u32
+    }
+
+    /// Every per-vertex stream rebuilt from `order` (new vertex k is old vertex
+    /// `order[k]`); indices are left to the caller.
+    pub fn reorder_vertices(&mut self, order: &[u32]) {
+        fn pick<T: Copy>(stream: &mut Vec<T>, order: &[u32]) {
+            if !stream.is_empty() {
+                *stream = order.iter().map(|&i| stream[i as usize]).collect();
+            }
+        }
+        pick(&mut self.vertices, order);
+        pick(&mut self.uv1, order);
+        pick(&mut self.colors, order);
+        pick(&mut self.tangents, order);
+        pick(&mut self.joints, order);
+        pick(&mut self.joint_weights, order);
+        for t in &mut self.targets {
+            pick(&mut t.positions, order);
+            pick(&mut t.normals, order);
+        }
+    }
+
+    /// Sets the morph target weights: the vertices move from the present weights to these,
+    /// linearly (so it can be undone; shaders normalise the normals they interpolate).
+    /// Tangents, where they came from the source, are left as they are.
+    pub fn set_weights(&mut self, weights: &[f32]) {
+        let mut delta = vec![0.0f32; self.targets.len()];
+        for (t, d) in delta.iter_mut().enumerate() {
+            *d = weights.get(t).copied().unwrap_or(0.0) - self.weights.get(t).copied().unwrap_or(0.0);
+        }
+        for (t, target) in self.targets.iter().enumerate() {
+            let d = delta[t];
+            if d == 0.0 {
+                continue;
+            }
+            for (v, p) in self.vertices.iter_mut().zip(&target.positions) {
+                v.position = (Vec3::from(v.position) + Vec3::from(*p) * d).into();
+            }
+            for (v, n) in self.vertices.iter_mut().zip(&target.normals) {
+                v.normal = (Vec3::from(v.normal) + Vec3::from(*n) * d).into();
+            }
+        }
+        self.weights = (0..self.targets.len()).map(|t| weights.get(t).copied().unwrap_or(0.0)).collect();
     }
 
     /// Whether the mesh can feed an attribute: generated ones always can.
