@@ -12,6 +12,7 @@ use std::path::Path;
 
 use serde_json::{json, Value};
 
+mod content_models;
 mod gltf_writer;
 
 use gltf_writer::{base64, glb, png, Buffers};
@@ -417,4 +418,5 @@ fn main() {
     bad(&bad_dir, &h);
     bad_animations(&bad_dir, &anim);
     write(&bad_dir.join("gltf_truncated.glb"), &quad[..quad.len() - 100]);
+    content_models::write_all(root, &|p, b| write(p, b), &pretty);
 }

@@ -1,6 +1,7 @@
 // Metallic-roughness PBR for glTF materials: GGX distribution, Smith-Schlick geometry,
 // Schlick Fresnel; base colour, metallic-roughness, normal (tangent space), occlusion and
 // emissive textures; every light of the frame; alpha mask and blend; double-sided materials;
+// unlit materials (KHR_materials_unlit) in their base colour;
 // the frame's clip plane (hardware clip distances where the adapter has them, a discard
 // otherwise), so that reflection and refraction passes can draw with it; with `SHADOWS` and
 // `SHADOW_CUBE` defined, light views' shadow maps as shaders/lit.wgsl reads them. With `HDR`
@@ -182,6 +183,11 @@ fn fs_main(in: FsIn, @builtin(front_facing) front: bool) -> @location(0) vec4f {
     if material.alpha.y == 1.0 && base.a < material.alpha.x {
         discard;
     }
+    let alpha = select(1.0, base.a, material.alpha.y == 2.0);
+    // KHR_materials_unlit: the base colour as it is, no light and no tone curve.
+    if material.alpha.w > 0.5 {
+        return vec4f(base.rgb, alpha);
+    }
     let metallic = clamp(material.params.x * mr.b, 0.0, 1.0);
     let roughness = clamp(material.params.y * mr.g, 0.04, 1.0);
 
@@ -239,6 +245,5 @@ fn fs_main(in: FsIn, @builtin(front_facing) front: bool) -> @location(0) vec4f {
     // A gentle tone curve: linear near black, rolling off towards white.
     let c = 1.0 - exp(-(lit + ambient + emitted) * params.exposure);
 #endif
-    let alpha = select(1.0, base.a, material.alpha.y == 2.0);
     return vec4f(c, alpha);
 }

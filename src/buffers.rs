@@ -20,26 +20,29 @@ pub const DRAW_ARGS_BYTES: u64 = 20;
 /// Bytes of one indirect dispatch's arguments (three `u32`s).
 pub const DISPATCH_ARGS_BYTES: u64 = 12;
 
-/// Objects that share a mesh and a material: one instanced or indirect draw.
+/// Objects that share a mesh, a material and a handedness: one instanced or indirect draw
+/// (mirrored objects wind the other way, so they draw with the other front face).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Batch {
     /// Index into `Scene::meshes`.
     pub mesh: usize,
     /// Index into `Scene::materials`.
     pub material: usize,
+    /// Whether its objects' world matrices mirror ([`crate::scene::Object::mirrored`]).
+    pub mirrored: bool,
     /// Its objects, in scene order.
     pub objects: Vec<usize>,
 }
 
 /// The batches of `objects` (in that order), in order of each batch's first object.
 pub fn batches(scene: &Scene, objects: impl IntoIterator<Item = usize>) -> Vec<Batch> {
-    let mut index: BTreeMap<(usize, usize), usize> = BTreeMap::new();
+    let mut index: BTreeMap<(usize, usize, bool), usize> = BTreeMap::new();
     let mut out: Vec<Batch> = Vec::new();
     for o in objects {
         let obj = &scene.objects[o];
-        let key = (obj.mesh, obj.material);
+        let key = (obj.mesh, obj.material, obj.mirrored());
         let b = *index.entry(key).or_insert_with(|| {
-            out.push(Batch { mesh: key.0, material: key.1, objects: Vec::new() });
+            out.push(Batch { mesh: key.0, material: key.1, mirrored: key.2, objects: Vec::new() });
             out.len() - 1
         });
         out[b].objects.push(o);

@@ -215,6 +215,9 @@ fn compile_cached(
 
     let (result, found) = validate(parsed, scene.as_ref(), shader_paths, &shaders);
     diags.extend(found);
+    if let (Some(v), Some(scene)) = (&result, &scene) {
+        diags.extend(crate::drawn::undrawn(&v.graph, &v.plan, scene));
+    }
     match (result, scene) {
         (Some(v), Some(scene)) if !diags.has_errors() => Ok(Compiled {
             graph: v.graph,
@@ -360,10 +363,15 @@ pub fn check_file_at(path: &Path, settings: &Settings, size: Option<(u32, u32)>)
         Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
     })?;
     if crate::scene::is_gltf(path) {
-        return load_scene(path).map(|_| Diagnostics::default());
+        // Alone, a file's points and lines are drawn by no graph yet: each is said.
+        return load_scene(path).map(|s| {
+            let mut w = s.warnings.clone();
+            w.extend(crate::drawn::all_of(&s, |_| true));
+            w
+        });
     }
     match sniff(&String::from_utf8_lossy(&text)) {
-        FileKind::Scene => load_scene(path).map(|_| Diagnostics::default()),
+        FileKind::Scene => load_scene(path).map(|s| s.warnings),
         FileKind::Graph => {
             let c = compile_with(path, None, settings)?;
             size.map_or(Ok(()), |s| c.check_size(s))?;

@@ -180,6 +180,10 @@ pub enum Code {
     GltfAnimation,
     /// Warning: a glTF animation channel that is skipped (morph target weights).
     GltfAnimationSkipped,
+    /// Warning: a part of a glTF file left out (a primitive without positions).
+    GltfSkipped,
+    /// Warning: a glTF file's points or lines that no pass of the graph draws.
+    GltfNotDrawn,
     /// A buffer size that cannot be: zero bytes, a struct no shader declares.
     BufferSize,
     /// A buffer past a limit every WebGPU adapter has (buffer size, binding size).
@@ -294,6 +298,8 @@ impl Code {
             AnimationTarget => "E1037",
             GltfAnimation => "E1038",
             GltfAnimationSkipped => "W1039",
+            GltfSkipped => "W1040",
+            GltfNotDrawn => "W1041",
             BufferSize => "E0900",
             BufferOverLimit => "E0901",
             BufferTooSmall => "E0902",

@@ -29,6 +29,7 @@ pub mod contact_sheet;
 pub mod desc;
 pub mod diag;
 pub mod dot;
+pub mod drawn;
 pub mod gltf;
 pub mod gpu;
 pub mod headless;

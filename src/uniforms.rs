@@ -120,7 +120,7 @@ impl MaterialUniforms {
             base_color: p.base_color,
             emissive: [p.emissive[0], p.emissive[1], p.emissive[2], 0.0],
             params: [p.metallic, p.roughness, p.normal_scale, p.occlusion_strength],
-            alpha: [p.alpha_cutoff, mode, if p.double_sided { 1.0 } else { 0.0 }, 0.0],
+            alpha: [p.alpha_cutoff, mode, if p.double_sided { 1.0 } else { 0.0 }, if p.unlit { 1.0 } else { 0.0 }],
             textures,
         }
     }

@@ -132,7 +132,8 @@ fn elements<'b>(
 }
 
 /// Reads accessor `index` as `n`-component float vectors. `path` is where the accessor is
-/// referenced (for messages); `dims` and `types` the shapes this use allows.
+/// referenced (for messages); `dims` and `types` the shapes this use allows, integer types
+/// normalized only.
 pub fn read_floats<const N: usize>(
     doc: &gltf::Document,
     buffers: &[Vec<u8>],
@@ -141,9 +142,23 @@ pub fn read_floats<const N: usize>(
     dims: &[Dimensions],
     types: &[DataType],
 ) -> Result<Vec<[f32; N]>, Fault> {
+    read_floats_with(doc, buffers, index, path, dims, types, false)
+}
+
+/// [`read_floats`], integers also unnormalized where `plain_ints` (`KHR_mesh_quantization`'s
+/// positions and texture coordinates, joint indices), read as their values.
+pub fn read_floats_with<const N: usize>(
+    doc: &gltf::Document,
+    buffers: &[Vec<u8>],
+    index: usize,
+    path: &str,
+    dims: &[Dimensions],
+    types: &[DataType],
+    plain_ints: bool,
+) -> Result<Vec<[f32; N]>, Fault> {
     let acc = doc.accessors().nth(index).ok_or_else(|| Fault::new(Code::GltfInvalid, path, "no such accessor"))?;
     let (dt, dim) = (acc.data_type(), acc.dimensions());
-    if !dims.contains(&dim) || !types.contains(&dt) || (dt != DataType::F32 && !acc.normalized()) {
+    if !dims.contains(&dim) || !types.contains(&dt) || (dt != DataType::F32 && !acc.normalized() && !plain_ints) {
         return Err(Fault::new(
             Code::GltfInvalid,
             path,

@@ -1,6 +1,7 @@
 //! glTF materials to scene materials: factors, textures by slot (`base_color`,
 //! `metallic_roughness`, `normal`, `occlusion`, `emissive`), each with its coordinate set,
-//! `KHR_texture_transform` and sampler.
+//! `KHR_texture_transform` (on every slot) and sampler; `KHR_materials_unlit`. A texture
+//! without an image (glTF lets an extension give it) leaves its slot untextured.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -14,8 +15,8 @@ pub fn image_key(path: &Path, image: usize) -> PathBuf {
 }
 
 /// The file's materials, then glTF's default material.
-pub fn materials(doc: &gltf::Document, path: &Path) -> Vec<Material> {
-    let mut out: Vec<Material> = doc.materials().map(|m| material(&m, path)).collect();
+pub fn materials(doc: &gltf::Document, raw: &serde_json::Value, path: &Path) -> Vec<Material> {
+    let mut out: Vec<Material> = doc.materials().map(|m| material(doc, &m, raw, path)).collect();
     out.push(Material {
         name: "default".into(),
         textures: BTreeMap::new(),
@@ -30,41 +31,48 @@ pub fn materials(doc: &gltf::Document, path: &Path) -> Vec<Material> {
     out
 }
 
-fn material(m: &gltf::Material, path: &Path) -> Material {
+/// The image a texture shows, where it has one (a texture's `source` is optional).
+fn image_of(doc: &gltf::Document, t: &gltf::Texture) -> Option<usize> {
+    let source = doc.as_json().textures.get(t.index())?.source.value();
+    (source < doc.images().len()).then_some(source)
+}
+
+fn material(doc: &gltf::Document, m: &gltf::Material, raw: &serde_json::Value, path: &Path) -> Material {
     let pbr = m.pbr_metallic_roughness();
     let strength = m.emissive_strength().unwrap_or(1.0);
     let e = m.emissive_factor();
     let mut textures = BTreeMap::new();
     let mut info = BTreeMap::new();
-    let mut add = |slot: &str, t: Option<gltf::texture::Info>| {
-        if let Some(t) = t {
-            {
-                let image = t.texture().source().index();
-                textures.insert(slot.to_owned(), image_key(path, image));
-                info.insert(slot.to_owned(), texture_info(&t.texture(), t.tex_coord(), t.texture_transform()));
-            }
+    let index = m.index().unwrap_or(usize::MAX);
+    let mut add = |slot: &str, t: gltf::Texture, tex_coord: u32, transform: Option<Transform>| {
+        if let Some(image) = image_of(doc, &t) {
+            textures.insert(slot.to_owned(), image_key(path, image));
+            info.insert(slot.to_owned(), texture_info(&t, tex_coord, transform));
         }
     };
-    add("base_color", pbr.base_color_texture());
-    add("metallic_roughness", pbr.metallic_roughness_texture());
-    add("emissive", m.emissive_texture());
+    let crate_transform = |t: &gltf::texture::Info| {
+        t.texture_transform().map(|tt| (tt.offset(), tt.rotation(), tt.scale(), tt.tex_coord()))
+    };
+    if let Some(t) = pbr.base_color_texture() {
+        add("base_color", t.texture(), t.tex_coord(), crate_transform(&t));
+    }
+    if let Some(t) = pbr.metallic_roughness_texture() {
+        add("metallic_roughness", t.texture(), t.tex_coord(), crate_transform(&t));
+    }
+    if let Some(t) = m.emissive_texture() {
+        add("emissive", t.texture(), t.tex_coord(), crate_transform(&t));
+    }
     let mut normal_scale = 1.0;
     if let Some(n) = m.normal_texture() {
         normal_scale = n.scale();
-        {
-            let image = n.texture().source().index();
-            textures.insert("normal".into(), image_key(path, image));
-            info.insert("normal".into(), texture_info(&n.texture(), n.tex_coord(), None));
-        }
+        let tt = super::extensions::texture_transform(raw, index, "normalTexture");
+        add("normal", n.texture(), n.tex_coord(), tt);
     }
     let mut occlusion_strength = 1.0;
     if let Some(o) = m.occlusion_texture() {
         occlusion_strength = o.strength();
-        {
-            let image = o.texture().source().index();
-            textures.insert("occlusion".into(), image_key(path, image));
-            info.insert("occlusion".into(), texture_info(&o.texture(), o.tex_coord(), None));
-        }
+        let tt = super::extensions::texture_transform(raw, index, "occlusionTexture");
+        add("occlusion", o.texture(), o.tex_coord(), tt);
     }
     let base = pbr.base_color_factor();
     Material {
@@ -89,12 +97,17 @@ fn material(m: &gltf::Material, path: &Path) -> Material {
             },
             alpha_cutoff: m.alpha_cutoff().unwrap_or(0.5),
             double_sided: m.double_sided(),
+            unlit: super::extensions::unlit(raw, index),
         },
         texture_info: info,
     }
 }
 
-fn texture_info(t: &gltf::Texture, texcoord: u32, transform: Option<gltf::texture::TextureTransform>) -> TextureInfo {
+/// `KHR_texture_transform`: offset, rotation (radians), scale, and the coordinate set it
+/// overrides.
+type Transform = ([f32; 2], f32, [f32; 2], Option<u32>);
+
+fn texture_info(t: &gltf::Texture, texcoord: u32, transform: Option<Transform>) -> TextureInfo {
     let s = t.sampler();
     use gltf::texture::{MagFilter, MinFilter, WrappingMode};
     let wrap = |w: WrappingMode| match w {
@@ -122,12 +135,11 @@ fn texture_info(t: &gltf::Texture, texcoord: u32, transform: Option<gltf::textur
         },
     };
     let mut info = TextureInfo { texcoord, sampler, ..Default::default() };
-    if let Some(tt) = transform {
+    if let Some(([ox, oy], r, [sx, sy], tex_coord)) = transform {
         // uv' = T * R * S * uv, as KHR_texture_transform defines it.
-        let ([ox, oy], r, [sx, sy]) = (tt.offset(), tt.rotation(), tt.scale());
         let (sin, cos) = r.sin_cos();
         info.transform = [[cos * sx, sin * sy, ox], [-sin * sx, cos * sy, oy]];
-        if let Some(tc) = tt.tex_coord() {
+        if let Some(tc) = tex_coord {
             info.texcoord = tc;
         }
     }

@@ -8,6 +8,7 @@
 
 mod accessors;
 mod animation;
+mod extensions;
 mod json_path;
 mod material;
 mod mesh;
@@ -96,15 +97,26 @@ pub fn load_model_bytes(path: &Path, bytes: &[u8]) -> Result<Model, Diagnostics>
     let source = Source::new(path, String::from_utf8_lossy(json).into_owned());
     let glb = json.len() != bytes.len();
     let located = |f: Fault| located(&source, glb, f);
-    let doc = parse(&source, glb, json)?;
+    let (doc, raw) = parse(&source, glb, json)?;
     let mut files = Vec::new();
     let buffers = uri::buffers(&doc, path, blob, &mut files).map_err(|f| Diagnostics(vec![located(f)]))?;
     let images = uri::images(&doc, path, &buffers, &mut files).map_err(|f| Diagnostics(vec![located(f)]))?;
     let mut model = Model { files, ..Default::default() };
-    model.materials = material::materials(&doc, path);
-    let meshes = mesh::meshes(&doc, &buffers).map_err(|f| Diagnostics(vec![located(f)]))?;
-    nodes::instantiate(&doc, &meshes, &mut model).map_err(|f| Diagnostics(vec![located(f)]))?;
+    model.materials = material::materials(&doc, &raw, path);
     let mut skipped = Vec::new();
+    let meshes = mesh::meshes(&doc, &buffers, &mut skipped).map_err(|f| Diagnostics(vec![located(f)]))?;
+    let mut layout = Vec::with_capacity(meshes.len());
+    for prims in meshes {
+        let first = model.meshes.len();
+        let mut materials = Vec::with_capacity(prims.len());
+        for mut p in prims {
+            p.mesh.undrawn_warning = p.undrawn.map(located);
+            model.meshes.push(p.mesh);
+            materials.push(p.material);
+        }
+        layout.push((first, materials));
+    }
+    nodes::instantiate(&doc, &layout, &mut model).map_err(|f| Diagnostics(vec![located(f)]))?;
     match animation::rig(&doc, &buffers, &mut skipped).map_err(|f| Diagnostics(vec![located(f)]))? {
         // Only what moves follows its node; the rest keeps its world matrix.
         Some((rig, moving)) => {
@@ -121,7 +133,6 @@ pub fn load_model_bytes(path: &Path, bytes: &[u8]) -> Result<Model, Diagnostics>
         }
     }
     model.warnings = Diagnostics(skipped.into_iter().map(located).collect());
-    model.meshes = meshes.into_iter().flatten().map(|(m, _)| m).collect();
     model.images = images.into_iter().enumerate().map(|(i, img)| (material::image_key(path, i), img)).collect();
     Ok(model)
 }
@@ -155,7 +166,10 @@ fn split<'a>(path: &Path, bytes: &'a [u8]) -> Result<(&'a [u8], Option<Vec<u8>>)
     }
 }
 
-fn parse(source: &Source, glb: bool, json: &[u8]) -> Result<gltf::Document, Diagnostics> {
+/// The document, validated, and its JSON as a value (for what the crate does not read).
+/// Unsupported required extensions come first: they are why the file cannot be drawn, and a
+/// file that needs one (Draco) may break other rules only through it.
+fn parse(source: &Source, glb: bool, json: &[u8]) -> Result<(gltf::Document, serde_json::Value), Diagnostics> {
     match gltf::Gltf::from_slice_without_validation(json) {
         Err(gltf::Error::Deserialize(e)) => {
             let loc = crate::diag::Location { line: e.line(), col: e.column().max(1), len: 1 };
@@ -166,7 +180,8 @@ fn parse(source: &Source, glb: bool, json: &[u8]) -> Result<gltf::Document, Diag
         Err(e) => Err(Diagnostics(vec![Diagnostic::file(Code::GltfSyntax, &source.path, format!("not glTF: {e}"))])),
         Ok(g) => {
             use gltf::json::validation::Validate;
-            let mut errors = Vec::new();
+            let raw: serde_json::Value = serde_json::from_slice(json).unwrap_or_default();
+            let mut faults = extensions::unsupported_required(&raw);
             let root = g.document.as_json();
             // The crate's validation indexes `accessors` with each POSITION unchecked.
             for (m, mesh) in root.meshes.iter().enumerate() {
@@ -174,21 +189,18 @@ fn parse(source: &Source, glb: bool, json: &[u8]) -> Result<gltf::Document, Diag
                     let pos = prim.attributes.get(&gltf::json::validation::Checked::Valid(gltf::Semantic::Positions));
                     if pos.is_some_and(|a| a.value() >= root.accessors.len()) {
                         let at = format!("meshes[{m}].primitives[{p}].attributes.POSITION");
-                        return Err(Diagnostics(vec![located(
-                            source,
-                            glb,
-                            Fault::new(Code::GltfInvalid, &at, "an index that is out of range"),
-                        )]));
+                        faults.push(Fault::new(Code::GltfInvalid, &at, "an index that is out of range"));
+                        return Err(Diagnostics(faults.into_iter().map(|f| located(source, glb, f)).collect()));
                     }
                 }
             }
+            let mut errors = Vec::new();
             root.validate(root, gltf::json::Path::new, &mut |path, error| errors.push((path(), error)));
-            if errors.is_empty() {
-                return Ok(g.document);
+            faults.extend(errors.into_iter().filter_map(|(p, e)| validation(&p.0, e)));
+            if faults.is_empty() {
+                return Ok((g.document, raw));
             }
-            Err(Diagnostics(
-                errors.into_iter().take(16).map(|(p, e)| located(source, glb, validation(&p.0, e))).collect(),
-            ))
+            Err(Diagnostics(faults.into_iter().take(16).map(|f| located(source, glb, f)).collect()))
         }
     }
 }
@@ -201,17 +213,19 @@ fn strip_position(msg: &str) -> String {
     }
 }
 
-fn validation(path: &str, e: gltf::json::validation::Error) -> Fault {
+/// The crate's finding as a fault, or `None` where it is not one: required extensions are
+/// judged by [`extensions::unsupported_required`] (the crate's list is its own), and fields
+/// the crate calls missing that glTF 2.0 makes optional are no errors.
+fn validation(path: &str, e: gltf::json::validation::Error) -> Option<Fault> {
     use gltf::json::validation::Error as E;
     // `extensionsRequired[0] = "KHR_x"`: the path and the name in one string.
-    if let Some((at, name)) = path.split_once(" = ") {
-        return Fault::new(
-            Code::GltfUnsupported,
-            at,
-            format!("the file requires extension {name}, which tidegraph does not support"),
-        );
+    if path.contains(" = ") {
+        return None;
     }
     let path = dotted(path);
+    if e == E::Missing && optional_in_gltf(&path) {
+        return None;
+    }
     let (code, what) = match e {
         E::IndexOutOfBounds => (Code::GltfInvalid, "an index that is out of range"),
         E::Invalid => (Code::GltfInvalid, "an invalid value"),
@@ -219,7 +233,24 @@ fn validation(path: &str, e: gltf::json::validation::Error) -> Fault {
         E::Oversize => (Code::GltfInvalid, "a size beyond what this machine can address"),
         E::Unsupported => (Code::GltfUnsupported, "something tidegraph does not support"),
     };
-    Fault::new(code, &path, what)
+    Some(Fault::new(code, &path, what))
+}
+
+/// Fields the `gltf` crate reports missing though the glTF 2.0 schema makes them optional:
+/// an accessor's `bufferView` (without one it is zeros, or its sparse values over zeros), a
+/// texture's `source` (an extension may give one; without, the slot is untextured), a
+/// primitive's `POSITION` (the primitive is skipped, with a warning) and its `min` and `max`
+/// (the spec asks for them, the schema does not; bounds are computed from the data).
+fn optional_in_gltf(path: &str) -> bool {
+    let last = path.rsplit('.').next().unwrap_or("");
+    let parent = path.rsplit('.').nth(1).unwrap_or("");
+    match last {
+        "bufferView" => path.starts_with("accessors["),
+        "source" => path.starts_with("textures["),
+        "POSITION" => parent == "attributes",
+        "min" | "max" => parent == "POSITION",
+        _ => false,
+    }
 }
 
 /// `attributes["NORMAL"]` as `attributes.NORMAL`, the way the path is written in messages.

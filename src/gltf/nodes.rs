@@ -3,7 +3,6 @@
 
 use glam::{Mat4, Vec3};
 
-use super::mesh::Meshes;
 use super::{Fault, Model, ModelObject};
 use crate::desc::Projection;
 use crate::diag::Code;
@@ -12,8 +11,12 @@ use crate::scene::{Camera, Light};
 /// Deeper hierarchies are refused (and a cycle is found this way too).
 const MAX_DEPTH: usize = 256;
 
-/// Walks the default scene (else the first, else every root node) into `model`.
-pub fn instantiate(doc: &gltf::Document, meshes: &Meshes, model: &mut Model) -> Result<(), Fault> {
+/// Per glTF mesh: where its primitives start in `Model::meshes`, and each one's material.
+pub type MeshLayout = Vec<(usize, Vec<Option<usize>>)>;
+
+/// Walks the default scene (else the first, else every root node) into `model`. A node with
+/// morph weights of its own draws copies of its mesh's primitives at those weights.
+pub fn instantiate(doc: &gltf::Document, meshes: &MeshLayout, model: &mut Model) -> Result<(), Fault> {
     let roots: Vec<gltf::Node> = match doc.default_scene().or_else(|| doc.scenes().next()) {
         Some(s) => s.nodes().collect(),
         None => {
@@ -41,11 +44,19 @@ pub fn instantiate(doc: &gltf::Document, meshes: &Meshes, model: &mut Model) -> 
         let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
         let node_name = node.name().map_or_else(|| format!("node{}", node.index()), str::to_owned);
         if let Some(mesh) = node.mesh() {
-            let first: usize = meshes[..mesh.index()].iter().map(Vec::len).sum();
-            for (k, (_, material)) in meshes[mesh.index()].iter().enumerate() {
+            let (first, materials) = &meshes[mesh.index()];
+            let own_weights = node.weights().filter(|w| Some(*w) != mesh.weights());
+            for (k, material) in materials.iter().enumerate() {
+                let mut index = first + k;
+                if let Some(w) = own_weights {
+                    let mut copy = model.meshes[index].clone();
+                    copy.set_weights(w);
+                    model.meshes.push(copy);
+                    index = model.meshes.len() - 1;
+                }
                 model.objects.push(ModelObject {
                     name: format!("{node_name}/{k}"),
-                    mesh: first + k,
+                    mesh: index,
                     material: material.unwrap_or(default_material),
                     world,
                     node: Some(node.index()),

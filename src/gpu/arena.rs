@@ -49,7 +49,7 @@ pub(super) fn layout(compiled: &Compiled, align: u64) -> Layout {
         let instanced = pass.inputs().iter().any(|i| matches!(i, crate::desc::Input::SceneInstances { .. }));
         if let PassDesc::Render(r) = pass {
             if let (Draw::Objects(sel), false) = (&r.draw, instanced) {
-                for o in compiled.scene.selected(sel) {
+                for o in compiled.scene.drawn(sel, compiled.topology_of(pass)) {
                     // Static objects get their offsets after the per-frame part.
                     let at = if compiled.scene.moves(o) {
                         let at = take(std::mem::size_of::<ObjectUniforms>() as u64);

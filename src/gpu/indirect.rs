@@ -20,16 +20,20 @@ use crate::desc::{Dispatch, Draw, PassDesc, RenderPipelineDesc, Uniform};
 /// One batch's draw.
 pub(super) struct BatchDraw {
     pub(super) mesh: usize,
+    /// Its objects mirror: drawn with the mirrored pipeline.
+    pub(super) mirrored: bool,
     /// Its material group, in the pass's `bind1`.
     pub(super) bind1: usize,
     /// The first instance and how many.
     pub(super) instances: (u32, u32),
 }
 
-/// Consecutive indirect batches with one material group: one multi-draw.
+/// Consecutive indirect batches with one material group and handedness: one multi-draw.
 pub(super) struct Run {
     /// Its material group, in the pass's `bind1`.
     pub(super) bind1: usize,
+    /// Its batches mirror: drawn with the mirrored pipeline.
+    pub(super) mirrored: bool,
     /// The first batch's arguments' offset.
     pub(super) offset: u64,
     /// How many batches.
@@ -134,13 +138,14 @@ impl Renderer {
                 bind1.push(group);
             }
             let offset = base + crate::buffers::DRAW_ARGS_BYTES * b as u64;
+            let mirrored = batch.mirrored;
             if out.indirect.is_some() {
                 match out.runs.last_mut() {
-                    Some(run) if run.bind1 == index => run.count += 1,
-                    _ => out.runs.push(Run { bind1: index, offset, count: 1 }),
+                    Some(run) if run.bind1 == index && run.mirrored == mirrored => run.count += 1,
+                    _ => out.runs.push(Run { bind1: index, mirrored, offset, count: 1 }),
                 }
             } else {
-                out.draws.push(BatchDraw { mesh: batch.mesh, bind1: index, instances: (first, count) });
+                out.draws.push(BatchDraw { mesh: batch.mesh, mirrored, bind1: index, instances: (first, count) });
             }
         }
         if out.indirect.is_some() {
@@ -161,9 +166,29 @@ impl Renderer {
     }
 }
 
+/// The pipelines a pass draws with: its own and, where it draws mirrored objects, the one
+/// with the other front face; and which of them is set.
+pub(super) struct Pipelines<'p> {
+    pub(super) own: &'p wgpu::RenderPipeline,
+    pub(super) mirrored: Option<&'p wgpu::RenderPipeline>,
+    pub(super) set_mirrored: bool,
+}
+
+impl Pipelines<'_> {
+    /// Sets the pipeline for objects that do or do not mirror, where it is not set already.
+    pub(super) fn select(&mut self, rp: &mut wgpu::RenderPass<'_>, mirrored: bool) {
+        let Some(other) = self.mirrored else { return };
+        if mirrored != self.set_mirrored {
+            rp.set_pipeline(if mirrored { other } else { self.own });
+            self.set_mirrored = mirrored;
+        }
+    }
+}
+
 /// Records a pass's batched draws (after its pipeline and group 0 are set).
 pub(super) fn record_batches(
     rp: &mut wgpu::RenderPass<'_>,
+    pipelines: &mut Pipelines<'_>,
     batched: &Batched,
     bind1: &[wgpu::BindGroup],
     dynamic: bool,
@@ -171,6 +196,7 @@ pub(super) fn record_batches(
     meshes: &[super::resources::GpuMesh],
 ) {
     for d in &batched.draws {
+        pipelines.select(rp, d.mirrored);
         rp.set_bind_group(1, &bind1[d.bind1], if dynamic { &[0] } else { &[] });
         let mesh = &meshes[d.mesh];
         for (slot, &stream) in streams.iter().enumerate() {
@@ -185,6 +211,7 @@ pub(super) fn record_batches(
     }
     rp.set_index_buffer(pooled.indices.slice(..), wgpu::IndexFormat::Uint32);
     for run in &batched.runs {
+        pipelines.select(rp, run.mirrored);
         rp.set_bind_group(1, &bind1[run.bind1], if dynamic { &[0] } else { &[] });
         if batched.multi_draw {
             rp.multi_draw_indexed_indirect(args, run.offset, run.count);

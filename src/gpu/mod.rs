@@ -17,6 +17,7 @@ mod indirect;
 mod live;
 mod mesh_pool;
 mod mipgen;
+mod mirrored;
 mod params;
 mod pass_binding;
 mod pipeline_cache;

@@ -255,6 +255,7 @@ impl Renderer {
             }
             let item = DrawItem {
                 mesh: obj.mesh,
+                mirrored: obj.mirrored(),
                 bind1: index,
                 offset: if wants_object { offset as u32 } else { 0 },
                 centre: (obj.bounds.0 + obj.bounds.1) * 0.5,

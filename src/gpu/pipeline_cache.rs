@@ -69,26 +69,38 @@ pub(super) fn build_pipelines(
             source: shader.gpu_source(defines),
             unfilterable,
         };
-        if let Some(found) = cache.get(&key) {
-            pipelines.push(found.clone());
-            continue;
-        }
-        let pipeline = match previous.and_then(|c| c.get(&key)) {
-            Some(old) => old.clone(),
-            None => {
-                built += 1;
-                let module = modules.entry(pi).or_insert_with(|| {
-                    device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                        label: Some(&path.display().to_string()),
-                        source: wgpu::ShaderSource::Wgsl(key.source.as_str().into()),
-                    })
-                });
-                let shader = shader.for_entries(&key.desc.entry_points());
-                build(device, module, &shader, &key.desc, overrides, &key.unfilterable)
+        let mut get = |key: PipelineKey| -> PassPipeline {
+            if let Some(found) = cache.get(&key) {
+                return found.clone();
             }
+            let pipeline = match previous.and_then(|c| c.get(&key)) {
+                Some(old) => old.clone(),
+                None => {
+                    built += 1;
+                    let module = modules.entry(pi).or_insert_with(|| {
+                        device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                            label: Some(&path.display().to_string()),
+                            source: wgpu::ShaderSource::Wgsl(key.source.as_str().into()),
+                        })
+                    });
+                    let shader = shader.for_entries(&key.desc.entry_points());
+                    build(device, module, &shader, &key.desc, key.overrides, &key.unfilterable)
+                }
+            };
+            cache.insert(key, pipeline.clone());
+            pipeline
         };
-        pipelines.push(pipeline.clone());
-        cache.insert(key, pipeline);
+        let mut pipeline = get(key.clone());
+        // Mirrored objects draw with the other front face (see `mirrored.rs`).
+        if let (PipelineDesc::Render(desc), true) = (&key.desc, super::mirrored::draws_mirrored(compiled, pass)) {
+            let other = get(PipelineKey { overrides: super::mirrored::flipped(desc, overrides), ..key.clone() });
+            if let (PassPipeline::Render { mirrored, .. }, PassPipeline::Render { pipeline: flipped, .. }) =
+                (&mut pipeline, other)
+            {
+                *mirrored = Some(flipped);
+            }
+        }
+        pipelines.push(pipeline);
     }
     Ok((pipelines, cache, built))
 }
@@ -113,7 +125,7 @@ fn build(
                 immediate_size: 0,
             });
             let pipeline = render_pipeline(device, module, &layout, desc, overrides);
-            PassPipeline::Render { pipeline, group0, group1 }
+            PassPipeline::Render { pipeline, group0, group1, mirrored: None }
         }
         PipelineDesc::Compute(desc) => {
             let group0 = group_layout(device, shader, 0, wgpu::ShaderStages::COMPUTE, unfilterable);

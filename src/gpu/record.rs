@@ -90,9 +90,11 @@ impl Renderer {
         for (k, gp) in passes.iter().enumerate() {
             self.buffers.init_before(encoder, k);
             match &self.pipelines[k] {
-                PassPipeline::Render { pipeline, .. } => {
+                PassPipeline::Render { pipeline, mirrored, .. } => {
                     let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
                     rp.set_pipeline(pipeline);
+                    let mut pipelines =
+                        super::indirect::Pipelines { own: pipeline, mirrored: mirrored.as_ref(), set_mirrored: false };
                     if let Some([x, y, w, h]) = gp.viewport {
                         rp.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
                     }
@@ -107,6 +109,7 @@ impl Renderer {
                         rp.draw(0..3, 0..1);
                     }
                     for d in &gp.draws {
+                        pipelines.select(&mut rp, d.mirrored);
                         let offsets = [d.offset];
                         rp.set_bind_group(1, &gp.bind1[d.bind1], if gp.dynamic { &offsets[..] } else { &[] });
                         let mesh = &self.meshes[d.mesh];
@@ -118,6 +121,7 @@ impl Renderer {
                     }
                     super::indirect::record_batches(
                         &mut rp,
+                        &mut pipelines,
                         &gp.batched,
                         &gp.bind1,
                         gp.dynamic,

@@ -148,6 +148,8 @@ pub(super) enum PassPipeline {
         pipeline: wgpu::RenderPipeline,
         group0: wgpu::BindGroupLayout,
         group1: wgpu::BindGroupLayout,
+        /// The same with the other front face, for mirrored objects, where the pass draws any.
+        mirrored: Option<wgpu::RenderPipeline>,
     },
     Compute {
         pipeline: wgpu::ComputePipeline,
@@ -197,6 +199,8 @@ pub(super) struct GpuPass {
 
 pub(super) struct DrawItem {
     pub(super) mesh: usize,
+    /// The object's world matrix mirrors: drawn with the mirrored pipeline.
+    pub(super) mirrored: bool,
     pub(super) bind1: usize,
     pub(super) offset: u32,
     /// The centre of the object's world bounds (at time 0; each frame's for moving objects),

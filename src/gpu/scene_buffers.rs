@@ -169,7 +169,7 @@ impl SceneBuffers {
                     Input::SceneInstances { .. } => {
                         let PassDesc::Render(r) = pass else { continue };
                         let Draw::Objects(sel) = &r.draw else { continue };
-                        let mine = batches(scene, scene.selected(sel));
+                        let mine = batches(scene, scene.drawn(sel, compiled.topology_of(pass)));
                         let mut list: Vec<u32> = Vec::new();
                         let mut runs = Vec::with_capacity(mine.len());
                         for b in &mine {

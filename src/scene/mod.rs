@@ -14,7 +14,7 @@ mod tangents;
 
 pub use camera::Camera;
 pub use load::{frame_bounds, is_gltf, load_scene, load_scene_source, scene_from_model};
-pub use mesh::{MeshData, Vertex};
+pub use mesh::{MeshData, MorphTarget, Primitives, Vertex};
 pub use orbit::Orbit;
 pub use plane::Plane;
 
@@ -24,7 +24,16 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3};
 
-use crate::desc::{AlphaMode, PlaneSide, Selection, Side};
+use crate::desc::{AlphaMode, PlaneSide, Selection, Side, Topology};
+
+/// What a pipeline's topology assembles, ranked as [`Primitives::rank`].
+pub fn topology_rank(t: Topology) -> u8 {
+    match t {
+        Topology::PointList => 0,
+        Topology::LineList => 1,
+        Topology::TriangleList | Topology::TriangleStrip => 2,
+    }
+}
 
 /// A scene ready to draw.
 #[derive(Clone, Debug)]
@@ -99,6 +108,8 @@ pub struct Pbr {
     pub alpha_cutoff: f32,
     /// Whether back faces are drawn (with flipped normals).
     pub double_sided: bool,
+    /// Shown in its base colour, without lighting (`KHR_materials_unlit`).
+    pub unlit: bool,
 }
 
 impl Default for Pbr {
@@ -114,6 +125,7 @@ impl Default for Pbr {
             alpha: AlphaMode::Opaque,
             alpha_cutoff: 0.5,
             double_sided: false,
+            unlit: false,
         }
     }
 }
@@ -180,6 +192,12 @@ pub struct Object {
 }
 
 impl Object {
+    /// Whether its world matrix mirrors (a negative determinant: an odd number of negative
+    /// scales), so that its triangles wind the other way on screen. Judged at time 0.
+    pub fn mirrored(&self) -> bool {
+        self.world.determinant() < 0.0
+    }
+
     /// Whether its bounds reach at least partly to `side` of `plane`.
     pub fn touches(&self, plane: &Plane, side: Side) -> bool {
         let (lo, hi) = self.bounds;
@@ -271,6 +289,13 @@ impl Scene {
                 || self.materials.get(obj.material).is_some_and(|m| sel.alpha.contains(&m.pbr.alpha));
             (tagged && !excluded && side && alpha).then_some(o)
         })
+    }
+
+    /// The objects a selection draws with a pipeline of `topology`: those [`Scene::selected`]
+    /// picks whose meshes that topology can draw (a triangle pipeline no points or lines).
+    pub fn drawn<'s>(&'s self, sel: &'s Selection, topology: Topology) -> impl Iterator<Item = usize> + 's {
+        let rank = topology_rank(topology);
+        self.selected(sel).filter(move |&o| self.meshes[self.objects[o].mesh].primitives.rank() >= rank)
     }
 
     /// The camera of that name.

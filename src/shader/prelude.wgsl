@@ -134,7 +134,8 @@ struct TgMaterial {
     emissive: vec4f,
     // x: metallic; y: roughness; z: normal scale; w: occlusion strength.
     params: vec4f,
-    // x: alpha cut-off; y: alpha mode (0 opaque, 1 mask, 2 blend); z: 1 if double-sided.
+    // x: alpha cut-off; y: alpha mode (0 opaque, 1 mask, 2 blend); z: 1 if double-sided;
+    // w: 1 if unlit (KHR_materials_unlit: shown in its base colour).
     alpha: vec4f,
     // base_color, metallic_roughness, normal, occlusion, emissive.
     textures: array<TgTextureRef, 5>,

@@ -36,7 +36,7 @@ pub(super) fn check(
         let Some(&pi) = graph.pipelines.get(&rp.pipeline) else { continue };
         let PipelineDesc::Render(r) = &g.pipelines[pi] else { continue };
         let wanted = r.vertex_layout.attributes();
-        for o in scene.selected(sel) {
+        for o in scene.drawn(sel, r.topology) {
             let obj = &scene.objects[o];
             let mesh = &scene.meshes[obj.mesh];
             // Texture coordinates a mesh lacks are fed as zeros (uv0) or as uv0 (uv1): only
