@@ -1,4 +1,6 @@
 //! Generates the textures under `assets/textures/`: `cargo run --release --example make_textures`.
+//! `sky.hdr` is an environment for image-based lighting: an equirectangular HDR image (see
+//! [`sky_radiance`]).
 //!
 //! Everything is procedural and deterministic (tileable value noise and sine waves), so the
 //! images' origin is this file.
@@ -51,6 +53,49 @@ fn grey(f: impl Fn(f32, f32) -> f32) -> RgbaImage {
         let g = f(u, v);
         [g, g, g]
     })
+}
+
+/// The sky's linear radiance along direction `d` (y up): a blue gradient to a hazy horizon,
+/// drifting bands of cloud, a bright patch where the sun stands (its disc left out: scenes
+/// light with the sun as a punctual light), and a warm ground, darker towards the nadir.
+fn sky_radiance(d: glam::Vec3, u: f32) -> [f32; 3] {
+    let sun = glam::Vec3::new(-0.45, 0.55, 0.7).normalize();
+    if d.y >= 0.0 {
+        let up = d.y;
+        let t = 1.0 - (-up * 4.0).exp();
+        let zenith = glam::Vec3::new(0.10, 0.26, 0.70);
+        let horizon = glam::Vec3::new(0.80, 0.84, 0.90);
+        let mut c = horizon.lerp(zenith, t);
+        // Clouds: value noise in longitude and elevation, thinning towards the zenith.
+        let cloud = (fbm(u, up * 0.9, 11) - 0.45).max(0.0) * 2.4 * (1.0 - up).powf(0.7);
+        c = c.lerp(glam::Vec3::splat(1.1), cloud.min(1.0));
+        let glow = d.dot(sun).max(0.0);
+        c += glam::Vec3::new(1.0, 0.85, 0.6) * (glow.powf(64.0) * 6.0 + glow.powf(8.0) * 0.4);
+        c.into()
+    } else {
+        let down = -d.y;
+        let g = 0.85 + 0.15 * fbm(u, down, 12);
+        let ground = glam::Vec3::new(0.26, 0.22, 0.17) * g * (1.0 - 0.5 * down);
+        // A thin haze where the ground meets the sky.
+        ground.lerp(glam::Vec3::new(0.6, 0.62, 0.64), (-down * 30.0).exp() * 0.6).into()
+    }
+}
+
+/// `sky.hdr`: [`sky_radiance`] in an equirectangular image, longitude along x (the centre
+/// column looking down -z, as shaders/environment.wgsl reads it), the top row straight up.
+fn sky_hdr(path: &Path) {
+    let (w, h) = (512usize, 256usize);
+    let mut pixels = Vec::with_capacity(w * h);
+    for y in 0..h {
+        for x in 0..w {
+            let (u, v) = ((x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32);
+            let (lon, lat) = ((u - 0.5) * TAU, v * std::f32::consts::PI);
+            let d = glam::Vec3::new(lat.sin() * lon.sin(), lat.cos(), -lat.sin() * lon.cos());
+            pixels.push(image::Rgb(sky_radiance(d, u)));
+        }
+    }
+    let file = std::io::BufWriter::new(std::fs::File::create(path).expect("create sky.hdr"));
+    image::codecs::hdr::HdrEncoder::new(file).encode(&pixels, w, h).expect("write sky.hdr");
 }
 
 fn main() {
@@ -114,6 +159,9 @@ fn main() {
         (-8.0, 5.0, 0.06, 0.7),
         (11.0, 9.0, 0.04, 5.2),
     ];
+    sky_hdr(&dir.join("sky.hdr"));
+    println!("wrote assets/textures/sky.hdr");
+
     save(
         "water_normal.png",
         image(|u, v| {

@@ -6,7 +6,8 @@
 // otherwise), so that reflection and refraction passes can draw with it; with `SHADOWS` and
 // `SHADOW_CUBE` defined, light views' shadow maps as shaders/lit.wgsl reads them. With `HDR`
 // defined (by a graph's option) it writes linear light for a later tone map instead of its
-// own curve.
+// own curve. With `IBL` defined, light from an environment's prefiltered cube maps instead
+// of the sky and ground colours.
 #ifdef CLIP_DISTANCES
 enable clip_distances;
 #endif
@@ -33,6 +34,15 @@ enable clip_distances;
 #ifdef SHADOW_CUBE
 // A point light's cube shadow map.
 @group(0) @binding(12) var shadow_cube: texture_depth_cube;
+#endif
+#ifdef IBL
+// Image-based lighting (graphs/pbr.ron's `image_based_lighting` template): the diffuse
+// irradiance cube, the specular cube prefiltered per roughness along its mip levels, and the
+// split sum's scale and bias by n.v and roughness.
+@group(0) @binding(13) var irradiance_map: texture_cube<f32>;
+@group(0) @binding(14) var specular_map: texture_cube<f32>;
+@group(0) @binding(15) var brdf_lut: texture_2d<f32>;
+@group(0) @binding(16) var ibl_sampler: sampler;
 #endif
 #ifdef SHADOWS
 @group(0) @binding(11) var shadow_sampler: sampler_comparison;
@@ -121,6 +131,24 @@ fn smith_schlick(n_v: f32, n_l: f32, roughness: f32) -> f32 {
 fn fresnel_schlick(v_h: f32, f0: vec3f) -> vec3f {
     return f0 + (1.0 - f0) * pow(1.0 - v_h, 5.0);
 }
+
+#ifdef IBL
+// The environment's light on a surface: the irradiance by the normal for the diffuse part,
+// the prefiltered cube along the reflection at the roughness's level for the specular part,
+// scaled by the split sum's F0 scale and bias; the Fresnel of the rough surface (Fdez-Aguera's
+// roughness-aware Schlick) sets how much is left for the diffuse part.
+fn environment_light(n: vec3f, r: vec3f, n_v: f32, f0: vec3f, albedo: vec3f, metallic: f32, roughness: f32) -> vec3f {
+    let ab = textureSampleLevel(brdf_lut, ibl_sampler, vec2f(n_v, roughness), 0.0).rg;
+    let top = f32(textureNumLevels(specular_map) - 1u);
+    let prefiltered = textureSampleLevel(specular_map, ibl_sampler, r, roughness * top).rgb;
+    let specular = prefiltered * (f0 * ab.x + ab.y);
+    let fr = max(vec3f(1.0 - roughness), f0) - f0;
+    let ks = f0 + fr * pow(1.0 - n_v, 5.0);
+    let irradiance = textureSampleLevel(irradiance_map, ibl_sampler, n, 0.0).rgb;
+    let diffuse = irradiance * albedo * (1.0 - ks) * (1.0 - metallic);
+    return diffuse + specular;
+}
+#endif
 
 // How much of light `light` reaches `p` (normal `n`): 1 where no light view of it casts a
 // shadow there. 3x3 percentage-closer filtering on the comparison sampler (the prelude's);
@@ -233,11 +261,15 @@ fn fs_main(in: FsIn, @builtin(front_facing) front: bool) -> @location(0) vec4f {
         lit += (diffuse + spec) * radiance * n_l * shadow(i, in.world, geometric);
     }
     let occlusion = mix(1.0, ao, material.params.w * t[3].v.w);
+    let r = reflect(-v, n);
+#ifdef IBL
+    let ambient = environment_light(n, r, n_v, f0, base.rgb, metallic, roughness) * occlusion;
+#else
     // Light from the sky and the ground: diffuse by the normal, specular by the reflection.
     let diffuse_env = mix(params.ground, params.sky, n.y * 0.5 + 0.5) * base.rgb * (1.0 - metallic);
-    let r = reflect(-v, n);
     let specular_env = mix(params.ground, params.sky, smoothstep(-0.2, 0.2, r.y)) * fresnel_schlick(n_v, f0) * (1.0 - 0.7 * roughness);
     let ambient = (diffuse_env + specular_env) * occlusion;
+#endif
     let emitted = material.emissive.rgb * em;
 #ifdef HDR
     let c = (lit + ambient + emitted) * params.exposure;

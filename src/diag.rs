@@ -111,6 +111,9 @@ pub enum Code {
     /// texture that is not history, history never written, the output as history, a view of
     /// part of one.
     HistoryMisuse,
+    /// A pass that runs on change writing what is not persistent, or reading what changes
+    /// every frame.
+    OnChangeMisuse,
     /// A copy between formats that cannot be copied into each other.
     CopyFormat,
     /// A copy whose region does not fit its ends, or whose ends differ in size or layers.
@@ -265,6 +268,7 @@ impl Code {
             StorageMismatch => "E0708",
             SameSubresource => "E0709",
             HistoryMisuse => "E0710",
+            OnChangeMisuse => "E0716",
             CopyFormat => "E0711",
             CopySize => "E0712",
             CopyMisuse => "E0713",

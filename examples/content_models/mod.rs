@@ -14,6 +14,8 @@
 //! - `unlit.gltf`: `KHR_materials_unlit`;
 //! - `quantized.gltf` and `quantized_twin.gltf`: a cube in `KHR_mesh_quantization`'s integer
 //!   types and the same cube in floats;
+//! - `metal_sphere.gltf`: a white mirror-smooth metal sphere, no lights (a scene's default sun
+//!   lights it), for image-based lighting;
 //! - under `tests/bad/`, `gltf_draco.gltf`: a Draco-compressed primitive, whose accessors
 //!   have no buffer views (as Draco's never do).
 
@@ -356,6 +358,23 @@ fn draco() -> Value {
     finish(&b, root)
 }
 
+/// A unit sphere of white metal, roughness 0, seen from a camera on +z 3.2 away; no lights.
+fn metal_sphere() -> Value {
+    let mut b = Buffers::default();
+    let (p, uv, _, idx) = sphere(64, 32, 1.0);
+    let attributes =
+        json!({"POSITION": b.floats(&p, true), "NORMAL": b.floats(&p, false), "TEXCOORD_0": b.floats(&uv, false)});
+    let indices = b.indices_u16(&idx);
+    let root = json!({
+        "scenes": [{"nodes": [0, 1]}],
+        "nodes": [{"name": "ball", "mesh": 0}, camera_node([0.0, 0.0, 3.2], 0.0)],
+        "meshes": [{"primitives": [{"attributes": attributes, "indices": indices, "material": 0}]}],
+        "materials": [{"name": "mirror", "pbrMetallicRoughness": {"baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 1.0, "roughnessFactor": 0.0}}],
+        "cameras": perspective(0.8)
+    });
+    finish(&b, root)
+}
+
 /// Writes the set: `write(path, bytes)` for each file.
 pub fn write_all(root: &Path, write: &dyn Fn(&Path, &[u8]), pretty: &dyn Fn(&Value) -> Vec<u8>) {
     let dir = root.join("tests/gltf/content");
@@ -370,5 +389,6 @@ pub fn write_all(root: &Path, write: &dyn Fn(&Path, &[u8]), pretty: &dyn Fn(&Val
     write(&dir.join("unlit.gltf"), &pretty(&unlit()));
     write(&dir.join("quantized.gltf"), &pretty(&quantized(true)));
     write(&dir.join("quantized_twin.gltf"), &pretty(&quantized(false)));
+    write(&dir.join("metal_sphere.gltf"), &pretty(&metal_sphere()));
     write(&root.join("tests/bad/gltf_draco.gltf"), &pretty(&draco()));
 }

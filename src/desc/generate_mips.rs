@@ -19,4 +19,7 @@ pub struct GenerateMipsDesc {
     /// An expression over the graph's options; the pass exists only where it is true.
     #[serde(default)]
     pub enabled: Option<String>,
+    /// Every frame, or only when what it makes is out of date ([`Run`]).
+    #[serde(default)]
+    pub run: super::Run,
 }

@@ -79,6 +79,15 @@ impl PassDesc {
             PassDesc::GenerateMips(p) => p.enabled.as_deref(),
         }
     }
+    /// Whether it runs every frame or only when what it makes is out of date.
+    pub fn run(&self) -> Run {
+        match self {
+            PassDesc::Render(p) => p.run,
+            PassDesc::Compute(p) => p.run,
+            PassDesc::Copy(p) => p.run,
+            PassDesc::GenerateMips(p) => p.run,
+        }
+    }
     /// The camera it renders from, if named.
     pub fn camera(&self) -> Option<&str> {
         match self {
@@ -87,6 +96,22 @@ impl PassDesc {
             PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
         }
     }
+}
+
+/// When a pass runs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Deserialize)]
+pub enum Run {
+    /// Every frame.
+    #[default]
+    EveryFrame,
+    /// Only when what it writes is out of date: in the first frame after its persistent
+    /// outputs were created (the first build, a rebuild or resize that made them anew), after
+    /// a rebuild that changed the pass, its pipeline or shader, or an image it reads, after
+    /// `Renderer::set_param` changed its parameters, and in any frame in which a pass that
+    /// writes what it reads ran. It writes only persistent textures and buffers, which keep
+    /// its results for the frames it skips; it reads only images and persistent resources
+    /// that such passes write (E0716).
+    OnChange,
 }
 
 /// A render pass.
@@ -150,6 +175,9 @@ pub struct RenderPassDesc {
     /// An expression over the graph's options; the pass exists only where it is true.
     #[serde(default)]
     pub enabled: Option<String>,
+    /// Every frame, or only when what it makes is out of date ([`Run`]).
+    #[serde(default)]
+    pub run: Run,
 }
 
 /// A compute pass.
@@ -178,6 +206,9 @@ pub struct ComputePassDesc {
     /// An expression over the graph's options; the pass exists only where it is true.
     #[serde(default)]
     pub enabled: Option<String>,
+    /// Every frame, or only when what it makes is out of date ([`Run`]).
+    #[serde(default)]
+    pub run: Run,
 }
 
 /// A colour attachment.

@@ -37,6 +37,8 @@ pub(super) struct GpuBuffers {
     keys: Vec<Option<KeepKey>>,
     /// Whether every history buffer was kept from the previous renderer (or there are none).
     pub(super) history_kept: bool,
+    /// Per graph buffer: whether this build made it (rather than keeping the previous one's).
+    created: Vec<bool>,
 }
 
 /// What a kept buffer must agree in: kind, bytes, usages and a hash of its initial contents.
@@ -243,7 +245,13 @@ impl GpuBuffers {
             }
             buffers.push(Some(GpuBuffer { buffer, bytes }));
         }
-        Ok(GpuBuffers { buffers, history, inits, keys, history_kept })
+        let created = kept.iter().map(Option::is_none).collect();
+        Ok(GpuBuffers { buffers, history, inits, keys, history_kept, created })
+    }
+
+    /// Whether this build made graph buffer `b` rather than keeping the previous one's.
+    pub(super) fn created(&self, b: usize) -> bool {
+        self.created.get(b).copied().unwrap_or(true)
     }
 
     /// Whether the graph has a history buffer in use.

@@ -103,6 +103,8 @@ impl Renderer {
         params.insert(name.to_owned(), value);
         // The arena is uploaded whole with the next frame.
         write_params(&self.compiled, p, &mut self.arena_cpu[at as usize..(at + len) as usize]);
+        // A pass that runs on change makes what it makes again with the new value.
+        self.on_change.mark(k);
         Ok(())
     }
 

@@ -18,6 +18,7 @@ mod live;
 mod mesh_pool;
 mod mipgen;
 mod mirrored;
+mod on_change;
 mod params;
 mod pass_binding;
 mod pipeline_cache;

@@ -89,6 +89,23 @@ impl Renderer {
         let mut started = web_time::Instant::now();
         for (k, gp) in passes.iter().enumerate() {
             self.buffers.init_before(encoder, k);
+            if self.on_change.skips(k) {
+                // Up to date: its persistent outputs hold what it made. Its timestamps are
+                // still written, so every query the frame resolves was written.
+                if let Some(t) = timer {
+                    for i in 0..2 {
+                        drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                            label: None,
+                            timestamp_writes: Some(t.stamp(k, i)),
+                        }));
+                    }
+                }
+                let ended = web_time::Instant::now();
+                self.cpu_us[k] = (ended - started).as_secs_f64() * 1e6;
+                started = ended;
+                continue;
+            }
+            self.on_change.ran(k);
             match &self.pipelines[k] {
                 PassPipeline::Render { pipeline, mirrored, .. } => {
                     let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));

@@ -72,6 +72,11 @@ pub struct Renderer {
     pub(super) textures: Vec<Option<GpuTexture>>,
     /// Per logical texture: whether it shares its memory with another.
     pub(super) shared: Vec<bool>,
+    /// Per logical texture: whether this build made it (rather than keeping the previous
+    /// renderer's persistent texture).
+    pub(super) created: Vec<bool>,
+    /// Which passes run on change, and which of them are out of date.
+    pub(super) on_change: super::on_change::OnChange,
     /// Per logical texture: a transient attachment, whose store op must discard.
     pub(super) transient: Vec<bool>,
     pub(super) images: Vec<Option<GpuTexture>>,
@@ -266,10 +271,13 @@ impl Renderer {
         let samplers = g.samplers.iter().map(|s| create_sampler(device, s)).collect();
         let mipgen = super::mipgen::MipGenerator::new(device);
         let mut images = Vec::new();
+        let mut image_hashes = Vec::new();
         for (t, path) in g.textures.iter().zip(&compiled.graph.image_paths) {
+            image_hashes.push(None);
             images.push(match path {
                 Some(p) => {
                     let img = decode_image(p)?;
+                    *image_hashes.last_mut().expect("pushed") = Some(super::on_change::image_hash(&img));
                     let mips = t.mip_count((img.width(), img.height()));
                     Some(upload_image(
                         device,
@@ -319,7 +327,10 @@ impl Renderer {
             }
         }
         materials.prepare(device, &scene.materials);
+        let on_change = super::on_change::OnChange::new(&compiled, defines, &image_hashes);
         let mut r = Renderer {
+            on_change,
+            created: Vec::new(),
             mipgen,
             materials,
             compiled,
@@ -366,6 +377,7 @@ impl Renderer {
         check_size(device, size)?;
         self.compiled.check_size(size).map_err(|diagnostics| GpuError::InvalidAtSize { size, diagnostics })?;
         self.size = size;
+        self.on_change.mark_all();
         super::error::scoped(device, "resizing the graph's textures", || self.build_sized(device, None))
     }
 
@@ -452,6 +464,7 @@ impl Renderer {
         let same = old.kind == TextureKind::Persistent
             && old.format == desc.format
             && old.samples == desc.samples
+            && old.shape(size) == desc.shape(size)
             && (texture.width(), texture.height()) == size
             && texture.usage() == usage;
         same.then_some(texture)
@@ -481,6 +494,19 @@ impl Renderer {
     /// How many pipelines building this renderer compiled; the others were reused.
     pub fn pipelines_built(&self) -> usize {
         self.pipelines_built
+    }
+
+    /// How many frames each scheduled pass was recorded in, in schedule order: every frame
+    /// for most, only those in which they were out of date for passes that run on change.
+    pub fn pass_runs(&self) -> Vec<(String, u64)> {
+        let g = &self.compiled.graph.desc;
+        self.compiled
+            .plan
+            .order
+            .iter()
+            .zip(self.on_change.runs())
+            .map(|(&p, &n)| (g.passes[p].name().to_owned(), n))
+            .collect()
     }
 
     /// The memory plan in use.

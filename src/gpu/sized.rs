@@ -14,6 +14,17 @@ impl Renderer {
     /// Creates the size-dependent textures and every pass's bind groups.
     pub(super) fn build_sized(&mut self, device: &wgpu::Device, previous: Option<&Renderer>) -> Result<(), GpuError> {
         let history_kept = self.create_textures(device, previous)?;
+        // Passes that run on change run again where what they write was made anew.
+        let g = &self.compiled.graph;
+        let order = &self.compiled.plan.order;
+        let writes_new = |k: usize| {
+            let p = order[k];
+            g.pass_nodes[p].writes.iter().any(|(w, _)| self.created[w.texture])
+                || g.buffer_uses[p].writes.iter().any(|&b| self.buffers.created(b))
+        };
+        let mut on_change = std::mem::take(&mut self.on_change);
+        on_change.refresh(previous.map(|p| &p.on_change), writes_new);
+        self.on_change = on_change;
         let any_history = self.history.iter().any(Option::is_some) || self.buffers.has_history();
         // New history copies hold no previous frame; where a rebuild kept every one, last
         // frame's copies are still last frame's (reordered so that parity 0 writes next).
@@ -121,6 +132,7 @@ impl Renderer {
         let mut history: Vec<Option<[GpuTexture; 2]>> = (0..g.textures.len()).map(|_| None).collect();
         let mut view_usage = vec![None; g.textures.len()];
         let mut shared = vec![false; g.textures.len()];
+        let mut created = vec![true; g.textures.len()];
         let mut all_history_kept = true;
         for members in memory.slots() {
             let first = members[0];
@@ -153,6 +165,7 @@ impl Renderer {
                 Some([a, b]) => (Some(a), Some(b)),
                 None => (kept, None),
             };
+            let made = kept.is_none();
             let physical = match kept {
                 Some(texture) => texture,
                 None => create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?,
@@ -170,6 +183,7 @@ impl Renderer {
                 history[first] = Some([copy(physical.clone()), copy(other)]);
             }
             for &t in members {
+                created[t] = made;
                 shared[t] = members.len() > 1;
                 // A view may use only what its own format allows (no storage through sRGB).
                 view_usage[t] = mixed.then_some(usage[t] & !wgpu::TextureUsages::COPY_SRC);
@@ -179,6 +193,7 @@ impl Renderer {
             }
         }
         self.textures = textures;
+        self.created = created;
         self.history = history;
         self.shared = shared;
         self.transient = transient;

@@ -252,3 +252,22 @@ fn tg_view_dir(frame: TgFrame, p: vec3f) -> vec3f {
     let back = vec3f(frame.view[0].z, frame.view[1].z, frame.view[2].z);
     return normalize(select(frame.camera_pos.xyz - p, back, frame.time.w > 0.5));
 }
+
+// The unit direction through texture coordinates `uv` (0..1, v down) of cube face `face`
+// (layers +x, -x, +y, -y, +z, -z): what sampling the cube with that direction reads there.
+// A compute pass writing a cube as a 2D array (`view: (dimension: D2Array)`) finds its
+// texel's direction so, from its invocation's layer.
+fn tg_cube_dir(face: u32, uv: vec2f) -> vec3f {
+    let s = uv.x * 2.0 - 1.0;
+    let t = uv.y * 2.0 - 1.0;
+    var d: vec3f;
+    switch face {
+        case 0u: { d = vec3f(1.0, -t, -s); }
+        case 1u: { d = vec3f(-1.0, -t, s); }
+        case 2u: { d = vec3f(s, 1.0, t); }
+        case 3u: { d = vec3f(s, -1.0, -t); }
+        case 4u: { d = vec3f(s, -t, 1.0); }
+        default: { d = vec3f(-s, -t, -1.0); }
+    }
+    return normalize(d);
+}

@@ -13,6 +13,7 @@ mod history_buffers;
 mod light_views;
 mod name_index;
 mod names;
+mod on_change;
 mod passes;
 mod schedule;
 mod shapes;
@@ -130,6 +131,7 @@ pub fn validate(
     viewport::check(&parsed, &graph, &mut diags);
     history::check(&parsed, &graph, &mut diags);
     history_buffers::check(&parsed, &graph, &mut diags);
+    on_change::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, scene, &mut diags);
     buffers::check(&parsed, &graph, scene, shaders, &mut diags);
     buffer_copies::check(&parsed, &graph, &buffers::bytes_of(&parsed, shaders, scene), &mut diags);
