@@ -6,8 +6,9 @@
 // otherwise), so that reflection and refraction passes can draw with it; with `SHADOWS` and
 // `SHADOW_CUBE` defined, light views' shadow maps as shaders/lit.wgsl reads them. With `HDR`
 // defined (by a graph's option) it writes linear light for a later tone map instead of its
-// own curve. With `IBL` defined, light from an environment's prefiltered cube maps instead
-// of the sky and ground colours.
+// own curve. Its ambient light comes from an environment's prefiltered cube maps (group 0,
+// bindings 13 to 16), or with `AMBIENT_FLAT` defined from the sky and ground colours of its
+// parameters.
 #ifdef CLIP_DISTANCES
 enable clip_distances;
 #endif
@@ -35,7 +36,7 @@ enable clip_distances;
 // A point light's cube shadow map.
 @group(0) @binding(12) var shadow_cube: texture_depth_cube;
 #endif
-#ifdef IBL
+#ifndef AMBIENT_FLAT
 // Image-based lighting (graphs/pbr.ron's `image_based_lighting` template): the diffuse
 // irradiance cube, the specular cube prefiltered per roughness along its mip levels, and the
 // split sum's scale and bias by n.v and roughness.
@@ -132,7 +133,7 @@ fn fresnel_schlick(v_h: f32, f0: vec3f) -> vec3f {
     return f0 + (1.0 - f0) * pow(1.0 - v_h, 5.0);
 }
 
-#ifdef IBL
+#ifndef AMBIENT_FLAT
 // The environment's light on a surface: the irradiance by the normal for the diffuse part,
 // the prefiltered cube along the reflection at the roughness's level for the specular part,
 // scaled by the split sum's F0 scale and bias; the Fresnel of the rough surface (Fdez-Aguera's
@@ -262,7 +263,7 @@ fn fs_main(in: FsIn, @builtin(front_facing) front: bool) -> @location(0) vec4f {
     }
     let occlusion = mix(1.0, ao, material.params.w * t[3].v.w);
     let r = reflect(-v, n);
-#ifdef IBL
+#ifndef AMBIENT_FLAT
     let ambient = environment_light(n, r, n_v, f0, base.rgb, metallic, roughness) * occlusion;
 #else
     // Light from the sky and the ground: diffuse by the normal, specular by the reflection.

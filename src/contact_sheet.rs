@@ -14,32 +14,42 @@ const INK: Rgba<u8> = Rgba([230, 230, 230, 255]);
 
 /// Where tile `i` of the sheet begins (its top-left corner).
 pub fn tile_origin(i: usize) -> (u32, u32) {
+    tile_origin_with(i, TILE)
+}
+
+/// [`tile_origin`] for tiles of `tile` pixels.
+pub fn tile_origin_with(i: usize, tile: (u32, u32)) -> (u32, u32) {
     let (col, row) = (i as u32 % COLUMNS, i as u32 / COLUMNS);
-    (GAP + col * (TILE.0 + GAP), GAP + row * (TILE.1 + LABEL + GAP))
+    (GAP + col * (tile.0 + GAP), GAP + row * (tile.1 + LABEL + GAP))
 }
 
 /// The sheet: each image scaled (up with nearest texels, so small mips stay sharp; down with
 /// a triangle filter) into its tile, centred, with its label beneath.
 pub fn contact_sheet(tiles: &[(String, RgbaImage)]) -> RgbaImage {
+    contact_sheet_with(tiles, TILE)
+}
+
+/// [`contact_sheet`] with tiles of `tile` pixels.
+pub fn contact_sheet_with(tiles: &[(String, RgbaImage)], tile: (u32, u32)) -> RgbaImage {
     let cols = (tiles.len() as u32).clamp(1, COLUMNS);
     let rows = (tiles.len() as u32).div_ceil(COLUMNS).max(1);
-    let mut sheet = RgbaImage::from_pixel(GAP + cols * (TILE.0 + GAP), GAP + rows * (TILE.1 + LABEL + GAP), BACKGROUND);
+    let mut sheet = RgbaImage::from_pixel(GAP + cols * (tile.0 + GAP), GAP + rows * (tile.1 + LABEL + GAP), BACKGROUND);
     for (i, (label, img)) in tiles.iter().enumerate() {
-        let (x0, y0) = tile_origin(i);
+        let (x0, y0) = tile_origin_with(i, tile);
         let (w, h) = img.dimensions();
         if w > 0 && h > 0 {
-            let s = (TILE.0 as f32 / w as f32).min(TILE.1 as f32 / h as f32);
+            let s = (tile.0 as f32 / w as f32).min(tile.1 as f32 / h as f32);
             let (tw, th) = (((w as f32 * s) as u32).max(1), ((h as f32 * s) as u32).max(1));
             let filter = if s >= 1.0 { imageops::FilterType::Nearest } else { imageops::FilterType::Triangle };
             let scaled = imageops::resize(img, tw, th, filter);
             imageops::overlay(
                 &mut sheet,
                 &scaled,
-                i64::from(x0 + (TILE.0 - tw) / 2),
-                i64::from(y0 + (TILE.1 - th) / 2),
+                i64::from(x0 + (tile.0 - tw.min(tile.0)) / 2),
+                i64::from(y0 + (tile.1 - th.min(tile.1)) / 2),
             );
         }
-        draw_text(&mut sheet, x0, y0 + TILE.1 + 2, label, TILE.0);
+        draw_text(&mut sheet, x0, y0 + tile.1 + 2, label, tile.0);
     }
     sheet
 }

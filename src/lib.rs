@@ -34,6 +34,8 @@ pub mod gltf;
 pub mod gpu;
 pub mod headless;
 pub mod load;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod model_sheet;
 pub mod names;
 pub mod plan;
 pub mod reload;

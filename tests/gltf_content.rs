@@ -17,8 +17,15 @@ fn content(file: &str) -> PathBuf {
 }
 
 fn pbr(file: &str, size: (u32, u32)) -> Image {
+    pbr_with(file, size, &Settings::none())
+}
+
+/// graphs/pbr.ron with options set.
+fn pbr_with(file: &str, size: (u32, u32), settings: &Settings) -> Image {
     let ctx = common::gpu().expect("gpu");
-    common::render(ctx, &common::repo().join("graphs/pbr.ron"), Some(&content(file)), size, 0.0).1
+    let c = tidegraph::compile_with(&common::repo().join("graphs/pbr.ron"), Some(&content(file)), settings)
+        .unwrap_or_else(|e| panic!("{e}"));
+    common::render_with(ctx, c, size, 0.0, Default::default()).1
 }
 
 /// Mean absolute difference per channel (0..255) over the colour channels, and the share of
@@ -140,10 +147,12 @@ fn mirrored(img: &Image) -> Image {
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn a_node_scaled_by_minus_one_draws_its_twin_mirrored_in_every_path() {
     let ctx = gpu_or_skip!();
-    // The camera and the sun lie in the x = 0 plane: the mirrored model's picture is the
-    // twin's, mirrored. Inside out, its far faces would show instead.
+    // The camera and the sun lie in the x = 0 plane, and the procedural sky is the same
+    // mirrored (its glow follows the sun): the mirrored model's picture is the twin's,
+    // mirrored. Inside out, its far faces would show instead.
     let size = (96, 72);
-    let (twin, scaled) = (pbr("mirror_twin.gltf", size), pbr("mirror_scaled.gltf", size));
+    let sky = Settings::none().set("environment", "sky");
+    let (twin, scaled) = (pbr_with("mirror_twin.gltf", size, &sky), pbr_with("mirror_scaled.gltf", size, &sky));
     write_for_looking("mirror_scaled.png", &scaled);
     let (mean, off) = difference(&mirrored(&twin), &scaled, 12);
     assert!(mean < 1.0 && off < 0.01, "pbr.ron: mean {mean}, {off} of pixels off");
@@ -305,4 +314,124 @@ fn a_draco_file_is_refused_for_its_extension_alone() {
     assert_eq!(errors.len(), 1, "{e}");
     assert_eq!(errors[0].code, Code::GltfUnsupported);
     assert!(errors[0].message.contains("KHR_draco_mesh_compression"), "{e}");
+}
+
+/// A flat white draw of a glTF scene at `time`, 64x64, through the file's own camera.
+fn flat(file: &str, time: f32) -> Image {
+    let ctx = common::gpu().expect("gpu");
+    let graph = common::draw_graph("flat.wgsl", (64, 64), "Clear(0.0, 0.0, 0.0, 1.0)", "Objects()");
+    let g = common::temp_files(&[("graph.ron", &graph), ("flat.wgsl", common::FLAT_WGSL)]);
+    common::render(ctx, &g.path, Some(&content(file)), (64, 64), time).1
+}
+
+/// Whether the pixel showing world point (x, y) of the z = 0 plane is drawn, under an
+/// orthographic camera on the z axis at height `eye_y` with half extents `half`.
+fn drawn_at(img: &Image, (x, y): (f32, f32), eye_y: f32, half: f32) -> bool {
+    let px = ((x / half * 0.5 + 0.5) * img.width() as f32) as u32;
+    let py = ((0.5 - (y - eye_y) / half * 0.5) * img.height() as f32) as u32;
+    img.get_pixel(px, py)[0] > 200
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_skinned_bar_bends_where_its_animated_joint_turns_it() {
+    let _ = gpu_or_skip!();
+    // The bar (0.4 wide, 0 to 2 tall) follows `lower` below y = 0.7 and `upper` (at y = 1)
+    // above 1.3; `upper` turns about z by 90 degrees a second. Its mesh's node is moved 5
+    // along x, which skinning ignores. The camera: on z at y = 1, half extents 2.5.
+    let upper_point = |turn: f32, along: f32| {
+        let q = glam::Quat::from_rotation_z(turn.to_radians());
+        let p = q * glam::Vec3::new(0.0, along, 0.0) + glam::Vec3::Y;
+        (p.x, p.y)
+    };
+    for (time, turn) in [(0.0, 0.0), (0.5, 45.0), (0.75, 67.5)] {
+        let img = flat("skinned.gltf", time);
+        let at = |p: (f32, f32)| drawn_at(&img, p, 1.0, 2.5);
+        assert!(at((0.0, 0.3)), "t = {time}: the lower half stands at the origin");
+        // The upper half's middle and tip, where `upper` has turned them.
+        for along in [0.6, 0.9] {
+            assert!(at(upper_point(turn, along)), "t = {time}: the upper half at {:?}", upper_point(turn, along));
+        }
+        if turn > 0.0 {
+            assert!(!at(upper_point(0.0, 0.9)), "t = {time}: the upper half has left the upright");
+        }
+    }
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn animated_morph_weights_reshape_the_mesh_every_frame() {
+    let _ = gpu_or_skip!();
+    // One unit tall at weight 0, two at 1; the weight runs from 0 to 1 over a second. The
+    // quad's foot is at y = -1; the camera's half extents are 2 (16 pixels a unit).
+    for (time, tall) in [(0.0, 1.0), (0.25, 1.25), (0.75, 1.75)] {
+        let img = flat("morph_animated.gltf", time);
+        let (_, rows) = lit_columns_and_rows(&img, 0..64);
+        let expected = (tall * 16.0f32).round() as u32;
+        assert!(rows.abs_diff(expected) <= 1, "t = {time}: {rows} rows, expected {expected}");
+    }
+}
+
+#[test]
+fn a_skin_that_nothing_animates_is_posed_once_at_load() {
+    // skinned.gltf without its animation, `upper` turned 90 degrees at rest: the upper
+    // vertices are posed on the CPU (no deformer), the lower ones stay.
+    let text = std::fs::read_to_string(content("skinned.gltf")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v.as_object_mut().unwrap().remove("animations");
+    let s = std::f32::consts::FRAC_PI_4.sin();
+    v["nodes"][1]["rotation"] = serde_json::json!([0.0, 0.0, s, s]);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("still.gltf");
+    std::fs::write(&path, serde_json::to_string(&v).unwrap()).unwrap();
+    let m = tidegraph::gltf::load_model(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert!(m.deformers.is_empty());
+    let mesh = &m.meshes[m.objects[0].mesh];
+    let turn = glam::Quat::from_rotation_z(std::f32::consts::FRAC_PI_2);
+    // The rows at y 0 and 0.5 follow `lower`; the top row (y 2) is `upper`'s alone.
+    for (i, vert) in mesh.vertices.iter().enumerate() {
+        let rest = glam::Vec3::new(if i % 2 == 0 { -0.2 } else { 0.2 }, [0.0, 0.5, 0.9, 1.1, 1.5, 2.0][i / 2], 0.0);
+        let expected = match i / 2 {
+            0 | 1 => rest,
+            4 | 5 => turn * (rest - glam::Vec3::Y) + glam::Vec3::Y,
+            _ => continue,
+        };
+        assert!(
+            (glam::Vec3::from(vert.position) - expected).length() < 1e-4,
+            "vertex {i}: {:?}, expected {expected}",
+            vert.position
+        );
+    }
+    assert_eq!(m.objects[0].world, glam::Mat4::IDENTITY, "the mesh's node transform is ignored");
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn a_folder_of_models_becomes_one_labelled_sheet_its_failures_marked() {
+    let ctx = gpu_or_skip!();
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(content("unlit.gltf"), dir.path().join("a_unlit.gltf")).unwrap();
+    std::fs::write(dir.path().join("b_broken.gltf"), "{ not json").unwrap();
+    std::fs::write(dir.path().join("c_notes.txt"), "not a model").unwrap();
+    let graph = common::repo().join("graphs/pbr.ron");
+    let tile = (32, 32);
+    let broken =
+        tidegraph::model_sheet::model_tile(ctx, &graph, &dir.path().join("b_broken.gltf"), tile, &Settings::none());
+    assert_eq!(broken.0, "b_broken.gltf: E0110", "the failing tile names the first error's code");
+    let (sheet, count) = tidegraph::model_sheet::model_sheet(ctx, &graph, dir.path(), tile, &Settings::none()).unwrap();
+    assert_eq!(count, 2, "the two glTF files, not the text file");
+    // Two tiles of 32x32 in a row, 4 pixels apart, each with a 9-pixel label beneath.
+    assert_eq!(sheet.dimensions(), (4 + 2 * 36, 4 + 32 + 9 + 4));
+    write_for_looking("sheet.png", &sheet);
+    let (a, b) =
+        (tidegraph::contact_sheet::tile_origin_with(0, tile), tidegraph::contact_sheet::tile_origin_with(1, tile));
+    // The unlit square shows its base colour at its tile's centre; the broken file is dark red.
+    let p = sheet.get_pixel(a.0 + 16, a.1 + 16);
+    assert!(p[2] > 200 && p[1] > 140 && p[0] < 140, "unlit tile {p:?}");
+    assert_eq!(sheet.get_pixel(b.0 + 16, b.1 + 16).0, [90, 16, 16, 255]);
+    // Each tile has its label: light ink in the rows beneath it.
+    for (x0, y0) in [a, b] {
+        let ink = (x0..x0 + 32).flat_map(|x| (y0 + 33..y0 + 41).map(move |y| (x, y)));
+        assert!(ink.filter(|&(x, y)| sheet.get_pixel(x, y)[0] > 200).count() > 10, "label under ({x0}, {y0})");
+    }
 }

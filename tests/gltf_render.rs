@@ -166,8 +166,16 @@ fn the_pbr_graph_draws_its_scene_and_any_test_file() {
     let ctx = gpu_or_skip!();
     let graph = common::repo().join("graphs/pbr.ron");
     let (_, img) = common::render(ctx, &graph, None, (160, 90), 0.0);
-    // The red sphere (second from the left, in the upper middle): clearly red pixels there.
-    let red = common::red_pixels(&img);
+    // The red sphere (second from the left, in the upper middle): clearly red pixels there
+    // (red well above green and blue: the environment's light and its reflection of the sky
+    // lighten the sphere, so not twice them as `red_pixels` asks).
+    let red: Vec<(u32, u32)> = img
+        .enumerate_pixels()
+        .filter(|(_, _, p)| {
+            p[0] > 110 && i32::from(p[0]) > i32::from(p[1]) + 50 && i32::from(p[0]) > i32::from(p[2]) + 50
+        })
+        .map(|(x, y, _)| (x, y))
+        .collect();
     assert!(red.len() > 100, "{} red pixels", red.len());
     let (cx, cy) = common::centroid(&red);
     assert!((40.0..80.0).contains(&cx) && (20.0..55.0).contains(&cy), "red at ({cx}, {cy})");

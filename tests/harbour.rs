@@ -631,7 +631,7 @@ fn the_frame_is_the_same_whatever_order_the_passes_are_written_in() {
     let ctx = gpu_or_skip!();
     let text = std::fs::read_to_string(graph()).unwrap();
     let (head, items, tail) = split_passes(&text);
-    assert_eq!(items.len(), 19, "the passes of the file");
+    assert_eq!(items.len(), 20, "the passes of the file");
     let (_, shipped) = common::render(ctx, &graph(), None, SIZE, 3.0);
     let mut reversed = items.clone();
     reversed.reverse();

@@ -10,10 +10,13 @@
 //!   (a node scaled by -1 along x), seen from a camera and lit by a sun on the mirror plane;
 //! - `morph.gltf`: one mesh with a morph target, drawn at its default weight and at a
 //!   node's own weight;
+//! - `morph_animated.gltf`: the same quad, its weight animated from 0 to 1 over a second;
 //! - `modes.gltf`: triangles, a line loop and points;
 //! - `unlit.gltf`: `KHR_materials_unlit`;
 //! - `quantized.gltf` and `quantized_twin.gltf`: a cube in `KHR_mesh_quantization`'s integer
 //!   types and the same cube in floats;
+//! - `skinned.gltf`: a bar of two bones, the upper one turned by an animation (the mesh's
+//!   node is moved away, which skinning ignores, as glTF says);
 //! - `metal_sphere.gltf`: a white mirror-smooth metal sphere, no lights (a scene's default sun
 //!   lights it), for image-based lighting;
 //! - under `tests/bad/`, `gltf_draco.gltf`: a Draco-compressed primitive, whose accessors
@@ -239,6 +242,39 @@ fn morph() -> Value {
     finish(&b, root)
 }
 
+/// `morph()`'s quad alone, its weight animated from 0 at 0 s to 1 at 1 s (linear): one unit
+/// tall at first, two at the end.
+fn morph_animated() -> Value {
+    let mut v = morph();
+    v["scenes"] = json!([{"nodes": [0, 2]}]);
+    v["nodes"][0]["translation"] = json!([0.0, -1.0, 0.0]);
+    let mut b = Buffers::default();
+    // Append the keys to the buffer: decode, extend, encode.
+    let uri = v["buffers"][0]["uri"].as_str().unwrap().to_owned();
+    b.bin = decode64(uri.split(',').nth(1).unwrap());
+    b.views = v["bufferViews"].as_array().unwrap().clone();
+    b.accessors = v["accessors"].as_array().unwrap().clone();
+    let times = b.floats(&[[0.0], [1.0]], true);
+    let weights = b.floats(&[[0.0], [1.0]], false);
+    v["animations"] = json!([{"samplers": [{"input": times, "output": weights}], "channels": [{"sampler": 0, "target": {"node": 0, "path": "weights"}}]}]);
+    finish(&b, v)
+}
+
+/// Standard base64 back to bytes (what `base64` writes).
+fn decode64(text: &str) -> Vec<u8> {
+    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let value = |c: u8| T.iter().position(|&t| t == c).unwrap_or(0) as u32;
+    let mut out = Vec::new();
+    for chunk in text.as_bytes().chunks(4) {
+        let n =
+            chunk.iter().enumerate().fold(0u32, |n, (i, &c)| n | if c == b'=' { 0 } else { value(c) << (18 - 6 * i) });
+        let bytes = [(n >> 16) as u8, (n >> 8) as u8, n as u8];
+        let real = chunk.iter().filter(|&&c| c != b'=').count() - 1;
+        out.extend_from_slice(&bytes[..real]);
+    }
+    out
+}
+
 /// One mesh of three primitives in the z = 0 plane: a triangle (left), a square line loop
 /// (middle, corners at x 0 +- 0.5, y +- 0.5) and four points (right, at x 1.5 +- 0.25, y
 /// +- 0.25). An orthographic camera (half extents 2).
@@ -390,5 +426,73 @@ pub fn write_all(root: &Path, write: &dyn Fn(&Path, &[u8]), pretty: &dyn Fn(&Val
     write(&dir.join("quantized.gltf"), &pretty(&quantized(true)));
     write(&dir.join("quantized_twin.gltf"), &pretty(&quantized(false)));
     write(&dir.join("metal_sphere.gltf"), &pretty(&metal_sphere()));
+    write(&dir.join("skinned.gltf"), &pretty(&skinned()));
+    write(&dir.join("morph_animated.gltf"), &pretty(&morph_animated()));
     write(&root.join("tests/bad/gltf_draco.gltf"), &pretty(&draco()));
+}
+
+/// A bar of two bones standing on the origin, 0.4 wide and 2 tall, its vertices in rows at
+/// y = 0, 0.5, 0.9, 1.1, 1.5 and 2: the lower rows follow joint `lower` (at the origin), the
+/// upper rows joint `upper` (at y = 1, a child of `lower`), the two middle rows half each.
+/// An animation turns `upper` about z from 0 to 90 degrees over 1 second (linear), so at 1 s
+/// the bar's top points along -x. An orthographic camera (half extents 2.5) on +z.
+pub fn skinned() -> Value {
+    let mut b = Buffers::default();
+    let rows = [0.0f32, 0.5, 0.9, 1.1, 1.5, 2.0];
+    let mut p = Vec::new();
+    let (mut joints, mut weights) = (Vec::new(), Vec::new());
+    for &y in &rows {
+        for x in [-0.2f32, 0.2] {
+            p.push([x, y, 0.0]);
+            joints.push([0u16, 1, 0, 0]);
+            // The weight of `lower`.
+            let w = if y < 0.7 {
+                1.0
+            } else if y < 1.3 {
+                0.5
+            } else {
+                0.0
+            };
+            weights.push([w, 1.0 - w, 0.0, 0.0]);
+        }
+    }
+    let mut idx = Vec::new();
+    for r in 0..rows.len() as u32 - 1 {
+        let a = r * 2;
+        idx.extend_from_slice(&[a, a + 1, a + 3, a, a + 3, a + 2]);
+    }
+    let n = vec![[0.0, 0.0, 1.0]; p.len()];
+    let joint_bytes: Vec<u8> = joints.iter().flatten().flat_map(|j| j.to_le_bytes()).collect();
+    let jv = b.view(&joint_bytes);
+    b.accessors.push(json!({"bufferView": jv, "componentType": 5123, "count": p.len(), "type": "VEC4"}));
+    let joint_acc = b.accessors.len() - 1;
+    // Inverse bind matrices: the joints' rest world transforms inverted (column-major).
+    let ibm = [glam::Mat4::IDENTITY, glam::Mat4::from_translation(glam::Vec3::new(0.0, -1.0, 0.0))];
+    let ibm_bytes: Vec<u8> = ibm.iter().flat_map(|m| m.to_cols_array()).flat_map(|f| f.to_le_bytes()).collect();
+    let iv = b.view(&ibm_bytes);
+    b.accessors.push(json!({"bufferView": iv, "componentType": 5126, "count": 2, "type": "MAT4"}));
+    let ibm_acc = b.accessors.len() - 1;
+    let attributes = json!({
+        "POSITION": b.floats(&p, true), "NORMAL": b.floats(&n, false),
+        "JOINTS_0": joint_acc, "WEIGHTS_0": b.floats(&weights, false)
+    });
+    let indices = b.indices_u16(&idx);
+    let times = b.floats(&[[0.0], [1.0]], true);
+    let turn = glam::Quat::from_rotation_z(std::f32::consts::FRAC_PI_2);
+    let rotations = b.floats(&[[0.0, 0.0, 0.0, 1.0], turn.to_array()], false);
+    let root = json!({
+        "scenes": [{"nodes": [0, 2, 3]}],
+        "nodes": [
+            {"name": "lower", "children": [1]},
+            {"name": "upper", "translation": [0.0, 1.0, 0.0]},
+            {"name": "bar", "mesh": 0, "skin": 0, "translation": [5.0, 0.0, 0.0]},
+            {"name": "eye", "translation": [0.0, 1.0, 5.0], "camera": 0}
+        ],
+        "skins": [{"joints": [0, 1], "inverseBindMatrices": ibm_acc, "skeleton": 0}],
+        "meshes": [{"primitives": [{"attributes": attributes, "indices": indices, "material": 0}]}],
+        "materials": [{"name": "white", "doubleSided": true, "pbrMetallicRoughness": {"baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0}}],
+        "animations": [{"samplers": [{"input": times, "output": rotations}], "channels": [{"sampler": 0, "target": {"node": 1, "path": "rotation"}}]}],
+        "cameras": [{"type": "orthographic", "orthographic": {"xmag": 2.5, "ymag": 2.5, "znear": 0.1, "zfar": 20.0}}]
+    });
+    finish(&b, root)
 }

@@ -1,6 +1,7 @@
-//! glTF animations: node translation, rotation and scale channels as rig tracks. Every
-//! animation plays at once, each looping over its own duration; morph target weights are
-//! skipped with a warning.
+//! glTF animations: node translation, rotation and scale channels as rig tracks, and morph
+//! target weight channels as weight tracks (for the deforming meshes of `gpu/deform.rs`).
+//! Every animation plays at once, each looping over its own duration; weights of a mesh
+//! with more targets than a deforming mesh takes are skipped with a warning.
 
 use glam::{Quat, Vec3};
 use gltf::accessor::{DataType, Dimensions};
@@ -11,10 +12,11 @@ use super::Fault;
 use crate::desc::Interpolation;
 use crate::diag::Code;
 use crate::scene::animation::{Channels, Key, Node, Rig, Track, Trs};
+use crate::scene::deform::{Weights, MAX_MORPH_TARGETS};
 
-/// The file's nodes as a rig with their animation channels, and per node whether it or an
-/// ancestor moves.
-pub type Animated = (Rig, Vec<bool>);
+/// The file's nodes as a rig with their animation channels, per node whether it or an
+/// ancestor moves, and the nodes whose morph weights are animated, with their tracks.
+pub type Animated = (Rig, Vec<bool>, Vec<(usize, Track<Weights>)>);
 
 /// Reads every animation; `None` where the file has none. Skipped channels are pushed to
 /// `skipped`, to be reported as warnings.
@@ -43,6 +45,7 @@ pub fn rig(doc: &gltf::Document, buffers: &[Vec<u8>], skipped: &mut Vec<Fault>) 
         }
     }
     let json = doc.as_json();
+    let mut weights = Vec::new();
     for (a, anim) in json.animations.iter().enumerate() {
         // Read every sampler this animation's channels use, then its duration.
         let mut tracks: Vec<(usize, Property, Sampled)> = Vec::new();
@@ -74,11 +77,12 @@ pub fn rig(doc: &gltf::Document, buffers: &[Vec<u8>], skipped: &mut Vec<Fault>) 
                     ));
                 }
             };
-            if property == Property::MorphTargetWeights {
+            let targets = morph_targets(doc, node);
+            if property == Property::MorphTargetWeights && (targets == 0 || targets > MAX_MORPH_TARGETS) {
                 skipped.push(Fault::new(
                     Code::GltfAnimationSkipped,
                     &format!("{at}.target.path"),
-                    "morph target weights are not animated (tidegraph has no morph targets); this channel is skipped",
+                    format!("morph weights of {targets} targets; tidegraph animates 1 to {MAX_MORPH_TARGETS}: this channel is skipped"),
                 ));
                 continue;
             }
@@ -86,8 +90,12 @@ pub fn rig(doc: &gltf::Document, buffers: &[Vec<u8>], skipped: &mut Vec<Fault>) 
                 gltf::json::validation::Checked::Valid(i) => i,
                 gltf::json::validation::Checked::Invalid => GltfInterpolation::Linear,
             };
-            let sampled =
-                sample(doc, buffers, &format!("animations[{a}].samplers[{s}]"), sampler, interpolation, property)?;
+            let at = format!("animations[{a}].samplers[{s}]");
+            let sampled = if property == Property::MorphTargetWeights {
+                sample_weights(doc, buffers, &at, sampler, interpolation, targets)?
+            } else {
+                sample(doc, buffers, &at, sampler, interpolation, property)?
+            };
             tracks.push((node, property, sampled));
         }
         let period = tracks.iter().filter_map(|t| t.2.times.last()).fold(0.0f32, |m, &t| m.max(t));
@@ -105,7 +113,7 @@ pub fn rig(doc: &gltf::Document, buffers: &[Vec<u8>], skipped: &mut Vec<Fault>) 
                     }
                     ch.rotation = Some(t);
                 }
-                Property::MorphTargetWeights => {}
+                Property::MorphTargetWeights => weights.push((node, s.weights_track(period))),
             }
         }
     }
@@ -124,18 +132,37 @@ pub fn rig(doc: &gltf::Document, buffers: &[Vec<u8>], skipped: &mut Vec<Fault>) 
             false
         })
         .collect();
-    Ok(Some((Rig { nodes }, moving)))
+    Ok(Some((Rig { nodes }, moving, weights)))
 }
 
-/// A sampler's keys as read: times, values and (cubic) tangents, four components each.
+/// A sampler's keys as read: times, values and (cubic) tangents, four components each, or,
+/// for morph weights, as many as the mesh has targets (in `weights`).
 struct Sampled {
     times: Vec<f32>,
     values: Vec<[f32; 4]>,
     tangents: Vec<[[f32; 4]; 2]>,
+    weights: Vec<Weights>,
+    weight_tangents: Vec<[Weights; 2]>,
     interpolation: Interpolation,
 }
 
+/// How many morph targets node `node`'s mesh has (its primitives' most).
+fn morph_targets(doc: &gltf::Document, node: usize) -> usize {
+    let mesh = doc.nodes().nth(node).and_then(|n| n.mesh());
+    mesh.map_or(0, |m| m.primitives().map(|p| p.morph_targets().len()).max().unwrap_or(0))
+}
+
 impl Sampled {
+    fn weights_track(self, period: f32) -> Track<Weights> {
+        Track {
+            times: self.times,
+            values: self.weights,
+            tangents: self.weight_tangents,
+            interpolation: self.interpolation,
+            period,
+        }
+    }
+
     fn track<T: Key>(self, period: f32, f: impl Fn([f32; 4]) -> T) -> Track<T> {
         Track {
             times: self.times,
@@ -155,24 +182,8 @@ fn sample(
     interpolation: GltfInterpolation,
     property: Property,
 ) -> Result<Sampled, Fault> {
-    let (input, output) = (sampler.input.value(), sampler.output.value());
-    let times: Vec<f32> =
-        read_floats::<1>(doc, buffers, input, &format!("{at}.input"), &[Dimensions::Scalar], &[DataType::F32])?
-            .into_iter()
-            .map(|[t]| t)
-            .collect();
-    if times.is_empty() {
-        return Err(Fault::new(Code::GltfAnimation, &format!("{at}.input"), "an animation sampler without key times"));
-    }
-    if let Some(k) =
-        (0..times.len()).find(|&k| !times[k].is_finite() || times[k] < 0.0 || (k > 0 && times[k] <= times[k - 1]))
-    {
-        return Err(Fault::new(
-            Code::GltfAnimation,
-            &format!("{at}.input"),
-            format!("key time {k} ({}) is not after the one before it: times must increase from 0 on", times[k]),
-        ));
-    }
+    let output = sampler.output.value();
+    let times = key_times(doc, buffers, at, sampler)?;
     let values = match property {
         Property::Rotation => read_floats::<4>(
             doc,
@@ -217,5 +228,77 @@ fn sample(
         GltfInterpolation::Step => Interpolation::Step,
         GltfInterpolation::CubicSpline => Interpolation::Cubic,
     };
-    Ok(Sampled { times, values, tangents, interpolation })
+    Ok(Sampled { times, values, tangents, weights: Vec::new(), weight_tangents: Vec::new(), interpolation })
+}
+
+/// A sampler's key times, checked to increase from 0 on.
+fn key_times(
+    doc: &gltf::Document,
+    buffers: &[Vec<u8>],
+    at: &str,
+    sampler: &gltf::json::animation::Sampler,
+) -> Result<Vec<f32>, Fault> {
+    let input = sampler.input.value();
+    let times: Vec<f32> =
+        read_floats::<1>(doc, buffers, input, &format!("{at}.input"), &[Dimensions::Scalar], &[DataType::F32])?
+            .into_iter()
+            .map(|[t]| t)
+            .collect();
+    if times.is_empty() {
+        return Err(Fault::new(Code::GltfAnimation, &format!("{at}.input"), "an animation sampler without key times"));
+    }
+    if let Some(k) =
+        (0..times.len()).find(|&k| !times[k].is_finite() || times[k] < 0.0 || (k > 0 && times[k] <= times[k - 1]))
+    {
+        return Err(Fault::new(
+            Code::GltfAnimation,
+            &format!("{at}.input"),
+            format!("key time {k} ({}) is not after the one before it: times must increase from 0 on", times[k]),
+        ));
+    }
+    Ok(times)
+}
+
+/// A morph weights sampler: `targets` scalars per key (three times that for cubic keys).
+fn sample_weights(
+    doc: &gltf::Document,
+    buffers: &[Vec<u8>],
+    at: &str,
+    sampler: &gltf::json::animation::Sampler,
+    interpolation: GltfInterpolation,
+    targets: usize,
+) -> Result<Sampled, Fault> {
+    let times = key_times(doc, buffers, at, sampler)?;
+    let scalars: Vec<f32> = read_floats::<1>(
+        doc,
+        buffers,
+        sampler.output.value(),
+        &format!("{at}.output"),
+        &[Dimensions::Scalar],
+        &[DataType::F32, DataType::I8, DataType::U8, DataType::I16, DataType::U16],
+    )?
+    .into_iter()
+    .map(|[w]| w)
+    .collect();
+    let cubic = interpolation == GltfInterpolation::CubicSpline;
+    let per_key = targets * if cubic { 3 } else { 1 };
+    if scalars.len() != times.len() * per_key || scalars.iter().any(|w| !w.is_finite()) {
+        return Err(Fault::new(
+            Code::GltfAnimation,
+            &format!("{at}.output"),
+            format!("{} weights for {} key times of {targets} targets: {per_key} per key", scalars.len(), times.len()),
+        ));
+    }
+    let key = |c: &[f32]| Weights(std::array::from_fn(|i| c.get(i).copied().unwrap_or(0.0)));
+    let keys: Vec<Weights> = scalars.chunks_exact(targets).map(key).collect();
+    let (weights, weight_tangents, interpolation) = match interpolation {
+        GltfInterpolation::CubicSpline => (
+            keys.chunks_exact(3).map(|k| k[1]).collect(),
+            keys.chunks_exact(3).map(|k| [k[0], k[2]]).collect(),
+            Interpolation::Cubic,
+        ),
+        GltfInterpolation::Step => (keys, Vec::new(), Interpolation::Step),
+        GltfInterpolation::Linear => (keys, Vec::new(), Interpolation::Linear),
+    };
+    Ok(Sampled { times, values: Vec::new(), tangents: Vec::new(), weights, weight_tangents, interpolation })
 }

@@ -13,6 +13,7 @@ mod json_path;
 mod material;
 mod mesh;
 mod nodes;
+mod skin;
 mod uri;
 
 use std::path::{Path, PathBuf};
@@ -53,6 +54,8 @@ pub struct ModelObject {
     pub world: Mat4,
     /// Its node in [`Model::rig`], where it or an ancestor is animated.
     pub node: Option<usize>,
+    /// The glTF node it came from.
+    pub source: usize,
 }
 
 /// What a glTF file holds, in the scene model's types.
@@ -80,6 +83,11 @@ pub struct Model {
     pub light_nodes: Vec<Option<usize>>,
     /// Warnings: animation channels skipped.
     pub warnings: Diagnostics,
+    /// Objects whose meshes deform every frame (animated skins and morph weights), their
+    /// joints as nodes of `rig`.
+    pub deformers: Vec<crate::scene::deform::Deformer>,
+    /// Skinned objects: object, skin, and the primitive's JSON path.
+    pub skinned: Vec<(usize, usize, String)>,
 }
 
 /// Loads a `.gltf` or `.glb` file.
@@ -117,19 +125,23 @@ pub fn load_model_bytes(path: &Path, bytes: &[u8]) -> Result<Model, Diagnostics>
         layout.push((first, materials));
     }
     nodes::instantiate(&doc, &layout, &mut model).map_err(|f| Diagnostics(vec![located(f)]))?;
+    let skins = skin::skins(&doc, &buffers).map_err(|f| Diagnostics(vec![located(f)]))?;
     match animation::rig(&doc, &buffers, &mut skipped).map_err(|f| Diagnostics(vec![located(f)]))? {
         // Only what moves follows its node; the rest keeps its world matrix.
-        Some((rig, moving)) => {
+        Some((rig, moving, weights)) => {
             let keep = |n: &mut Option<usize>| *n = n.filter(|&n| moving[n]);
             model.objects.iter_mut().for_each(|o| keep(&mut o.node));
             model.camera_nodes.iter_mut().for_each(keep);
             model.light_nodes.iter_mut().for_each(keep);
             model.rig = rig;
+            skin::deformers(&doc, &mut model, &skins, Some(&moving), weights)
+                .map_err(|f| Diagnostics(vec![located(f)]))?;
         }
         None => {
             model.objects.iter_mut().for_each(|o| o.node = None);
             model.camera_nodes.iter_mut().for_each(|n| *n = None);
             model.light_nodes.iter_mut().for_each(|n| *n = None);
+            skin::deformers(&doc, &mut model, &skins, None, Vec::new()).map_err(|f| Diagnostics(vec![located(f)]))?;
         }
     }
     model.warnings = Diagnostics(skipped.into_iter().map(located).collect());

@@ -46,20 +46,29 @@ pub fn instantiate(doc: &gltf::Document, meshes: &MeshLayout, model: &mut Model)
         if let Some(mesh) = node.mesh() {
             let (first, materials) = &meshes[mesh.index()];
             let own_weights = node.weights().filter(|w| Some(*w) != mesh.weights());
+            // A skinned mesh's node transform is ignored (glTF): its joints place it.
+            let skin = node.skin().map(|s| s.index());
             for (k, material) in materials.iter().enumerate() {
                 let mut index = first + k;
-                if let Some(w) = own_weights {
+                // Deformed per object: a skinned object's mesh is its own.
+                if own_weights.is_some() || skin.is_some() {
                     let mut copy = model.meshes[index].clone();
-                    copy.set_weights(w);
+                    if let Some(w) = own_weights {
+                        copy.set_weights(w);
+                    }
                     model.meshes.push(copy);
                     index = model.meshes.len() - 1;
+                }
+                if let Some(s) = skin {
+                    model.skinned.push((model.objects.len(), s, format!("meshes[{}].primitives[{k}]", mesh.index())));
                 }
                 model.objects.push(ModelObject {
                     name: format!("{node_name}/{k}"),
                     mesh: index,
                     material: material.unwrap_or(default_material),
-                    world,
-                    node: Some(node.index()),
+                    world: if skin.is_some() { Mat4::IDENTITY } else { world },
+                    node: skin.is_none().then_some(node.index()),
+                    source: node.index(),
                 });
             }
         }

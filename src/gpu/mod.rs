@@ -9,6 +9,7 @@ mod blit;
 mod buffers;
 mod context;
 mod copy;
+mod deform;
 mod depth_copy;
 mod error;
 mod frame;

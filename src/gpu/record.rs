@@ -63,6 +63,9 @@ impl Renderer {
         queue.write_buffer(&self.arena, 0, &self.arena_cpu[..self.per_frame]);
         self.uploads = super::renderer::Uploads { objects, bytes: self.per_frame, arena_bytes: self.arena_cpu.len() };
         self.scene_buffers.update(queue, scene, frame.time, prev_time);
+        // Deforming meshes are posed before any pass draws them.
+        self.deform.update(queue, scene, frame.time);
+        self.deform.record(encoder);
 
         if self.clock.since_reset == 0 {
             self.clear_previous_copies(encoder);

@@ -96,6 +96,8 @@ pub struct Renderer {
     pub(super) sub_view_index: std::collections::HashMap<(usize, crate::desc::View, bool), usize>,
     pub(super) samplers: Vec<wgpu::Sampler>,
     pub(super) meshes: Vec<GpuMesh>,
+    /// Poses the deforming meshes (skins, animated morph weights) before each frame.
+    pub(super) deform: super::deform::Deform,
     pub(super) materials: MaterialImages,
     /// Fills mip levels: `GenerateMips` passes and images with levels.
     pub(super) mipgen: super::mipgen::MipGenerator,
@@ -267,7 +269,8 @@ impl Renderer {
             build_pipelines(device, &compiled, defines, previous.map(|p| &p.pipeline_cache))?;
 
         let scene = &compiled.scene;
-        let meshes = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
+        let meshes: Vec<GpuMesh> = scene.meshes.iter().map(|m| GpuMesh::new(device, m)).collect();
+        let deform = super::deform::Deform::new(device, scene, &meshes);
         let samplers = g.samplers.iter().map(|s| create_sampler(device, s)).collect();
         let mipgen = super::mipgen::MipGenerator::new(device);
         let mut images = Vec::new();
@@ -349,6 +352,7 @@ impl Renderer {
             sub_view_index: Default::default(),
             samplers,
             meshes,
+            deform,
             pipelines,
             passes: Vec::new(),
             transforms,

@@ -352,12 +352,14 @@ pub struct GpuMesh {
 }
 
 impl GpuMesh {
-    /// Uploads a mesh.
+    /// Uploads a mesh. A deforming mesh's vertex and tangent streams are storage buffers
+    /// too, which `gpu/deform.rs` writes each frame.
     pub fn new(device: &wgpu::Device, m: &MeshData) -> GpuMesh {
+        let posed = if m.deforms { wgpu::BufferUsages::STORAGE } else { wgpu::BufferUsages::empty() };
         let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(&m.name),
             contents: bytemuck::cast_slice(&m.vertices),
-            usage: wgpu::BufferUsages::VERTEX,
+            usage: wgpu::BufferUsages::VERTEX | posed,
         });
         let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(&m.name),
@@ -386,14 +388,12 @@ impl GpuMesh {
         } else {
             stream(bytemuck::cast_slice(&vec![[1.0f32; 4]; n]), "colours")
         };
-        GpuMesh {
-            vertices,
-            tangents: stream(bytemuck::cast_slice(&m.tangents), "tangents"),
-            uv1,
-            colors,
-            indices,
-            count: m.indices.len() as u32,
-        }
+        let tangents = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("tangents"),
+            contents: if m.tangents.is_empty() { &[0; 16] } else { bytemuck::cast_slice(&m.tangents) },
+            usage: wgpu::BufferUsages::VERTEX | posed,
+        });
+        GpuMesh { vertices, tangents, uv1, colors, indices, count: m.indices.len() as u32 }
     }
 
     /// The buffer of one vertex stream.

@@ -237,6 +237,8 @@ pub struct Animation {
     pub cameras: Vec<Option<Motion>>,
     /// Per light.
     pub lights: Vec<Option<Motion>>,
+    /// Objects whose meshes deform (skins, animated morph weights), posed on the GPU.
+    pub deformers: Vec<super::deform::Deformer>,
 }
 
 impl Animation {

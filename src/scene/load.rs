@@ -106,6 +106,13 @@ fn add_model(scene: &mut Scene, model: Model, prefix: &str, transform: Mat4, tag
         anim.lights.push(m);
     }
     scene.warnings.extend(model.warnings.clone());
+    // Deforming objects, their joints as nodes of the scene's rig.
+    let object0 = scene.objects.len();
+    anim.deformers.extend(model.deformers.iter().cloned().map(|mut d| {
+        d.object += object0;
+        d.joints.iter_mut().for_each(|j| j.0 += node0);
+        d
+    }));
     for (o, obj) in model.objects.iter().enumerate() {
         let world = transform * obj.world;
         let name = if prefix.is_empty() { obj.name.clone() } else { format!("{prefix}/{}", obj.name) };

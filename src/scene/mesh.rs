@@ -85,6 +85,9 @@ pub struct MeshData {
     /// A warning to give where no pass draws this mesh (a glTF file's points and lines,
     /// located at their primitive).
     pub undrawn_warning: Option<crate::diag::Diagnostic>,
+    /// Its vertices are posed on the GPU every frame (see `scene/deform.rs`): its object's
+    /// own, with buffers a compute pass can write.
+    pub deforms: bool,
 }
 
 impl MeshData {

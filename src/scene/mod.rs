@@ -3,6 +3,7 @@
 pub mod animation;
 mod camera;
 mod cameras;
+pub mod deform;
 mod keys;
 pub mod light_view;
 mod load;

@@ -10,6 +10,7 @@ mod overlay;
 mod plan;
 mod project;
 mod render;
+mod sheet;
 mod stress;
 mod timeline;
 mod validate;
@@ -62,6 +63,8 @@ enum Command {
     View(view::Args),
     /// Measure per-pass GPU and CPU times over many frames.
     Bench(bench::Args),
+    /// Draw every glTF file of a folder through a graph, as one labelled contact sheet.
+    Sheet(sheet::Args),
     /// Print the graph in Graphviz DOT.
     Dot {
         #[command(flatten)]
@@ -81,6 +84,7 @@ fn main() -> ExitCode {
         Command::Dot { input } => dot::run(&input),
         Command::View(args) => view::run(args),
         Command::Bench(args) => bench::run_cli(args),
+        Command::Sheet(args) => sheet::run(args),
     };
     ExitCode::from(code)
 }

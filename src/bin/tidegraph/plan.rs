@@ -112,7 +112,9 @@ pub fn run(args: Args) -> u8 {
     for (i, &p) in plan.order.iter().enumerate() {
         // Passes from a template or an included file say so.
         let from = origin(&pass_name(p)).split_once("; ").map(|(_, n)| format!("  ({n})")).unwrap_or_default();
-        println!("  {:>2}. {}{from}", i + 1, pass_name(p));
+        let on_change =
+            if g.desc.passes[p].run() == tidegraph::desc::Run::OnChange { "  [runs on change]" } else { "" };
+        println!("  {:>2}. {}{on_change}{from}", i + 1, pass_name(p));
     }
     if !comp.disabled.is_empty() {
         println!("\ndisabled by options:");
