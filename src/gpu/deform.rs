@@ -89,7 +89,15 @@ impl Deform {
             cache: None,
         });
         let layout = pipeline.get_bind_group_layout(0);
-        let items = deformers.iter().enumerate().map(|(k, d)| item(device, scene, meshes, &layout, k, d)).collect();
+        // A world may have given a deformer's slot to another object since: only objects whose
+        // meshes deform (their buffers writable) are posed.
+        let posable = |d: &Deformer| scene.objects.get(d.object).is_some_and(|o| scene.meshes[o.mesh].deforms);
+        let items = deformers
+            .iter()
+            .enumerate()
+            .filter(|(_, d)| posable(d))
+            .map(|(k, d)| item(device, scene, meshes, &layout, k, d))
+            .collect();
         Deform { pipeline: Some(pipeline), items, scratch: Vec::with_capacity(MAX_JOINTS) }
     }
 

@@ -14,6 +14,7 @@ pub mod projection;
 mod tangents;
 
 pub use camera::Camera;
+pub(crate) use load::world_bounds;
 pub use load::{frame_bounds, is_gltf, load_scene, load_scene_source, scene_from_model};
 pub use mesh::{MeshData, MorphTarget, Primitives, Vertex};
 pub use orbit::Orbit;
@@ -25,7 +26,7 @@ use std::sync::Arc;
 
 use glam::{Mat4, Vec3};
 
-use crate::desc::{AlphaMode, PlaneSide, Selection, Side, Topology};
+use crate::desc::{AlphaMode, PlaneSide, Selection, Semantic, Side, Topology};
 
 /// What a pipeline's topology assembles, ranked as [`Primitives::rank`].
 pub fn topology_rank(t: Topology) -> u8 {
@@ -190,6 +191,8 @@ pub struct Object {
     pub tags: Vec<String>,
     /// World-space bounds: min and max corner.
     pub bounds: (Vec3, Vec3),
+    /// Whether passes draw it (a world's hidden and removed objects are not).
+    pub visible: bool,
 }
 
 impl Object {
@@ -276,20 +279,46 @@ impl Scene {
     /// reaching the side of the plane `touches` names (judged from their world bounds), with
     /// one of the alpha modes `alpha` names (all when none).
     pub fn selected<'s>(&'s self, sel: &'s Selection) -> impl Iterator<Item = usize> + 's {
-        self.objects.iter().enumerate().filter_map(move |(o, obj)| {
-            let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
-            let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
-            let side = sel.touches.as_ref().is_none_or(|s| {
+        (0..self.objects.len()).filter(move |&o| self.selects(sel, o))
+    }
+
+    /// Whether a selection draws object `o` (see [`Scene::selected`]); hidden objects it
+    /// never does.
+    pub fn selects(&self, sel: &Selection, o: usize) -> bool {
+        self.selects_object(sel, &self.objects[o], true)
+    }
+
+    /// Whether a selection draws `obj`; without `sides`, whatever side of a plane it is on
+    /// (what it may draw once the object moves).
+    pub fn selects_object(&self, sel: &Selection, obj: &Object, sides: bool) -> bool {
+        let tagged = sel.tags.is_empty() || obj.tags.iter().any(|t| sel.tags.contains(t));
+        let excluded = obj.tags.iter().any(|t| sel.exclude.contains(t));
+        let side = !sides
+            || sel.touches.as_ref().is_none_or(|s| {
                 let side = match s {
                     PlaneSide::Above(_) => Side::Above,
                     PlaneSide::Below(_) => Side::Below,
                 };
                 self.planes.get(s.plane()).is_some_and(|pl| obj.touches(pl, side))
             });
-            let alpha = sel.alpha.is_empty()
-                || self.materials.get(obj.material).is_some_and(|m| sel.alpha.contains(&m.pbr.alpha));
-            (tagged && !excluded && side && alpha).then_some(o)
-        })
+        let alpha =
+            sel.alpha.is_empty() || self.materials.get(obj.material).is_some_and(|m| sel.alpha.contains(&m.pbr.alpha));
+        obj.visible && tagged && !excluded && side && alpha
+    }
+
+    /// Whether an object's mesh cannot feed an attribute to a pipeline that reads it.
+    /// Texture coordinates a mesh lacks are fed as zeros (uv0) or as uv0 (uv1): only a
+    /// material that samples with that set needs the real ones.
+    pub fn lacks(&self, obj: &Object, s: Semantic) -> bool {
+        let mesh = &self.meshes[obj.mesh];
+        let samples = |set: u32| {
+            self.materials.get(obj.material).is_some_and(|m| m.texture_info.values().any(|t| t.texcoord == set))
+        };
+        match s {
+            Semantic::Uv0 => !mesh.has(s) && samples(0),
+            Semantic::Uv1 => !mesh.has(s) && samples(1),
+            _ => !mesh.has(s),
+        }
     }
 
     /// The objects a selection draws with a pipeline of `topology`: those [`Scene::selected`]
