@@ -45,7 +45,7 @@ pub fn model_tile(
         .and_then(|mut r| crate::headless::render_frame(ctx, &mut r, &frame));
     match drawn {
         Ok(img) => (name, img),
-        Err(e) => failed(format!("{}", e.to_string().chars().take(24).collect::<String>())),
+        Err(e) => failed(e.to_string().chars().take(24).collect()),
     }
 }
 

@@ -79,10 +79,13 @@ fn flat_normal_map(n: [f32; 3]) -> Vec<u8> {
     png(4, 4, |_, _| [enc(n[0]), enc(n[1]), enc(n[2]), 255])
 }
 
+/// A sphere's positions, texture coordinates, tangents and indices.
+type Sphere = (Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<[f32; 4]>, Vec<u32>);
+
 /// A UV sphere of radius 1 with glTF's texture coordinates (v = 0 at the north pole) and
 /// its analytic tangents: along increasing u, with w such that cross(n, t) * w points north,
 /// towards the image's top, as glTF's bitangent must.
-fn sphere(segments: u32, rings: u32, w: f32) -> (Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<[f32; 4]>, Vec<u32>) {
+fn sphere(segments: u32, rings: u32, w: f32) -> Sphere {
     let (mut p, mut uv, mut t, mut idx) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for r in 0..=rings {
         let theta = PI * r as f32 / rings as f32;

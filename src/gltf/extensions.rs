@@ -40,9 +40,12 @@ pub fn unlit(root: &Value, m: usize) -> bool {
     root.pointer(&format!("/materials/{m}/extensions/KHR_materials_unlit")).is_some()
 }
 
+/// `KHR_texture_transform`'s offset, rotation, scale and texture coordinate set override.
+pub type TextureTransform = ([f32; 2], f32, [f32; 2], Option<u32>);
+
 /// A texture reference's `KHR_texture_transform` (offset, rotation, scale, texCoord), where
 /// material `m`'s `slot` (`normalTexture`, `occlusionTexture`) has one.
-pub fn texture_transform(root: &Value, m: usize, slot: &str) -> Option<([f32; 2], f32, [f32; 2], Option<u32>)> {
+pub fn texture_transform(root: &Value, m: usize, slot: &str) -> Option<TextureTransform> {
     let t = root.pointer(&format!("/materials/{m}/{slot}/extensions/KHR_texture_transform"))?;
     let pair = |key: &str, default: [f32; 2]| {
         t.get(key)

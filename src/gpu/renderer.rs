@@ -509,6 +509,9 @@ fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), GpuError> {
     Ok(())
 }
 
+/// A graph's image textures (none where a texture is no image) and their contents' hashes.
+type GraphImages = (Vec<Option<GpuTexture>>, Vec<Option<u64>>);
+
 /// The graph's image textures, each converted to its declared format, with its levels, and
 /// a hash of each one's contents (what passes that run on change compare).
 fn graph_images(
@@ -516,7 +519,7 @@ fn graph_images(
     queue: &wgpu::Queue,
     compiled: &Compiled,
     mipgen: &super::mipgen::MipGenerator,
-) -> Result<(Vec<Option<GpuTexture>>, Vec<Option<u64>>), GpuError> {
+) -> Result<GraphImages, GpuError> {
     let g = &compiled.graph.desc;
     let mut images = Vec::new();
     let mut hashes = Vec::new();
