@@ -111,6 +111,9 @@ pub enum Code {
     /// texture that is not history, history never written, the output as history, a view of
     /// part of one.
     HistoryMisuse,
+    /// A pass that runs on change writing what is not persistent, or reading what changes
+    /// every frame.
+    OnChangeMisuse,
     /// A copy between formats that cannot be copied into each other.
     CopyFormat,
     /// A copy whose region does not fit its ends, or whose ends differ in size or layers.
@@ -180,6 +183,10 @@ pub enum Code {
     GltfAnimation,
     /// Warning: a glTF animation channel that is skipped (morph target weights).
     GltfAnimationSkipped,
+    /// Warning: a part of a glTF file left out (a primitive without positions).
+    GltfSkipped,
+    /// Warning: a glTF file's points or lines that no pass of the graph draws.
+    GltfNotDrawn,
     /// A buffer size that cannot be: zero bytes, a struct no shader declares.
     BufferSize,
     /// A buffer past a limit every WebGPU adapter has (buffer size, binding size).
@@ -261,6 +268,7 @@ impl Code {
             StorageMismatch => "E0708",
             SameSubresource => "E0709",
             HistoryMisuse => "E0710",
+            OnChangeMisuse => "E0716",
             CopyFormat => "E0711",
             CopySize => "E0712",
             CopyMisuse => "E0713",
@@ -294,6 +302,8 @@ impl Code {
             AnimationTarget => "E1037",
             GltfAnimation => "E1038",
             GltfAnimationSkipped => "W1039",
+            GltfSkipped => "W1040",
+            GltfNotDrawn => "W1041",
             BufferSize => "E0900",
             BufferOverLimit => "E0901",
             BufferTooSmall => "E0902",

@@ -29,10 +29,13 @@ pub mod contact_sheet;
 pub mod desc;
 pub mod diag;
 pub mod dot;
+pub mod drawn;
 pub mod gltf;
 pub mod gpu;
 pub mod headless;
 pub mod load;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod model_sheet;
 pub mod names;
 pub mod plan;
 pub mod reload;

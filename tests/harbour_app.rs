@@ -61,7 +61,8 @@ fn the_application_moves_its_buoys_and_nothing_else_moves() {
     // reflection, its shadow).
     let near = |x: u32, y: u32| {
         let (x0, y0, x1, y1) = (x.saturating_sub(12), y.saturating_sub(12), (x + 12).min(319), (y + 12).min(179));
-        (y0..=y1).any(|v| (x0..=x1).any(|u| buoy_coloured(first.get_pixel(u, v)) || buoy_coloured(later.get_pixel(u, v))))
+        (y0..=y1)
+            .any(|v| (x0..=x1).any(|u| buoy_coloured(first.get_pixel(u, v)) || buoy_coloured(later.get_pixel(u, v))))
     };
     let differing: Vec<(u32, u32)> =
         first.enumerate_pixels().filter(|&(x, y, p)| p != later.get_pixel(x, y)).map(|(x, y, _)| (x, y)).collect();

@@ -53,9 +53,7 @@ pub(super) fn layout(compiled: &Compiled, scene: &Scene, align: u64) -> Layout {
             if let (Draw::Objects(sel), false) = (&r.draw, instanced) {
                 // Whatever side of a plane they are on now: a move across it only shows or
                 // hides their draw (`DrawItem::shown`).
-                let may_draw =
-                    (0..scene.objects.len()).filter(|&o| scene.selects_object(sel, &scene.objects[o], false));
-                for o in may_draw {
+                for o in scene.may_draw(sel, compiled.topology_of(pass)) {
                     // Static objects get their offsets after the per-frame part.
                     let at = if scene.moves(o) {
                         let at = take(std::mem::size_of::<ObjectUniforms>() as u64);

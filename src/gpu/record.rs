@@ -66,6 +66,9 @@ impl Renderer {
         queue.write_buffer(&self.arena, 0, &self.arena_cpu[..self.per_frame]);
         self.uploads = super::renderer::Uploads { objects, bytes: self.per_frame, arena_bytes: self.arena_cpu.len() };
         self.scene_buffers.update(queue, scene, frame.time, prev_time);
+        // Deforming meshes are posed before any pass draws them.
+        self.deform.update(queue, scene, frame.time);
+        self.deform.record(encoder);
 
         if self.clock.since_reset == 0 {
             self.clear_previous_copies(encoder);
@@ -92,10 +95,29 @@ impl Renderer {
         let mut started = web_time::Instant::now();
         for (k, gp) in passes.iter().enumerate() {
             self.buffers.init_before(encoder, k);
+            if self.on_change.skips(k) {
+                // Up to date: its persistent outputs hold what it made. Its timestamps are
+                // still written, so every query the frame resolves was written.
+                if let Some(t) = timer {
+                    for i in 0..2 {
+                        drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                            label: None,
+                            timestamp_writes: Some(t.stamp(k, i)),
+                        }));
+                    }
+                }
+                let ended = web_time::Instant::now();
+                self.cpu_us[k] = (ended - started).as_secs_f64() * 1e6;
+                started = ended;
+                continue;
+            }
+            self.on_change.ran(k);
             match &self.pipelines[k] {
-                PassPipeline::Render { pipeline, .. } => {
+                PassPipeline::Render { pipeline, mirrored, .. } => {
                     let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
                     rp.set_pipeline(pipeline);
+                    let mut pipelines =
+                        super::indirect::Pipelines { own: pipeline, mirrored: mirrored.as_ref(), set_mirrored: false };
                     if let Some([x, y, w, h]) = gp.viewport {
                         rp.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
                     }
@@ -110,6 +132,7 @@ impl Renderer {
                         rp.draw(0..3, 0..1);
                     }
                     for d in gp.draws.iter().filter(|d| d.shown) {
+                        pipelines.select(&mut rp, d.mirrored);
                         let offsets = [d.offset];
                         rp.set_bind_group(1, &gp.bind1[d.bind1], if gp.dynamic { &offsets[..] } else { &[] });
                         let mesh = &self.meshes[d.mesh];
@@ -121,6 +144,7 @@ impl Renderer {
                     }
                     super::indirect::record_batches(
                         &mut rp,
+                        &mut pipelines,
                         &gp.batched,
                         &gp.bind1,
                         gp.dynamic,

@@ -82,6 +82,11 @@ pub struct Renderer {
     pub(super) textures: Vec<Option<GpuTexture>>,
     /// Per logical texture: whether it shares its memory with another.
     pub(super) shared: Vec<bool>,
+    /// Per logical texture: whether this build made it (rather than keeping the previous
+    /// renderer's persistent texture).
+    pub(super) created: Vec<bool>,
+    /// Which passes run on change, and which of them are out of date.
+    pub(super) on_change: super::on_change::OnChange,
     /// Per logical texture: a transient attachment, whose store op must discard.
     pub(super) transient: Vec<bool>,
     pub(super) images: Vec<Option<GpuTexture>>,
@@ -101,6 +106,8 @@ pub struct Renderer {
     pub(super) sub_view_index: std::collections::HashMap<(usize, crate::desc::View, bool), usize>,
     pub(super) samplers: Vec<wgpu::Sampler>,
     pub(super) meshes: Vec<GpuMesh>,
+    /// Poses the deforming meshes (skins, animated morph weights) before each frame.
+    pub(super) deform: super::deform::Deform,
     pub(super) materials: MaterialImages,
     /// Fills mip levels: `GenerateMips` passes and images with levels.
     pub(super) mipgen: super::mipgen::MipGenerator,
@@ -165,6 +172,8 @@ pub(super) enum PassPipeline {
         pipeline: wgpu::RenderPipeline,
         group0: wgpu::BindGroupLayout,
         group1: wgpu::BindGroupLayout,
+        /// The same with the other front face, for mirrored objects, where the pass draws any.
+        mirrored: Option<wgpu::RenderPipeline>,
     },
     Compute {
         pipeline: wgpu::ComputePipeline,
@@ -216,6 +225,8 @@ pub(super) struct DrawItem {
     /// The object's slot.
     pub(super) object: usize,
     pub(super) mesh: usize,
+    /// The object's world matrix mirrors: drawn with the mirrored pipeline.
+    pub(super) mirrored: bool,
     pub(super) bind1: usize,
     pub(super) offset: u32,
     /// The centre of the object's world bounds (at time 0; each frame's for moving objects),
@@ -290,14 +301,17 @@ impl Renderer {
         }
         let samplers = g.samplers.iter().map(|s| create_sampler(device, s)).collect();
         let mipgen = super::mipgen::MipGenerator::new(device);
-        let images = graph_images(device, queue, &compiled, &mipgen)?;
+        let (images, image_hashes) = graph_images(device, queue, &compiled, &mipgen)?;
         let kept = previous.map(|p| super::buffers::Previous { buffers: &p.buffers, parity: p.parity });
         let buffers = super::buffers::GpuBuffers::new(device, queue, &compiled, options.reuse, kept)?;
         let assets = super::scene_state::SceneAssets::new(device, queue, &compiled, &world, &mipgen)?;
-        let state = super::scene_state::SceneState::new(device, queue, &compiled, world.scene());
+        let state = super::scene_state::SceneState::new(device, queue, &compiled, world.scene(), &assets.meshes);
         let compiled_passes = compiled.plan.order.len();
         let synced = (world.id(), world.revision());
+        let on_change = super::on_change::OnChange::new(&compiled, defines, &image_hashes);
         let mut r = Renderer {
+            on_change,
+            created: Vec::new(),
             device: device.clone(),
             world,
             synced,
@@ -321,6 +335,7 @@ impl Renderer {
             sub_view_index: Default::default(),
             samplers,
             meshes: assets.meshes,
+            deform: state.deform,
             blocks: state.blocks,
             drawn: state.drawn,
             settling: Vec::new(),
@@ -352,6 +367,7 @@ impl Renderer {
         check_size(device, size)?;
         self.compiled.check_size(size).map_err(|diagnostics| GpuError::InvalidAtSize { size, diagnostics })?;
         self.size = size;
+        self.on_change.mark_all();
         super::error::scoped(device, "resizing the graph's textures", || self.build_sized(device, None))
     }
 
@@ -438,6 +454,7 @@ impl Renderer {
         let same = old.kind == TextureKind::Persistent
             && old.format == desc.format
             && old.samples == desc.samples
+            && old.shape(size) == desc.shape(size)
             && (texture.width(), texture.height()) == size
             && texture.usage() == usage;
         same.then_some(texture)
@@ -469,6 +486,19 @@ impl Renderer {
         self.pipelines_built
     }
 
+    /// How many frames each scheduled pass was recorded in, in schedule order: every frame
+    /// for most, only those in which they were out of date for passes that run on change.
+    pub fn pass_runs(&self) -> Vec<(String, u64)> {
+        let g = &self.compiled.graph.desc;
+        self.compiled
+            .plan
+            .order
+            .iter()
+            .zip(self.on_change.runs())
+            .map(|(&p, &n)| (g.passes[p].name().to_owned(), n))
+            .collect()
+    }
+
     /// The memory plan in use.
     pub fn memory_plan(&self) -> crate::plan::MemoryPlan {
         self.compiled.memory_plan_for(self.size, self.options.reuse, self.options.srgb_views)
@@ -483,19 +513,26 @@ fn check_size(device: &wgpu::Device, size: (u32, u32)) -> Result<(), GpuError> {
     Ok(())
 }
 
-/// The graph's image textures, each converted to its declared format, with its levels.
+/// A graph's image textures (none where a texture is no image) and their contents' hashes.
+type GraphImages = (Vec<Option<GpuTexture>>, Vec<Option<u64>>);
+
+/// The graph's image textures, each converted to its declared format, with its levels, and
+/// a hash of each one's contents (what passes that run on change compare).
 fn graph_images(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     compiled: &Compiled,
     mipgen: &super::mipgen::MipGenerator,
-) -> Result<Vec<Option<GpuTexture>>, GpuError> {
+) -> Result<GraphImages, GpuError> {
     let g = &compiled.graph.desc;
     let mut images = Vec::new();
+    let mut hashes = Vec::new();
     for (t, path) in g.textures.iter().zip(&compiled.graph.image_paths) {
+        hashes.push(None);
         images.push(match path {
             Some(p) => {
                 let img = decode_image(p)?;
+                *hashes.last_mut().expect("pushed") = Some(super::on_change::image_hash(&img));
                 let mips = t.mip_count((img.width(), img.height()));
                 let usage = wgpu::TextureUsages::TEXTURE_BINDING
                     | wgpu::TextureUsages::COPY_DST
@@ -505,5 +542,5 @@ fn graph_images(
             None => None,
         });
     }
-    Ok(images)
+    Ok((images, hashes))
 }

@@ -41,6 +41,8 @@ impl SceneAssets {
 
 /// The scene-dependent half of a renderer, less its assets.
 pub(super) struct SceneState {
+    /// Poses the deforming meshes (skins, animated morph weights) before each frame.
+    pub(super) deform: super::deform::Deform,
     pub(super) transforms: Vec<PassTransforms>,
     pub(super) slots: Vec<PassSlots>,
     pub(super) blocks: Vec<Vec<u64>>,
@@ -52,9 +54,17 @@ pub(super) struct SceneState {
 }
 
 impl SceneState {
-    /// Everything of `scene` but its assets that the graph's passes draw and bind.
-    pub(super) fn new(device: &wgpu::Device, queue: &wgpu::Queue, compiled: &Compiled, scene: &Scene) -> SceneState {
+    /// Everything of `scene` but its assets (`meshes`, on the device) that the graph's
+    /// passes draw and bind.
+    pub(super) fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        compiled: &Compiled,
+        scene: &Scene,
+        meshes: &[GpuMesh],
+    ) -> SceneState {
         let g = &compiled.graph.desc;
+        let deform = super::deform::Deform::new(device, scene, meshes);
         let transforms: Vec<PassTransforms> =
             compiled.plan.order.iter().map(|&p| PassTransforms::new(&g.passes[p], scene)).collect();
         let scene_buffers = SceneBuffers::new(device, compiled, scene, &transforms);
@@ -80,7 +90,7 @@ impl SceneState {
             })
             .collect();
         let drawn = (0..scene.objects.len()).map(|o| scene.world_at(o, 0.0)).collect();
-        SceneState { transforms, slots, blocks, drawn, arena, arena_cpu, per_frame, scene_buffers }
+        SceneState { deform, transforms, slots, blocks, drawn, arena, arena_cpu, per_frame, scene_buffers }
     }
 }
 

@@ -177,7 +177,8 @@ impl Renderer {
             self.meshes = assets.meshes;
             self.materials = assets.materials;
         }
-        let state = super::scene_state::SceneState::new(&device, queue, &self.compiled, scene);
+        let state = super::scene_state::SceneState::new(&device, queue, &self.compiled, scene, &self.meshes);
+        self.deform = state.deform;
         self.transforms = state.transforms;
         self.slots = state.slots;
         self.blocks = state.blocks;

@@ -105,6 +105,7 @@ impl MeshBuilder {
             colors: self.colors.unwrap_or_default(),
             has_uv0,
             generated,
+            ..Default::default()
         };
         m.finish();
         m
