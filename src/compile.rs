@@ -176,9 +176,32 @@ pub fn compile_source_with(source: Source, scene: Option<&Path>, settings: &Sett
     compile_cached(source, scene, settings, &[], &mut ShaderCache::default())
 }
 
+/// [`compile_source_with`] reusing the shaders `cache` holds (an editor compiles one graph
+/// per keystroke; its shaders rarely change between two). Call
+/// [`ShaderCache::forget_changed`] first where shader files may have changed.
+pub fn compile_source_cached(
+    source: Source,
+    scene: Option<&Path>,
+    settings: &Settings,
+    cache: &mut ShaderCache,
+) -> Result<Compiled, Diagnostics> {
+    compile_cached(source, scene, settings, &[], cache)
+}
+
 /// Shaders already loaded, by file and defines: every configuration of one graph shares them.
 #[derive(Default)]
 pub struct ShaderCache(BTreeMap<(PathBuf, Vec<String>), Result<ShaderInfo, Diagnostics>>);
+
+impl ShaderCache {
+    /// Drops every shader whose file (read through the current source) is no longer the
+    /// text it was loaded from, and every failed load (its file may exist now).
+    pub fn forget_changed(&mut self) {
+        self.0.retain(|(path, _), loaded| match loaded {
+            Ok(info) => crate::source::read(path).is_ok_and(|bytes| bytes == info.source.text.as_bytes()),
+            Err(_) => false,
+        });
+    }
+}
 
 /// Compiles with `capabilities` defined in every shader, so that the graph is validated
 /// against that variant's bindings and stages (with none, against the plain variant, each
@@ -417,6 +440,12 @@ pub fn sniff_file(path: &Path) -> Option<FileKind> {
         return Some(FileKind::Scene);
     }
     crate::source::read(path).ok().map(|t| sniff(&String::from_utf8_lossy(&t)))
+}
+
+/// What RON text holds: a scene or a graph, judged from its top-level struct name or its
+/// fields.
+pub fn sniff_text(text: &str) -> FileKind {
+    sniff(text)
 }
 
 fn sniff(text: &str) -> FileKind {

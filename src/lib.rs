@@ -33,8 +33,11 @@ pub mod gltf;
 pub mod gpu;
 pub mod headless;
 pub mod load;
+#[cfg(feature = "native")]
+pub mod lsp;
 pub mod names;
 pub mod plan;
+pub mod project;
 pub mod reload;
 pub mod scene;
 pub mod shader;
@@ -47,7 +50,7 @@ pub mod world;
 
 pub use compile::{
     check, check_all_configurations, check_file, check_source, check_with, compile, compile_source,
-    compile_source_with, compile_with, Compiled, ConfigurationReport,
+    compile_source_cached, compile_source_with, compile_with, Compiled, ConfigurationReport,
 };
 pub use compose::Settings;
 pub use diag::{Code, Diagnostic, Diagnostics};

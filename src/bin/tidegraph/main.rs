@@ -6,6 +6,7 @@ mod dot;
 // because it knows that one frame's passes, which the framework does not.
 #[path = "../../../benches/baseline/handwritten.rs"]
 mod handwritten;
+mod lsp;
 mod overlay;
 mod plan;
 mod project;
@@ -67,6 +68,9 @@ enum Command {
         #[command(flatten)]
         input: GraphArgs,
     },
+    /// Serve the Language Server Protocol on stdin and stdout, for editors (see
+    /// docs/editors.md).
+    Lsp,
 }
 
 fn main() -> ExitCode {
@@ -81,6 +85,7 @@ fn main() -> ExitCode {
         Command::Dot { input } => dot::run(&input),
         Command::View(args) => view::run(args),
         Command::Bench(args) => bench::run_cli(args),
+        Command::Lsp => lsp::run(),
     };
     ExitCode::from(code)
 }

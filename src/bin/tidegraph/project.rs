@@ -2,20 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
-
-/// The project file's name.
-pub const PROJECT_FILE: &str = "tidegraph.ron";
-
-#[derive(Deserialize)]
-#[serde(rename = "Project", deny_unknown_fields)]
-struct Project {
-    default_graph: String,
-    /// Option values for every graph the project runs that declares them (others ignore
-    /// them); `--set` overrides them.
-    #[serde(default)]
-    options: std::collections::BTreeMap<String, tidegraph::compose::Value>,
-}
+pub use tidegraph::project::PROJECT_FILE;
+use tidegraph::project::Project;
 
 /// The project file's option settings (none without a project file); `Err` holds the message.
 pub fn settings() -> Result<tidegraph::Settings, String> {
@@ -23,8 +11,7 @@ pub fn settings() -> Result<tidegraph::Settings, String> {
     if !path.is_file() {
         return Ok(tidegraph::Settings::none());
     }
-    let parsed = tidegraph::load::parse_file::<Project>(path, "Project").map_err(|d| d.to_string())?;
-    Ok(parsed.value.options.iter().fold(tidegraph::Settings::none(), |s, (k, v)| s.set_where_declared(k, v)))
+    Ok(Project::read(path).map_err(|d| d.to_string())?.settings())
 }
 
 /// The graph to use: the one given, else the project's default. `Err` holds the message.
@@ -36,6 +23,6 @@ pub fn graph_or_default(given: Option<PathBuf>) -> Result<PathBuf, String> {
     if !path.is_file() {
         return Err(format!("no --graph given, and no {PROJECT_FILE} in the current directory names a default graph"));
     }
-    let parsed = tidegraph::load::parse_file::<Project>(path, "Project").map_err(|d| d.to_string())?;
-    Ok(tidegraph::load::resolve(path, &parsed.value.default_graph))
+    let project = Project::read(path).map_err(|d| d.to_string())?;
+    Ok(tidegraph::load::resolve(path, &project.default_graph))
 }
