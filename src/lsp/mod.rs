@@ -13,11 +13,16 @@
 
 pub mod actions;
 pub mod analysis;
+pub mod binding;
 pub mod capabilities;
 pub mod complete;
+pub mod context;
+pub mod describe;
 pub mod documents;
 pub mod encoding;
+pub mod fields;
 pub mod hover;
+pub mod lookup;
 pub mod navigate;
 pub mod overlay;
 pub mod publish;
@@ -25,6 +30,7 @@ pub mod rename;
 pub mod server;
 pub mod store;
 pub mod supersede;
+pub mod symbols;
 pub mod transport;
 pub mod worker;
 pub mod workspace;

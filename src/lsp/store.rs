@@ -31,9 +31,12 @@ pub struct Store {
 }
 
 impl Store {
-    /// Records a validation of `key`; returns the files whose diagnostics may have changed.
+    /// Records a validation of `key`; returns the files whose diagnostics may have changed
+    /// (the root's among them).
     pub fn update(&mut self, key: &Path, kind: RootKind, analysis: Analysis) -> BTreeSet<PathBuf> {
         let mut touched: BTreeSet<PathBuf> = analysis.diagnostics.iter().map(|d| d.file.clone()).collect();
+        // The root itself always: a clean file hears that it is clean.
+        touched.insert(key.to_path_buf());
         let previous = self.roots.remove(key);
         let mut compiled = analysis.compiled;
         if let Some(p) = previous {
