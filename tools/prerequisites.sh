@@ -2,7 +2,8 @@
 # Installs what the tests need and is missing, and checks each: Mesa's drivers (Vulkan
 # through lavapipe for the rendering tests, GL through EGL and llvmpipe for the GL fallback's
 # test), Debian's Chromium for the browser tests, Debian's Neovim for the language server's
-# editor test, the wasm32 target and wasm-bindgen-cli of exactly the lock file's version. Debian packages need root, or sudo.
+# editor test, the wasm32 target and wasm-bindgen-cli of exactly the lock file's version.
+# Debian packages need root, or sudo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -9,7 +9,10 @@
 //! client's unit), [`overlay`] (buffers over files, what a compile read), [`workspace`] (the
 //! files and what each names), [`analysis`], [`worker`] and [`store`] (validation off the
 //! main thread, superseded results dropped), [`publish`] (diagnostics in the protocol's
-//! terms).
+//! terms); [`symbols`] and [`lookup`] (the names files declare and use, across includes)
+//! for [`hover`] (with [`describe`] and [`binding`]), [`navigate`] and [`rename`];
+//! [`context`] and [`fields`] (the cursor's place, graph-format.md's tables) for
+//! [`complete`]; [`actions`].
 
 pub mod actions;
 pub mod analysis;
