@@ -17,8 +17,11 @@ fn shipped(rel: &str) -> String {
     std::fs::read_to_string(root().join(rel)).unwrap()
 }
 
-fn codes(diags: &[Value]) -> Vec<String> {
-    diags.iter().map(|d| d["code"].as_str().unwrap_or_default().to_owned()).collect()
+/// The 0-based line and column (ASCII text) of a byte offset.
+fn line_col(text: &str, at: usize) -> (u32, u32) {
+    let line = text[..at].matches('\n').count();
+    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    (line as u32, (at - start) as u32)
 }
 
 #[test]
@@ -85,7 +88,11 @@ fn hover_describes_textures_passes_bindings_and_options() {
     c.open("graphs/water.ron", &water);
     c.diagnostics("graphs/water.ron", |_| true);
     let hover = |c: &mut Client, needle: &str, skip: usize| {
-        let (l, col) = pos(&water, needle, skip);
+        // `anchor|needle`: the needle's first place after the anchor.
+        let (anchor, needle) = needle.split_once('|').unwrap_or(("", needle));
+        let from = water.find(anchor).unwrap();
+        let at = from + water[from..].find(needle).unwrap();
+        let (l, col) = line_col(&water, at + skip);
         let answer = c.at("textDocument/hover", "graphs/water.ron", l, col, json!({}));
         answer["result"]["contents"]["value"].as_str().unwrap_or_else(|| panic!("{answer}")).to_owned()
     };
@@ -95,7 +102,7 @@ fn hover_describes_textures_passes_bindings_and_options() {
     }
     let main = hover(&mut c, "name: \"main\"", 7);
     assert!(main.contains("**pass** `main`") && main.contains("runs ") && main.contains("writes: `frame`"), "{main}");
-    let binding = hover(&mut c, "Texture(binding: 10, texture: \"sun_shadow\")),\n            ],", 17);
+    let binding = hover(&mut c, "name: \"main\"|binding: 10", 9);
     assert!(binding.contains("@group(0) @binding(10) var shadow_map: texture_depth_2d_array;"), "{binding}");
     assert!(binding.contains("shaders/lit.wgsl:16"), "{binding}");
     let option = hover(&mut c, "(name: \"fresnel\"", 8);

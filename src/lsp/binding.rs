@@ -6,7 +6,7 @@ use std::path::Path;
 use crate::load::reader::read;
 use crate::load::tree::{Kind, Node};
 
-use super::lookup::{around, named_file, occurrences};
+use super::lookup::{around, declaration_for, named_file};
 use super::server::Server;
 use super::symbols::SymKind;
 
@@ -30,7 +30,9 @@ pub fn hover(s: &Server, key: &Path, text: &str, offset: usize) -> Option<String
 /// The shader of a pipeline declared in the files around `key`, and the file it is named in.
 fn pipeline_shader(s: &Server, key: &Path, pipeline: &str) -> Option<(std::path::PathBuf, String)> {
     let files = around(s, key);
-    let (f, d) = occurrences(&files, SymKind::Pipeline, pipeline).into_iter().find(|(_, d)| d.decl)?;
+    let (decl_key, start) = declaration_for(s, &files, key, SymKind::Pipeline, pipeline)?;
+    let f = files.iter().find(|f| f.key == decl_key)?;
+    let d = f.symbols.iter().find(|d| d.start == start)?;
     let item = super::describe::item_text(&f.text, d.start)?;
     let node = read(item, true).ok()?.root;
     let node = match &node.kind {

@@ -20,7 +20,7 @@ pub fn completion(s: &mut Server, p: CompletionParams) -> Result<Option<Completi
         field_names(&cx)
     } else if let Some(field) = cx.field.as_deref() {
         match used_by(field) {
-            Some(kind) if !matches!(kind, SymKind::File | SymKind::Entry) => names(s, &key, kind, &cx),
+            Some(kind) if !matches!(kind, SymKind::File | SymKind::Entry) => names(s, &key, kind, &cx, &text[..offset]),
             _ => values(&cx, field),
         }
     } else {
@@ -58,8 +58,12 @@ fn values(cx: &Context, field: &str) -> Vec<CompletionItem> {
         .collect()
 }
 
-fn names(s: &Server, key: &std::path::Path, kind: SymKind, cx: &Context) -> Vec<CompletionItem> {
-    let files = around(s, key);
+fn names(s: &Server, key: &std::path::Path, kind: SymKind, cx: &Context, before: &str) -> Vec<CompletionItem> {
+    let mut files = around(s, key);
+    // The text being typed rarely reads whole: what stands before the cursor, closed.
+    for f in files.iter_mut().filter(|f| f.key == key && f.symbols.is_empty()) {
+        f.symbols = super::symbols::index(&closed(before, cx));
+    }
     let mut seen = std::collections::BTreeSet::new();
     let decls = files.iter().flat_map(|f| f.symbols.iter().map(move |d| (f, d)));
     decls
@@ -73,6 +77,28 @@ fn names(s: &Server, key: &std::path::Path, kind: SymKind, cx: &Context) -> Vec<
             ..Default::default()
         })
         .collect()
+}
+
+/// The text before the cursor made whole: the word being typed dropped, the string and
+/// the value being written closed, then every open bracket.
+pub fn closed(before: &str, cx: &Context) -> String {
+    let mut t = before.to_owned();
+    if cx.in_string {
+        t.push('"');
+    } else {
+        t.truncate(t.len() - cx.prefix.len().min(t.len()));
+        if cx.field.is_some() {
+            t.push_str("()");
+        }
+    }
+    for (bracket, _) in cx.open.iter().rev() {
+        t.push(match bracket {
+            '(' => ')',
+            '[' => ']',
+            _ => '}',
+        });
+    }
+    t
 }
 
 fn doc(value: String) -> Documentation {

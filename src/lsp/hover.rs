@@ -6,7 +6,7 @@
 use lsp_types::{Hover, HoverContents, HoverParams, MarkupContent, MarkupKind};
 
 use super::describe::{pass, texture};
-use super::lookup::{around, location, occurrences, place};
+use super::lookup::{around, location, place, same_name};
 use super::server::Server;
 use super::symbols::{index, SymKind};
 
@@ -35,7 +35,7 @@ pub fn hover(s: &mut Server, p: HoverParams) -> Result<Option<Hover>, (i32, Stri
         parts.push(format!("`{}`", target.display()));
     } else {
         let files = around(s, &key);
-        let decl = occurrences(&files, sym.kind, &sym.name).into_iter().find(|(_, d)| d.decl);
+        let decl = same_name(s, &files, &key, sym).into_iter().find(|(_, d)| d.decl);
         if let Some((f, d)) = decl {
             if let Some(item) = super::describe::item_text(&f.text, d.start) {
                 let shown: Vec<&str> = item.lines().take(MAX_LINES).collect();

@@ -68,6 +68,40 @@ pub fn occurrences<'a>(files: &'a [Indexed], kind: SymKind, name: &str) -> Vec<(
     out
 }
 
+/// Where a use of `name` in `from` is declared: in `from` itself, else in the first file
+/// of what it includes that declares it (the file's key and the declaration's start).
+pub fn declaration_for(server: &Server, files: &[Indexed], from: &Path, kind: SymKind, name: &str) -> Option<(PathBuf, usize)> {
+    let scope = server.workspace.closure(from);
+    let decls = occurrences(files, kind, name).into_iter().filter(|(f, d)| d.decl && scope.contains(&f.key));
+    let mut decls: Vec<(&Indexed, &Symbol)> = decls.collect();
+    decls.sort_by_key(|(f, _)| f.key != from);
+    decls.first().map(|(f, d)| (f.key.clone(), d.start))
+}
+
+/// The declaration and uses of the name `sym` of `key` stands for: in each file, the
+/// occurrences whose declaration is the same one (a pipeline `lit` of one graph is not
+/// another graph's). A name declared nowhere: its occurrences in `key` alone.
+pub fn same_name<'a>(server: &Server, files: &'a [Indexed], key: &Path, sym: &Symbol) -> Vec<(&'a Indexed, &'a Symbol)> {
+    let target = match sym.decl {
+        true => Some((key.to_path_buf(), sym.start)),
+        false => declaration_for(server, files, key, sym.kind, &sym.name),
+    };
+    let all = occurrences(files, sym.kind, &sym.name);
+    let Some(target) = target else {
+        return all.into_iter().filter(|(f, _)| f.key == key).collect();
+    };
+    let mut resolved: std::collections::BTreeMap<&Path, Option<(PathBuf, usize)>> = Default::default();
+    all.into_iter()
+        .filter(|(f, o)| match o.decl {
+            true => (f.key.clone(), o.start) == target,
+            false => {
+                let r = resolved.entry(&f.key).or_insert_with(|| declaration_for(server, files, &f.key, sym.kind, &sym.name));
+                r.as_ref() == Some(&target)
+            }
+        })
+        .collect()
+}
+
 /// The location of a byte range of an indexed file.
 pub fn location(server: &Server, file: &Indexed, start: usize, end: usize) -> Option<Location> {
     let uri = super::publish::uri_of(&server.shared.paths, &file.key)?;

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use lsp_types::{GotoDefinitionParams, GotoDefinitionResponse, Location, ReferenceParams};
 
-use super::lookup::{around, file_location, location, named_file, occurrences, place, Indexed};
+use super::lookup::{around, declaration_for, file_location, location, named_file, occurrences, place, same_name, Indexed};
 use super::server::Server;
 use super::symbols::{index, SymKind, Symbol};
 
@@ -20,8 +20,9 @@ pub fn definition(s: &mut Server, p: GotoDefinitionParams) -> Result<Option<Goto
         SymKind::Entry => entry_point(s, &key, &symbols, sym).into_iter().collect(),
         kind => {
             let files = around(s, &key);
-            let decls = occurrences(&files, kind, &sym.name);
-            decls.iter().filter(|(_, d)| d.decl).filter_map(|(f, d)| location(s, f, d.start, d.end)).collect()
+            let decl = declaration_for(s, &files, &key, kind, &sym.name);
+            let decls = occurrences(&files, kind, &sym.name).into_iter().filter(|(f, d)| d.decl && decl == Some((f.key.clone(), d.start)));
+            decls.filter_map(|(f, d)| location(s, f, d.start, d.end)).collect()
         }
     };
     Ok((!found.is_empty()).then_some(GotoDefinitionResponse::Array(found)))
@@ -36,7 +37,7 @@ pub fn references(s: &mut Server, p: ReferenceParams) -> Result<Option<Vec<Locat
     }
     let files: Vec<Indexed> = around(s, &key);
     let with_decl = p.context.include_declaration;
-    let found: Vec<Location> = occurrences(&files, sym.kind, &sym.name)
+    let found: Vec<Location> = same_name(s, &files, &key, &sym)
         .into_iter()
         .filter(|(_, o)| with_decl || !o.decl)
         .filter_map(|(f, o)| location(s, f, o.start, o.end))

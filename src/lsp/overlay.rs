@@ -93,18 +93,18 @@ mod tests {
     fn buffers_answer_before_files_and_every_path_is_remembered() {
         let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
         let paths = Paths { root: root.clone() };
-        assert_eq!(paths.key(&root.join("graphs/../graphs/water.ron")), PathBuf::from("graphs/water.ron"));
+        assert_eq!(paths.key(&root.join("graphs/../graphs/pbr.ron")), PathBuf::from("graphs/pbr.ron"));
         assert_eq!(paths.key(Path::new("/elsewhere/x.ron")), PathBuf::from("/elsewhere/x.ron"));
-        let buffers: Buffers = Arc::new([(PathBuf::from("graphs/water.ron"), Arc::from("Graph()"))].into());
+        let buffers: Buffers = Arc::new([(PathBuf::from("graphs/pbr.ron"), Arc::from("Graph()"))].into());
         let overlay = Overlay::new(paths, buffers);
-        assert_eq!(overlay.read(Path::new("graphs/water.ron")).unwrap(), b"Graph()");
+        assert_eq!(overlay.read(Path::new("graphs/pbr.ron")).unwrap(), b"Graph()");
         let on_disk = std::fs::read(root.join("shaders/copy.wgsl")).unwrap();
         assert_eq!(overlay.read(Path::new("graphs/../shaders/copy.wgsl")).unwrap(), on_disk);
         assert!(!overlay.is_file(Path::new("graphs/none.ron")));
         assert!(overlay.is_dir(Path::new("graphs")));
         let asked: Vec<_> = overlay.asked().into_iter().collect();
         let expected: Vec<PathBuf> =
-            ["graphs/none.ron", "graphs/water.ron", "shaders/copy.wgsl"].iter().map(PathBuf::from).collect();
+            ["graphs/none.ron", "graphs/pbr.ron", "shaders/copy.wgsl"].iter().map(PathBuf::from).collect();
         assert_eq!(asked, expected);
     }
 }

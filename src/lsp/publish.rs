@@ -28,7 +28,7 @@ pub fn convert(d: &Diagnostic, paths: &Paths, buffers: &Buffers, encoding: Encod
     let line = d.source_line.clone().or_else(|| line_of(paths, buffers, &d.file, d.location.line)).unwrap_or_default();
     let mut message = d.message.clone();
     if let Some(help) = &d.help {
-        message.push_str("\n");
+        message.push('\n');
         message.push_str(help);
     }
     for n in &d.notes {

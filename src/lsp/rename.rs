@@ -5,7 +5,7 @@ use std::collections::HashMap;
 
 use lsp_types::{PrepareRenameResponse, RenameParams, TextDocumentPositionParams, TextEdit, WorkspaceEdit};
 
-use super::lookup::{around, location, occurrences, place, symbol_at};
+use super::lookup::{around, location, place, same_name, symbol_at};
 use super::server::Server;
 use super::symbols::SymKind;
 
@@ -35,7 +35,7 @@ pub fn rename(s: &mut Server, p: RenameParams) -> Result<Option<WorkspaceEdit>, 
     }
     let files = around(s, &key);
     let mut changes: HashMap<lsp_types::Url, Vec<TextEdit>> = HashMap::new();
-    for (f, o) in occurrences(&files, sym.kind, &sym.name) {
+    for (f, o) in same_name(s, &files, &key, &sym) {
         let (a, b) = o.inner();
         if let Some(l) = location(s, f, a, b) {
             changes.entry(l.uri).or_default().push(TextEdit { range: l.range, new_text: new.clone() });

@@ -143,16 +143,19 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_shipped_graphs_name_their_shaders_and_includes() {
-        let paths = Paths { root: PathBuf::from(env!("CARGO_MANIFEST_DIR")) };
+    fn graphs_name_their_includes_shaders_and_scenes() {
+        let dir = tempfile::tempdir().unwrap();
+        let write = |name: &str, text: &str| std::fs::write(dir.path().join(name), text).unwrap();
+        write("main.ron", r#"Graph(scene: "s.ron", output: "o", includes: [(file: "part.ron")], passes: [])"#);
+        write("part.ron", r#"Graph(pipelines: [Render(name: "p", shader: "p.wgsl")], templates: [(name: "t", pipelines: [Render(name: "q", shader: "q.wgsl")])])"#);
+        write("s.ron", r#"Scene(objects: [])"#);
+        let paths = Paths { root: crate::load::normalize(dir.path()) };
         let ws = Workspace::scan(&paths);
-        let ponds = ws.closure(Path::new("graphs/ponds.ron"));
-        // ponds.ron includes water.ron, whose shaders it then uses.
-        assert!(ponds.contains(Path::new("graphs/water.ron")), "{ponds:?}");
-        assert!(ponds.contains(Path::new("shaders/water.wgsl")), "{ponds:?}");
-        assert!(ponds.contains(Path::new("assets/scenes/ponds.ron")), "{ponds:?}");
-        let users = ws.users(Path::new("shaders/water.wgsl"));
-        assert!(users.contains(&PathBuf::from("graphs/water.ron")) && users.contains(&PathBuf::from("graphs/ponds.ron")));
-        assert_eq!(ws.files[Path::new("assets/scenes/pool.ron")].kind, RootKind::Scene);
+        let closure = ws.closure(Path::new("main.ron"));
+        let expected: BTreeSet<PathBuf> = ["main.ron", "part.ron", "p.wgsl", "q.wgsl", "s.ron"].iter().map(PathBuf::from).collect();
+        assert_eq!(closure, expected);
+        assert_eq!(ws.users(Path::new("q.wgsl")), [PathBuf::from("main.ron")]);
+        assert!(ws.is_part(Path::new("part.ron")) && !ws.is_part(Path::new("main.ron")));
+        assert_eq!(ws.files[Path::new("s.ron")].kind, RootKind::Scene);
     }
 }

@@ -112,7 +112,7 @@ fn frames_that_are_not_json_rpc_and_unknown_files_are_answered_with_errors() {
     c.send_raw(b"Content-Length: 9\r\n\r\n{not json");
     let e = c.wait(|m| m["error"]["code"] == -32700, super::client::PATIENCE).expect("a parse error");
     assert_eq!(e["id"], Value::Null);
-    c.send(&json!({"jsonrpc": "2.0", "id": 77}));
+    c.send(&json!({"jsonrpc": "2.0", "id": 77, "params": {}}));
     c.wait(|m| m["error"]["code"] == -32600, super::client::PATIENCE).expect("an invalid request");
     let unknown = c.request("tidegraph/nothing", json!({}));
     assert_eq!(unknown["error"]["code"], -32601, "{unknown}");
