@@ -39,8 +39,15 @@ fn main() {
             let sent = Instant::now();
             c.notify("textDocument/didChange", params);
             let uri = c.uri(&rel);
-            c.wait(|m| m["method"] == "textDocument/publishDiagnostics" && m["params"]["uri"] == uri.as_str() && m["params"]["version"] == version, client::PATIENCE)
-                .expect("diagnostics of the keystroke");
+            c.wait(
+                |m| {
+                    m["method"] == "textDocument/publishDiagnostics"
+                        && m["params"]["uri"] == uri.as_str()
+                        && m["params"]["version"] == version
+                },
+                client::PATIENCE,
+            )
+            .expect("diagnostics of the keystroke");
             times.push(sent.elapsed());
         }
         c.shutdown();

@@ -36,7 +36,11 @@ fn a_typo_is_reported_where_validate_puts_it_fixed_by_its_code_action_and_cleare
     // `tidegraph validate` puts it on the name's string, quotes included.
     let (line, col) = pos(&typo, "\"frme\"", 0);
     let d = &diags[0];
-    assert_eq!((d["range"]["start"]["line"].as_u64(), d["range"]["start"]["character"].as_u64()), (Some(line.into()), Some(col.into())), "{d}");
+    assert_eq!(
+        (d["range"]["start"]["line"].as_u64(), d["range"]["start"]["character"].as_u64()),
+        (Some(line.into()), Some(col.into())),
+        "{d}"
+    );
     assert_eq!(d["range"]["end"]["character"].as_u64(), Some(u64::from(col) + 6), "{d}");
     assert!(d["code"].as_str().unwrap().starts_with('E'), "{d}");
     assert!(d["message"].as_str().unwrap().contains("frme"), "{d}");
@@ -97,7 +101,15 @@ fn hover_describes_textures_passes_bindings_and_options() {
         answer["result"]["contents"]["value"].as_str().unwrap_or_else(|| panic!("{answer}")).to_owned()
     };
     let shadow = hover(&mut c, "(name: \"sun_shadow\"", 8);
-    for part in ["**texture** `sun_shadow`", "512x512", "Depth32Float", "written by: `sun_shadow`", "read by:", "`main`", "memory slot"] {
+    for part in [
+        "**texture** `sun_shadow`",
+        "512x512",
+        "Depth32Float",
+        "written by: `sun_shadow`",
+        "read by:",
+        "`main`",
+        "memory slot",
+    ] {
         assert!(shadow.contains(part), "{part} in {shadow}");
     }
     let main = hover(&mut c, "name: \"main\"", 7);
@@ -132,10 +144,15 @@ fn definition_and_references_find_every_name() {
     let (l, col) = pos(&ponds, "template: \"planar_water\"", 12);
     let def = c.at("textDocument/definition", "graphs/ponds.ron", l, col, json!({}));
     let (tl, _) = pos(&water, "name: \"planar_water\"", 0);
-    assert_eq!((def["result"][0]["uri"].as_str(), &def["result"][0]["range"]["start"]["line"]), (Some(uri.as_str()), &json!(tl)), "{def}");
+    assert_eq!(
+        (def["result"][0]["uri"].as_str(), &def["result"][0]["range"]["start"]["line"]),
+        (Some(uri.as_str()), &json!(tl)),
+        "{def}"
+    );
     // The texture `sun_shadow`, not the pass of that name.
     let (l, col) = pos(&water, "texture: \"sun_shadow\"", 11);
-    let refs = c.at("textDocument/references", "graphs/water.ron", l, col, json!({"context": {"includeDeclaration": true}}));
+    let refs =
+        c.at("textDocument/references", "graphs/water.ron", l, col, json!({"context": {"includeDeclaration": true}}));
     let found = refs["result"].as_array().unwrap_or_else(|| panic!("{refs}"));
     let (pass_line, _) = pos(&water, "name: \"sun_shadow\",\n", 0);
     let expected = water.matches("texture: \"sun_shadow\"").count() + 1;
@@ -143,11 +160,15 @@ fn definition_and_references_find_every_name() {
     assert!(found.iter().all(|r| r["range"]["start"]["line"] != pass_line), "{refs}");
     for r in found {
         let line = water.lines().nth(r["range"]["start"]["line"].as_u64().unwrap() as usize).unwrap();
-        let (a, b) = (r["range"]["start"]["character"].as_u64().unwrap() as usize, r["range"]["end"]["character"].as_u64().unwrap() as usize);
+        let (a, b) = (
+            r["range"]["start"]["character"].as_u64().unwrap() as usize,
+            r["range"]["end"]["character"].as_u64().unwrap() as usize,
+        );
         assert_eq!(&line[a..b], "\"sun_shadow\"");
     }
     // planar_water: its declaration, water.ron's instance and ponds.ron's.
-    let refs = c.at("textDocument/references", "graphs/ponds.ron", 9, 20, json!({"context": {"includeDeclaration": true}}));
+    let refs =
+        c.at("textDocument/references", "graphs/ponds.ron", 9, 20, json!({"context": {"includeDeclaration": true}}));
     let files: Vec<&str> = refs["result"].as_array().unwrap().iter().map(|r| r["uri"].as_str().unwrap()).collect();
     assert_eq!(files.len(), 3, "{refs}");
     assert!(files.iter().any(|f| f.ends_with("ponds.ron")) && files.iter().any(|f| f.ends_with("water.ron")), "{refs}");
@@ -158,7 +179,12 @@ fn definition_and_references_find_every_name() {
 fn completion_offers_names_fields_and_values_with_their_documentation() {
     let mut c = Client::start(&root());
     let labels = |answer: &Value| -> Vec<String> {
-        answer["result"].as_array().unwrap_or_else(|| panic!("{answer}")).iter().map(|i| i["label"].as_str().unwrap().to_owned()).collect()
+        answer["result"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{answer}"))
+            .iter()
+            .map(|i| i["label"].as_str().unwrap().to_owned())
+            .collect()
     };
     let text = "Graph(\n    textures: [(name: \"frame\", format: Rgba16";
     c.open("graphs/untitled.ron", text);
@@ -194,7 +220,10 @@ fn rename_edits_every_file_that_uses_the_name() {
     let changes = answer["result"]["changes"].as_object().unwrap_or_else(|| panic!("{answer}"));
     let ponds = &changes[&c.uri("graphs/ponds.ron")];
     let here = &changes[&c.uri("graphs/water.ron")];
-    assert_eq!((ponds.as_array().unwrap().len(), here.as_array().unwrap().len()), (1, water.matches("\"planar_water\"").count()));
+    assert_eq!(
+        (ponds.as_array().unwrap().len(), here.as_array().unwrap().len()),
+        (1, water.matches("\"planar_water\"").count())
+    );
     assert!(here.as_array().unwrap().iter().all(|e| e["newText"] == "planar_pond"));
     let bad = c.at("textDocument/rename", "graphs/water.ron", l, col, json!({"newName": "a\"b"}));
     assert!(bad["error"]["code"].as_i64().is_some(), "{bad}");

@@ -3,7 +3,9 @@
 
 use std::collections::HashMap;
 
-use lsp_types::{CodeAction, CodeActionKind, CodeActionOrCommand, CodeActionParams, CodeActionResponse, TextEdit, WorkspaceEdit};
+use lsp_types::{
+    CodeAction, CodeActionKind, CodeActionOrCommand, CodeActionParams, CodeActionResponse, TextEdit, WorkspaceEdit,
+};
 
 use super::encoding::LineIndex;
 use super::server::Server;
@@ -45,7 +47,9 @@ pub fn fixes(help: &str) -> Vec<&str> {
         return rest.split('`').next().into_iter().filter(|n| !n.is_empty()).collect();
     }
     match help.strip_prefix("expected one of: ") {
-        Some(rest) => rest.split(", ").map(|n| n.trim_matches('`')).filter(|n| !n.is_empty()).take(MAX_CHOICES).collect(),
+        Some(rest) => {
+            rest.split(", ").map(|n| n.trim_matches('`')).filter(|n| !n.is_empty()).take(MAX_CHOICES).collect()
+        }
         None => Vec::new(),
     }
 }

@@ -24,7 +24,11 @@ pub fn hover(s: &Server, key: &Path, text: &str, offset: usize) -> Option<String
     let shader_key = named_file(s, &shader_from, &shader);
     let wgsl = s.text(&shader_key)?;
     let (line, decl) = declaration(&wgsl, group, binding)?;
-    Some(format!("**binding** {binding} of group {group} meets\n```wgsl\n{decl}\n```\n{}:{}", shader_key.display(), line + 1))
+    Some(format!(
+        "**binding** {binding} of group {group} meets\n```wgsl\n{decl}\n```\n{}:{}",
+        shader_key.display(),
+        line + 1
+    ))
 }
 
 /// The shader of a pipeline declared in the files around `key`, and the file it is named in.
@@ -44,7 +48,13 @@ fn pipeline_shader(s: &Server, key: &Path, pipeline: &str) -> Option<(std::path:
 
 /// The binding number at `offset`, and the innermost item above it that names a pipeline
 /// or a shader.
-fn find<'a>(node: &'a Node, offset: usize, field: Option<&str>, owner: Option<&'a Node>, out: &mut Option<(u32, &'a Node)>) {
+fn find<'a>(
+    node: &'a Node,
+    offset: usize,
+    field: Option<&str>,
+    owner: Option<&'a Node>,
+    out: &mut Option<(u32, &'a Node)>,
+) {
     if !(node.span.start as usize..=node.span.end as usize).contains(&offset) {
         return;
     }

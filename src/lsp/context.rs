@@ -123,7 +123,10 @@ mod tests {
     fn brackets_give_the_field_and_the_list() {
         let text = "Graph(\n textures: [(name: \"a\", format: Rg";
         let c = context(text, text.len());
-        assert_eq!((c.list(), c.field.as_deref(), c.prefix.as_str(), c.in_string), (Some("textures"), Some("format"), "Rg", false));
+        assert_eq!(
+            (c.list(), c.field.as_deref(), c.prefix.as_str(), c.in_string),
+            (Some("textures"), Some("format"), "Rg", false)
+        );
         let text = "Graph(passes: [Render(name: \"p\", color: [(texture: \"fr";
         let c = context(text, text.len());
         assert_eq!((c.field.as_deref(), c.prefix.as_str(), c.in_string), (Some("texture"), "fr", true));

@@ -37,7 +37,13 @@ impl Documents {
     /// Applies edits in order: a change with a range replaces that range (in the
     /// negotiated unit), one without replaces the whole text. `false` when the document is
     /// not open.
-    pub fn change(&mut self, key: &Path, version: i32, changes: Vec<TextDocumentContentChangeEvent>, e: Encoding) -> bool {
+    pub fn change(
+        &mut self,
+        key: &Path,
+        version: i32,
+        changes: Vec<TextDocumentContentChangeEvent>,
+        e: Encoding,
+    ) -> bool {
         let Some(doc) = self.open.get_mut(key) else { return false };
         let mut text = doc.text.to_string();
         for change in changes {

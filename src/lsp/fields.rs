@@ -75,8 +75,7 @@ const GRAPH_FIELDS: [(&str, &str); 11] = [
 ];
 
 fn parse(text: &str) -> Vec<FieldDoc> {
-    let mut out: Vec<FieldDoc> =
-        GRAPH_FIELDS.iter().map(|(n, m)| doc("graph", n, m, "none")).collect();
+    let mut out: Vec<FieldDoc> = GRAPH_FIELDS.iter().map(|(n, m)| doc("graph", n, m, "none")).collect();
     let mut list = String::new();
     for line in text.lines() {
         if let Some(h) = line.strip_prefix("### ").or_else(|| line.strip_prefix("#### ")) {

@@ -70,7 +70,13 @@ pub fn occurrences<'a>(files: &'a [Indexed], kind: SymKind, name: &str) -> Vec<(
 
 /// Where a use of `name` in `from` is declared: in `from` itself, else in the first file
 /// of what it includes that declares it (the file's key and the declaration's start).
-pub fn declaration_for(server: &Server, files: &[Indexed], from: &Path, kind: SymKind, name: &str) -> Option<(PathBuf, usize)> {
+pub fn declaration_for(
+    server: &Server,
+    files: &[Indexed],
+    from: &Path,
+    kind: SymKind,
+    name: &str,
+) -> Option<(PathBuf, usize)> {
     let scope = server.workspace.closure(from);
     let decls = occurrences(files, kind, name).into_iter().filter(|(f, d)| d.decl && scope.contains(&f.key));
     let mut decls: Vec<(&Indexed, &Symbol)> = decls.collect();
@@ -81,7 +87,12 @@ pub fn declaration_for(server: &Server, files: &[Indexed], from: &Path, kind: Sy
 /// The declaration and uses of the name `sym` of `key` stands for: in each file, the
 /// occurrences whose declaration is the same one (a pipeline `lit` of one graph is not
 /// another graph's). A name declared nowhere: its occurrences in `key` alone.
-pub fn same_name<'a>(server: &Server, files: &'a [Indexed], key: &Path, sym: &Symbol) -> Vec<(&'a Indexed, &'a Symbol)> {
+pub fn same_name<'a>(
+    server: &Server,
+    files: &'a [Indexed],
+    key: &Path,
+    sym: &Symbol,
+) -> Vec<(&'a Indexed, &'a Symbol)> {
     let target = match sym.decl {
         true => Some((key.to_path_buf(), sym.start)),
         false => declaration_for(server, files, key, sym.kind, &sym.name),
@@ -95,7 +106,9 @@ pub fn same_name<'a>(server: &Server, files: &'a [Indexed], key: &Path, sym: &Sy
         .filter(|(f, o)| match o.decl {
             true => (f.key.clone(), o.start) == target,
             false => {
-                let r = resolved.entry(&f.key).or_insert_with(|| declaration_for(server, files, &f.key, sym.kind, &sym.name));
+                let r = resolved
+                    .entry(&f.key)
+                    .or_insert_with(|| declaration_for(server, files, &f.key, sym.kind, &sym.name));
                 r.as_ref() == Some(&target)
             }
         })

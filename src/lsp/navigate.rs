@@ -6,7 +6,9 @@ use std::path::Path;
 
 use lsp_types::{GotoDefinitionParams, GotoDefinitionResponse, Location, ReferenceParams};
 
-use super::lookup::{around, declaration_for, file_location, location, named_file, occurrences, place, same_name, Indexed};
+use super::lookup::{
+    around, declaration_for, file_location, location, named_file, occurrences, place, same_name, Indexed,
+};
 use super::server::Server;
 use super::symbols::{index, SymKind, Symbol};
 
@@ -21,7 +23,9 @@ pub fn definition(s: &mut Server, p: GotoDefinitionParams) -> Result<Option<Goto
         kind => {
             let files = around(s, &key);
             let decl = declaration_for(s, &files, &key, kind, &sym.name);
-            let decls = occurrences(&files, kind, &sym.name).into_iter().filter(|(f, d)| d.decl && decl == Some((f.key.clone(), d.start)));
+            let decls = occurrences(&files, kind, &sym.name)
+                .into_iter()
+                .filter(|(f, d)| d.decl && decl == Some((f.key.clone(), d.start)));
             decls.filter_map(|(f, d)| location(s, f, d.start, d.end)).collect()
         }
     };
@@ -58,9 +62,10 @@ fn entry_point(s: &Server, key: &Path, symbols: &[Symbol], entry: &Symbol) -> Op
 
 /// The 0-based line where WGSL text declares `fn name`.
 pub fn fn_line(wgsl: &str, name: &str) -> Option<u32> {
-    wgsl.lines().position(|l| {
-        let Some(rest) = l.trim_start().split("fn ").nth(1) else { return false };
-        rest.trim_start().strip_prefix(name).is_some_and(|r| r.trim_start().starts_with('('))
-    })
-    .map(|l| l as u32)
+    wgsl.lines()
+        .position(|l| {
+            let Some(rest) = l.trim_start().split("fn ").nth(1) else { return false };
+            rest.trim_start().strip_prefix(name).is_some_and(|r| r.trim_start().starts_with('('))
+        })
+        .map(|l| l as u32)
 }

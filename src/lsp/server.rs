@@ -56,8 +56,12 @@ pub fn serve(connection: Connection) -> std::io::Result<()> {
         return Err(std::io::Error::other(e.to_string()));
     }
     let paths = Paths { root: root.clone() };
-    let shared =
-        Arc::new(Shared { paths: paths.clone(), encoding, store: Mutex::new(Store::default()), sender: connection.sender.clone() });
+    let shared = Arc::new(Shared {
+        paths: paths.clone(),
+        encoding,
+        store: Mutex::new(Store::default()),
+        sender: connection.sender.clone(),
+    });
     let mut server = Server {
         worker: Worker::spawn(shared.clone()),
         shared,
@@ -275,7 +279,11 @@ impl Server {
         roots
     }
 
-    fn submit(&self, roots: std::collections::BTreeMap<PathBuf, RootKind>, forget: std::collections::BTreeSet<PathBuf>) {
+    fn submit(
+        &self,
+        roots: std::collections::BTreeMap<PathBuf, RootKind>,
+        forget: std::collections::BTreeSet<PathBuf>,
+    ) {
         self.worker.submit(Job { roots, forget, buffers: self.docs.buffers(), versions: self.docs.versions() });
     }
 

@@ -19,7 +19,9 @@ pub fn stale(batch: &[Message], _paths: &Paths) -> BTreeMap<usize, ErrorCode> {
         for later in &batch[i + 1..] {
             let Message::Notification(n) = later else { continue };
             let code = match n.method.as_str() {
-                "$/cancelRequest" if n.params.get("id").is_some_and(|id| same_id(id, &r.id)) => ErrorCode::RequestCanceled,
+                "$/cancelRequest" if n.params.get("id").is_some_and(|id| same_id(id, &r.id)) => {
+                    ErrorCode::RequestCanceled
+                }
                 "textDocument/didChange" | "textDocument/didClose"
                     if uri.is_some() && document_of(&n.params) == uri =>
                 {
@@ -52,14 +54,18 @@ mod tests {
     fn cancelled_and_edited_requests_are_stale() {
         let doc = json!({"textDocument": {"uri": "file:///a.ron"}, "position": {"line": 0, "character": 0}});
         let other = json!({"textDocument": {"uri": "file:///b.ron"}, "position": {"line": 0, "character": 0}});
-        let request = |id: i32, p: &Value| Message::Request(Request::new(id.into(), "textDocument/hover".into(), p.clone()));
+        let request =
+            |id: i32, p: &Value| Message::Request(Request::new(id.into(), "textDocument/hover".into(), p.clone()));
         let notify = |m: &str, p: Value| Message::Notification(Notification::new(m.into(), p));
         let batch = [
             request(1, &doc),
             request(2, &other),
             request(3, &doc),
             notify("$/cancelRequest", json!({"id": 3})),
-            notify("textDocument/didChange", json!({"textDocument": {"uri": "file:///a.ron", "version": 2}, "contentChanges": []})),
+            notify(
+                "textDocument/didChange",
+                json!({"textDocument": {"uri": "file:///a.ron", "version": 2}, "contentChanges": []}),
+            ),
             request(4, &doc),
         ];
         let stale = stale(&batch, &Paths { root: "/".into() });

@@ -97,6 +97,11 @@ fn parse(body: &[u8]) -> Frame {
         Err(e) => return Frame::Invalid(Value::Null, PARSE_ERROR, format!("not JSON: {e}")),
     };
     let id = value.get("id").cloned().unwrap_or(Value::Null);
+    // Neither a method nor a result or error: lsp-server would read it as a response.
+    let has = |k: &str| value.get(k).is_some();
+    if !has("method") && !has("result") && !has("error") {
+        return Frame::Invalid(id, INVALID_REQUEST, "no `method`, `result` or `error`".to_owned());
+    }
     match serde_json::from_value::<Message>(value) {
         Ok(m) => Frame::Message(m),
         Err(e) => Frame::Invalid(id, INVALID_REQUEST, format!("not a JSON-RPC request, response or notification: {e}")),

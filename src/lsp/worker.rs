@@ -121,13 +121,7 @@ fn drain(queue: &Receiver<Job>, job: &mut Job) {
 }
 
 /// [`analyze`], a panic in it turned into a diagnostic: bad input never ends the server.
-fn guarded(
-    paths: &Paths,
-    buffers: &Buffers,
-    key: &Path,
-    kind: RootKind,
-    cache: &mut ShaderCache,
-) -> Analysis {
+fn guarded(paths: &Paths, buffers: &Buffers, key: &Path, kind: RootKind, cache: &mut ShaderCache) -> Analysis {
     let result = std::panic::catch_unwind(AssertUnwindSafe(|| analyze(paths, buffers, key, kind, cache)));
     result.unwrap_or_else(|_| {
         // What the cache held when it panicked is not trusted again.
@@ -152,7 +146,11 @@ pub fn publish(shared: &Shared, job: &Job, files: &BTreeSet<PathBuf>) {
         let Some(uri) = uri_of(&shared.paths, file) else { continue };
         let diagnostics = {
             let store = lock(shared);
-            store.diagnostics_in(file).into_iter().map(|d| convert(d, &shared.paths, &job.buffers, shared.encoding)).collect()
+            store
+                .diagnostics_in(file)
+                .into_iter()
+                .map(|d| convert(d, &shared.paths, &job.buffers, shared.encoding))
+                .collect()
         };
         let params = PublishDiagnosticsParams { uri, diagnostics, version: job.versions.get(file).copied() };
         let method = lsp_types::notification::PublishDiagnostics::METHOD.to_owned();

@@ -65,7 +65,8 @@ impl Workspace {
         match kind_of(key, text) {
             Some(kind @ (RootKind::Graph | RootKind::Scene)) => {
                 let (names, partial) = named_files(paths, key, text);
-                self.files.insert(key.to_path_buf(), FileInfo { kind, names, partial: partial && kind == RootKind::Graph });
+                self.files
+                    .insert(key.to_path_buf(), FileInfo { kind, names, partial: partial && kind == RootKind::Graph });
             }
             _ => {
                 self.files.remove(key);
@@ -147,12 +148,16 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let write = |name: &str, text: &str| std::fs::write(dir.path().join(name), text).unwrap();
         write("main.ron", r#"Graph(scene: "s.ron", output: "o", includes: [(file: "part.ron")], passes: [])"#);
-        write("part.ron", r#"Graph(pipelines: [Render(name: "p", shader: "p.wgsl")], templates: [(name: "t", pipelines: [Render(name: "q", shader: "q.wgsl")])])"#);
+        write(
+            "part.ron",
+            r#"Graph(pipelines: [Render(name: "p", shader: "p.wgsl")], templates: [(name: "t", pipelines: [Render(name: "q", shader: "q.wgsl")])])"#,
+        );
         write("s.ron", r#"Scene(objects: [])"#);
         let paths = Paths { root: crate::load::normalize(dir.path()) };
         let ws = Workspace::scan(&paths);
         let closure = ws.closure(Path::new("main.ron"));
-        let expected: BTreeSet<PathBuf> = ["main.ron", "part.ron", "p.wgsl", "q.wgsl", "s.ron"].iter().map(PathBuf::from).collect();
+        let expected: BTreeSet<PathBuf> =
+            ["main.ron", "part.ron", "p.wgsl", "q.wgsl", "s.ron"].iter().map(PathBuf::from).collect();
         assert_eq!(closure, expected);
         assert_eq!(ws.users(Path::new("q.wgsl")), [PathBuf::from("main.ron")]);
         assert!(ws.is_part(Path::new("part.ron")) && !ws.is_part(Path::new("main.ron")));

@@ -94,7 +94,8 @@ impl Client {
 
     /// Waits for the response to `id`.
     pub fn response(&mut self, id: &Value) -> Value {
-        self.wait(|m| m.get("id") == Some(id) && m.get("method").is_none(), PATIENCE).unwrap_or_else(|| panic!("no answer to {id}"))
+        self.wait(|m| m.get("id") == Some(id) && m.get("method").is_none(), PATIENCE)
+            .unwrap_or_else(|| panic!("no answer to {id}"))
     }
 
     /// Waits for a message that `want` accepts; others are kept in `notes`.
@@ -132,7 +133,10 @@ impl Client {
     pub fn open(&mut self, rel: &str, text: &str) {
         let uri = self.uri(rel);
         let id = if rel.ends_with(".wgsl") { "wgsl" } else { "ron" };
-        self.notify("textDocument/didOpen", json!({"textDocument": {"uri": uri, "languageId": id, "version": 1, "text": text}}));
+        self.notify(
+            "textDocument/didOpen",
+            json!({"textDocument": {"uri": uri, "languageId": id, "version": 1, "text": text}}),
+        );
     }
 
     /// Replaces a document's whole text.

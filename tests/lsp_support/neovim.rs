@@ -10,7 +10,10 @@ use super::root;
 #[test]
 fn neovim_receives_the_diagnostic_of_a_typo_at_its_line_and_column() {
     if Command::new("nvim").arg("--version").output().is_err() {
-        assert!(std::env::var_os("TIDEGRAPH_SKIP_EDITOR_TESTS").is_some(), "nvim is not installed (tools/prerequisites.sh installs it)");
+        assert!(
+            std::env::var_os("TIDEGRAPH_SKIP_EDITOR_TESTS").is_some(),
+            "nvim is not installed (tools/prerequisites.sh installs it)"
+        );
         return;
     }
     let dir = tempfile::tempdir().unwrap();

@@ -22,7 +22,10 @@ fn expected(text: &str, path: &str) -> Vec<(String, u64, u64)> {
 }
 
 fn still_serving(c: &mut Client) {
-    let answer = c.request("textDocument/hover", json!({"textDocument": {"uri": c.uri("graphs/water.ron")}, "position": {"line": 0, "character": 0}}));
+    let answer = c.request(
+        "textDocument/hover",
+        json!({"textDocument": {"uri": c.uri("graphs/water.ron")}, "position": {"line": 0, "character": 0}}),
+    );
     assert!(answer.get("result").is_some(), "{answer}");
     assert!(c.alive());
 }
@@ -37,7 +40,9 @@ fn every_bad_file_gets_validates_diagnostics() {
         let rel = format!("tests/bad/{}", path.file_name().unwrap().to_string_lossy());
         let Ok(text) = std::fs::read_to_string(path) else { continue };
         c.open(&rel, &text);
-        let Ok(want) = std::fs::read_to_string(path.with_extension(format!("{}.expected", path.extension().unwrap().to_string_lossy()))) else {
+        let Ok(want) = std::fs::read_to_string(
+            path.with_extension(format!("{}.expected", path.extension().unwrap().to_string_lossy())),
+        ) else {
             continue;
         };
         let want = expected(&want, &rel);
@@ -47,7 +52,13 @@ fn every_bad_file_gets_validates_diagnostics() {
         let diags = c.diagnostics(&rel, |d| !d.is_empty());
         let got: Vec<(String, u64, u64)> = diags
             .iter()
-            .map(|d| (d["code"].as_str().unwrap().to_owned(), d["range"]["start"]["line"].as_u64().unwrap() + 1, d["range"]["start"]["character"].as_u64().unwrap() + 1))
+            .map(|d| {
+                (
+                    d["code"].as_str().unwrap().to_owned(),
+                    d["range"]["start"]["line"].as_u64().unwrap() + 1,
+                    d["range"]["start"]["character"].as_u64().unwrap() + 1,
+                )
+            })
             .collect();
         for w in &want {
             // validate's line 0 is the whole file: the server shows it at the start.
@@ -123,7 +134,10 @@ fn frames_that_are_not_json_rpc_and_unknown_files_are_answered_with_errors() {
     assert!(missing["error"]["message"].as_str().unwrap().contains("none.ron"), "{missing}");
     let not_open = c.at("textDocument/definition", "graphs/ponds.ron", 9, 20, json!({}));
     assert!(not_open["result"][0]["uri"].as_str().unwrap().ends_with("graphs/water.ron"), "{not_open}");
-    let elsewhere = c.request("textDocument/hover", json!({"textDocument": {"uri": "untitled:1"}, "position": {"line": 0, "character": 0}}));
+    let elsewhere = c.request(
+        "textDocument/hover",
+        json!({"textDocument": {"uri": "untitled:1"}, "position": {"line": 0, "character": 0}}),
+    );
     assert!(elsewhere.get("error").is_some(), "{elsewhere}");
     // A change and a close of a document never opened are ignored.
     c.change("graphs/never.ron", 2, "Graph(");

@@ -2,8 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
-pub use tidegraph::project::PROJECT_FILE;
 use tidegraph::project::Project;
+pub use tidegraph::project::PROJECT_FILE;
 
 /// The project file's option settings (none without a project file); `Err` holds the message.
 pub fn settings() -> Result<tidegraph::Settings, String> {
