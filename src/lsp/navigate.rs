@@ -53,7 +53,7 @@ pub fn references(s: &mut Server, p: ReferenceParams) -> Result<Option<Vec<Locat
 /// `shader` before it, else after it).
 fn entry_point(s: &Server, key: &Path, symbols: &[Symbol], entry: &Symbol) -> Option<Location> {
     let shaders = symbols.iter().filter(|x| x.field == "shader");
-    let shader = shaders.clone().filter(|x| x.start < entry.start).last().or_else(|| shaders.clone().next())?;
+    let shader = shaders.clone().rfind(|x| x.start < entry.start).or_else(|| shaders.clone().next())?;
     let shader_key = named_file(s, key, &shader.name);
     let wgsl = s.text(&shader_key)?;
     let line = fn_line(&wgsl, &entry.name)?;
