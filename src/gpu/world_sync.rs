@@ -6,7 +6,7 @@
 
 use super::renderer::Renderer;
 use super::GpuError;
-use crate::world::{ItemKind, What, World, WorldError};
+use crate::world::{ItemKind, Refused, What, World};
 
 impl Renderer {
     /// The world it draws.
@@ -21,13 +21,18 @@ impl Renderer {
 
     /// Draws another world from the next frame on (the whole of it is synced then). A world
     /// holding items this graph cannot draw is refused, and handed back with the errors.
-    pub fn set_world(&mut self, mut world: World) -> Result<(), (World, Vec<WorldError>)> {
+    pub fn set_world(&mut self, mut world: World) -> Result<(), Box<Refused>> {
         let errors = world.set_needs(std::sync::Arc::new(self.compiled.draw_needs()));
         if !errors.is_empty() {
-            return Err((world, errors));
+            return Err(Box::new(Refused { world, errors }));
         }
         self.world = world;
         Ok(())
+    }
+
+    /// Bytes the last sync uploaded (its moves' blocks and records; a rebuild's whole arena).
+    pub fn last_sync_bytes(&self) -> usize {
+        self.sync_bytes
     }
 
     /// Why the world's latest changes are not drawn, where the device refused what they
@@ -42,11 +47,19 @@ impl Renderer {
         std::mem::take(&mut self.world)
     }
 
-    /// Brings the GPU side up to the world. A failure (the device refusing a buffer) keeps
-    /// the last synced state, and is tried again next frame.
+    /// Brings the GPU side up to the world's changes (what [`Renderer::render`] does first):
+    /// call it to pay for the changes apart from recording. A failure (the device refusing
+    /// a buffer) keeps the last synced state, and is tried again at the next call.
+    pub fn sync(&mut self, queue: &wgpu::Queue) -> Result<(), GpuError> {
+        self.sync_world(queue)
+    }
+
     pub(super) fn sync_world(&mut self, queue: &wgpu::Queue) -> Result<(), GpuError> {
+        self.sync_bytes = 0;
         let (id, revision) = self.synced;
         let changes = if id == self.world.id() { self.world.changes_since(revision) } else { None };
+        let assets_kept =
+            changes.is_some_and(|c| c.iter().all(|c| !matches!(c.kind, ItemKind::Mesh | ItemKind::Material)));
         let moves = changes.filter(|c| c.iter().all(|c| c.kind == ItemKind::Object && c.what == What::Moved));
         let done = match (changes, moves) {
             (Some(_), Some(moved)) => {
@@ -60,7 +73,7 @@ impl Renderer {
             _ => false,
         };
         if !done {
-            self.rebuild_scene(queue)?;
+            self.rebuild_scene(queue, assets_kept)?;
         }
         self.synced = (self.world.id(), self.world.revision());
         self.world_error = None;
@@ -102,6 +115,7 @@ impl Renderer {
                     Some((start, end)) if end == at => Some((start, at + stride)),
                     Some((start, end)) => {
                         queue.write_buffer(&self.arena, start as u64, &self.arena_cpu[start..end]);
+                        self.sync_bytes += end - start;
                         Some((at, at + stride))
                     }
                     None => Some((at, at + stride)),
@@ -110,9 +124,10 @@ impl Renderer {
             if let Some((start, end)) = run {
                 let end = end.min(self.arena_cpu.len());
                 queue.write_buffer(&self.arena, start as u64, &self.arena_cpu[start..end]);
+                self.sync_bytes += end - start;
             }
         }
-        self.scene_buffers.write_moved(queue, scene, &objects, &self.drawn);
+        self.sync_bytes += self.scene_buffers.write_moved(queue, scene, &objects, &self.drawn);
         for gp in self.passes.iter_mut().chain(self.passes_odd.iter_mut()) {
             for d in &mut gp.draws[gp.blend_from..] {
                 if objects.binary_search(&d.object).is_ok() {
@@ -133,12 +148,17 @@ impl Renderer {
     }
 
     /// Builds the scene-dependent half again from the world, and every pass's bind groups.
-    fn rebuild_scene(&mut self, queue: &wgpu::Queue) -> Result<(), GpuError> {
+    /// `assets_kept`: no mesh or material changed, so theirs stay as they are.
+    fn rebuild_scene(&mut self, queue: &wgpu::Queue, assets_kept: bool) -> Result<(), GpuError> {
         let device = self.device.clone();
-        let state =
-            super::scene_state::SceneState::new(&device, queue, &self.compiled, self.world.scene(), &self.mipgen)?;
-        self.meshes = state.meshes;
-        self.materials = state.materials;
+        let scene = self.world.scene();
+        if !assets_kept {
+            let assets =
+                super::scene_state::SceneAssets::new(&device, queue, &self.compiled, &self.world, &self.mipgen)?;
+            self.meshes = assets.meshes;
+            self.materials = assets.materials;
+        }
+        let state = super::scene_state::SceneState::new(&device, queue, &self.compiled, scene);
         self.transforms = state.transforms;
         self.slots = state.slots;
         self.blocks = state.blocks;
@@ -148,6 +168,7 @@ impl Renderer {
         self.per_frame = state.per_frame;
         self.scene_buffers = state.scene_buffers;
         self.settling.clear();
+        self.sync_bytes += self.arena_cpu.len();
         self.bind_passes(&device)
     }
 }

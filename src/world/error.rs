@@ -62,6 +62,16 @@ pub enum WorldError {
         /// The texture's format.
         format: wgpu::TextureFormat,
     },
+    /// A texture the application made that cannot stand in a material slot.
+    #[error("material `{material}`: the application's texture in slot `{slot}` cannot be sampled there: {reason}")]
+    AppTexture {
+        /// The material.
+        material: String,
+        /// The slot.
+        slot: String,
+        /// Why not.
+        reason: String,
+    },
     /// More lights than the graph has room for.
     #[error("{count} lights, over the graph's limit of {limit}; these would not light anything: {}", dropped.join(", "))]
     TooManyLights {
@@ -87,3 +97,24 @@ impl WorldError {
         WorldError::Stale { kind, handle: format!("{h:?}") }
     }
 }
+
+/// A world a renderer would not take, handed back whole with why.
+#[derive(Debug)]
+pub struct Refused {
+    /// The world, unchanged.
+    pub world: crate::world::World,
+    /// The items the graph cannot draw.
+    pub errors: Vec<WorldError>,
+}
+
+impl std::fmt::Display for Refused {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the world holds {} item(s) this graph cannot draw", self.errors.len())?;
+        for e in &self.errors {
+            write!(f, "\n  {e}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Refused {}

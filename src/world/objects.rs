@@ -79,7 +79,7 @@ impl World {
         let mesh = self.live_mesh(spec.mesh)?;
         let material = self.live_material(spec.material)?;
         let name = self.unique_object_name(if spec.name.is_empty() { "object" } else { &spec.name });
-        let bounds = crate::scene::world_bounds(&spec.transform, self.scene.meshes[mesh].bounds());
+        let bounds = crate::scene::world_bounds(&spec.transform, self.mesh_bounds[mesh]);
         let object = Object {
             name,
             mesh,
@@ -92,6 +92,7 @@ impl World {
         };
         self.check_object(&object)?;
         let (id, new): (ObjectId, bool) = self.objects.take();
+        self.object_names.insert(object.name.clone(), id.index());
         if new {
             self.scene.objects.push(object);
         } else {
@@ -106,12 +107,12 @@ impl World {
     }
 
     fn unique_object_name(&self, base: &str) -> String {
-        if !self.scene.objects.iter().any(|o| o.name == base) {
+        if !self.object_names.contains_key(base) {
             return base.to_owned();
         }
         (self.objects.len()..)
             .map(|i| format!("{base}#{i}"))
-            .find(|n| !self.scene.objects.iter().any(|o| &o.name == n))
+            .find(|n| !self.object_names.contains_key(n))
             .unwrap_or_default()
     }
 
@@ -119,7 +120,7 @@ impl World {
     /// animates (or spins) stops following its animation.
     pub fn set_transform(&mut self, id: ObjectId, transform: Mat4) -> Result<(), WorldError> {
         let o = self.live_object(id)?;
-        let bounds = crate::scene::world_bounds(&transform, self.scene.meshes[self.scene.objects[o].mesh].bounds());
+        let bounds = crate::scene::world_bounds(&transform, self.mesh_bounds[self.scene.objects[o].mesh]);
         let obj = &mut self.scene.objects[o];
         obj.world = transform;
         obj.bounds = bounds;
@@ -173,7 +174,7 @@ impl World {
         let obj = &mut self.scene.objects[o];
         obj.mesh = mesh;
         obj.material = material;
-        obj.bounds = crate::scene::world_bounds(&obj.world, self.scene.meshes[mesh].bounds());
+        obj.bounds = crate::scene::world_bounds(&obj.world, self.mesh_bounds[mesh]);
         self.note(ItemKind::Object, o, What::Changed);
         Ok(())
     }
@@ -186,6 +187,9 @@ impl World {
         obj.visible = false;
         obj.tags.clear();
         obj.spin = Vec3::ZERO;
+        if self.object_names.get(&obj.name) == Some(&o) {
+            self.object_names.remove(&obj.name);
+        }
         obj.name.clear();
         if let Some(m) = self.scene.animation.objects.get_mut(o) {
             *m = None;
