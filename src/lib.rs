@@ -34,10 +34,10 @@ pub mod gltf;
 pub mod gpu;
 pub mod headless;
 pub mod load;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod model_sheet;
 #[cfg(feature = "native")]
 pub mod lsp;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod model_sheet;
 pub mod names;
 pub mod plan;
 pub mod project;
