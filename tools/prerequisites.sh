@@ -32,8 +32,9 @@ rustup target list --installed | grep -qx wasm32-unknown-unknown || rustup targe
 bindgen=$(grep -A1 '^name = "wasm-bindgen"$' Cargo.lock | sed -n 's/^version = "\(.*\)"/\1/p')
 if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$bindgen" ]; then
     echo "prerequisites: installing wasm-bindgen-cli $bindgen"
-    # Not --locked: its lock file names versions this registry may not have.
-    cargo install --quiet wasm-bindgen-cli --version "$bindgen"
+    # Not --locked: its lock file names versions this registry may not have. --force: cargo
+    # may remember an install whose binary is gone.
+    cargo install --quiet --force wasm-bindgen-cli --version "$bindgen"
 fi
 
 # Each checked, so that a failed install says what is missing here, not in a test.
