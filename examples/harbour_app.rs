@@ -9,9 +9,9 @@
 //!
 //! In the window: B adds a buoy, X takes the last away, L switches the lamp, C cycles the
 //! scene's cameras. Headless, the graph's clock is held at `--time` (the water and the
-//! keyframes stand still) while the application's clock runs 1/30 s a frame, so that only
-//! the buoys move from frame to frame. `--buoys N` sets how many (8; 0 draws the harbour as
-//! its files have it).
+//! keyframes stand still) while the application's clock runs 1/30 s a frame from
+//! `--app-time S` (0), so that only the buoys move from frame to frame. `--buoys N` sets how
+//! many (8; 0 draws the harbour as its files have it).
 
 use std::sync::Arc;
 
@@ -111,10 +111,13 @@ struct Options {
     time: f32,
     out: String,
     buoys: usize,
+    /// Where the application's clock starts.
+    app_time: f32,
 }
 
 fn options() -> Result<Options, String> {
-    let mut o = Options { headless: false, frames: 30, time: 2.0, out: "harbour_app.png".into(), buoys: 8 };
+    let mut o =
+        Options { headless: false, frames: 30, time: 2.0, out: "harbour_app.png".into(), buoys: 8, app_time: 0.0 };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = || args.next().ok_or_else(|| format!("{a} needs a value"));
@@ -124,9 +127,10 @@ fn options() -> Result<Options, String> {
             "--time" => o.time = value()?.parse().map_err(|e| format!("--time: {e}"))?,
             "--out" => o.out = value()?,
             "--buoys" => o.buoys = value()?.parse().map_err(|e| format!("--buoys: {e}"))?,
+            "--app-time" => o.app_time = value()?.parse().map_err(|e| format!("--app-time: {e}"))?,
             other => {
                 return Err(format!(
-                    "unknown argument `{other}` (--headless, --frames N, --time T, --out F, --buoys N)"
+                    "unknown argument `{other}` (--headless, --frames N, --time T, --app-time S, --out F, --buoys N)"
                 ))
             }
         }
@@ -148,7 +152,7 @@ fn headless(o: &Options) -> Result<(), String> {
     let mut app = Harbour::new(r.world_mut(), o.buoys).map_err(|e| e.to_string())?;
     let mut last = None;
     for f in 1..=o.frames.max(1) {
-        app.update(r.world_mut(), f as f32 / 30.0).map_err(|e| e.to_string())?;
+        app.update(r.world_mut(), o.app_time + f as f32 / 30.0).map_err(|e| e.to_string())?;
         let frame = Frame { time: o.time, camera: None };
         last = Some(tidegraph::headless::render_frame(&ctx, &mut r, &frame).map_err(|e| e.to_string())?);
     }

@@ -1,6 +1,7 @@
 //! `examples/harbour_app.rs`, run as a user runs it (headless): the buoys it adds from code
-//! are drawn; with the graph's clock held, two frame counts differ where the buoys moved,
-//! and only there; without buoys, not at all.
+//! are drawn; with the graph's clock held, the same frame count at two times of the
+//! application's clock differs where the buoys moved, and only there; without buoys, not at
+//! all. (The same frame count: the harbour's temporal resolve jitters each frame.)
 
 mod common;
 
@@ -9,19 +10,29 @@ use std::process::Command;
 
 use image::RgbaImage;
 
-/// The example's binary, which `cargo test` builds beside the tests.
+/// The example's binary, which `cargo test` builds beside the tests (a run of this test
+/// alone needs `cargo build --release --examples` first: cargo builds examples only for
+/// the whole suite).
 fn example() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let dir = exe.parent().and_then(|d| d.parent()).unwrap();
-    dir.join("examples").join(format!("harbour_app{}", std::env::consts::EXE_SUFFIX))
+    let bin = dir.join("examples").join(format!("harbour_app{}", std::env::consts::EXE_SUFFIX));
+    let built = std::fs::metadata(&bin).and_then(|m| m.modified());
+    let source = std::fs::metadata(common::repo().join("examples/harbour_app.rs")).and_then(|m| m.modified());
+    match (built, source) {
+        (Ok(b), Ok(s)) if b >= s => bin,
+        _ => panic!("{} is missing or older than its source: cargo build --release --examples first", bin.display()),
+    }
 }
 
-/// The last of `frames` frames with `buoys` buoys, and what the example said.
-fn run(buoys: usize, frames: usize) -> (RgbaImage, String) {
+/// The last of `frames` frames with `buoys` buoys, the application's clock from `from`, and
+/// what the example said.
+fn run(buoys: usize, frames: usize, from: f32) -> (RgbaImage, String) {
     let out = tempfile::tempdir().unwrap();
     let png = out.path().join("app.png");
     let run = Command::new(example())
         .args(["--headless", "--frames", &frames.to_string(), "--time", "2.5", "--buoys", &buoys.to_string()])
+        .args(["--app-time", &from.to_string()])
         .arg("--out")
         .arg(&png)
         .output()
@@ -43,16 +54,16 @@ fn buoy_coloured(p: &image::Rgba<u8>) -> bool {
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn the_application_moves_its_buoys_and_nothing_else_moves() {
     let _ = gpu_or_skip!();
-    let (bare, _) = run(0, 1);
-    let (bare_later, _) = run(0, 20);
+    let (bare, _) = run(0, 4, 0.0);
+    let (bare_later, _) = run(0, 4, 0.6);
     let none = bare.pixels().filter(|p| buoy_coloured(p)).count();
     assert!(none < 20, "the harbour alone has {none} buoy-coloured pixels");
-    assert_eq!(bare.as_raw(), bare_later.as_raw(), "with the graph's clock held and no buoys, frames are equal");
+    assert!(bare.as_raw() == bare_later.as_raw(), "with the graph's clock held and no buoys, the frames are equal");
 
-    let (first, said) = run(8, 1);
-    let (later, said_later) = run(8, 20);
-    assert!(said.contains("8 buoys, 0 swapped, 1 frames at t = 2.5 s"), "{said}");
-    assert!(said_later.contains("8 buoys, 0 swapped, 20 frames"), "{said_later}");
+    let (first, said) = run(8, 4, 0.0);
+    let (later, said_later) = run(8, 4, 0.6);
+    assert!(said.contains("8 buoys, 0 swapped, 4 frames at t = 2.5 s"), "{said}");
+    assert!(said_later.contains("8 buoys, 0 swapped, 4 frames"), "{said_later}");
     let painted = later.pixels().filter(|p| buoy_coloured(p)).count();
     // Eight spheres of radius 0.35 a few metres from the camera: hundreds of pixels.
     assert!(painted > 200, "the buoys cover only {painted} pixels");

@@ -348,7 +348,10 @@ fn bad_changes_are_typed_errors_that_keep_the_last_frame() {
     use tidegraph::world::{LightSpec, WorldError};
     let ctx = gpu_or_skip!();
     let mut r = water();
+    let first = render_frame(ctx, &mut r, &Frame::default()).unwrap();
     let before = render_frame(ctx, &mut r, &Frame::default()).unwrap();
+    let settled = first.pixels().zip(before.pixels()).filter(|(a, b)| a != b).count();
+    assert_eq!(settled, 0, "two frames of an unchanged world are equal");
     let w = r.world_mut();
     let revision = w.revision();
     let bare = MeshBuilder::new("bare", vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]).build().unwrap();

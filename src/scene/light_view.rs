@@ -32,10 +32,12 @@ impl LightMatrices {
 /// The most cascades a directional view splits into.
 pub const MAX_CASCADES: u32 = 4;
 
-/// The union of every object's world bounds; a unit box around the origin when there is none.
+/// The union of every visible object's world bounds (a hidden or removed object casts
+/// nothing); a unit box around the origin when there is none.
 pub fn scene_bounds(scene: &Scene) -> (Vec3, Vec3) {
-    let lo = scene.objects.iter().fold(Vec3::splat(f32::INFINITY), |a, o| a.min(o.bounds.0));
-    let hi = scene.objects.iter().fold(Vec3::splat(f32::NEG_INFINITY), |a, o| a.max(o.bounds.1));
+    let shown = || scene.objects.iter().filter(|o| o.visible);
+    let lo = shown().fold(Vec3::splat(f32::INFINITY), |a, o| a.min(o.bounds.0));
+    let hi = shown().fold(Vec3::splat(f32::NEG_INFINITY), |a, o| a.max(o.bounds.1));
     if lo.x <= hi.x && lo.is_finite() && hi.is_finite() {
         (lo, hi)
     } else {
