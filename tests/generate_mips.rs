@@ -122,22 +122,6 @@ fn every_level_of_every_layer_is_the_box_filter_of_the_level_above() {
     }
 }
 
-/// Base colour, unlit, through the material's own sampler, into a linear target.
-const UNLIT: &str = r#"
-@group(0) @binding(0) var<uniform> frame: TgFrame;
-@group(1) @binding(0) var<uniform> object: TgObject;
-@group(1) @binding(2) var base_map: texture_2d<f32>;
-@group(1) @binding(3) var base_sampler: sampler;
-struct VsIn { @location(0) position: vec3f, @location(3) uv: vec2f }
-struct VsOut { @builtin(position) clip: vec4f, @location(0) uv: vec2f }
-@vertex fn vs_main(v: VsIn) -> VsOut {
-    return VsOut(frame.view_proj * object.world * vec4f(v.position, 1.0), v.uv);
-}
-@fragment fn fs_main(in: VsOut) -> @location(0) vec4f {
-    return vec4f(textureSample(base_map, base_sampler, in.uv).rgb, 1.0);
-}
-"#;
-
 /// A 2x2 quad facing up, textured with a 256x256 checkerboard of single texels, seen from
 /// above at 32x32 pixels (about 11 texels to a pixel), its sampler's `minFilter` given.
 fn checker_quad(min_filter: u32) -> common::TempGraph {
@@ -172,8 +156,12 @@ fn checker_quad(min_filter: u32) -> common::TempGraph {
   "nodes": [{{"mesh": 0}}],
   "scenes": [{{"nodes": [0]}}]}}"#
     );
-    let g =
-        common::temp_files(&[("graph.ron", graph), ("scene.ron", scene), ("unlit.wgsl", UNLIT), ("quad.gltf", &gltf)]);
+    let g = common::temp_files(&[
+        ("graph.ron", graph),
+        ("scene.ron", scene),
+        ("unlit.wgsl", common::UNLIT_WGSL),
+        ("quad.gltf", &gltf),
+    ]);
     let mut bin = Vec::new();
     let floats: [&[f32]; 3] = [
         &[-1.0, 0.0, -1.0, 1.0, 0.0, -1.0, 1.0, 0.0, 1.0, -1.0, 0.0, 1.0],

@@ -89,19 +89,6 @@ fn magenta(img: &tidegraph::gpu::Image) -> Vec<(u32, u32)> {
         .collect()
 }
 
-/// The pixels' bounds as (min x, min y, max x, max y), pixel edges included.
-fn bounds(pixels: &[(u32, u32)]) -> [f32; 4] {
-    let f = |s: fn(&(u32, u32)) -> u32, max: bool| {
-        let v = pixels.iter().map(s);
-        (if max { v.max().unwrap() + 1 } else { v.min().unwrap() }) as f32
-    };
-    [f(|p| p.0, false), f(|p| p.1, false), f(|p| p.0, true), f(|p| p.1, true)]
-}
-
-fn inside(got: [f32; 4], want: [f32; 4], slack: f32) -> bool {
-    got[0] >= want[0] - slack && got[1] >= want[1] - slack && got[2] <= want[2] + slack && got[3] <= want[3] + slack
-}
-
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn a_gltf_model_floats_in_the_water_reflected_and_refracted() {
@@ -119,8 +106,8 @@ fn a_gltf_model_floats_in_the_water_reflected_and_refracted() {
     let whole = projected(SIZE, |_| true, |p| p);
     let seen = magenta(&frame);
     assert!(seen.len() > 150, "only {} magenta pixels in the frame", seen.len());
-    let got = bounds(&seen);
-    assert!(inside(got, whole, 2.0), "the ball's pixels {got:?} fall outside its projection {whole:?}");
+    let got = common::pixel_bounds(&seen);
+    assert!(common::inside(got, whole, 2.0), "the ball's pixels {got:?} fall outside its projection {whole:?}");
     assert!(got[1] <= whole[1] + 2.0, "the ball's top at row {} should reach row {}", got[1], whole[1]);
 
     // The reflection: what is above the plane, mirrored across it, at the reflection's size.
@@ -128,8 +115,11 @@ fn a_gltf_model_floats_in_the_water_reflected_and_refracted() {
     let mirrored = projected(size, |p| p.y >= 0.0, |p| Vec3::new(p.x, -p.y, p.z));
     let seen = magenta(&reflection);
     assert!(seen.len() > 40, "only {} magenta pixels in the reflection", seen.len());
-    let got = bounds(&seen);
-    assert!(inside(got, mirrored, 1.5), "the reflected ball {got:?} falls outside its mirror image {mirrored:?}");
+    let got = common::pixel_bounds(&seen);
+    assert!(
+        common::inside(got, mirrored, 1.5),
+        "the reflected ball {got:?} falls outside its mirror image {mirrored:?}"
+    );
     // The mirror image hangs down: its lowest row is the ball's mirrored top, below where the
     // ball itself would stand in that texture.
     let upright = projected(size, |p| p.y >= 0.0, |p| p);
@@ -140,8 +130,8 @@ fn a_gltf_model_floats_in_the_water_reflected_and_refracted() {
     let under = projected(SIZE, |p| p.y <= 0.08, |p| p);
     let seen = magenta(&refraction);
     assert!(seen.len() > 40, "only {} magenta pixels in the refraction", seen.len());
-    let got = bounds(&seen);
-    assert!(inside(got, under, 1.5), "the refracted ball {got:?} falls outside its submerged part {under:?}");
+    let got = common::pixel_bounds(&seen);
+    assert!(common::inside(got, under, 1.5), "the refracted ball {got:?} falls outside its submerged part {under:?}");
     // The clip matters here: the whole ball reaches well above the submerged part.
     assert!(whole[1] < under[1] - 6.0, "the test cannot tell a clipped ball: {whole:?} vs {under:?}");
 }

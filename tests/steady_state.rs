@@ -75,14 +75,9 @@ const GRAPHS: [(&str, bool); 9] = [
     ("gpu_culling.ron", true),
 ];
 
-/// Every action wgpu's trace records for a device, one line each (`CreateBindGroup(...)`).
+/// Every action wgpu's trace records for a device, by name (`CreateBindGroup`).
 fn trace_actions(dir: &std::path::Path) -> Vec<String> {
-    let text = std::fs::read_to_string(dir.join("trace.ron")).unwrap_or_default();
-    // Each action starts a line of its own, unindented after the opening bracket's line.
-    text.lines()
-        .filter(|l| !l.starts_with(' ') && !l.starts_with('[') && !l.starts_with(']') && !l.is_empty())
-        .map(|l| l.split(['(', ' ', '{', ',']).next().unwrap_or("").to_owned())
-        .collect()
+    common::trace_actions(dir).into_iter().map(|(action, _)| action).collect()
 }
 
 #[test]
@@ -92,13 +87,7 @@ fn frames_create_nothing_in_the_api_trace() {
     for (g, moving) in GRAPHS {
         for timing in [false, true] {
             let dir = tempfile::tempdir().unwrap();
-            let (device, queue) = pollster::block_on(shared.adapter.request_device(&wgpu::DeviceDescriptor {
-                required_features: shared.device.features(),
-                required_limits: shared.device.limits(),
-                trace: wgpu::Trace::Directory(dir.path().to_path_buf()),
-                ..Default::default()
-            }))
-            .unwrap();
+            let (device, queue) = common::traced_device(shared, dir.path());
             let compiled = common::compile(&common::repo().join("graphs").join(g), None);
             let mut r = Renderer::with_options(&device, &queue, compiled, (96, 54), RenderOptions::default()).unwrap();
             if timing {

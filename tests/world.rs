@@ -125,34 +125,12 @@ fn a_world_moves_between_renderers() {
     assert!(is_red(&frame(&mut b), pixel_of(Vec3::ZERO)));
 }
 
-/// The trace's actions from `from` on: (name, bytes for `WriteBuffer`).
-fn trace(dir: &std::path::Path) -> Vec<(String, u64)> {
-    let text = std::fs::read_to_string(dir.join("trace.ron")).unwrap_or_default();
-    let mut out: Vec<(String, u64)> = Vec::new();
-    for l in text.lines() {
-        if !l.starts_with(' ') && !l.starts_with('[') && !l.starts_with(']') && !l.is_empty() {
-            out.push((l.split(['(', ' ', '{', ',']).next().unwrap_or("").to_owned(), 0));
-        } else if let (Some(last), Some(size)) = (out.last_mut(), l.trim().strip_prefix("size: ")) {
-            if last.0 == "WriteBuffer" {
-                last.1 = size.trim_end_matches(',').parse().unwrap_or(0);
-            }
-        }
-    }
-    out
-}
-
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn a_still_world_uploads_the_frame_block_and_moving_k_objects_uploads_k_blocks() {
     let shared = gpu_or_skip!();
     let dir = tempfile::tempdir().unwrap();
-    let (device, queue) = pollster::block_on(shared.adapter.request_device(&wgpu::DeviceDescriptor {
-        required_features: shared.device.features(),
-        required_limits: shared.device.limits(),
-        trace: wgpu::Trace::Directory(dir.path().to_path_buf()),
-        ..Default::default()
-    }))
-    .unwrap();
+    let (device, queue) = common::traced_device(shared, dir.path());
     let t = graph_files("");
     let c = common::compile(&t.path, None);
     let mut r = Renderer::with_options(&device, &queue, c, SIZE, RenderOptions::default()).unwrap();
@@ -163,12 +141,12 @@ fn a_still_world_uploads_the_frame_block_and_moving_k_objects_uploads_k_blocks()
     let ids: Vec<_> =
         (0..n).map(|i| w.add_object(ObjectSpec::new(cube, red).at(at(i, 0.0)).tagged(["solid"])).unwrap()).collect();
     let draw = |r: &mut Renderer| -> Vec<(String, u64)> {
-        let before = trace(dir.path()).len();
+        let before = common::trace_actions(dir.path()).len();
         let mut encoder = device.create_command_encoder(&Default::default());
         r.render(&queue, &mut encoder, &Frame::default(), None);
         queue.submit([encoder.finish()]);
         device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
-        trace(dir.path()).split_off(before)
+        common::trace_actions(dir.path()).split_off(before)
     };
     draw(&mut r);
     let writes = |a: &[(String, u64)]| a.iter().filter(|x| x.0 == "WriteBuffer").map(|x| x.1).collect::<Vec<_>>();
@@ -246,17 +224,7 @@ fn magenta_bounds(img: &Image) -> Option<[f32; 4]> {
         })
         .map(|(x, y, _)| (x, y))
         .collect();
-    (px.len() > 30).then(|| {
-        let f = |s: fn(&(u32, u32)) -> u32, max: bool| {
-            let v = px.iter().map(s);
-            (if max { v.max().unwrap() + 1 } else { v.min().unwrap() }) as f32
-        };
-        [f(|p| p.0, false), f(|p| p.1, false), f(|p| p.0, true), f(|p| p.1, true)]
-    })
-}
-
-fn inside(got: [f32; 4], want: [f32; 4], slack: f32) -> bool {
-    got[0] >= want[0] - slack && got[1] >= want[1] - slack && got[2] <= want[2] + slack && got[3] <= want[3] + slack
+    (px.len() > 30).then(|| common::pixel_bounds(&px))
 }
 
 /// A magenta ball added from code across the waterline: in the frame where it projects, in
@@ -285,16 +253,16 @@ fn an_object_added_to_the_water_is_reflected_and_refracted_where_mirroring_predi
 
     let whole = sphere_bounds(c, radius, WATER, |_| true, |p| p);
     let got = magenta_bounds(&frame).expect("the ball is drawn in the frame");
-    assert!(inside(got, whole, 2.0), "frame: {got:?} outside {whole:?}");
+    assert!(common::inside(got, whole, 2.0), "frame: {got:?} outside {whole:?}");
     let size = reflection.dimensions();
     let mirrored = sphere_bounds(c, radius, size, |p| p.y >= 0.0, |p| Vec3::new(p.x, -p.y, p.z));
     let got = magenta_bounds(&reflection).expect("the ball is drawn in the reflection");
-    assert!(inside(got, mirrored, 1.5), "reflection: {got:?} outside its mirror image {mirrored:?}");
+    assert!(common::inside(got, mirrored, 1.5), "reflection: {got:?} outside its mirror image {mirrored:?}");
     let upright = sphere_bounds(c, radius, size, |p| p.y >= 0.0, |p| p);
     assert!(got[3] > upright[3] + 2.0, "reflection {got:?} not below the upright ball {upright:?}");
     let under = sphere_bounds(c, radius, refraction.dimensions(), |p| p.y <= 0.08, |p| p);
     let got = magenta_bounds(&refraction).expect("the ball is drawn in the refraction");
-    assert!(inside(got, under, 1.5), "refraction: {got:?} outside its submerged part {under:?}");
+    assert!(common::inside(got, under, 1.5), "refraction: {got:?} outside its submerged part {under:?}");
     assert!(whole[1] < under[1] - 4.0, "the test cannot tell a clipped ball: {whole:?} vs {under:?}");
 }
 

@@ -9,21 +9,6 @@ use tidegraph::headless::render_frame;
 use tidegraph::world::{MeshBuilder, ObjectSpec};
 use tidegraph::Frame;
 
-const UNLIT: &str = r#"
-@group(0) @binding(0) var<uniform> frame: TgFrame;
-@group(1) @binding(0) var<uniform> object: TgObject;
-@group(1) @binding(2) var base_map: texture_2d<f32>;
-@group(1) @binding(3) var base_sampler: sampler;
-struct VsIn { @location(0) position: vec3f, @location(3) uv: vec2f }
-struct VsOut { @builtin(position) clip: vec4f, @location(0) uv: vec2f }
-@vertex fn vs_main(v: VsIn) -> VsOut {
-    return VsOut(frame.view_proj * object.world * vec4f(v.position, 1.0), v.uv);
-}
-@fragment fn fs_main(in: VsOut) -> @location(0) vec4f {
-    return vec4f(textureSample(base_map, base_sampler, in.uv).rgb, 1.0);
-}
-"#;
-
 const GRAPH: &str = r#"Graph(
     scene: "scene.ron",
     output: "frame",
@@ -66,7 +51,7 @@ fn halves(ctx: &tidegraph::gpu::GpuContext, format: wgpu::TextureFormat) -> wgpu
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn an_application_texture_is_sampled_and_one_of_the_wrong_colour_space_is_refused() {
     let ctx = gpu_or_skip!();
-    let t = common::temp_files(&[("graph.ron", GRAPH), ("scene.ron", SCENE), ("unlit.wgsl", UNLIT)]);
+    let t = common::temp_files(&[("graph.ron", GRAPH), ("scene.ron", SCENE), ("unlit.wgsl", common::UNLIT_WGSL)]);
     let c = common::compile(&t.path, None);
     let options = RenderOptions { reuse: false, ..Default::default() };
     let mut r = Renderer::with_options(&ctx.device, &ctx.queue, c, (32, 32), options).unwrap();

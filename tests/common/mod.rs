@@ -178,3 +178,63 @@ pub fn distinct_colors(img: &Image) -> usize {
     }
     set.len()
 }
+
+/// Base colour, unlit, through the material's own sampler (`base_color` at group 1,
+/// bindings 2 and 3), reading positions at location 0 and uv0 at location 3.
+pub const UNLIT_WGSL: &str = r#"
+@group(0) @binding(0) var<uniform> frame: TgFrame;
+@group(1) @binding(0) var<uniform> object: TgObject;
+@group(1) @binding(2) var base_map: texture_2d<f32>;
+@group(1) @binding(3) var base_sampler: sampler;
+struct VsIn { @location(0) position: vec3f, @location(3) uv: vec2f }
+struct VsOut { @builtin(position) clip: vec4f, @location(0) uv: vec2f }
+@vertex fn vs_main(v: VsIn) -> VsOut {
+    return VsOut(frame.view_proj * object.world * vec4f(v.position, 1.0), v.uv);
+}
+@fragment fn fs_main(in: VsOut) -> @location(0) vec4f {
+    return vec4f(textureSample(base_map, base_sampler, in.uv).rgb, 1.0);
+}
+"#;
+
+/// The pixels' bounds as (min x, min y, max x, max y), pixel edges included.
+pub fn pixel_bounds(pixels: &[(u32, u32)]) -> [f32; 4] {
+    let f = |s: fn(&(u32, u32)) -> u32, max: bool| {
+        let v = pixels.iter().map(s);
+        (if max { v.max().unwrap() + 1 } else { v.min().unwrap() }) as f32
+    };
+    [f(|p| p.0, false), f(|p| p.1, false), f(|p| p.0, true), f(|p| p.1, true)]
+}
+
+/// Whether bounds `got` lie inside `want`, give or take `slack` pixels.
+pub fn inside(got: [f32; 4], want: [f32; 4], slack: f32) -> bool {
+    got[0] >= want[0] - slack && got[1] >= want[1] - slack && got[2] <= want[2] + slack && got[3] <= want[3] + slack
+}
+
+/// A device of `shared`'s adapter, features and limits that writes wgpu's API trace into
+/// `dir`.
+pub fn traced_device(shared: &GpuContext, dir: &Path) -> (wgpu::Device, wgpu::Queue) {
+    pollster::block_on(shared.adapter.request_device(&wgpu::DeviceDescriptor {
+        required_features: shared.device.features(),
+        required_limits: shared.device.limits(),
+        trace: wgpu::Trace::Directory(dir.to_path_buf()),
+        ..Default::default()
+    }))
+    .unwrap()
+}
+
+/// The actions of the API trace in `dir`, each with its bytes where it is a `WriteBuffer`.
+/// Each action starts a line of its own, unindented after the opening bracket's line.
+pub fn trace_actions(dir: &Path) -> Vec<(String, u64)> {
+    let text = std::fs::read_to_string(dir.join("trace.ron")).unwrap_or_default();
+    let mut out: Vec<(String, u64)> = Vec::new();
+    for l in text.lines() {
+        if !l.starts_with(' ') && !l.starts_with('[') && !l.starts_with(']') && !l.is_empty() {
+            out.push((l.split(['(', ' ', '{', ',']).next().unwrap_or("").to_owned(), 0));
+        } else if let (Some(last), Some(size)) = (out.last_mut(), l.trim().strip_prefix("size: ")) {
+            if last.0 == "WriteBuffer" {
+                last.1 = size.trim_end_matches(',').parse().unwrap_or(0);
+            }
+        }
+    }
+    out
+}
