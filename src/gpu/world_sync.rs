@@ -61,8 +61,8 @@ impl Renderer {
         let assets_kept =
             changes.is_some_and(|c| c.iter().all(|c| !matches!(c.kind, ItemKind::Mesh | ItemKind::Material)));
         let moves = changes.filter(|c| c.iter().all(|c| c.kind == ItemKind::Object && c.what == What::Moved));
-        let done = match (changes, moves) {
-            (Some(_), Some(moved)) => {
+        let done = match moves {
+            Some(moved) => {
                 let mut objects: Vec<usize> = moved.iter().map(|c| c.index as usize).collect();
                 let moved_now = objects.clone();
                 objects.extend_from_slice(&self.settling);
@@ -70,7 +70,7 @@ impl Renderer {
                 self.settling = moved_now;
                 done
             }
-            _ => false,
+            None => false,
         };
         if !done {
             self.rebuild_scene(queue, assets_kept)?;
@@ -81,8 +81,8 @@ impl Renderer {
     }
 
     /// Rewrites the blocks and scene records of moved objects (and of those moved last
-    /// frame, whose `prev_world` catches up); `false` where a move changes what a pass
-    /// draws (a selection by plane side), which a rebuild handles.
+    /// frame, whose `prev_world` catches up); `false` where an instanced pass that selects
+    /// by a plane's side would batch other objects, which a rebuild handles.
     fn apply_moves(&mut self, queue: &wgpu::Queue, mut objects: Vec<usize>) -> bool {
         if objects.is_empty() {
             return true;
