@@ -3,18 +3,22 @@
 //! sample counts, load ops, cull modes, front faces, topologies, filters, address modes,
 //! blend modes, compare functions, pass, input, light and shape kinds, ...) is swapped for
 //! each other value of its kind, one mutation at a time, and fields left at their default
-//! are given each other value. For every mutant, `tidegraph validate` exits 0 or 1, and on 1
-//! prints a located error; a mutant that validates renders at 32x18 with exit 0, or exits 3
-//! with a message: never a panic (101) or a signal.
+//! are given each other value. Every mutant validates or is refused with located errors; a
+//! mutant that validates renders at 32x18, or fails on the device with a message: never a
+//! panic. (The command line's exit codes for each of these are tested in `cli.rs`.)
 //!
 //! The values are found by name in the text (a small RON reader below, and the table of
 //! kinds in [`KINDS`]), so that a value the shipped files start to use is mutated too. Every
-//! mutant that validates is rendered: about 0.1 s each on lavapipe.
+//! mutant that validates is rendered.
 
 mod common;
 
+use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+
+use tidegraph::diag::Diagnostics;
+use tidegraph::gpu::RenderOptions;
+use tidegraph::{Frame, Renderer};
 
 /// How a site's value is replaced.
 #[derive(Clone, Copy, PartialEq)]
@@ -389,69 +393,59 @@ fn graph_for(file: &str) -> String {
     format!("graphs/{}", g.file_name().unwrap().to_string_lossy())
 }
 
-fn tidegraph(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tidegraph")).args(args).current_dir(dir).output().unwrap()
-}
-
-/// Whether `stderr` has a `path:line:col: error[CODE]` line whose file exists (relative to
-/// `dir`) and has that line.
-fn located(dir: &Path, stderr: &str) -> bool {
-    stderr.lines().any(|l| {
-        let Some((place, _)) = l.split_once(": error[E") else { return false };
-        let mut parts = place.rsplitn(3, ':');
-        let (col, line, file) = (parts.next(), parts.next(), parts.next());
-        let (Some(col), Some(line), Some(file)) = (col, line, file) else { return false };
-        let (Ok(col), Ok(line)) = (col.parse::<usize>(), line.parse::<usize>()) else { return false };
-        let lines = std::fs::read_to_string(dir.join(file)).map(|t| t.lines().count().max(1)).unwrap_or(0);
-        col >= 1 && line >= 1 && line <= lines
-    })
+/// Whether the diagnostics have an error, and every error names a file under `dir` that has
+/// its line (what `tidegraph validate` prints as `path:line:col: error[CODE]`).
+fn located(dir: &Path, d: &Diagnostics) -> bool {
+    d.has_errors()
+        && d.errors().all(|e| {
+            let file = if e.file.is_absolute() { e.file.clone() } else { dir.join(&e.file) };
+            let lines = std::fs::read_to_string(file).map(|t| t.lines().count().max(1)).unwrap_or(0);
+            e.location.line >= 1 && e.location.col >= 1 && e.location.line as usize <= lines
+        })
 }
 
 /// What one mutant did.
 enum Outcome {
     Refused,
     Rendered,
-    /// Exit 3, with the message's first error line.
+    /// Failed on the device, with the error's message.
     GpuFailure(String),
     Broken(String),
 }
 
-/// Validates the mutant written into `dir` (a copy of the project) and, if it validates and
-/// `render` is set, renders it.
+/// Validates the mutant written into `dir` (a copy of the project), as `tidegraph validate`
+/// and `render` do (the graph, with a mutated scene in place of its own, then its size-bound
+/// checks at 32x18), and if it validates and `render` is set, draws a frame at that size on
+/// the shared device and reads it back. In this process: validation reuses what is unchanged
+/// (a shader's compilation), and no device is opened per mutant.
 fn run(dir: &Path, m: &Mutant, render: bool) -> Outcome {
-    let graph = graph_for(&m.file);
-    let mut files = vec![m.file.as_str()];
-    if graph != m.file {
-        files.push(graph.as_str());
-    }
-    let v = tidegraph(dir, &[&["validate"], &files[..]].concat());
-    let stderr = String::from_utf8_lossy(&v.stderr);
-    match v.status.code() {
-        Some(1) if located(dir, &stderr) => return Outcome::Refused,
-        Some(1) => return Outcome::Broken(format!("validate exit 1 without a located error:\n{stderr}")),
-        Some(0) => {}
-        code => return Outcome::Broken(format!("validate exit {code:?} (a signal if None):\n{stderr}")),
-    }
-    if !render {
-        return Outcome::Rendered;
-    }
-    let out = dir.join("mutant.png");
-    let _ = std::fs::remove_file(&out);
-    let mut args = vec!["render", "--graph", &graph, "--size", "32x18", "--out", out.to_str().unwrap()];
-    // A mutated scene is drawn as such, whether or not its graph names it.
-    if m.file.starts_with("assets/scenes/") {
-        args.extend(["--scene", m.file.as_str()]);
-    }
-    let r = tidegraph(dir, &args);
-    let stderr = String::from_utf8_lossy(&r.stderr);
-    // The windowing libraries' own complaint about XDG_RUNTIME_DIR is not tidegraph's message.
-    let message = stderr.lines().find(|l| l.starts_with("error") && !l.contains("XDG_RUNTIME_DIR"));
-    match (r.status.code(), message) {
-        (Some(0), _) if out.exists() => Outcome::Rendered,
-        (Some(0), _) => Outcome::Broken("render exit 0 but no PNG".into()),
-        (Some(3), Some(line)) => Outcome::GpuFailure(line.to_string()),
-        (code, _) => Outcome::Broken(format!("validated, then render exit {code:?} (a signal if None):\n{stderr}")),
-    }
+    const SIZE: (u32, u32) = (32, 18);
+    let graph = dir.join(graph_for(&m.file));
+    let scene = m.file.starts_with("assets/scenes/").then(|| dir.join(&m.file));
+    let caught = catch_unwind(AssertUnwindSafe(|| {
+        let compiled = match tidegraph::compile(&graph, scene.as_deref()).and_then(|c| c.check_size(SIZE).map(|()| c)) {
+            Ok(c) => c,
+            Err(d) if located(dir, &d) => return Outcome::Refused,
+            Err(d) => return Outcome::Broken(format!("refused without a located error:\n{d}")),
+        };
+        if !render {
+            return Outcome::Rendered;
+        }
+        let ctx = common::gpu().expect("an adapter");
+        let options = RenderOptions { reuse: true, ..RenderOptions::for_adapter(&ctx.info) };
+        let drawn = Renderer::with_options(&ctx.device, &ctx.queue, compiled, SIZE, options)
+            .and_then(|mut r| tidegraph::headless::render_frame(ctx, &mut r, &Frame::default()));
+        match drawn {
+            // The output's own size may be a mutant's: any picture is one.
+            Ok(img) if img.width() > 0 && img.height() > 0 => Outcome::Rendered,
+            Ok(_) => Outcome::Broken("rendered an empty picture".into()),
+            Err(e) => Outcome::GpuFailure(e.to_string().lines().next().unwrap_or_default().to_owned()),
+        }
+    }));
+    caught.unwrap_or_else(|p| {
+        let why = p.downcast_ref::<String>().cloned().or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()));
+        Outcome::Broken(format!("panicked: {}", why.unwrap_or_default()))
+    })
 }
 
 /// Runs every mutant on two threads, each in its own copy of the project; returns the
@@ -507,7 +501,7 @@ fn report(mutants: &[Mutant], outcomes: &[Outcome], what: &str) {
     );
     for (m, o) in mutants.iter().zip(outcomes) {
         if let Outcome::GpuFailure(line) = o {
-            eprintln!("  exit 3: {}\n    {line}", m.what);
+            eprintln!("  device failure: {}\n    {line}", m.what);
         }
     }
     assert!(broken.is_empty(), "{} of {} mutants broke:\n{}", broken.len(), mutants.len(), broken.join("\n"));
@@ -558,23 +552,14 @@ fn the_table_finds_every_kind_in_the_shipped_files() {
     }
 }
 
+/// Every swap is refused with a located error or validates, and each that validates renders
+/// (or fails on the device with a message). One run does both: validating is also
+/// the first half of rendering. Without an adapter (`TIDEGRAPH_SKIP_GPU_TESTS=1`) the swaps
+/// are only validated.
 #[test]
-fn every_enum_swap_is_valid_or_refused_with_a_located_error() {
+fn every_enum_swap_is_refused_located_or_renders() {
+    let render = common::gpu().is_some();
     let mutants = all_mutants();
-    let outcomes = run_all(&mutants, false);
-    report(&mutants, &outcomes, "validate");
-}
-
-// KNOWN FAILURE, not fixed here (issue 16, bug 1): `graphs/water.ron:18: format
-// `Rgba8Unorm` -> `Rgba16Float`` validates, then `render` panics in wgpu's
-// `create_texture_with_data` (the image's RGBA8 bytes are half of what Rgba16Float needs).
-// The assertion stays: the test passes once image textures are converted or refused.
-#[test]
-#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
-fn every_enum_swap_that_validates_renders_or_fails_with_a_message() {
-    // No device is opened here (the binary opens its own), but `render` needs an adapter.
-    gpu_or_skip!();
-    let mutants = all_mutants();
-    let outcomes = run_all(&mutants, true);
-    report(&mutants, &outcomes, "render");
+    let outcomes = run_all(&mutants, render);
+    report(&mutants, &outcomes, if render { "render" } else { "validate" });
 }

@@ -24,6 +24,7 @@ use glam::Mat4;
 use crate::diag::{Code, Diagnostic, Diagnostics, Source};
 use crate::scene::animation::Rig;
 use crate::scene::{Camera, Light, Material, MeshData};
+use crate::source::{memo_key, Memo};
 
 pub use json_path::locate;
 
@@ -101,6 +102,22 @@ pub fn load_model(path: &Path) -> Result<Model, Diagnostics> {
 /// [`load_model`] for bytes in memory; `path` names it in messages and resolves its
 /// external files.
 pub fn load_model_bytes(path: &Path, bytes: &[u8]) -> Result<Model, Diagnostics> {
+    // Decoding images and making tangents are most of a load: a file is decoded once per
+    // process while its bytes and those of every file it names stay the same.
+    static MADE: Memo<(Vec<u64>, Model)> = Memo::new(16);
+    let key = memo_key((path, bytes));
+    let externals =
+        |files: &[PathBuf]| -> Vec<u64> { files.iter().map(|f| memo_key(crate::source::read(f).ok())).collect() };
+    if let Some(made) = MADE.get(key) {
+        if externals(&made.1.files) == made.0 {
+            return Ok(made.1.clone());
+        }
+    }
+    let model = decode_model(path, bytes)?;
+    Ok(MADE.put(key, (externals(&model.files), model)).1.clone())
+}
+
+fn decode_model(path: &Path, bytes: &[u8]) -> Result<Model, Diagnostics> {
     let (json, blob) = split(path, bytes)?;
     let source = Source::new(path, String::from_utf8_lossy(json).into_owned());
     let glb = json.len() != bytes.len();

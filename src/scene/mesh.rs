@@ -5,6 +5,7 @@ use bytemuck::{Pod, Zeroable};
 use glam::{Vec2, Vec3};
 
 use crate::desc::{Semantic, Shape};
+use crate::source::{memo_key, Memo};
 
 /// One vertex: position (location 0), normal (1), uv (2).
 #[repr(C)]
@@ -91,9 +92,18 @@ pub struct MeshData {
 }
 
 impl MeshData {
-    /// Generates a shape.
+    /// Generates a shape. Shapes are memoized (a few dozen, by their parameters): the
+    /// tangents of a finely divided grid take milliseconds, and validation, reload and the
+    /// world make the same shapes again and again.
     pub fn generate(name: &str, shape: &Shape) -> MeshData {
-        let mut m = MeshData { name: name.to_owned(), ..Default::default() };
+        static MADE: Memo<MeshData> = Memo::new(32);
+        let key = memo_key(format!("{shape:?}"));
+        let mesh = MADE.get(key).unwrap_or_else(|| MADE.put(key, Self::generate_uncached(shape)));
+        MeshData { name: name.to_owned(), ..(*mesh).clone() }
+    }
+
+    fn generate_uncached(shape: &Shape) -> MeshData {
+        let mut m = MeshData::default();
         match *shape {
             Shape::Plane { size, subdivisions } => {
                 m.grid(subdivisions.max(1), size, |_, _| 0.0);

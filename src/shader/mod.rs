@@ -11,6 +11,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use crate::diag::{Code, Diagnostic, Diagnostics, Location, Source};
+use crate::source::{memo_key, Memo};
 
 /// The WGSL the framework appends to every shader: `TgFrame`, `TgObject`, `TgLight` and helpers.
 pub const PRELUDE: &str = include_str!("prelude.wgsl");
@@ -82,6 +83,18 @@ impl ShaderInfo {
 
     /// [`ShaderInfo::load_with`] for WGSL text in memory.
     pub fn from_source_with(source: Source, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
+        // Parsing and validating every variant is most of a graph's validation: the same
+        // text is compiled once per process.
+        static MADE: Memo<ShaderInfo> = Memo::new(64);
+        let key = memo_key((&source.path, &source.text, extra));
+        if let Some(info) = MADE.get(key) {
+            return Ok((*info).clone());
+        }
+        let info = Self::compile_variants(source, extra)?;
+        Ok((*MADE.put(key, info)).clone())
+    }
+
+    fn compile_variants(source: Source, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
         // Every combination of the capability names the shader tests must compile.
         // (Those `extra` fixes are not varied.)
         let used: Vec<&str> =

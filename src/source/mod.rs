@@ -6,8 +6,10 @@
 //! than a parameter, keeps every loader's signature as it is: `compile`, the scene and glTF
 //! loaders and the renderer's image uploads all read the same way on both platforms.
 
+mod memo;
 mod memory;
 
+pub use memo::{key as memo_key, Memo};
 pub use memory::MemorySource;
 
 use std::cell::RefCell;
