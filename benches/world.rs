@@ -51,7 +51,7 @@ fn moves(ctx: &GpuContext, graph: &str, n: usize, rounds: usize) {
         usage: wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
-    let (mut ours, mut floor) = (Vec::new(), Vec::new());
+    let (mut ours, mut floor, mut synced) = (Vec::new(), Vec::new(), Vec::new());
     let mut bytes = 0;
     for round in 0..rounds {
         let t = round as f32 * 0.1;
@@ -59,7 +59,9 @@ fn moves(ctx: &GpuContext, graph: &str, n: usize, rounds: usize) {
         for (i, &id) in ids.iter().enumerate() {
             r.world_mut().set_transform(id, place(i, t)).unwrap();
         }
+        let sync = Instant::now();
         r.sync(&ctx.queue).unwrap();
+        synced.push(sync.elapsed());
         ours.push(start.elapsed());
         bytes = r.last_sync_bytes();
         ctx.queue.submit([]);
@@ -70,10 +72,12 @@ fn moves(ctx: &GpuContext, graph: &str, n: usize, rounds: usize) {
         ctx.queue.submit([]);
         ctx.device.poll(wgpu::PollType::wait_indefinitely()).unwrap();
     }
-    let (a, b) = (median(ours), median(floor));
+    let (a, b, c) = (median(ours), median(floor), median(synced));
     println!(
-        "move {n} objects ({graph}): {:.3} ms; one write_buffer of the same {bytes} bytes: {:.3} ms; ratio {:.2}",
+        "move {n} objects ({graph}): {:.3} ms (of which the sync {:.3} ms); one write_buffer of the same {bytes} \
+         bytes: {:.3} ms; ratio {:.2}",
         a.as_secs_f64() * 1e3,
+        c.as_secs_f64() * 1e3,
         b.as_secs_f64() * 1e3,
         a.as_secs_f64() / b.as_secs_f64()
     );

@@ -155,8 +155,9 @@ fn a_still_world_uploads_the_frame_block_and_moving_k_objects_uploads_k_blocks()
     let still = draw(&mut r);
     assert_eq!((created(&still), writes(&still).len()), (0, 1), "{still:?}");
     let frame_bytes = writes(&still)[0];
-    let align = u64::from(device.limits().min_uniform_buffer_offset_alignment).max(16);
-    let block = 224u64.div_ceil(align) * align;
+    // A block alone (scattered moves: no two consecutive) is written without the padding
+    // that aligns the next: `TgObject`'s 224 bytes.
+    let block = 224u64;
     for k in [3usize, 30] {
         // Every other object from the first k * 2: k scattered moves.
         for &id in ids.iter().step_by(2).take(k) {

@@ -51,6 +51,8 @@ pub struct PassTransforms {
     pub camera: usize,
     /// Applied to every object's world matrix.
     pub world: Mat4,
+    /// The inverse transpose of `world`, for normal matrices.
+    world_normal: Mat4,
     /// Applied to the camera (view = view * this).
     pub camera_mirror: Mat4,
     /// Applied to the lights.
@@ -95,6 +97,7 @@ impl PassTransforms {
         PassTransforms {
             camera,
             world,
+            world_normal: world.inverse().transpose(),
             camera_mirror,
             lights,
             clip,
@@ -183,16 +186,37 @@ impl PassTransforms {
 
     /// An object's uniforms in this pass with its world matrix now and last frame.
     pub fn object_block(&self, scene: &Scene, object: usize, now: Mat4, before: Mat4) -> ObjectUniforms {
+        self.placed_block(scene, object, &Placement::new(now, before))
+    }
+
+    /// An object's uniforms in this pass from its placement: the pass's transform applied to
+    /// what every pass shares. (The normal matrix is the pass's inverse transpose times the
+    /// object's, so that each object is inverted once, however many passes draw it.)
+    pub(super) fn placed_block(&self, scene: &Scene, object: usize, p: &Placement) -> ObjectUniforms {
         let o = &scene.objects[object];
         let m = scene.materials.get(o.material);
-        let world = self.world * now;
         ObjectUniforms {
-            world: world.to_cols_array_2d(),
-            normal_world: world.inverse().transpose().to_cols_array_2d(),
+            world: (self.world * p.now).to_cols_array_2d(),
+            normal_world: (self.world_normal * p.normal).to_cols_array_2d(),
             color: m.map_or([1.0; 4], |m| m.color),
             material: m.map_or([32.0, 0.5, 1.0, 0.0], |m| [m.shininess, m.specular, m.uv_scale, m.emissive]),
-            prev_world: (self.world * before).to_cols_array_2d(),
+            prev_world: (self.world * p.before).to_cols_array_2d(),
         }
+    }
+}
+
+/// An object's world matrix now and last frame, with the inverse transpose of now: what its
+/// blocks in every pass are made from.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Placement {
+    now: Mat4,
+    normal: Mat4,
+    before: Mat4,
+}
+
+impl Placement {
+    pub(super) fn new(now: Mat4, before: Mat4) -> Placement {
+        Placement { now, normal: now.inverse().transpose(), before }
     }
 }
 

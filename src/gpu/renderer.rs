@@ -122,7 +122,14 @@ pub struct Renderer {
     pub(super) drawn: Vec<glam::Mat4>,
     /// Objects moved last frame: their blocks are written once more, `prev_world` catching up.
     pub(super) settling: Vec<usize>,
+    /// The moved objects' placements, kept between syncs to reuse the allocation.
+    pub(super) placed: Vec<super::frame::Placement>,
+    /// The bytes of one run of moved blocks, kept between syncs likewise.
+    pub(super) scratch: Vec<u8>,
     pub(super) arena: wgpu::Buffer,
+    /// The arena's bytes as built. The first `per_frame` are kept current and uploaded each
+    /// frame; past them, the blocks of objects the application moved are written to the GPU
+    /// alone (`world_sync.rs`), so only their material fields are current here.
     pub(super) arena_cpu: Vec<u8>,
     /// How many bytes from the arena's start change from frame to frame.
     pub(super) per_frame: usize,
@@ -339,6 +346,8 @@ impl Renderer {
             blocks: state.blocks,
             drawn: state.drawn,
             settling: Vec::new(),
+            placed: Vec::new(),
+            scratch: Vec::new(),
             pipelines,
             passes: Vec::new(),
             transforms: state.transforms,

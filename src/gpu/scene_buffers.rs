@@ -7,7 +7,7 @@
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
 
-use super::frame::{light_uniform, PassTransforms};
+use super::frame::{light_uniform, PassTransforms, Placement};
 use crate::buffers::{batches, Batch, INSTANCE_BYTES};
 use crate::compile::Compiled;
 use crate::desc::{Draw, Input, PassDesc};
@@ -82,15 +82,10 @@ fn world_box(scene: &Scene, o: usize, world: Mat4) -> (Vec3, Vec3) {
         let r = (lo - centre).abs().max((hi - centre).abs()).length();
         (lo, hi) = (centre - Vec3::splat(r), centre + Vec3::splat(r));
     }
-    let corners = (0..8).map(|i| {
-        let c = Vec3::new(
-            if i & 1 == 0 { lo.x } else { hi.x },
-            if i & 2 == 0 { lo.y } else { hi.y },
-            if i & 4 == 0 { lo.z } else { hi.z },
-        );
-        world.transform_point3(c)
-    });
-    corners.fold((Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)), |(a, b), c| (a.min(c), b.max(c)))
+    if world == Mat4::IDENTITY {
+        return (lo, hi);
+    }
+    crate::scene::world_bounds(&world, (lo, hi))
 }
 
 impl SceneBuffers {
@@ -199,32 +194,26 @@ impl SceneBuffers {
     }
 
     /// Rewrites the records of objects the application moved, in every objects buffer, in
-    /// runs of consecutive objects; `drawn` holds each one's world matrix as last drawn
-    /// (its `prev_world`). `objects` is sorted.
-    pub(super) fn write_moved(&self, queue: &wgpu::Queue, scene: &Scene, objects: &[usize], drawn: &[Mat4]) -> usize {
-        let mut run: Vec<InstanceData> = Vec::new();
+    /// runs of consecutive objects, from each one's placement (its `prev_world` the world
+    /// matrix it was last drawn with). `objects` is sorted.
+    pub(super) fn write_moved(
+        &self,
+        queue: &wgpu::Queue,
+        scene: &Scene,
+        (objects, placed): (&[usize], &[Placement]),
+        scratch: &mut Vec<u8>,
+    ) -> usize {
+        let size = INSTANCE_BYTES as usize;
+        let moved: Vec<usize> = (0..objects.len()).filter(|&i| objects[i] < self.batch_of.len()).collect();
         let mut bytes = 0;
         for (_, buffer, tr) in &self.objects {
-            let mut first = 0;
-            for (i, &o) in objects.iter().enumerate() {
-                if o >= self.batch_of.len() {
-                    continue;
-                }
-                if !run.is_empty() && objects[i - 1] + 1 != o {
-                    queue.write_buffer(buffer, first as u64 * INSTANCE_BYTES, bytemuck::cast_slice(&run));
-                    bytes += std::mem::size_of_val(run.as_slice());
-                    run.clear();
-                }
-                if run.is_empty() {
-                    first = o;
-                }
-                let block = tr.object_block(scene, o, scene.objects[o].world, drawn[o]);
-                run.push(instance_with(scene, tr, o, &self.batch_of, block));
-            }
-            if !run.is_empty() {
-                queue.write_buffer(buffer, first as u64 * INSTANCE_BYTES, bytemuck::cast_slice(&run));
-                bytes += std::mem::size_of_val(run.as_slice());
-                run.clear();
+            for run in moved.chunk_by(|&a, &b| objects[a] + 1 == objects[b]) {
+                let record = |&i: &usize| {
+                    let o = objects[i];
+                    instance_with(scene, tr, o, &self.batch_of, tr.placed_block(scene, o, &placed[i]))
+                };
+                let at = (objects[run[0]] * size, size);
+                bytes += super::world_sync::write_run(queue, buffer, at, run.iter().map(record), scratch);
             }
         }
         bytes

@@ -4,6 +4,7 @@
 //! bytes; any other change builds the scene-dependent half again (see `scene_state.rs`),
 //! keeping pipelines, textures and the graph's buffers.
 
+use super::frame::Placement;
 use super::renderer::Renderer;
 use super::GpuError;
 use crate::world::{ItemKind, Refused, What, World};
@@ -82,50 +83,44 @@ impl Renderer {
 
     /// Rewrites the blocks and scene records of moved objects (and of those moved last
     /// frame, whose `prev_world` catches up); `false` where an instanced pass that selects
-    /// by a plane's side would batch other objects, which a rebuild handles.
+    /// by a plane's side would batch other objects, which a rebuild handles. Each object is
+    /// placed once (its inverse transpose), then each pass's block is written straight into
+    /// the queue's staging memory, one write per run of consecutive blocks.
     fn apply_moves(&mut self, queue: &wgpu::Queue, mut objects: Vec<usize>) -> bool {
         if objects.is_empty() {
             return true;
         }
-        objects.sort_unstable();
-        objects.dedup();
-        if !self.show_across_planes(&objects) {
+        // As bits, then back: sorted and without repeats, in time linear in the slots' words
+        // (a sort of this frame's and last frame's moves cost more than the moves' blocks).
+        let moved = ObjectSet::new(&objects, self.drawn.len());
+        objects.clear();
+        objects.extend(moved.iter());
+        if !self.show_across_planes(&objects, &moved) {
             return false;
         }
         let scene = self.world.scene();
+        let (mut placed, mut scratch) = (std::mem::take(&mut self.placed), std::mem::take(&mut self.scratch));
+        placed.clear();
+        placed.extend(objects.iter().map(|&o| Placement::new(scene.objects[o].world, self.drawn[o])));
         let stride = self.block_stride();
+        let mut blocks: Vec<(usize, usize)> = Vec::with_capacity(objects.len());
         for k in 0..self.slots.len() {
+            blocks.clear();
+            blocks.extend(objects.iter().enumerate().filter_map(|(i, &o)| {
+                let at = self.blocks[k].get(o).copied().filter(|&at| at != u64::MAX && at >= self.per_frame as u64)?;
+                Some((i, at as usize))
+            }));
             let tr = &self.transforms[k];
-            let mut run: Option<(usize, usize)> = None;
-            for &o in &objects {
-                let at = self.blocks[k].get(o).copied().unwrap_or(u64::MAX);
-                if at == u64::MAX || at < self.per_frame as u64 {
-                    continue;
-                }
-                let at = at as usize;
-                let u = tr.object_block(scene, o, scene.objects[o].world, self.drawn[o]);
-                let bytes = bytemuck::bytes_of(&u);
-                self.arena_cpu[at..at + bytes.len()].copy_from_slice(bytes);
-                run = match run {
-                    Some((start, end)) if end == at => Some((start, at + stride)),
-                    Some((start, end)) => {
-                        queue.write_buffer(&self.arena, start as u64, &self.arena_cpu[start..end]);
-                        self.sync_bytes += end - start;
-                        Some((at, at + stride))
-                    }
-                    None => Some((at, at + stride)),
-                };
-            }
-            if let Some((start, end)) = run {
-                let end = end.min(self.arena_cpu.len());
-                queue.write_buffer(&self.arena, start as u64, &self.arena_cpu[start..end]);
-                self.sync_bytes += end - start;
+            for run in blocks.chunk_by(|a, b| a.1 + stride == b.1) {
+                let start = run[0].1;
+                let block = |&(i, _): &(usize, usize)| tr.placed_block(scene, objects[i], &placed[i]);
+                self.sync_bytes += write_run(queue, &self.arena, (start, stride), run.iter().map(block), &mut scratch);
             }
         }
-        self.sync_bytes += self.scene_buffers.write_moved(queue, scene, &objects, &self.drawn);
+        self.sync_bytes += self.scene_buffers.write_moved(queue, scene, (&objects, &placed), &mut scratch);
         for gp in self.passes.iter_mut().chain(self.passes_odd.iter_mut()) {
             for d in &mut gp.draws[gp.blend_from..] {
-                if objects.binary_search(&d.object).is_ok() {
+                if moved.contains(d.object) {
                     d.centre = scene.objects[d.object].bounds.0.midpoint(scene.objects[d.object].bounds.1);
                 }
             }
@@ -133,13 +128,14 @@ impl Renderer {
         for &o in &objects {
             self.drawn[o] = scene.objects[o].world;
         }
+        (self.placed, self.scratch) = (placed, scratch);
         true
     }
 
     /// Shows or hides the draws of moved objects in passes whose selection `touches` a
     /// plane's side, as they now reach it or not; `false` where an instanced pass would
     /// draw other objects (its batches are built again).
-    fn show_across_planes(&mut self, objects: &[usize]) -> bool {
+    fn show_across_planes(&mut self, objects: &[usize], moved: &ObjectSet) -> bool {
         let (g, scene) = (&self.compiled.graph.desc, self.world.scene());
         for (k, &p) in self.compiled.plan.order.iter().enumerate() {
             let Some(sel) = g.passes[p].selection().filter(|s| s.touches.is_some()) else { continue };
@@ -152,7 +148,7 @@ impl Renderer {
                 continue;
             }
             for gp in [self.passes.get_mut(k), self.passes_odd.get_mut(k)].into_iter().flatten() {
-                for d in gp.draws.iter_mut().filter(|d| objects.binary_search(&d.object).is_ok()) {
+                for d in gp.draws.iter_mut().filter(|d| moved.contains(d.object)) {
                     d.shown = scene.selects(sel, d.object);
                 }
             }
@@ -190,5 +186,62 @@ impl Renderer {
         self.settling.clear();
         self.sync_bytes += self.arena_cpu.len();
         self.bind_passes(&device)
+    }
+}
+
+/// Writes `items` into `buffer` from `start`, `stride` bytes apart, in one `write_buffer`
+/// made in `scratch` (kept between calls, so a frame of moves allocates nothing of ours).
+/// The bytes between items, padding no binding covers, are zeros. (`write_buffer_with` would
+/// save the copy, but wgpu's API trace does not record it, and the upload tests read the
+/// trace.) Returns the bytes written.
+pub(super) fn write_run<T: bytemuck::Pod>(
+    queue: &wgpu::Queue,
+    buffer: &wgpu::Buffer,
+    (start, stride): (usize, usize),
+    items: impl ExactSizeIterator<Item = T>,
+    scratch: &mut Vec<u8>,
+) -> usize {
+    let size = std::mem::size_of::<T>();
+    let n = items.len();
+    if n == 0 {
+        return 0;
+    }
+    scratch.clear();
+    scratch.resize((n - 1) * stride + size, 0);
+    for (i, item) in items.enumerate() {
+        scratch[i * stride..i * stride + size].copy_from_slice(bytemuck::bytes_of(&item));
+    }
+    queue.write_buffer(buffer, start as u64, scratch);
+    scratch.len()
+}
+
+/// Object slots as bits: whether a draw's object moved, in one look-up.
+struct ObjectSet(Vec<u64>);
+
+impl ObjectSet {
+    fn new(objects: &[usize], slots: usize) -> ObjectSet {
+        let mut words = vec![0u64; slots.div_ceil(64)];
+        for &o in objects.iter().filter(|&&o| o < slots) {
+            words[o / 64] |= 1 << (o % 64);
+        }
+        ObjectSet(words)
+    }
+
+    fn contains(&self, o: usize) -> bool {
+        self.0.get(o / 64).is_some_and(|w| w & (1 << (o % 64)) != 0)
+    }
+
+    /// The slots in the set, in increasing order.
+    fn iter(&self) -> impl Iterator<Item = usize> + '_ {
+        self.0.iter().enumerate().flat_map(|(i, &w)| {
+            let mut w = w;
+            std::iter::from_fn(move || {
+                (w != 0).then(|| {
+                    let bit = w.trailing_zeros() as usize;
+                    w &= w - 1;
+                    i * 64 + bit
+                })
+            })
+        })
     }
 }

@@ -402,19 +402,17 @@ fn light(l: &LightDesc) -> Light {
 }
 
 pub(crate) fn world_bounds(m: &Mat4, (lo, hi): (Vec3, Vec3)) -> (Vec3, Vec3) {
-    let mut wlo = Vec3::splat(f32::INFINITY);
-    let mut whi = Vec3::splat(f32::NEG_INFINITY);
-    for i in 0..8 {
-        let c = Vec3::new(
-            if i & 1 == 0 { lo.x } else { hi.x },
-            if i & 2 == 0 { lo.y } else { hi.y },
-            if i & 4 == 0 { lo.z } else { hi.z },
-        );
-        let w = m.transform_point3(c);
-        wlo = wlo.min(w);
-        whi = whi.max(w);
+    // The box's centre moved, its half extent through the absolute linear part (Arvo): the
+    // box around the eight transformed corners, at two products instead of eight. An
+    // empty box stays empty.
+    if !lo.cmple(hi).all() {
+        return (lo, hi);
     }
-    (wlo, whi)
+    let (centre, half) = ((lo + hi) * 0.5, (hi - lo) * 0.5);
+    let c = m.transform_point3(centre);
+    let abs = glam::Mat3::from_cols(m.x_axis.truncate().abs(), m.y_axis.truncate().abs(), m.z_axis.truncate().abs());
+    let e = abs * half;
+    (c - e, c + e)
 }
 
 /// Indices by name; reports duplicates at the second occurrence.
