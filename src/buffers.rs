@@ -9,17 +9,6 @@ use crate::plan::Lifetime;
 use crate::scene::Scene;
 use crate::shader::ShaderInfo;
 
-/// Bytes of one `TgInstance` (the prelude's; checked against naga in a test).
-pub const INSTANCE_BYTES: u64 = 272;
-/// Bytes of one `TgBatch`.
-pub const BATCH_BYTES: u64 = 32;
-/// Bytes of one `TgLight`: the renderer writes `LightUniform`s (a test checks naga agrees).
-pub const LIGHT_BYTES: u64 = std::mem::size_of::<crate::uniforms::LightUniform>() as u64;
-/// Bytes of one indexed indirect draw's arguments (five `u32`s).
-pub const DRAW_ARGS_BYTES: u64 = 20;
-/// Bytes of one indirect dispatch's arguments (three `u32`s).
-pub const DISPATCH_ARGS_BYTES: u64 = 12;
-
 /// Objects that share a mesh, a material and a handedness: one instanced or indirect draw
 /// (mirrored objects wind the other way, so they draw with the other front face).
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -97,7 +97,7 @@ impl Compiled {
                 })
             })
             .collect();
-        crate::world::DrawNeeds { passes, light_limit: crate::uniforms::MAX_LIGHTS }
+        crate::world::DrawNeeds { passes, light_limit: crate::layouts::MAX_LIGHTS }
     }
 
     /// A texture's size at an output size: an image's own size, else its size description's.

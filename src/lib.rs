@@ -33,6 +33,7 @@ pub mod drawn;
 pub mod gltf;
 pub mod gpu;
 pub mod headless;
+pub mod layouts;
 pub mod load;
 #[cfg(feature = "native")]
 pub mod lsp;
@@ -45,7 +46,7 @@ pub mod reload;
 pub mod scene;
 pub mod shader;
 pub mod source;
-pub mod uniforms;
+
 pub mod validate;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -317,7 +317,7 @@ fn objects_that_do_not_move_cost_nothing_per_frame() {
     let (moving, first, last) = frames(&many);
     // One pass draws six objects; only the moving one's block is computed and uploaded.
     assert_eq!(moving.objects, 1, "{moving:?}");
-    let block = std::mem::size_of::<tidegraph::uniforms::ObjectUniforms>();
+    let block = std::mem::size_of::<tidegraph::layouts::ObjectUniforms>();
     assert!(
         moving.arena_bytes - moving.bytes >= 5 * block,
         "the still objects' blocks are uploaded per frame: {moving:?}"

@@ -11,7 +11,8 @@ mod copies;
 #[path = "buffers/history.rs"]
 mod history;
 
-use tidegraph::buffers::{plan_buffer_memory, BufferNode, BATCH_BYTES, INSTANCE_BYTES, LIGHT_BYTES};
+use tidegraph::buffers::{plan_buffer_memory, BufferNode};
+use tidegraph::layouts::{BATCH_BYTES, INSTANCE_BYTES, LIGHT_BYTES};
 use tidegraph::plan::Lifetime;
 
 /// The particle graph of tests/bad/ (valid as written there), with edits.

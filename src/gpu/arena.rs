@@ -8,8 +8,8 @@ use smallvec::SmallVec;
 use super::params::{params_size, write_params};
 use crate::compile::Compiled;
 use crate::desc::{Draw, PassDesc};
+use crate::layouts::{FrameUniforms, ObjectUniforms};
 use crate::scene::Scene;
-use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
 /// Where a scheduled pass's uniforms live in the arena.
 pub(super) struct PassSlots {

@@ -5,8 +5,8 @@
 use glam::{Mat4, Vec4};
 
 use crate::desc::{ClipDesc, PassDesc, Side};
+use crate::layouts::{FrameUniforms, LightUniform, ObjectUniforms, MAX_LIGHTS};
 use crate::scene::{Camera, Light, Scene};
-use crate::uniforms::{FrameUniforms, LightUniform, ObjectUniforms, MAX_LIGHTS};
 
 /// What changes from frame to frame.
 #[derive(Clone, Debug, Default)]

@@ -137,7 +137,7 @@ impl Renderer {
                 };
                 bind1.push(group);
             }
-            let offset = base + crate::buffers::DRAW_ARGS_BYTES * b as u64;
+            let offset = base + crate::layouts::DRAW_ARGS_BYTES * b as u64;
             let mirrored = batch.mirrored;
             if out.indirect.is_some() {
                 match out.runs.last_mut() {
@@ -217,7 +217,7 @@ pub(super) fn record_batches(
             rp.multi_draw_indexed_indirect(args, run.offset, run.count);
         } else {
             for i in 0..u64::from(run.count) {
-                rp.draw_indexed_indirect(args, run.offset + crate::buffers::DRAW_ARGS_BYTES * i);
+                rp.draw_indexed_indirect(args, run.offset + crate::layouts::DRAW_ARGS_BYTES * i);
             }
         }
     }

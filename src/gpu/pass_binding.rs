@@ -13,7 +13,7 @@ use crate::desc::{
     AlphaMode, Dispatch, Draw, Input, LoadColor, LoadDepth, MaterialBinding, PassDesc, PipelineDesc,
     RenderPipelineDesc, Uniform, ViewDesc, ViewUse,
 };
-use crate::uniforms::{FrameUniforms, ObjectUniforms};
+use crate::layouts::{FrameUniforms, ObjectUniforms};
 
 /// Material bind groups by (pipeline, material), shared by the passes of one build.
 pub(super) type MaterialGroups = HashMap<(usize, usize), wgpu::BindGroup>;

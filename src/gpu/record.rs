@@ -5,7 +5,7 @@ use super::frame::Frame;
 use super::renderer::{GpuPass, PassPipeline, Renderer};
 use super::resources::GpuTexture;
 use crate::desc::TextureKind;
-use crate::uniforms::{FrameUniforms, ObjectUniforms};
+use crate::layouts::{FrameUniforms, ObjectUniforms};
 
 /// The most colour attachments a pass can have: WebGPU's limit, which validation enforces
 /// (`check_targets`), so no pass is cut short here.

@@ -9,6 +9,7 @@ use super::image_texels::image_texels;
 use super::mipgen::MipGenerator;
 use super::GpuError;
 use crate::desc::{full_chain, Address, Compare, Dimension, Filter, Format, SamplerDesc, TextureDesc, TextureKind};
+use crate::layouts::{MaterialUniforms, TextureRefUniform, MATERIAL_SLOTS};
 use crate::plan::PassNode;
 use crate::scene::MeshData;
 
@@ -201,7 +202,7 @@ impl MaterialImages {
             .map(|m| {
                 device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                     label: Some(&m.name),
-                    contents: bytemuck::bytes_of(&crate::uniforms::MaterialUniforms::of(m)),
+                    contents: bytemuck::bytes_of(&MaterialUniforms::of(m)),
                     usage: wgpu::BufferUsages::UNIFORM,
                 })
             })
@@ -410,6 +411,32 @@ impl GpuMesh {
             Stream::Tangent => &self.tangents,
             Stream::Uv1 => &self.uv1,
             Stream::Color => &self.colors,
+        }
+    }
+}
+
+impl MaterialUniforms {
+    /// A scene material's block.
+    pub fn of(m: &crate::scene::Material) -> MaterialUniforms {
+        let p = &m.pbr;
+        let mut textures = [TextureRefUniform::default(); 5];
+        for (t, slot) in textures.iter_mut().zip(MATERIAL_SLOTS) {
+            let info = m.texture_info.get(slot).copied().unwrap_or_default();
+            let [a, b] = info.transform;
+            let has = if m.textures.contains_key(slot) { 1.0 } else { 0.0 };
+            *t = TextureRefUniform { u: [a[0], a[1], a[2], info.texcoord as f32], v: [b[0], b[1], b[2], has] };
+        }
+        let mode = match p.alpha {
+            crate::desc::AlphaMode::Opaque => 0.0,
+            crate::desc::AlphaMode::Mask => 1.0,
+            crate::desc::AlphaMode::Blend => 2.0,
+        };
+        MaterialUniforms {
+            base_color: p.base_color,
+            emissive: [p.emissive[0], p.emissive[1], p.emissive[2], 0.0],
+            params: [p.metallic, p.roughness, p.normal_scale, p.occlusion_strength],
+            alpha: [p.alpha_cutoff, mode, if p.double_sided { 1.0 } else { 0.0 }, if p.unlit { 1.0 } else { 0.0 }],
+            textures,
         }
     }
 }

@@ -8,11 +8,11 @@ use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, Vec3};
 
 use super::frame::{light_uniform, PassTransforms};
-use crate::buffers::{batches, Batch, INSTANCE_BYTES};
+use crate::buffers::{batches, Batch};
 use crate::compile::Compiled;
 use crate::desc::{Draw, Input, PassDesc};
+use crate::layouts::{LightUniform, ObjectUniforms, INSTANCE_BYTES};
 use crate::scene::Scene;
-use crate::uniforms::{LightUniform, ObjectUniforms};
 
 /// `TgInstance`.
 #[repr(C)]
@@ -236,7 +236,7 @@ impl SceneBuffers {
         for (m, buffer) in &self.lights {
             for &l in &self.moving_lights {
                 let data = scene_light(scene, l, m, time);
-                queue.write_buffer(buffer, l as u64 * crate::buffers::LIGHT_BYTES, bytemuck::bytes_of(&data));
+                queue.write_buffer(buffer, l as u64 * crate::layouts::LIGHT_BYTES, bytemuck::bytes_of(&data));
             }
         }
         if self.spinning.is_empty() || self.objects.is_empty() {

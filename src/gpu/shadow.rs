@@ -2,43 +2,14 @@
 //! the table of them (`TgShadows`) that every pass's frame uniforms carry after its own light
 //! transform. Fixed-size arrays: a frame allocates nothing.
 
-use bytemuck::{Pod, Zeroable};
+use bytemuck::Zeroable;
 use glam::Mat4;
 
 use super::frame::{Frame, PassTransforms};
 use crate::desc::{DirectionalFit, LightViewKind, ViewInstance};
+use crate::layouts::{ShadowUniforms, MAX_CASTERS};
 use crate::scene::light_view::{cascade_splits, light_matrices, LightMatrices, MAX_CASCADES};
 use crate::scene::Scene;
-
-/// How many matrices `TgShadows` carries.
-pub const MAX_SHADOW_MATRICES: usize = 12;
-/// How many light views (casters) `TgShadows` describes.
-pub const MAX_CASTERS: usize = 4;
-
-/// `TgShadowCaster`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
-pub struct ShadowCasterUniform {
-    /// x: first matrix; y: matrix count; z: light index; w: kind (1 directional, 2 spot, 3 cube).
-    pub index: [u32; 4],
-    /// Each cascade's far distance from the camera.
-    pub splits: [f32; 4],
-    /// x: near; y: far; z: 1 / the map's size; w: a texel's world size (at distance 1 for
-    /// perspective views).
-    pub params: [f32; 4],
-}
-
-/// `TgShadows`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Pod, Zeroable)]
-pub struct ShadowUniforms {
-    /// World to shadow clip space per cascade (or the light-centred frame of a cube).
-    pub matrices: [[[f32; 4]; 4]; MAX_SHADOW_MATRICES],
-    /// The casters, in the graph's order of light-view passes.
-    pub casters: [ShadowCasterUniform; MAX_CASTERS],
-    /// x: how many casters are set.
-    pub count: [u32; 4],
-}
 
 /// A light-view pass, resolved: its light, how its view is made, which instance it is.
 #[derive(Clone, Debug)]

@@ -163,7 +163,7 @@ impl Renderer {
     /// The distance between consecutive `TgObject` blocks of the arena.
     fn block_stride(&self) -> usize {
         let align = u64::from(self.device.limits().min_uniform_buffer_offset_alignment).max(16);
-        (std::mem::size_of::<crate::uniforms::ObjectUniforms>() as u64).div_ceil(align) as usize * align as usize
+        (std::mem::size_of::<crate::layouts::ObjectUniforms>() as u64).div_ceil(align) as usize * align as usize
     }
 
     /// Builds the scene-dependent half again from the world, and every pass's bind groups.

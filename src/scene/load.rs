@@ -9,9 +9,9 @@ use super::{Camera, Light, Material, MeshData, Object, Pbr, Plane, Scene, Textur
 use crate::desc::{LightDesc, SceneDesc, Shape};
 use crate::diag::{Code, Diagnostics, Source};
 use crate::gltf::Model;
+use crate::layouts::MAX_LIGHTS;
 use crate::load::{parse_str, read_source, resolve, Parsed};
 use crate::names::did_you_mean;
-use crate::uniforms::MAX_LIGHTS;
 
 /// Largest grid resolution or sphere segment count accepted (keeps meshes reasonable).
 const MAX_RESOLUTION: u32 = 1024;

@@ -12,11 +12,10 @@ use std::path::PathBuf;
 use smallvec::SmallVec;
 
 use super::{Graph, Names};
-use crate::buffers::{
-    batches, buffer_bytes, struct_size, BATCH_BYTES, DISPATCH_ARGS_BYTES, DRAW_ARGS_BYTES, INSTANCE_BYTES, LIGHT_BYTES,
-};
+use crate::buffers::{batches, buffer_bytes, struct_size};
 use crate::desc::{BufferInit, BufferKind, Dispatch, Draw, GraphDesc, Input, PassDesc};
 use crate::diag::{Code, Diagnostics};
+use crate::layouts::{BATCH_BYTES, DISPATCH_ARGS_BYTES, DRAW_ARGS_BYTES, INSTANCE_BYTES, LIGHT_BYTES};
 use crate::load::{resolve as resolve_path, Parsed};
 use crate::names::did_you_mean;
 use crate::plan::{PassNode, Residency, TextureNode, Use, WriteMode};

@@ -4,7 +4,7 @@
 
 use crate::desc::{Dimension, DirectionalFit, GraphDesc, LightViewKind, PassDesc, PipelineDesc};
 use crate::diag::{Code, Diagnostics};
-use crate::gpu::shadow::{MAX_CASTERS, MAX_SHADOW_MATRICES};
+use crate::layouts::{MAX_CASTERS, MAX_SHADOW_MATRICES};
 use crate::load::Parsed;
 use crate::names::did_you_mean;
 use crate::scene::light_view::{can_view, find_light, MAX_CASCADES};

@@ -1,5 +1,9 @@
-//! The uniform blocks the framework fills, laid out as the prelude's `TgFrame` and `TgObject`.
-//! A test checks these sizes against naga's layout of the WGSL structs.
+//! The Rust side of the prelude's structs, byte for byte: the uniform blocks the framework
+//! fills (`TgFrame`, `TgObject`, `TgLight`, `TgMaterial`, `TgShadows`), the sizes of the
+//! storage records and indirect arguments it writes (`TgInstance`, `TgBatch`), and the caps
+//! their fixed arrays set. Validation checks graphs against these and the GPU side writes
+//! them, so they stand below both and use nothing else of the crate. Tests check sizes and
+//! offsets against naga's layout of the WGSL structs.
 
 use bytemuck::{Pod, Zeroable};
 
@@ -52,7 +56,7 @@ pub struct FrameUniforms {
     /// z: frames rendered.
     pub frame: [u32; 4],
     /// The shadow casters' matrices, after this pass's light transform.
-    pub shadows: crate::gpu::shadow::ShadowUniforms,
+    pub shadows: ShadowUniforms,
 }
 
 /// `TgObject`: one per drawn object and pass.
@@ -100,31 +104,46 @@ pub struct MaterialUniforms {
 /// The material texture slots `TgMaterial.textures` describes, in order.
 pub const MATERIAL_SLOTS: [&str; 5] = ["base_color", "metallic_roughness", "normal", "occlusion", "emissive"];
 
-impl MaterialUniforms {
-    /// A scene material's block.
-    pub fn of(m: &crate::scene::Material) -> MaterialUniforms {
-        let p = &m.pbr;
-        let mut textures = [TextureRefUniform::default(); 5];
-        for (t, slot) in textures.iter_mut().zip(MATERIAL_SLOTS) {
-            let info = m.texture_info.get(slot).copied().unwrap_or_default();
-            let [a, b] = info.transform;
-            let has = if m.textures.contains_key(slot) { 1.0 } else { 0.0 };
-            *t = TextureRefUniform { u: [a[0], a[1], a[2], info.texcoord as f32], v: [b[0], b[1], b[2], has] };
-        }
-        let mode = match p.alpha {
-            crate::desc::AlphaMode::Opaque => 0.0,
-            crate::desc::AlphaMode::Mask => 1.0,
-            crate::desc::AlphaMode::Blend => 2.0,
-        };
-        MaterialUniforms {
-            base_color: p.base_color,
-            emissive: [p.emissive[0], p.emissive[1], p.emissive[2], 0.0],
-            params: [p.metallic, p.roughness, p.normal_scale, p.occlusion_strength],
-            alpha: [p.alpha_cutoff, mode, if p.double_sided { 1.0 } else { 0.0 }, if p.unlit { 1.0 } else { 0.0 }],
-            textures,
-        }
-    }
+/// How many matrices `TgShadows` carries.
+pub const MAX_SHADOW_MATRICES: usize = 12;
+/// How many light views (casters) `TgShadows` describes.
+pub const MAX_CASTERS: usize = 4;
+
+/// `TgShadowCaster`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
+pub struct ShadowCasterUniform {
+    /// x: first matrix; y: matrix count; z: light index; w: kind (1 directional, 2 spot, 3 cube).
+    pub index: [u32; 4],
+    /// Each cascade's far distance from the camera.
+    pub splits: [f32; 4],
+    /// x: near; y: far; z: 1 / the map's size; w: a texel's world size (at distance 1 for
+    /// perspective views).
+    pub params: [f32; 4],
 }
+
+/// `TgShadows`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Pod, Zeroable)]
+pub struct ShadowUniforms {
+    /// World to shadow clip space per cascade (or the light-centred frame of a cube).
+    pub matrices: [[[f32; 4]; 4]; MAX_SHADOW_MATRICES],
+    /// The casters, in the graph's order of light-view passes.
+    pub casters: [ShadowCasterUniform; MAX_CASTERS],
+    /// x: how many casters are set.
+    pub count: [u32; 4],
+}
+
+/// Bytes of one `TgInstance` (the prelude's; checked against naga in a test).
+pub const INSTANCE_BYTES: u64 = 272;
+/// Bytes of one `TgBatch`.
+pub const BATCH_BYTES: u64 = 32;
+/// Bytes of one `TgLight`: the renderer writes `LightUniform`s (a test checks naga agrees).
+pub const LIGHT_BYTES: u64 = std::mem::size_of::<LightUniform>() as u64;
+/// Bytes of one indexed indirect draw's arguments (five `u32`s).
+pub const DRAW_ARGS_BYTES: u64 = 20;
+/// Bytes of one indirect dispatch's arguments (three `u32`s).
+pub const DISPATCH_ARGS_BYTES: u64 = 12;
 
 #[cfg(test)]
 mod tests {
@@ -178,7 +197,7 @@ mod tests {
         assert_eq!(wgsl_size("TgFrame") as usize, std::mem::size_of::<FrameUniforms>());
         assert_eq!(wgsl_size("TgObject") as usize, std::mem::size_of::<ObjectUniforms>());
         assert_eq!(wgsl_size("TgLight") as usize, std::mem::size_of::<LightUniform>());
-        assert_eq!(wgsl_size("TgShadows") as usize, std::mem::size_of::<crate::gpu::shadow::ShadowUniforms>());
+        assert_eq!(wgsl_size("TgShadows") as usize, std::mem::size_of::<ShadowUniforms>());
         assert_eq!(wgsl_size("TgMaterial") as usize, std::mem::size_of::<MaterialUniforms>());
     }
 }
