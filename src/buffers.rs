@@ -2,9 +2,8 @@
 //! buffers share memory.
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
-use crate::desc::{BufferDesc, BufferKind, BufferSize};
+use crate::desc::{BufferDesc, BufferSize};
 use crate::plan::Lifetime;
 use crate::scene::Scene;
 use crate::shader::ShaderInfo;
@@ -119,41 +118,4 @@ pub fn plan_buffer_memory(nodes: &[BufferNode], reuse: bool) -> BufferMemory {
     let naive_bytes = nodes.iter().filter(|n| n.lifetime.is_some()).map(|n| n.bytes).sum();
     let slot_bytes: Vec<u64> = slots.iter().map(|s| s.0).collect();
     BufferMemory { planned_bytes: slot_bytes.iter().sum(), slot_of, slot_bytes, naive_bytes }
-}
-
-impl crate::compile::Compiled {
-    /// Bytes of buffer `b` (0 where its struct is unknown, which validation refuses).
-    pub fn buffer_bytes(&self, b: usize) -> u64 {
-        let desc = &self.graph.desc.buffers[b];
-        let size = |s: &str| struct_size(self.shaders.values(), s);
-        buffer_bytes(desc, size, self.scene.objects.len() as u64, self.scene.lights.len() as u64).unwrap_or(0)
-    }
-
-    /// Which buffers share memory (`reuse: false`: none does).
-    pub fn buffer_memory(&self, reuse: bool) -> BufferMemory {
-        let nodes: Vec<BufferNode> = (0..self.graph.desc.buffers.len())
-            .map(|b| BufferNode {
-                bytes: self.buffer_bytes(b),
-                lifetime: self.plan.buffer_lifetimes.get(b).copied().flatten(),
-                shareable: self.graph.desc.buffers[b].kind == BufferKind::Transient,
-            })
-            .collect();
-        let mut memory = plan_buffer_memory(&nodes, reuse);
-        // A history buffer's second copy is memory of its own, beside its slot.
-        let second: u64 = (0..nodes.len())
-            .filter(|&b| self.graph.desc.buffers[b].kind == BufferKind::History && memory.slot_of[b].is_some())
-            .map(|b| nodes[b].bytes)
-            .sum();
-        memory.naive_bytes += second;
-        memory.planned_bytes += second;
-        memory
-    }
-
-    /// Buffer `b`'s initial contents file, resolved, if it has one.
-    pub fn buffer_init_path(&self, b: usize) -> Option<PathBuf> {
-        match &self.graph.desc.buffers[b].init {
-            crate::desc::BufferInit::File(f) => Some(crate::load::resolve(&self.graph.path, f)),
-            crate::desc::BufferInit::Zero => None,
-        }
-    }
 }

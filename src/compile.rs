@@ -3,9 +3,11 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use crate::buffers::{buffer_bytes, plan_buffer_memory, struct_size, BufferMemory, BufferNode};
 use crate::compose::{compose, Composition, Settings};
-use crate::desc::TextureKind;
+use crate::desc::{BufferKind, PassDesc, TextureKind, Topology};
 use crate::diag::{Code, Diagnostic, Diagnostics, Source};
+use crate::drawn::topology_of;
 use crate::load::{read_source, resolve};
 use crate::plan::{plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan, Plan};
 use crate::scene::{load_scene, load_scene_source, Scene};
@@ -151,6 +153,50 @@ impl Compiled {
             })
             .collect();
         plan_memory(&nodes, reuse)
+    }
+}
+
+impl Compiled {
+    /// Bytes of buffer `b` (0 where its struct is unknown, which validation refuses).
+    pub fn buffer_bytes(&self, b: usize) -> u64 {
+        let desc = &self.graph.desc.buffers[b];
+        let size = |s: &str| struct_size(self.shaders.values(), s);
+        buffer_bytes(desc, size, self.scene.objects.len() as u64, self.scene.lights.len() as u64).unwrap_or(0)
+    }
+
+    /// Which buffers share memory (`reuse: false`: none does).
+    pub fn buffer_memory(&self, reuse: bool) -> BufferMemory {
+        let nodes: Vec<BufferNode> = (0..self.graph.desc.buffers.len())
+            .map(|b| BufferNode {
+                bytes: self.buffer_bytes(b),
+                lifetime: self.plan.buffer_lifetimes.get(b).copied().flatten(),
+                shareable: self.graph.desc.buffers[b].kind == BufferKind::Transient,
+            })
+            .collect();
+        let mut memory = plan_buffer_memory(&nodes, reuse);
+        // A history buffer's second copy is memory of its own, beside its slot.
+        let second: u64 = (0..nodes.len())
+            .filter(|&b| self.graph.desc.buffers[b].kind == BufferKind::History && memory.slot_of[b].is_some())
+            .map(|b| nodes[b].bytes)
+            .sum();
+        memory.naive_bytes += second;
+        memory.planned_bytes += second;
+        memory
+    }
+
+    /// Buffer `b`'s initial contents file, resolved, if it has one.
+    pub fn buffer_init_path(&self, b: usize) -> Option<PathBuf> {
+        match &self.graph.desc.buffers[b].init {
+            crate::desc::BufferInit::File(f) => Some(crate::load::resolve(&self.graph.path, f)),
+            crate::desc::BufferInit::Zero => None,
+        }
+    }
+}
+
+impl Compiled {
+    /// The topology of the pipeline `pass` draws with.
+    pub fn topology_of(&self, pass: &PassDesc) -> Topology {
+        topology_of(&self.graph, pass)
     }
 }
 

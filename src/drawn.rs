@@ -2,7 +2,6 @@
 //! pipeline draws no points or lines, so a glTF file's points and lines that no pass draws
 //! are reported (located at their primitive) rather than left out silently.
 
-use crate::compile::Compiled;
 use crate::desc::{Draw, PassDesc, PipelineDesc, Topology};
 use crate::diag::Diagnostics;
 use crate::plan::Plan;
@@ -15,13 +14,6 @@ pub fn topology_of(graph: &Graph, pass: &PassDesc) -> Topology {
     match &graph.desc.pipelines[pi] {
         PipelineDesc::Render(r) => r.topology,
         PipelineDesc::Compute(_) => Topology::TriangleList,
-    }
-}
-
-impl Compiled {
-    /// The topology of the pipeline `pass` draws with.
-    pub fn topology_of(&self, pass: &PassDesc) -> Topology {
-        topology_of(&self.graph, pass)
     }
 }
 
