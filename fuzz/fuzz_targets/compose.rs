@@ -37,9 +37,9 @@ fuzz_target!(|data: &[u8]| {
     let files = ["part.ron", "lib.ron"]
         .iter()
         .zip(parts)
-        .map(|(name, t)| (tidegraph::load::normalize(&graphs.join(name)), t.as_bytes().to_vec()))
+        .map(|(name, t)| (tidegraph::source::normalize(&graphs.join(name)), t.as_bytes().to_vec()))
         .collect();
-    let path = tidegraph::load::normalize(&graphs.join("fuzzed.ron"));
+    let path = tidegraph::source::normalize(&graphs.join("fuzzed.ron"));
     with_source(Rc::new(Overlay(files)), || {
         let _ = tidegraph::compile_source(Source::new(path, root), None);
     });

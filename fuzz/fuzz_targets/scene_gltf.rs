@@ -37,10 +37,10 @@ fuzz_target!(|data: &[u8]| {
     let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
     let scenes = root.join("assets/scenes");
     let name = if model.starts_with(b"glTF") { "model.glb" } else { "model.gltf" };
-    let scene_path = tidegraph::load::normalize(&scenes.join("fuzzed.ron"));
-    let files = vec![(scene_path.clone(), scene.to_vec()), (tidegraph::load::normalize(&scenes.join(name)), model.to_vec())];
+    let scene_path = tidegraph::source::normalize(&scenes.join("fuzzed.ron"));
+    let files = vec![(scene_path.clone(), scene.to_vec()), (tidegraph::source::normalize(&scenes.join(name)), model.to_vec())];
     with_source(Rc::new(Overlay(files)), || {
-        let graph = tidegraph::load::normalize(&root.join("graphs/pbr.ron"));
+        let graph = tidegraph::source::normalize(&root.join("graphs/pbr.ron"));
         let _ = tidegraph::compile(&graph, Some(&scene_path));
     });
 });

@@ -10,7 +10,8 @@ use serde::Deserialize;
 
 use crate::diag::{Code, Diagnostics};
 use crate::load::tree::{Kind, Node};
-use crate::load::{normalize, parse_node, read_diagnostic, read_source, resolve, Unit};
+use crate::load::{parse_node, read_diagnostic, read_source, resolve, Unit};
+use crate::source::normalize;
 
 /// The top-level fields composition handles itself; the rest is a plain graph.
 pub const SECTIONS: [&str; 4] = ["options", "includes", "templates", "instances"];

@@ -133,10 +133,10 @@ fn check_item(item: &str) -> Result<(), Vec<String>> {
 
 fn whole(info: &str, text: &str) -> Result<(), Diagnostics> {
     if info.split_whitespace().any(|w| w == "graph") {
-        let source = Source::new(crate::load::normalize(&repo().join("graphs/docs_example.ron")), text.to_owned());
+        let source = Source::new(crate::source::normalize(&repo().join("graphs/docs_example.ron")), text.to_owned());
         return crate::compile::compile_source(source, None).map(|_| ());
     }
-    let source = Source::new(crate::load::normalize(&repo().join("assets/scenes/docs_example.ron")), text.to_owned());
+    let source = Source::new(crate::source::normalize(&repo().join("assets/scenes/docs_example.ron")), text.to_owned());
     crate::scene::load_scene_source(source).map(|_| ())
 }
 

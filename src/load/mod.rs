@@ -23,6 +23,8 @@ pub(crate) use ron_file::{parse_node, parse_skipping, parse_value, read_diagnost
 
 use std::path::{Path, PathBuf};
 
+use crate::source::normalize;
+
 /// Resolves a path written in a file relative to that file's folder.
 pub fn resolve(base_file: &Path, written: &str) -> PathBuf {
     let written = Path::new(written);
@@ -31,30 +33,4 @@ pub fn resolve(base_file: &Path, written: &str) -> PathBuf {
     }
     let joined = base_file.parent().unwrap_or(Path::new("")).join(written);
     normalize(&joined)
-}
-
-/// Removes `.` and `name/..` pairs without touching the file system, so that the same file
-/// always has the same name in messages and in the reload watcher.
-pub fn normalize(path: &Path) -> PathBuf {
-    use std::path::Component;
-    let mut out: Vec<Component> = Vec::new();
-    for c in path.components() {
-        match c {
-            Component::CurDir => {}
-            Component::ParentDir => match out.last() {
-                Some(Component::Normal(_)) => {
-                    out.pop();
-                }
-                Some(Component::RootDir) => {}
-                _ => out.push(c),
-            },
-            _ => out.push(c),
-        }
-    }
-    let p: PathBuf = out.iter().collect();
-    if p.as_os_str().is_empty() {
-        PathBuf::from(".")
-    } else {
-        p
-    }
 }

@@ -28,7 +28,7 @@ pub struct Paths {
 impl Paths {
     /// The key of an absolute path: relative to the root when under it.
     pub fn key(&self, path: &Path) -> PathBuf {
-        let path = crate::load::normalize(path);
+        let path = crate::source::normalize(path);
         match path.strip_prefix(&self.root) {
             Ok(rel) if !rel.as_os_str().is_empty() => rel.to_path_buf(),
             _ => path,
@@ -37,7 +37,7 @@ impl Paths {
 
     /// The absolute path of a key (or of a path a loader asked for, relative to the root).
     pub fn absolute(&self, key: &Path) -> PathBuf {
-        crate::load::normalize(&self.root.join(key))
+        crate::source::normalize(&self.root.join(key))
     }
 }
 

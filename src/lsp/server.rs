@@ -80,7 +80,7 @@ fn root_of(init: &InitializeParams) -> PathBuf {
     #[allow(deprecated)]
     let uri = init.workspace_folders.as_ref().and_then(|f| f.first()).map(|f| f.uri.clone()).or(init.root_uri.clone());
     let dir = uri.and_then(|u| u.to_file_path().ok()).or_else(|| std::env::current_dir().ok()).unwrap_or_default();
-    crate::load::normalize(&dir)
+    crate::source::normalize(&dir)
 }
 
 /// The output size from the client's settings: `{"size": [w, h]}` or `{"size": "WxH"}`,

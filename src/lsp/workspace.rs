@@ -153,7 +153,7 @@ mod tests {
             r#"Graph(pipelines: [Render(name: "p", shader: "p.wgsl")], templates: [(name: "t", pipelines: [Render(name: "q", shader: "q.wgsl")])])"#,
         );
         write("s.ron", r#"Scene(objects: [])"#);
-        let paths = Paths { root: crate::load::normalize(dir.path()) };
+        let paths = Paths { root: crate::source::normalize(dir.path()) };
         let ws = Workspace::scan(&paths);
         let closure = ws.closure(Path::new("main.ron"));
         let expected: BTreeSet<PathBuf> =

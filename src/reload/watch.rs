@@ -111,6 +111,6 @@ pub fn normalise(p: &Path) -> PathBuf {
     // The folder exists even while its file is being replaced: resolve links through it.
     match (abs.parent().and_then(|d| d.canonicalize().ok()), abs.file_name()) {
         (Some(dir), Some(name)) => dir.join(name),
-        _ => crate::load::normalize(&abs),
+        _ => crate::source::normalize(&abs),
     }
 }

@@ -80,5 +80,5 @@ impl FileSource for MemorySource {
 
 /// Paths compare after `.` and `a/..` are removed, as the loaders write them.
 fn key(path: &Path) -> PathBuf {
-    crate::load::normalize(path)
+    super::normalize(path)
 }

@@ -12,7 +12,7 @@ pub use memory::MemorySource;
 
 use std::cell::RefCell;
 use std::io;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::rc::Rc;
 
 /// A place files are read from, by the paths the graph's files resolve to.
@@ -107,6 +107,32 @@ fn image_reader<'a>(path: &Path, bytes: &'a [u8]) -> Result<image::ImageReader<i
         reader.set_format(image::ImageFormat::from_path(path).map_err(|e| e.to_string())?);
     }
     Ok(reader)
+}
+
+/// Removes `.` and `name/..` pairs without touching the file system, so that the same file
+/// always has the same name in messages and in the reload watcher.
+pub fn normalize(path: &Path) -> PathBuf {
+    use std::path::Component;
+    let mut out: Vec<Component> = Vec::new();
+    for c in path.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir => match out.last() {
+                Some(Component::Normal(_)) => {
+                    out.pop();
+                }
+                Some(Component::RootDir) => {}
+                _ => out.push(c),
+            },
+            _ => out.push(c),
+        }
+    }
+    let p: PathBuf = out.iter().collect();
+    if p.as_os_str().is_empty() {
+        PathBuf::from(".")
+    } else {
+        p
+    }
 }
 
 #[cfg(test)]

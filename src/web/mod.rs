@@ -116,7 +116,7 @@ pub async fn start(
         view_format,
         blit,
         bind: None,
-        graph: crate::load::normalize(Path::new(&graph)),
+        graph: crate::source::normalize(Path::new(&graph)),
         base,
         source: Rc::new(MemorySource::default()),
         renderer: None,

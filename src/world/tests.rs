@@ -106,7 +106,7 @@ fn lights_turn_off_and_keep_their_names() {
 
 #[test]
 fn a_scene_fills_a_world_slot_for_index() {
-    let scene = crate::scene::load_scene(&crate::load::normalize(
+    let scene = crate::scene::load_scene(&crate::source::normalize(
         &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/pool.ron"),
     ))
     .unwrap();
