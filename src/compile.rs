@@ -10,7 +10,8 @@ use crate::diag::{Code, Diagnostic, Diagnostics, Source};
 use crate::drawn::topology_of;
 use crate::load::{read_source, resolve};
 use crate::plan::{plan_memory, CompatKey, FormatClass, MemoryNode, MemoryPlan, Plan};
-use crate::scene::{load_scene, load_scene_source, Scene};
+use crate::scene::Scene;
+use crate::scene_file::{load_scene, load_scene_source};
 use crate::shader::ShaderInfo;
 use crate::validate::{validate, Graph};
 
@@ -462,7 +463,7 @@ pub fn check_file_at(path: &Path, settings: &Settings, size: Option<(u32, u32)>)
     let text = crate::source::read(path).map_err(|e| {
         Diagnostics(vec![Diagnostic::file(Code::MissingFile, path, format!("cannot read `{}`: {e}", path.display()))])
     })?;
-    if crate::scene::is_gltf(path) {
+    if crate::scene_file::is_gltf(path) {
         // Alone, a file's points and lines are drawn by no graph yet: each is said.
         return load_scene(path).map(|s| {
             let mut w = s.warnings.clone();
@@ -490,7 +491,7 @@ pub fn check_source(source: Source) -> Result<Diagnostics, Diagnostics> {
 
 /// What a file holds, read from its text; `None` when it cannot be read.
 pub fn sniff_file(path: &Path) -> Option<FileKind> {
-    if crate::scene::is_gltf(path) {
+    if crate::scene_file::is_gltf(path) {
         return Some(FileKind::Scene);
     }
     crate::source::read(path).ok().map(|t| sniff(&String::from_utf8_lossy(&t)))

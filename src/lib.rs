@@ -44,6 +44,7 @@ pub mod plan;
 pub mod project;
 pub mod reload;
 pub mod scene;
+pub mod scene_file;
 pub mod shader;
 pub mod source;
 

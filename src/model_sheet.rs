@@ -15,7 +15,7 @@ use crate::{Frame, GpuError};
 pub fn gltf_files(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)?
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_file() && crate::scene::is_gltf(p))
+        .filter(|p| p.is_file() && crate::scene_file::is_gltf(p))
         .collect();
     files.sort();
     Ok(files)

@@ -266,7 +266,7 @@ fn gltf_node_animations_play_in_gltf_scenes_and_placed_models() {
 #[test]
 fn gltf_cubic_and_step_channels_and_skipped_weights() {
     let file = common::repo().join("tests/gltf/animated.gltf");
-    let scene = tidegraph::scene::load_scene(&file).unwrap_or_else(|e| panic!("{e}"));
+    let scene = tidegraph::scene_file::load_scene(&file).unwrap_or_else(|e| panic!("{e}"));
     let rig = &scene.animation.rig;
     let at = |node: usize, t: f32| rig.world(node, Some(t)).transform_point3(Vec3::ZERO);
     // The slider: a Hermite spline with zero tangents from 0 to 1 in x over 1 s, which is

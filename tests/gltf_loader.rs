@@ -6,7 +6,7 @@ mod common;
 use glam::{Mat4, Quat, Vec3};
 use tidegraph::desc::{Address, AlphaMode, Filter, Semantic};
 use tidegraph::gltf::load_model;
-use tidegraph::scene::load_scene;
+use tidegraph::scene_file::load_scene;
 
 fn near(a: Vec3, b: Vec3) -> bool {
     (a - b).abs().max_element() < 1e-4

@@ -7,6 +7,6 @@ use tidegraph::diag::Source;
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/scenes/fuzzed.ron");
-        let _ = tidegraph::scene::load_scene_source(Source::new(path, text.to_owned()));
+        let _ = tidegraph::scene_file::load_scene_source(Source::new(path, text.to_owned()));
     }
 });

@@ -27,7 +27,7 @@ fn fixture() -> &'static Fixture {
         // The showcase composes (options, templates): its graph is what composition makes.
         let source = read_source(&path, "Graph").expect("the showcase reads");
         let graph = tidegraph::compose::compose(source, &tidegraph::Settings::none()).expect("the showcase composes").parsed;
-        let scene = tidegraph::scene::load_scene(&root.join("assets/scenes/pool.ron")).expect("the scene loads");
+        let scene = tidegraph::scene_file::load_scene(&root.join("assets/scenes/pool.ron")).expect("the scene loads");
         let lit_path = resolve(&path, "../shaders/lit.wgsl");
         let lit = ShaderInfo::load(&lit_path).expect("lit.wgsl loads");
         Fixture { graph, scene, lit: (lit_path, lit), target: resolve(&path, "../shaders/water.wgsl") }

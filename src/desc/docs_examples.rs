@@ -137,7 +137,7 @@ fn whole(info: &str, text: &str) -> Result<(), Diagnostics> {
         return crate::compile::compile_source(source, None).map(|_| ());
     }
     let source = Source::new(crate::source::normalize(&repo().join("assets/scenes/docs_example.ron")), text.to_owned());
-    crate::scene::load_scene_source(source).map(|_| ())
+    crate::scene_file::load_scene_source(source).map(|_| ())
 }
 
 fn repo() -> &'static Path {

@@ -69,7 +69,7 @@ fn graph(text: Source, cache: &mut ShaderCache) -> (Vec<Diagnostic>, Option<Arc<
 }
 
 fn scene(text: Source) -> Vec<Diagnostic> {
-    match crate::scene::load_scene_source(text) {
+    match crate::scene_file::load_scene_source(text) {
         Ok(s) => s.warnings.0,
         Err(Diagnostics(d)) => d,
     }

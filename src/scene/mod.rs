@@ -2,11 +2,8 @@
 
 pub mod animation;
 mod camera;
-mod cameras;
 pub mod deform;
-mod keys;
 pub mod light_view;
-mod load;
 mod mesh;
 mod orbit;
 mod plane;
@@ -14,8 +11,6 @@ pub mod projection;
 mod tangents;
 
 pub use camera::Camera;
-pub(crate) use load::world_bounds;
-pub use load::{frame_bounds, is_gltf, load_scene, load_scene_source, scene_from_model};
 pub use mesh::{MeshData, MorphTarget, Primitives, Vertex};
 pub use orbit::Orbit;
 pub use plane::Plane;
@@ -400,4 +395,21 @@ impl Scene {
             warnings: Default::default(),
         }
     }
+}
+
+/// The world-space box around a box `(lo, hi)` moved by `m`.
+pub(crate) fn world_bounds(m: &Mat4, (lo, hi): (Vec3, Vec3)) -> (Vec3, Vec3) {
+    let mut wlo = Vec3::splat(f32::INFINITY);
+    let mut whi = Vec3::splat(f32::NEG_INFINITY);
+    for i in 0..8 {
+        let c = Vec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        );
+        let w = m.transform_point3(c);
+        wlo = wlo.min(w);
+        whi = whi.max(w);
+    }
+    (wlo, whi)
 }

@@ -10,7 +10,7 @@ fn box_mesh() -> MeshData {
 }
 
 fn material() -> Material {
-    crate::scene::load_scene_source(crate::diag::Source::new(
+    crate::scene_file::load_scene_source(crate::diag::Source::new(
         "w.ron",
         r#"Scene(materials: [(name: "m")], cameras: [(name: "c", eye: (0.0, 0.0, 3.0), target: (0.0, 0.0, 0.0))])"#
             .into(),
@@ -106,7 +106,7 @@ fn lights_turn_off_and_keep_their_names() {
 
 #[test]
 fn a_scene_fills_a_world_slot_for_index() {
-    let scene = crate::scene::load_scene(&crate::source::normalize(
+    let scene = crate::scene_file::load_scene(&crate::source::normalize(
         &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenes/pool.ron"),
     ))
     .unwrap();

@@ -2,10 +2,10 @@
 
 use glam::Vec3;
 
-use super::Camera;
 use crate::desc::{CameraDesc, SceneDesc};
 use crate::diag::{Code, Diagnostics};
 use crate::load::Parsed;
+use crate::scene::Camera;
 
 /// Checks camera `i`: its depth range, projection and aim.
 pub fn check(parsed: &Parsed<SceneDesc>, i: usize, c: &CameraDesc, diags: &mut Diagnostics) {
@@ -25,7 +25,7 @@ pub fn check(parsed: &Parsed<SceneDesc>, i: usize, c: &CameraDesc, diags: &mut D
             format!("camera `{}` needs 0 < fov_y < 180, not {}", c.name, c.fov_y),
         ));
     }
-    if let Some(why) = super::projection::problem(&c.projection) {
+    if let Some(why) = crate::scene::projection::problem(&c.projection) {
         diags.push(parsed.error(Code::OrthographicBox, &at("projection"), format!("camera `{}`: {why}", c.name)));
     }
     let aim = match (c.target, c.direction) {

@@ -5,11 +5,11 @@ use std::collections::HashMap;
 
 use glam::{EulerRot, Mat4, Quat, Vec3};
 
-use super::animation::{Animation, Channels, Key, Motion, Node, Track, Trs};
 use crate::desc::{AnimationTarget, Interpolation, KeysDesc, LightDesc, SceneDesc};
 use crate::diag::{Code, Diagnostics};
 use crate::load::Parsed;
 use crate::names::did_you_mean;
+use crate::scene::animation::{Animation, Channels, Key, Motion, Node, Track, Trs};
 
 /// Checks every animation of a scene file.
 pub fn check(parsed: &Parsed<SceneDesc>, diags: &mut Diagnostics) {

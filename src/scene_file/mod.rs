@@ -1,17 +1,22 @@
-//! Scene file to [`Scene`], with every mistake located.
+//! Scene files to a [`Scene`], with every mistake located: RON scenes (their cameras checked in
+//! `cameras.rs`, their animations in `keys.rs`), the glTF models they place, and glTF files as
+//! scenes of their own.
+
+mod cameras;
+mod keys;
 
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 
 use glam::{EulerRot, Mat4, Quat, Vec3};
 
-use super::{Camera, Light, Material, MeshData, Object, Pbr, Plane, Scene, TextureInfo};
 use crate::desc::{LightDesc, SceneDesc, Shape};
 use crate::diag::{Code, Diagnostics, Source};
 use crate::gltf::Model;
 use crate::layouts::MAX_LIGHTS;
 use crate::load::{parse_str, read_source, resolve, Parsed};
 use crate::names::did_you_mean;
+use crate::scene::{world_bounds, Camera, Light, Material, MeshData, Object, Pbr, Plane, Scene, TextureInfo};
 
 /// Largest grid resolution or sphere segment count accepted (keeps meshes reasonable).
 const MAX_RESOLUTION: u32 = 1024;
@@ -87,8 +92,8 @@ fn add_model(scene: &mut Scene, model: Model, prefix: &str, transform: Mat4, tag
         n.parent = n.parent.map(|p| p + node0);
         n
     }));
-    let motion = |anim: &super::animation::Animation, node: Option<usize>| {
-        node.map(|n| super::animation::Motion::new(&anim.rig, node0 + n, transform))
+    let motion = |anim: &crate::scene::animation::Animation, node: Option<usize>| {
+        node.map(|n| crate::scene::animation::Motion::new(&anim.rig, node0 + n, transform))
     };
     anim.objects.resize(scene.objects.len(), None);
     anim.cameras.resize(scene.cameras.len(), None);
@@ -229,9 +234,9 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
         diags.push(parsed.error(Code::BadValue, "cameras", "a scene needs at least one camera"));
     }
     for (i, c) in desc.cameras.iter().enumerate() {
-        super::cameras::check(&parsed, i, c, &mut diags);
+        cameras::check(&parsed, i, c, &mut diags);
     }
-    super::keys::check(&parsed, &mut diags);
+    keys::check(&parsed, &mut diags);
     for (i, p) in desc.planes.iter().enumerate() {
         if Vec3::from(p.normal).length() < 1e-6 {
             diags.push(parsed.error(
@@ -329,7 +334,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
         objects,
         lights: desc.lights.iter().map(light).collect(),
         light_names: desc.lights.iter().enumerate().filter_map(|(i, l)| Some((l.name()?.to_owned(), i))).collect(),
-        cameras: desc.cameras.iter().map(super::cameras::camera).collect(),
+        cameras: desc.cameras.iter().map(cameras::camera).collect(),
         planes: desc
             .planes
             .iter()
@@ -340,7 +345,7 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
         animation: Default::default(),
         warnings: Default::default(),
     };
-    super::keys::build(desc, &mut scene.animation);
+    keys::build(desc, &mut scene.animation);
     for (m, file, model) in models {
         let r = m.rotation.map(f32::to_radians);
         let transform = Mat4::from_scale_rotation_translation(
@@ -399,22 +404,6 @@ fn light(l: &LightDesc) -> Light {
             cos_cone: (inner_cone.to_radians().cos(), outer_cone.to_radians().cos()),
         },
     }
-}
-
-pub(crate) fn world_bounds(m: &Mat4, (lo, hi): (Vec3, Vec3)) -> (Vec3, Vec3) {
-    let mut wlo = Vec3::splat(f32::INFINITY);
-    let mut whi = Vec3::splat(f32::NEG_INFINITY);
-    for i in 0..8 {
-        let c = Vec3::new(
-            if i & 1 == 0 { lo.x } else { hi.x },
-            if i & 2 == 0 { lo.y } else { hi.y },
-            if i & 4 == 0 { lo.z } else { hi.z },
-        );
-        let w = m.transform_point3(c);
-        wlo = wlo.min(w);
-        whi = whi.max(w);
-    }
-    (wlo, whi)
 }
 
 /// Indices by name; reports duplicates at the second occurrence.
