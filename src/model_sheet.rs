@@ -8,8 +8,7 @@ use std::path::{Path, PathBuf};
 use image::{Rgba, RgbaImage};
 
 use crate::compose::Settings;
-use crate::gpu::{GpuContext, RenderOptions, Renderer};
-use crate::{Frame, GpuError};
+use crate::gpu::{Frame, GpuContext, GpuError, RenderOptions, Renderer};
 
 /// The `.gltf` and `.glb` files directly in `dir`, sorted by name.
 pub fn gltf_files(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
@@ -33,7 +32,7 @@ pub fn model_tile(
     let name = file.file_name().map_or_else(|| file.display().to_string(), |n| n.to_string_lossy().into_owned());
     let failed =
         |why: String| (format!("{name}: {why}"), RgbaImage::from_pixel(size.0, size.1, Rgba([90, 16, 16, 255])));
-    let compiled = match crate::compile_with(graph, Some(file), settings) {
+    let compiled = match crate::compile::compile_with(graph, Some(file), settings) {
         Ok(c) => c,
         Err(e) => {
             return failed(e.0.iter().find(|d| !d.code.is_warning()).map_or("error".into(), |d| d.code.to_string()))

@@ -12,8 +12,7 @@ use serde::Serialize;
 
 use crate::compile::Compiled;
 use crate::desc::{Input, LoadColor, LoadDepth, PassDesc};
-use crate::gpu::{GpuContext, GpuError, RenderOptions, Renderer};
-use crate::Frame;
+use crate::gpu::{Frame, GpuContext, GpuError, RenderOptions, Renderer};
 
 /// One pass's figures.
 #[derive(Clone, Debug, Serialize)]

@@ -119,7 +119,7 @@ impl Renderer {
     ) -> Result<Renderer, LiveError> {
         let c = &self.compiled;
         let scene = (!c.scene.path.as_os_str().is_empty()).then_some(c.scene.path.as_path());
-        let compiled = crate::compile_with(&c.graph.path, scene, settings).map_err(LiveError::Invalid)?;
+        let compiled = crate::compile::compile_with(&c.graph.path, scene, settings).map_err(LiveError::Invalid)?;
         self.rebuild(device, queue, compiled).map_err(LiveError::Gpu)
     }
 }

@@ -8,10 +8,10 @@ use std::rc::Rc;
 use std::sync::Arc;
 
 use crate::compile::{compile_source_cached, Compiled, FileKind, ShaderCache};
+use crate::compose::Settings;
 use crate::diag::{Diagnostic, Diagnostics, Source};
 use crate::project::{Project, PROJECT_FILE};
 use crate::source::with_source;
-use crate::Settings;
 
 use super::overlay::{Buffers, Overlay, Paths};
 

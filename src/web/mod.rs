@@ -11,10 +11,10 @@ use std::rc::Rc;
 
 use wasm_bindgen::prelude::*;
 
-use crate::gpu::{Blitter, RenderOptions};
+use crate::compile::{compile, Compiled};
+use crate::gpu::{Blitter, Frame, GpuContext, RenderOptions, Renderer};
 use crate::scene::Orbit;
 use crate::source::MemorySource;
-use crate::{compile, Compiled, Frame, GpuContext, Renderer};
 
 /// The viewer the page drives: it calls [`Viewer::frame`] every animation frame and forwards
 /// input.
