@@ -21,37 +21,55 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod bench;
-pub mod buffers;
-pub mod compile;
-pub mod compose;
-pub mod contact_sheet;
-pub mod desc;
+// The modules by layer, lowest first, as `docs/architecture.md` lists them: each uses only its
+// own layer and those above it here (`tests/layers.rs` holds the code to the list).
+
+// Diagnostics, "did you mean", the files a graph names.
 pub mod diag;
-pub mod dot;
-pub mod drawn;
-pub mod gltf;
-pub mod gpu;
-pub mod headless;
+pub mod names;
+pub mod source;
+// The prelude's structs, byte for byte, and their caps.
 pub mod layouts;
+// What users write.
+pub mod desc;
+// RON files into located trees and descriptions.
 pub mod load;
+// Graph files composed; WGSL reflected.
+pub mod compose;
+pub mod shader;
+// The scene model.
+pub mod scene;
+// glTF files read into it.
+pub mod gltf;
+// Scene files read and checked, glTF models placed in them.
+pub mod scene_file;
+// The application's world.
+pub mod world;
+// The schedule, culling, lifetimes, memory reuse.
+pub mod plan;
+// Buffers without a GPU: sizes, batches, memory reuse.
+pub mod buffers;
+// Every check; what the passes draw.
+pub mod drawn;
+pub mod validate;
+// Load, validate and plan: the compiled description.
+pub mod compile;
+// The compiled description on a device.
+pub mod gpu;
+// Frames to images, contact sheets, reload, benchmarks, Graphviz, project files.
+pub mod bench;
+pub mod contact_sheet;
+pub mod dot;
+pub mod headless;
+pub mod project;
+pub mod reload;
+// Front ends: the language server, a folder of models as one sheet, the browser viewer.
 #[cfg(feature = "native")]
 pub mod lsp;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod model_sheet;
-pub mod names;
-pub mod plan;
-pub mod project;
-pub mod reload;
-pub mod scene;
-pub mod scene_file;
-pub mod shader;
-pub mod source;
-
-pub mod validate;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
-pub mod world;
 
 pub use compile::{
     check, check_all_configurations, check_file, check_source, check_with, compile, compile_source,
@@ -59,6 +77,5 @@ pub use compile::{
 };
 pub use compose::Settings;
 pub use diag::{Code, Diagnostic, Diagnostics};
-
 pub use gpu::{Frame, GpuContext, GpuError, Renderer};
 pub use world::{World, WorldError};

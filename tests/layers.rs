@@ -715,6 +715,36 @@ fn no_loop_among_files_of_different_folders() {
     assert!(loops.is_empty(), "{} loops among files of more than one folder:\n{text}", loops.len());
 }
 
+/// `src/lib.rs` is the table of contents: its modules in the order of their layers.
+#[test]
+fn the_root_lists_the_modules_by_layer() {
+    let layers = read_layers();
+    let lib = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lib.rs")).unwrap();
+    let toks = tokens(&blank(&lib));
+    let declared: Vec<&str> = toks
+        .windows(3)
+        .filter_map(|w| match w {
+            [(Tok::Ident(m), _), (Tok::Ident(name), _), (Tok::Punct(';'), _)] if m == "mod" => Some(name.as_str()),
+            _ => None,
+        })
+        .collect();
+    let mut errors = Vec::new();
+    for pair in declared.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        if let (Some(la), Some(lb)) = (layers.get(a), layers.get(b)) {
+            if lb < la {
+                errors.push(format!("src/lib.rs declares `{b}` (layer {}) after `{a}` (layer {})", lb + 1, la + 1));
+            }
+        }
+    }
+    for m in layers.keys().filter(|m| *m != "bin") {
+        if !declared.contains(&m.as_str()) {
+            errors.push(format!("src/lib.rs does not declare `{m}`"));
+        }
+    }
+    assert!(errors.is_empty(), "{}", errors.join("\n"));
+}
+
 /// The reader reads: a plausible number of files and edges, and edges from files known to
 /// import.
 #[test]
