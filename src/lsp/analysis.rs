@@ -8,10 +8,10 @@ use std::rc::Rc;
 use std::sync::Arc;
 
 use crate::compile::{compile_source_cached, Compiled, FileKind, ShaderCache};
+use crate::compose::Settings;
 use crate::diag::{Diagnostic, Diagnostics, Source};
 use crate::project::{Project, PROJECT_FILE};
 use crate::source::with_source;
-use crate::Settings;
 
 use super::overlay::{Buffers, Overlay, Paths};
 
@@ -69,7 +69,7 @@ fn graph(text: Source, cache: &mut ShaderCache) -> (Vec<Diagnostic>, Option<Arc<
 }
 
 fn scene(text: Source) -> Vec<Diagnostic> {
-    match crate::scene::load_scene_source(text) {
+    match crate::scene_file::load_scene_source(text) {
         Ok(s) => s.warnings.0,
         Err(Diagnostics(d)) => d,
     }

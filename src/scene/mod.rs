@@ -2,11 +2,8 @@
 
 pub mod animation;
 mod camera;
-mod cameras;
 pub mod deform;
-mod keys;
 pub mod light_view;
-mod load;
 mod mesh;
 mod orbit;
 mod plane;
@@ -14,8 +11,6 @@ pub mod projection;
 mod tangents;
 
 pub use camera::Camera;
-pub(crate) use load::world_bounds;
-pub use load::{frame_bounds, is_gltf, load_scene, load_scene_source, scene_from_model};
 pub use mesh::{MeshData, MorphTarget, Primitives, Vertex};
 pub use orbit::Orbit;
 pub use plane::Plane;
@@ -400,4 +395,19 @@ impl Scene {
             warnings: Default::default(),
         }
     }
+}
+
+/// The world-space box around a box `(lo, hi)` moved by `m`.
+pub(crate) fn world_bounds(m: &Mat4, (lo, hi): (Vec3, Vec3)) -> (Vec3, Vec3) {
+    // The box's centre moved, its half extent through the absolute linear part (Arvo): the
+    // box around the eight transformed corners, at two products instead of eight. An
+    // empty box stays empty.
+    if !lo.cmple(hi).all() {
+        return (lo, hi);
+    }
+    let (centre, half) = ((lo + hi) * 0.5, (hi - lo) * 0.5);
+    let c = m.transform_point3(centre);
+    let abs = glam::Mat3::from_cols(m.x_axis.truncate().abs(), m.y_axis.truncate().abs(), m.z_axis.truncate().abs());
+    let e = abs * half;
+    (c - e, c + e)
 }

@@ -11,10 +11,10 @@ use std::rc::Rc;
 
 use wasm_bindgen::prelude::*;
 
-use crate::gpu::{Blitter, RenderOptions};
+use crate::compile::{compile, Compiled};
+use crate::gpu::{Blitter, Frame, GpuContext, RenderOptions, Renderer};
 use crate::scene::Orbit;
 use crate::source::MemorySource;
-use crate::{compile, Compiled, Frame, GpuContext, Renderer};
 
 /// The viewer the page drives: it calls [`Viewer::frame`] every animation frame and forwards
 /// input.
@@ -116,7 +116,7 @@ pub async fn start(
         view_format,
         blit,
         bind: None,
-        graph: crate::load::normalize(Path::new(&graph)),
+        graph: crate::source::normalize(Path::new(&graph)),
         base,
         source: Rc::new(MemorySource::default()),
         renderer: None,
