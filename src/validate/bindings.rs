@@ -4,23 +4,25 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use naga::ScalarKind;
+use rustc_hash::FxHashMap;
 
 use crate::desc::{
-    Dimension, Dispatch, Filter, GraphDesc, Input, MaterialBinding, ParamValue, PassDesc, PipelineDesc, SampleType,
-    Uniform, ViewDesc, ViewUse,
+    Dimension, Dispatch, Filter, GraphDesc, Input, MaterialBinding, PassDesc, PipelineDesc, SampleType, Uniform,
+    ViewDesc, ViewUse,
 };
 use crate::diag::{Code, Diagnostic, Diagnostics};
 use crate::load::Parsed;
 use crate::names::did_you_mean;
-use crate::shader::{BindingKind, Member, SampleKind, ShaderInfo};
+use crate::shader::{BindingKind, ShaderBinding, ShaderInfo};
 
+use super::binding_kinds::kind_problem;
 use super::buffers::{binding_problem, bytes_of, BufferBinding};
+use super::params::check_params;
 use super::Graph;
 
 /// What the graph puts at one binding.
 #[derive(Clone, Debug)]
-enum Provided {
+pub(super) enum Provided {
     Frame,
     Object,
     /// A texture and the dimension its view is seen as (`None` where the view was refused).
@@ -35,6 +37,34 @@ enum Provided {
     SlotSampler(String),
     /// A graph buffer or a scene buffer.
     Buffer(BufferBinding),
+}
+
+/// A group and binding number.
+type Slot = (u32, u32);
+
+/// One pass and what it is checked against: its pipeline, that pipeline's shader (as its
+/// entry points see it) and the buffers' sizes.
+struct PassCx<'a> {
+    parsed: &'a Parsed<GraphDesc>,
+    graph: &'a Graph,
+    buffer_bytes: &'a [Option<u64>],
+    /// The pass's index.
+    i: usize,
+    pass: &'a PassDesc,
+    /// The pipeline's index.
+    pi: usize,
+    pipeline: &'a PipelineDesc,
+    shader: &'a ShaderInfo,
+}
+
+/// What a pass binds, gathered from its pipeline's uniforms and material and its inputs.
+#[derive(Default)]
+struct Bound {
+    provided: Vec<(Slot, Provided, At)>,
+    /// Bindings whose input names nothing: their own error, not missing as well.
+    unresolved: Vec<Slot>,
+    /// Whether an input binds a `Params` block.
+    has_params: bool,
 }
 
 pub(super) fn check(
@@ -53,247 +83,318 @@ pub(super) fn check(
     };
     for (pi, p) in g.pipelines.iter().enumerate() {
         let Some(shader) = shader_of(pi) else { continue };
-        let entries: Vec<(&str, naga::ShaderStage, String)> = match p {
-            PipelineDesc::Render(r) => {
-                let mut v = vec![(r.vertex.as_str(), naga::ShaderStage::Vertex, format!("pipelines[{pi}].vertex"))];
-                if let Some(f) = &r.fragment {
-                    v.push((f.as_str(), naga::ShaderStage::Fragment, format!("pipelines[{pi}].fragment")));
-                }
-                v
-            }
-            PipelineDesc::Compute(c) => {
-                vec![(c.entry.as_str(), naga::ShaderStage::Compute, format!("pipelines[{pi}].entry"))]
-            }
-        };
-        for (name, stage, at) in entries {
-            if !shader.entry_points.iter().any(|e| e.name == name && e.stage == stage) {
-                let same_stage = shader.entry_points.iter().filter(|e| e.stage == stage).map(|e| e.name.as_str());
-                let d = parsed.error(
-                    Code::MissingEntryPoint,
-                    &at,
-                    format!("`{}` has no {stage:?} entry point `{name}`", graph.shader_paths[pi].display()),
-                );
-                diags.push(match did_you_mean(name, same_stage) {
-                    Some(best) => d.with_help(format!("did you mean `{best}`?")),
-                    None => d,
-                });
-            }
-        }
+        check_entry_points(parsed, graph, pi, p, &shader, diags);
     }
 
     // Reused by every pass: which binding is provided where.
-    let mut seen: rustc_hash::FxHashMap<(u32, u32), At> = Default::default();
+    let mut seen: FxHashMap<Slot, At> = Default::default();
     for (i, pass) in g.passes.iter().enumerate() {
         let Some(&pi) = pass.pipeline().and_then(|n| graph.pipelines.get(n)) else { continue };
         let Some(shader) = shader_of(pi) else { continue };
-        let pipeline = &g.pipelines[pi];
-        let mut provided: Vec<((u32, u32), Provided, At)> = Vec::new();
-        let mut unresolved: Vec<(u32, u32)> = Vec::new();
-        for (j, u) in pipeline.uniforms().iter().enumerate() {
-            let at = At::Uniform(pi, j);
-            match (u, pass) {
-                (Uniform::Frame, _) => provided.push(((0, 0), Provided::Frame, at)),
-                (Uniform::Object, PassDesc::Render(_)) => provided.push(((1, 0), Provided::Object, at)),
-                (Uniform::Object, _) => {
-                    diags.push(parsed.error(
-                        Code::WrongUse,
-                        &at.to_string(),
-                        "compute pipelines draw no objects; `Object` uniforms are for render pipelines",
-                    ));
-                }
-            }
-        }
-        if let PipelineDesc::Render(r) = pipeline {
-            for (j, m) in r.material.iter().enumerate() {
-                let at = At::Material(pi, j);
-                match m {
-                    MaterialBinding::Texture { binding, slot, .. } => {
-                        provided.push(((1, *binding), Provided::MaterialTexture(slot.clone()), at))
-                    }
-                    MaterialBinding::Sampler { binding, sampler } => {
-                        if let Some(&s) = graph.samplers.get(sampler) {
-                            provided.push(((1, *binding), Provided::MaterialSampler(s), at));
-                        }
-                    }
-                    MaterialBinding::Factors { binding } => {
-                        provided.push(((1, *binding), Provided::MaterialFactors, at))
-                    }
-                    MaterialBinding::TextureSampler { binding, slot } => {
-                        provided.push(((1, *binding), Provided::SlotSampler(slot.clone()), at))
-                    }
-                }
-            }
-        }
-        let mut has_params = false;
-        for (j, input) in pass.inputs().iter().enumerate() {
-            let at = At::Input(i, j);
-            let what = match input {
-                Input::Texture { texture, view, .. } => graph
-                    .textures
-                    .get(texture)
-                    .map(|&t| Provided::Texture(t, view_dimension(g, t, view, ViewUse::Sampled))),
-                Input::Storage { texture, view, .. } => graph
-                    .textures
-                    .get(texture)
-                    .map(|&t| Provided::Storage(t, view_dimension(g, t, view, ViewUse::Storage))),
-                Input::Previous { texture, .. } => graph
-                    .textures
-                    .get(texture)
-                    .map(|&t| Provided::Texture(t, Some(g.textures[t].whole_view().dimension))),
-                Input::Sampler { sampler, .. } => graph.samplers.get(sampler).map(|&s| Provided::Sampler(s)),
-                Input::Params { .. } => {
-                    has_params = true;
-                    Some(Provided::Params)
-                }
-                Input::When { .. } => None,
-                Input::StorageBuffer { buffer, .. } => {
-                    graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::Read(b)))
-                }
-                Input::StorageBufferReadWrite { buffer, .. } => {
-                    graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::ReadWrite(b)))
-                }
-                Input::UniformBuffer { buffer, .. } => {
-                    graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::Uniform(b)))
-                }
-                Input::SceneObjects { .. } => Some(Provided::Buffer(BufferBinding::Objects)),
-                Input::SceneBatches { .. } => Some(Provided::Buffer(BufferBinding::Batches)),
-                Input::SceneInstances { .. } => Some(Provided::Buffer(BufferBinding::Instances)),
-                Input::SceneLights { .. } => Some(Provided::Buffer(BufferBinding::Lights)),
-                Input::PreviousBuffer { buffer, .. } => {
-                    graph.buffers.get(buffer).map(|&b| Provided::Buffer(BufferBinding::Read(b)))
-                }
-            };
-            match what {
-                Some(what) => provided.push(((0, input.binding()), what, at)),
-                // Naming nothing is its own error; the binding is not missing as well.
-                None if !matches!(input, Input::When { .. }) => {
-                    unresolved.push((0, input.binding()));
-                }
-                None => {}
-            }
-        }
-        if !has_params && !pass.params().is_empty() {
-            diags.push(parsed.error(
-                Code::WrongUse,
-                &format!("passes[{i}].params"),
-                format!("pass `{}` has params but binds no `Params(binding: N)` block for them", pass.name()),
-            ));
-        }
+        let cx = PassCx {
+            parsed,
+            graph,
+            buffer_bytes: &buffer_bytes,
+            i,
+            pass,
+            pi,
+            pipeline: &g.pipelines[pi],
+            shader: &shader,
+        };
+        check_pass(&cx, &mut seen, diags);
+    }
+}
 
-        seen.clear();
-        for (slot, what, at) in &provided {
-            let here = || at.to_string();
-            if let Some(first) = seen.insert(*slot, *at) {
-                diags.push(
-                    parsed
-                        .error(
-                            Code::DuplicateName,
-                            &here(),
-                            format!("group {} binding {} is bound twice in pass `{}`", slot.0, slot.1, pass.name()),
-                        )
-                        .with_note(format!("it is also bound by {first}")),
-                );
-                continue;
+/// Every entry point a pipeline names exists in its shader, at the stage it is named for.
+fn check_entry_points(
+    parsed: &Parsed<GraphDesc>,
+    graph: &Graph,
+    pi: usize,
+    p: &PipelineDesc,
+    shader: &ShaderInfo,
+    diags: &mut Diagnostics,
+) {
+    let entries: Vec<(&str, naga::ShaderStage, String)> = match p {
+        PipelineDesc::Render(r) => {
+            let mut v = vec![(r.vertex.as_str(), naga::ShaderStage::Vertex, format!("pipelines[{pi}].vertex"))];
+            if let Some(f) = &r.fragment {
+                v.push((f.as_str(), naga::ShaderStage::Fragment, format!("pipelines[{pi}].fragment")));
             }
-            let Some(decl) = shader.bindings.get(slot) else {
-                let declared: Vec<String> = shader
-                    .bindings
-                    .iter()
-                    .filter(|((gr, _), _)| *gr == slot.0)
-                    .map(|((_, b), d)| format!("{b} (`{}`)", d.name))
-                    .collect();
-                let d = parsed.error(
-                    Code::BindingNotInShader,
-                    &here(),
-                    format!(
-                        "pass `{}` binds {} at group {} binding {}, but `{}` declares nothing there",
-                        pass.name(),
-                        describe(what, g),
-                        slot.0,
-                        slot.1,
-                        shader.source.path.display()
-                    ),
-                );
-                diags.push(if declared.is_empty() {
-                    d.with_note(format!("the shader declares no bindings in group {}", slot.0))
-                } else {
-                    d.with_note(format!("group {} of the shader declares bindings {}", slot.0, declared.join(", ")))
-                });
-                continue;
-            };
-            let problem = match what {
-                Provided::Buffer(b) => binding_problem(*b, &buffer_bytes, &decl.kind),
-                _ => kind_problem(what, &decl.kind, g),
-            };
-            if let Some((code, problem)) = problem {
-                diags.push(
-                    parsed
-                        .error(
-                            code,
-                            &here(),
-                            format!(
-                                "pass `{}` binds {} at group {} binding {}, but `{}` declares `{}` there as {}",
-                                pass.name(),
-                                describe(what, g),
-                                slot.0,
-                                slot.1,
-                                shader.source.path.display(),
-                                decl.name,
-                                decl.kind.describe()
-                            ),
-                        )
-                        .with_help(problem),
-                );
-            }
-            if let (Provided::Params, BindingKind::Uniform { members, type_name, .. }) = (what, &decl.kind) {
-                check_params(parsed, i, pass, members, type_name.as_deref().unwrap_or("?"), diags);
+            v
+        }
+        PipelineDesc::Compute(c) => {
+            vec![(c.entry.as_str(), naga::ShaderStage::Compute, format!("pipelines[{pi}].entry"))]
+        }
+    };
+    for (name, stage, at) in entries {
+        if !shader.entry_points.iter().any(|e| e.name == name && e.stage == stage) {
+            let same_stage = shader.entry_points.iter().filter(|e| e.stage == stage).map(|e| e.name.as_str());
+            let d = parsed.error(
+                Code::MissingEntryPoint,
+                &at,
+                format!("`{}` has no {stage:?} entry point `{name}`", graph.shader_paths[pi].display()),
+            );
+            diags.push(match did_you_mean(name, same_stage) {
+                Some(best) => d.with_help(format!("did you mean `{best}`?")),
+                None => d,
+            });
+        }
+    }
+}
+
+/// One pass against its shader: what it binds, then each binding provided, then each
+/// binding declared, then its workgroup size.
+fn check_pass(cx: &PassCx, seen: &mut FxHashMap<Slot, At>, diags: &mut Diagnostics) {
+    let mut bound = Bound::default();
+    uniform_bindings(cx, &mut bound, diags);
+    material_bindings(cx, &mut bound);
+    input_bindings(cx, &mut bound);
+    check_params_bound(cx, bound.has_params, diags);
+
+    seen.clear();
+    for (slot, what, at) in &bound.provided {
+        check_provided(cx, seen, *slot, what, *at, diags);
+    }
+    filtering_samplers(cx.parsed, cx.pass, cx.shader, &bound.provided, &cx.parsed.value, diags);
+    check_declared_provided(cx, seen, &bound.unresolved, diags);
+    check_workgroup_size(cx, diags);
+}
+
+/// The pipeline's `uniforms`: the frame's at group 0, the object's at group 1 (render
+/// pipelines only: a compute pipeline draws no objects).
+fn uniform_bindings(cx: &PassCx, bound: &mut Bound, diags: &mut Diagnostics) {
+    for (j, u) in cx.pipeline.uniforms().iter().enumerate() {
+        let at = At::Uniform(cx.pi, j);
+        match (u, cx.pass) {
+            (Uniform::Frame, _) => bound.provided.push(((0, 0), Provided::Frame, at)),
+            (Uniform::Object, PassDesc::Render(_)) => bound.provided.push(((1, 0), Provided::Object, at)),
+            (Uniform::Object, _) => {
+                diags.push(cx.parsed.error(
+                    Code::WrongUse,
+                    &at.to_string(),
+                    "compute pipelines draw no objects; `Object` uniforms are for render pipelines",
+                ));
             }
         }
-        filtering_samplers(parsed, pass, &shader, &provided, g, diags);
-        for (slot, decl) in &shader.bindings {
-            if !seen.contains_key(slot) && !unresolved.contains(slot) {
-                let hint = match slot {
-                    (0, 0) => "add `Frame` to the pipeline's `uniforms`".to_string(),
-                    (1, 0) => "add `Object` to the pipeline's `uniforms`".to_string(),
-                    (1, b) => format!("add a `Texture(binding: {b}, slot: ...)` or `Sampler(binding: {b}, sampler: ...)` to the pipeline's `material`"),
-                    (0, b) => format!("add an input with `binding: {b}` to the pass"),
-                    (g, _) => format!("tidegraph binds groups 0 (pass) and 1 (object) only, not group {g}"),
-                };
-                diags.push(
-                    Diagnostic::at(
-                        Code::BindingNotProvided,
-                        &shader.source,
-                        shader.locate(decl.offset),
-                        format!(
-                            "`{}` (group {}, binding {}) is declared here as {}, but pass `{}` in `{}` provides nothing there",
-                            decl.name,
-                            slot.0,
-                            slot.1,
-                            decl.kind.describe(),
-                            pass.name(),
-                            graph.path.display()
-                        ),
-                    )
-                    .with_note(hint),
-                );
+    }
+}
+
+/// A render pipeline's `material`: its textures, samplers and factors at group 1.
+fn material_bindings(cx: &PassCx, bound: &mut Bound) {
+    let PipelineDesc::Render(r) = cx.pipeline else { return };
+    for (j, m) in r.material.iter().enumerate() {
+        let at = At::Material(cx.pi, j);
+        match m {
+            MaterialBinding::Texture { binding, slot, .. } => {
+                bound.provided.push(((1, *binding), Provided::MaterialTexture(slot.clone()), at))
             }
-        }
-        if let (PassDesc::Compute(c), PipelineDesc::Compute(cp)) = (pass, pipeline) {
-            if let Dispatch::Cover { workgroup, .. } = &c.dispatch {
-                if let Some(e) = shader.entry_points.iter().find(|e| e.name == cp.entry) {
-                    if e.workgroup_size[0] != workgroup.0 || e.workgroup_size[1] != workgroup.1 {
-                        diags.push(parsed.error(
-                            Code::BadValue,
-                            &format!("passes[{i}].dispatch.workgroup"),
-                            format!(
-                                "the dispatch assumes workgroups of {}x{}, but `{}` declares @workgroup_size({}, {}, {})",
-                                workgroup.0, workgroup.1, cp.entry, e.workgroup_size[0], e.workgroup_size[1], e.workgroup_size[2]
-                            ),
-                        ));
-                    }
+            MaterialBinding::Sampler { binding, sampler } => {
+                if let Some(&s) = cx.graph.samplers.get(sampler) {
+                    bound.provided.push(((1, *binding), Provided::MaterialSampler(s), at));
                 }
             }
+            MaterialBinding::Factors { binding } => bound.provided.push(((1, *binding), Provided::MaterialFactors, at)),
+            MaterialBinding::TextureSampler { binding, slot } => {
+                bound.provided.push(((1, *binding), Provided::SlotSampler(slot.clone()), at))
+            }
         }
+    }
+}
+
+/// The pass's `inputs` at group 0; an input naming nothing is noted as unresolved.
+fn input_bindings(cx: &PassCx, bound: &mut Bound) {
+    for (j, input) in cx.pass.inputs().iter().enumerate() {
+        let at = At::Input(cx.i, j);
+        if matches!(input, Input::Params { .. }) {
+            bound.has_params = true;
+        }
+        match input_provides(cx, input) {
+            Some(what) => bound.provided.push(((0, input.binding()), what, at)),
+            // Naming nothing is its own error; the binding is not missing as well.
+            None if !matches!(input, Input::When { .. }) => {
+                bound.unresolved.push((0, input.binding()));
+            }
+            None => {}
+        }
+    }
+}
+
+/// What one input puts at its binding, where what it names exists.
+fn input_provides(cx: &PassCx, input: &Input) -> Option<Provided> {
+    let (g, graph) = (&cx.parsed.value, cx.graph);
+    let buffer = |b: &String, f: fn(usize) -> BufferBinding| graph.buffers.get(b).map(|&b| Provided::Buffer(f(b)));
+    match input {
+        Input::Texture { texture, view, .. } => {
+            graph.textures.get(texture).map(|&t| Provided::Texture(t, view_dimension(g, t, view, ViewUse::Sampled)))
+        }
+        Input::Storage { texture, view, .. } => {
+            graph.textures.get(texture).map(|&t| Provided::Storage(t, view_dimension(g, t, view, ViewUse::Storage)))
+        }
+        Input::Previous { texture, .. } => {
+            graph.textures.get(texture).map(|&t| Provided::Texture(t, Some(g.textures[t].whole_view().dimension)))
+        }
+        Input::Sampler { sampler, .. } => graph.samplers.get(sampler).map(|&s| Provided::Sampler(s)),
+        Input::Params { .. } => Some(Provided::Params),
+        Input::When { .. } => None,
+        Input::StorageBuffer { buffer: b, .. } => buffer(b, BufferBinding::Read),
+        Input::StorageBufferReadWrite { buffer: b, .. } => buffer(b, BufferBinding::ReadWrite),
+        Input::UniformBuffer { buffer: b, .. } => buffer(b, BufferBinding::Uniform),
+        Input::SceneObjects { .. } => Some(Provided::Buffer(BufferBinding::Objects)),
+        Input::SceneBatches { .. } => Some(Provided::Buffer(BufferBinding::Batches)),
+        Input::SceneInstances { .. } => Some(Provided::Buffer(BufferBinding::Instances)),
+        Input::SceneLights { .. } => Some(Provided::Buffer(BufferBinding::Lights)),
+        Input::PreviousBuffer { buffer: b, .. } => buffer(b, BufferBinding::Read),
+    }
+}
+
+/// A pass with `params` binds a `Params` block to carry them.
+fn check_params_bound(cx: &PassCx, has_params: bool, diags: &mut Diagnostics) {
+    if !has_params && !cx.pass.params().is_empty() {
+        diags.push(cx.parsed.error(
+            Code::WrongUse,
+            &format!("passes[{}].params", cx.i),
+            format!("pass `{}` has params but binds no `Params(binding: N)` block for them", cx.pass.name()),
+        ));
+    }
+}
+
+/// One provided binding: bound once, declared by the shader, of the declared kind, and (for
+/// a parameter block) with values that fit its members.
+fn check_provided(
+    cx: &PassCx,
+    seen: &mut FxHashMap<Slot, At>,
+    slot: Slot,
+    what: &Provided,
+    at: At,
+    diags: &mut Diagnostics,
+) {
+    if let Some(first) = seen.insert(slot, at) {
+        diags.push(
+            cx.parsed
+                .error(
+                    Code::DuplicateName,
+                    &at.to_string(),
+                    format!("group {} binding {} is bound twice in pass `{}`", slot.0, slot.1, cx.pass.name()),
+                )
+                .with_note(format!("it is also bound by {first}")),
+        );
+        return;
+    }
+    let Some(decl) = cx.shader.bindings.get(&slot) else {
+        diags.push(not_in_shader(cx, slot, what, at));
+        return;
+    };
+    check_binding_kind(cx, slot, what, at, decl, diags);
+    if let (Provided::Params, BindingKind::Uniform { members, type_name, .. }) = (what, &decl.kind) {
+        check_params(cx.parsed, cx.i, cx.pass, members, type_name.as_deref().unwrap_or("?"), diags);
+    }
+}
+
+/// The error for a binding the shader does not declare, noting what its group does declare.
+fn not_in_shader(cx: &PassCx, slot: Slot, what: &Provided, at: At) -> Diagnostic {
+    let shader = cx.shader;
+    let declared: Vec<String> = shader
+        .bindings
+        .iter()
+        .filter(|((gr, _), _)| *gr == slot.0)
+        .map(|((_, b), d)| format!("{b} (`{}`)", d.name))
+        .collect();
+    let d = cx.parsed.error(
+        Code::BindingNotInShader,
+        &at.to_string(),
+        format!(
+            "pass `{}` binds {} at group {} binding {}, but `{}` declares nothing there",
+            cx.pass.name(),
+            describe(what, &cx.parsed.value),
+            slot.0,
+            slot.1,
+            shader.source.path.display()
+        ),
+    );
+    if declared.is_empty() {
+        d.with_note(format!("the shader declares no bindings in group {}", slot.0))
+    } else {
+        d.with_note(format!("group {} of the shader declares bindings {}", slot.0, declared.join(", ")))
+    }
+}
+
+/// What is provided fits the kind the shader declares (buffers also by size and layout).
+fn check_binding_kind(cx: &PassCx, slot: Slot, what: &Provided, at: At, decl: &ShaderBinding, diags: &mut Diagnostics) {
+    let g = &cx.parsed.value;
+    let problem = match what {
+        Provided::Buffer(b) => binding_problem(*b, cx.buffer_bytes, &decl.kind),
+        _ => kind_problem(what, &decl.kind, g),
+    };
+    let Some((code, problem)) = problem else { return };
+    diags.push(
+        cx.parsed
+            .error(
+                code,
+                &at.to_string(),
+                format!(
+                    "pass `{}` binds {} at group {} binding {}, but `{}` declares `{}` there as {}",
+                    cx.pass.name(),
+                    describe(what, g),
+                    slot.0,
+                    slot.1,
+                    cx.shader.source.path.display(),
+                    decl.name,
+                    decl.kind.describe()
+                ),
+            )
+            .with_help(problem),
+    );
+}
+
+/// Every binding the shader declares is provided by the pass (located in the shader, with a
+/// hint at what would provide it).
+fn check_declared_provided(cx: &PassCx, seen: &FxHashMap<Slot, At>, unresolved: &[Slot], diags: &mut Diagnostics) {
+    let shader = cx.shader;
+    for (slot, decl) in &shader.bindings {
+        if seen.contains_key(slot) || unresolved.contains(slot) {
+            continue;
+        }
+        let hint = match slot {
+            (0, 0) => "add `Frame` to the pipeline's `uniforms`".to_string(),
+            (1, 0) => "add `Object` to the pipeline's `uniforms`".to_string(),
+            (1, b) => format!("add a `Texture(binding: {b}, slot: ...)` or `Sampler(binding: {b}, sampler: ...)` to the pipeline's `material`"),
+            (0, b) => format!("add an input with `binding: {b}` to the pass"),
+            (g, _) => format!("tidegraph binds groups 0 (pass) and 1 (object) only, not group {g}"),
+        };
+        diags.push(
+            Diagnostic::at(
+                Code::BindingNotProvided,
+                &shader.source,
+                shader.locate(decl.offset),
+                format!(
+                    "`{}` (group {}, binding {}) is declared here as {}, but pass `{}` in `{}` provides nothing there",
+                    decl.name,
+                    slot.0,
+                    slot.1,
+                    decl.kind.describe(),
+                    cx.pass.name(),
+                    cx.graph.path.display()
+                ),
+            )
+            .with_note(hint),
+        );
+    }
+}
+
+/// A compute pass that covers a size assumes the workgroup size its entry point declares.
+fn check_workgroup_size(cx: &PassCx, diags: &mut Diagnostics) {
+    let (PassDesc::Compute(c), PipelineDesc::Compute(cp)) = (cx.pass, cx.pipeline) else { return };
+    let Dispatch::Cover { workgroup, .. } = &c.dispatch else { return };
+    let Some(e) = cx.shader.entry_points.iter().find(|e| e.name == cp.entry) else { return };
+    if e.workgroup_size[0] != workgroup.0 || e.workgroup_size[1] != workgroup.1 {
+        diags.push(cx.parsed.error(
+            Code::BadValue,
+            &format!("passes[{}].dispatch.workgroup", cx.i),
+            format!(
+                "the dispatch assumes workgroups of {}x{}, but `{}` declares @workgroup_size({}, {}, {})",
+                workgroup.0, workgroup.1, cp.entry, e.workgroup_size[0], e.workgroup_size[1], e.workgroup_size[2]
+            ),
+        ));
     }
 }
 
@@ -376,122 +477,6 @@ fn describe(what: &Provided, g: &GraphDesc) -> String {
     }
 }
 
-/// Why a provided resource does not fit the declaration, if it does not.
-fn kind_problem(what: &Provided, kind: &BindingKind, g: &GraphDesc) -> Option<(Code, String)> {
-    use BindingKind as K;
-    let kind_err = |s: String| Some((Code::BindingKindMismatch, s));
-    match (what, kind) {
-        (Provided::Frame, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgFrame") => None,
-        (Provided::Frame, _) => kind_err("declare it `var<uniform> frame: TgFrame`".into()),
-        (Provided::Object, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgObject") => None,
-        (Provided::Object, _) => kind_err("declare it `var<uniform> object: TgObject`".into()),
-        (Provided::Texture(t, view), K::Texture { sample, multisampled, dim, arrayed }) => {
-            let tex = &g.textures[*t];
-            let want = match tex.format.sample_type() {
-                SampleType::Depth => SampleKind::Depth,
-                SampleType::Uint => SampleKind::Uint,
-                SampleType::Sint => SampleKind::Sint,
-                SampleType::Filterable | SampleType::Unfilterable => SampleKind::Float,
-            };
-            let ms = tex.samples > 1;
-            let declared = wgsl_dimension(*dim, *arrayed);
-            if let Some(view) = view.filter(|v| Some(*v) != declared) {
-                Some((
-                    Code::ViewDimensionMismatch,
-                    format!(
-                        "the view is {view:?}: declare it `{}`, or bind a view of the declared dimension with `view: (dimension: ..)`",
-                        texture_type(view, want)
-                    ),
-                ))
-            } else if *sample != want || *multisampled != ms {
-                let decl = match (want, ms) {
-                    (SampleKind::Depth, true) => "texture_depth_multisampled_2d".to_string(),
-                    (w, true) => format!("texture_multisampled_2d<{}>", scalar_name(w)),
-                    (w, false) => texture_type(view.unwrap_or(Dimension::D2), w),
-                };
-                if *sample != want {
-                    let words = sample_words(want);
-                    Some((
-                        Code::SampleTypeMismatch,
-                        format!("{:?} samples as {words}: declare it `{decl}`", tex.format),
-                    ))
-                } else {
-                    kind_err(format!("declare it `{decl}`"))
-                }
-            } else {
-                None
-            }
-        }
-        (Provided::Texture(..), _) => kind_err("declare a texture there".into()),
-        (Provided::Storage(t, view), K::StorageTexture { format, access, dim, arrayed }) => {
-            let tex = &g.textures[*t];
-            let declared = wgsl_dimension(*dim, *arrayed);
-            let Some(want) = tex.format.storage_format() else {
-                return Some((Code::StorageMismatch, format!("{:?} cannot be a storage texture", tex.format)));
-            };
-            let read_write = access.contains(naga::StorageAccess::LOAD | naga::StorageAccess::STORE);
-            if let Some(view) = view.filter(|v| Some(*v) != declared) {
-                Some((
-                    Code::ViewDimensionMismatch,
-                    format!("the view is {view:?}: declare it `{}<{}, write>`", storage_type(view), storage_name(want)),
-                ))
-            } else if want != *format {
-                Some((
-                    Code::StorageMismatch,
-                    format!(
-                        "declare it `{}<{}, write>`",
-                        storage_type(view.unwrap_or(Dimension::D2)),
-                        storage_name(want)
-                    ),
-                ))
-            } else if !access.contains(naga::StorageAccess::STORE) {
-                Some((Code::StorageMismatch, "a `Storage` input is written: declare it `write` or `read_write`".into()))
-            } else if read_write
-                && !matches!(
-                    want,
-                    naga::StorageFormat::R32Float | naga::StorageFormat::R32Uint | naga::StorageFormat::R32Sint
-                )
-            {
-                Some((
-                    Code::StorageMismatch,
-                    format!(
-                        "WebGPU allows `read_write` storage only for r32float, r32uint and r32sint, not {}",
-                        storage_name(want)
-                    ),
-                ))
-            } else {
-                None
-            }
-        }
-        (Provided::Storage(..), _) => kind_err("declare a `texture_storage_2d` there".into()),
-        (Provided::Sampler(s) | Provided::MaterialSampler(s), K::Sampler { comparison }) => {
-            let cmp = g.samplers[*s].compare.is_some();
-            if cmp == *comparison {
-                None
-            } else if cmp {
-                kind_err("the graph's sampler compares: declare it `sampler_comparison`".into())
-            } else {
-                kind_err("the graph's sampler does not compare: declare it `sampler`".into())
-            }
-        }
-        (Provided::Sampler(_) | Provided::MaterialSampler(_), _) => kind_err("declare a `sampler` there".into()),
-        (Provided::Params, K::Uniform { type_name, .. })
-            if !matches!(type_name.as_deref(), Some("TgFrame") | Some("TgObject")) =>
-        {
-            None
-        }
-        (Provided::Params, _) => kind_err("declare a `var<uniform>` of your own parameter struct".into()),
-        (Provided::MaterialTexture(_), K::Texture { sample: SampleKind::Float, multisampled: false, .. }) => None,
-        (Provided::MaterialTexture(_), _) => kind_err("declare it `texture_2d<f32>`".into()),
-        (Provided::MaterialFactors, K::Uniform { type_name, .. }) if type_name.as_deref() == Some("TgMaterial") => None,
-        (Provided::MaterialFactors, _) => kind_err("declare it `var<uniform> material: TgMaterial`".into()),
-        (Provided::SlotSampler(_), K::Sampler { comparison: false }) => None,
-        (Provided::SlotSampler(_), _) => kind_err("declare it `sampler`".into()),
-        // Checked by `buffers::binding_problem`, which knows the buffers' sizes.
-        (Provided::Buffer(_), _) => None,
-    }
-}
-
 /// The dimension a view is seen as, where its description resolves (errors are reported
 /// where the graph is built).
 fn view_dimension(g: &GraphDesc, t: usize, view: &ViewDesc, usage: ViewUse) -> Option<Dimension> {
@@ -502,151 +487,5 @@ fn dim_note(d: Option<Dimension>) -> String {
     match d {
         Some(Dimension::D2) | None => String::new(),
         Some(d) => format!(", a {d:?} view"),
-    }
-}
-
-/// A WGSL declaration's dimension.
-fn wgsl_dimension(dim: naga::ImageDimension, arrayed: bool) -> Option<Dimension> {
-    use naga::ImageDimension as I;
-    Some(match (dim, arrayed) {
-        (I::D2, false) => Dimension::D2,
-        (I::D2, true) => Dimension::D2Array,
-        (I::Cube, false) => Dimension::Cube,
-        (I::Cube, true) => Dimension::CubeArray,
-        (I::D3, _) => Dimension::D3,
-        (I::D1, _) => return None,
-    })
-}
-
-fn scalar_name(k: SampleKind) -> &'static str {
-    match k {
-        SampleKind::Uint => "u32",
-        SampleKind::Sint => "i32",
-        _ => "f32",
-    }
-}
-
-fn sample_words(k: SampleKind) -> &'static str {
-    match k {
-        SampleKind::Float => "floats",
-        SampleKind::Uint => "unsigned integers",
-        SampleKind::Sint => "signed integers",
-        SampleKind::Depth => "depth",
-    }
-}
-
-/// The WGSL type of a sampled texture of a view dimension.
-fn texture_type(d: Dimension, sample: SampleKind) -> String {
-    let base = match d {
-        Dimension::D2 => "2d",
-        Dimension::D2Array => "2d_array",
-        Dimension::Cube => "cube",
-        Dimension::CubeArray => "cube_array",
-        Dimension::D3 => "3d",
-    };
-    match sample {
-        SampleKind::Depth => format!("texture_depth_{base}"),
-        SampleKind::Float => format!("texture_{base}<f32>"),
-        SampleKind::Sint => format!("texture_{base}<i32>"),
-        SampleKind::Uint => format!("texture_{base}<u32>"),
-    }
-}
-
-/// The WGSL type of a storage texture of a view dimension.
-fn storage_type(d: Dimension) -> &'static str {
-    match d {
-        Dimension::D2Array => "texture_storage_2d_array",
-        Dimension::D3 => "texture_storage_3d",
-        _ => "texture_storage_2d",
-    }
-}
-
-fn storage_name(f: naga::StorageFormat) -> &'static str {
-    match f {
-        naga::StorageFormat::Rgba8Unorm => "rgba8unorm",
-        naga::StorageFormat::Rgba16Float => "rgba16float",
-        naga::StorageFormat::R32Float => "r32float",
-        naga::StorageFormat::Rgba32Float => "rgba32float",
-        naga::StorageFormat::R32Uint => "r32uint",
-        naga::StorageFormat::Rg32Uint => "rg32uint",
-        naga::StorageFormat::Rgba32Uint => "rgba32uint",
-        naga::StorageFormat::R32Sint => "r32sint",
-        naga::StorageFormat::Rgba16Uint => "rgba16uint",
-        _ => "?",
-    }
-}
-
-fn check_params(
-    parsed: &Parsed<GraphDesc>,
-    i: usize,
-    pass: &PassDesc,
-    members: &[Member],
-    type_name: &str,
-    diags: &mut Diagnostics,
-) {
-    let params = pass.params();
-    for m in members {
-        let Some(value) = params.get(&m.name) else {
-            let d = parsed.error(
-                Code::ParamMismatch,
-                &format!("passes[{i}].params"),
-                format!("`{type_name}` has a member `{}` but pass `{}` gives it no value", m.name, pass.name()),
-            );
-            diags.push(match did_you_mean(&m.name, params.keys().map(String::as_str)) {
-                Some(best) => d.with_help(format!("did you mean to name `{best}` `{}`?", m.name)),
-                None => d,
-            });
-            continue;
-        };
-        let at = format!("passes[{i}].params.{}", m.name);
-        let problem = match (m.shape, value) {
-            (None, _) => Some("only scalars and vectors can be parameters".to_string()),
-            (Some((ScalarKind::Uint | ScalarKind::Sint, 1)), ParamValue::Bool(_)) => None,
-            (Some((ScalarKind::Float, 1)), ParamValue::Number(_)) => None,
-            (Some((ScalarKind::Uint, 1)), ParamValue::Number(n))
-                if n.fract() == 0.0 && *n >= 0.0 && *n <= u32::MAX as f64 =>
-            {
-                None
-            }
-            (Some((ScalarKind::Sint, 1)), ParamValue::Number(n)) if n.fract() == 0.0 && n.abs() <= i32::MAX as f64 => {
-                None
-            }
-            (Some((ScalarKind::Float, n)), ParamValue::Vector(v)) if v.len() == n as usize => None,
-            (Some((kind, n)), _) => Some(format!("the shader expects {}", shape_name(kind, n))),
-        };
-        if let Some(p) = problem {
-            diags.push(parsed.error(
-                Code::ParamMismatch,
-                &at,
-                format!("parameter `{}` does not fit `{type_name}.{}`: {p}", m.name, m.name),
-            ));
-        }
-    }
-    for name in params.keys() {
-        if !members.iter().any(|m| &m.name == name) {
-            let d = parsed.error(
-                Code::ParamMismatch,
-                &format!("passes[{i}].params.{name}@"),
-                format!("parameter `{name}` is not a member of the shader's `{type_name}`"),
-            );
-            diags.push(match did_you_mean(name, members.iter().map(|m| m.name.as_str())) {
-                Some(best) => d.with_help(format!("did you mean `{best}`?")),
-                None => d,
-            });
-        }
-    }
-}
-
-fn shape_name(kind: ScalarKind, n: u8) -> String {
-    let s = match kind {
-        ScalarKind::Float => "f32",
-        ScalarKind::Uint => "u32",
-        ScalarKind::Sint => "i32",
-        _ => "a scalar",
-    };
-    if n == 1 {
-        format!("a {s} (a number{})", if kind == ScalarKind::Float { "" } else { " or true/false" })
-    } else {
-        format!("a vec{n}<{s}> (a tuple of {n} numbers)")
     }
 }

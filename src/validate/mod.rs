@@ -2,6 +2,7 @@
 //! each located in the file it concerns. Nothing here needs a GPU.
 
 mod at_size;
+mod binding_kinds;
 mod bindings;
 mod buffer_copies;
 mod buffers;
@@ -14,6 +15,7 @@ mod light_views;
 mod name_index;
 mod names;
 mod on_change;
+mod params;
 mod passes;
 mod schedule;
 mod shapes;
