@@ -17,6 +17,7 @@ mod names;
 mod on_change;
 mod params;
 mod passes;
+mod render_passes;
 mod schedule;
 mod shapes;
 mod storage_modes;
