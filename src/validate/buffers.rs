@@ -1,5 +1,6 @@
-//! Buffers: names, their place in the schedule, sizes and limits, bindings against the WGSL,
-//! indirect arguments and initial contents.
+//! Buffers: names, their place in the schedule, their sizes and bindings against the WGSL
+//! (the checks of sizes, limits, indirect arguments and initial contents are in
+//! `buffer_checks.rs`).
 //!
 //! Buffers are scheduled as resources after the textures (resource `textures + b`), by the
 //! same rules: a reader follows the writers, read-write passes are loads that other edges
@@ -12,12 +13,10 @@ use std::path::PathBuf;
 use smallvec::SmallVec;
 
 use super::{Graph, Names};
-use crate::buffers::{
-    batches, buffer_bytes, struct_size, BATCH_BYTES, DISPATCH_ARGS_BYTES, DRAW_ARGS_BYTES, INSTANCE_BYTES, LIGHT_BYTES,
-};
+use crate::buffers::{buffer_bytes, struct_size, BATCH_BYTES, INSTANCE_BYTES, LIGHT_BYTES};
 use crate::desc::{BufferInit, BufferKind, Dispatch, Draw, GraphDesc, Input, PassDesc};
 use crate::diag::{Code, Diagnostics};
-use crate::load::{resolve as resolve_path, Parsed};
+use crate::load::Parsed;
 use crate::names::did_you_mean;
 use crate::plan::{PassNode, Residency, TextureNode, Use, WriteMode};
 use crate::scene::Scene;
@@ -50,6 +49,16 @@ pub(super) fn resolve(
     diags: &mut Diagnostics,
 ) -> (Names, Vec<TextureNode>, Vec<BufferUses>) {
     let g = &parsed.value;
+    let names = buffer_table(parsed, diags);
+    let uses: Vec<BufferUses> =
+        g.passes.iter().enumerate().map(|(i, pass)| pass_uses(parsed, &names, i, pass, diags)).collect();
+    let nodes = buffer_nodes(g, &uses);
+    (names, nodes, uses)
+}
+
+/// Buffer name to index, reporting duplicates at the later one.
+fn buffer_table(parsed: &Parsed<GraphDesc>, diags: &mut Diagnostics) -> Names {
+    let g = &parsed.value;
     let mut names = Names::with_capacity(g.buffers.len());
     for (i, b) in g.buffers.iter().enumerate() {
         if let Some(first) = names.push(&b.name) {
@@ -64,62 +73,85 @@ pub(super) fn resolve(
             );
         }
     }
-    let find = |diags: &mut Diagnostics, name: &str, at: &dyn Fn() -> String| {
-        let found = names.get(name).copied();
-        if found.is_none() {
-            let d = parsed.error(Code::UnknownName, &at(), format!("unknown buffer `{name}`"));
-            diags.push(match did_you_mean(name, names.keys()) {
-                Some(best) => d.with_help(format!("did you mean `{best}`?")),
-                None if names.is_empty() => d.with_help("the graph declares no buffers"),
-                None => d,
-            });
-        }
-        found
-    };
-    let mut uses = Vec::with_capacity(g.passes.len());
-    for (i, pass) in g.passes.iter().enumerate() {
-        let mut u = BufferUses::default();
-        for (j, input) in pass.inputs().iter().enumerate() {
-            let at = || format!("passes[{i}].inputs[{j}].buffer");
-            match input {
-                Input::StorageBuffer { buffer, .. } | Input::UniformBuffer { buffer, .. } => {
-                    u.reads.extend(find(diags, buffer, &at));
-                }
-                Input::StorageBufferReadWrite { buffer, .. } => u.writes.extend(find(diags, buffer, &at)),
-                // Last frame's copy: it orders nothing this frame.
-                Input::PreviousBuffer { buffer, .. } => {
-                    find(diags, buffer, &at);
-                }
-                _ => {}
-            }
-        }
-        let indirect = match pass {
-            PassDesc::Render(r) => match &r.draw {
-                Draw::Indirect { buffer, .. } => Some((buffer, "draw.buffer")),
-                _ => None,
-            },
-            PassDesc::Compute(c) => match &c.dispatch {
-                Dispatch::Indirect { buffer, .. } => Some((buffer, "dispatch.buffer")),
-                _ => None,
-            },
-            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
-        };
-        if let Some((buffer, field)) = indirect {
-            u.reads.extend(find(diags, buffer, &|| format!("passes[{i}].{field}")));
-        }
-        // A copy reads its source buffer and writes its destination's bytes (keeping the rest).
-        if let PassDesc::Copy(c) = pass {
-            if let Some(b) = c.from.buffer() {
-                u.reads.extend(find(diags, b, &|| format!("passes[{i}].from.buffer")));
-            }
-            if let Some(b) = c.to.buffer() {
-                u.writes.extend(find(diags, b, &|| format!("passes[{i}].to.buffer")));
-            }
-        }
-        uses.push(u);
+    names
+}
+
+/// The index of buffer `name`, or an unknown-name error at `at()` suggesting the nearest.
+fn find_buffer(
+    parsed: &Parsed<GraphDesc>,
+    names: &Names,
+    diags: &mut Diagnostics,
+    name: &str,
+    at: &dyn Fn() -> String,
+) -> Option<usize> {
+    let found = names.get(name).copied();
+    if found.is_none() {
+        let d = parsed.error(Code::UnknownName, &at(), format!("unknown buffer `{name}`"));
+        diags.push(match did_you_mean(name, names.keys()) {
+            Some(best) => d.with_help(format!("did you mean `{best}`?")),
+            None if names.is_empty() => d.with_help("the graph declares no buffers"),
+            None => d,
+        });
     }
-    // A file's contents that no pass writes are read-only data, as an image is.
-    let nodes = (0..g.buffers.len())
+    found
+}
+
+/// The buffers pass `i` reads and writes: through its inputs, its indirect arguments, and
+/// (a copy) its ends.
+fn pass_uses(
+    parsed: &Parsed<GraphDesc>,
+    names: &Names,
+    i: usize,
+    pass: &PassDesc,
+    diags: &mut Diagnostics,
+) -> BufferUses {
+    let find =
+        |diags: &mut Diagnostics, name: &str, at: &dyn Fn() -> String| find_buffer(parsed, names, diags, name, at);
+    let mut u = BufferUses::default();
+    for (j, input) in pass.inputs().iter().enumerate() {
+        let at = || format!("passes[{i}].inputs[{j}].buffer");
+        match input {
+            Input::StorageBuffer { buffer, .. } | Input::UniformBuffer { buffer, .. } => {
+                u.reads.extend(find(diags, buffer, &at));
+            }
+            Input::StorageBufferReadWrite { buffer, .. } => u.writes.extend(find(diags, buffer, &at)),
+            // Last frame's copy: it orders nothing this frame.
+            Input::PreviousBuffer { buffer, .. } => {
+                find(diags, buffer, &at);
+            }
+            _ => {}
+        }
+    }
+    let indirect = match pass {
+        PassDesc::Render(r) => match &r.draw {
+            Draw::Indirect { buffer, .. } => Some((buffer, "draw.buffer")),
+            _ => None,
+        },
+        PassDesc::Compute(c) => match &c.dispatch {
+            Dispatch::Indirect { buffer, .. } => Some((buffer, "dispatch.buffer")),
+            _ => None,
+        },
+        PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
+    };
+    if let Some((buffer, field)) = indirect {
+        u.reads.extend(find(diags, buffer, &|| format!("passes[{i}].{field}")));
+    }
+    // A copy reads its source buffer and writes its destination's bytes (keeping the rest).
+    if let PassDesc::Copy(c) = pass {
+        if let Some(b) = c.from.buffer() {
+            u.reads.extend(find(diags, b, &|| format!("passes[{i}].from.buffer")));
+        }
+        if let Some(b) = c.to.buffer() {
+            u.writes.extend(find(diags, b, &|| format!("passes[{i}].to.buffer")));
+        }
+    }
+    u
+}
+
+/// Each buffer's residency for the scheduler. A file's contents that no pass writes are
+/// read-only data, as an image is.
+fn buffer_nodes(g: &GraphDesc, uses: &[BufferUses]) -> Vec<TextureNode> {
+    (0..g.buffers.len())
         .map(|b| {
             let written = uses.iter().any(|u| u.writes.contains(&b));
             let data = matches!(g.buffers[b].init, BufferInit::File(_)) && !written;
@@ -131,8 +163,7 @@ pub(super) fn resolve(
             };
             TextureNode { residency }
         })
-        .collect();
-    (names, nodes, uses)
+        .collect()
 }
 
 /// The scheduler's view of textures and buffers together: buffer `b` is resource
@@ -153,161 +184,6 @@ pub(super) fn merged(graph: &Graph) -> (Vec<TextureNode>, Vec<PassNode>) {
         })
         .collect();
     (nodes, passes)
-}
-
-/// Sizes, limits, indirect arguments, initial contents and scene inputs.
-pub(super) fn check(
-    parsed: &Parsed<GraphDesc>,
-    graph: &Graph,
-    scene: Option<&Scene>,
-    shaders: &BTreeMap<PathBuf, Result<ShaderInfo, Diagnostics>>,
-    diags: &mut Diagnostics,
-) {
-    let g = &parsed.value;
-    let limits = wgpu::Limits::default();
-    let loaded: Vec<&ShaderInfo> = shaders.values().filter_map(|s| s.as_ref().ok()).collect();
-    let (objects, lights) = scene.map_or((0, 0), |s| (s.objects.len() as u64, s.lights.len() as u64));
-    let bytes = bytes_of(parsed, shaders, scene);
-    for (b, desc) in g.buffers.iter().enumerate() {
-        let at = format!("buffers[{b}].size");
-        if let Some(s) = desc.size.struct_name() {
-            if struct_size(loaded.iter().copied(), s).is_none() && !loaded.is_empty() {
-                diags.push(
-                    parsed
-                        .error(
-                            Code::BufferSize,
-                            &at,
-                            format!(
-                                "buffer `{}` counts struct `{s}`, but no shader of the graph declares it",
-                                desc.name
-                            ),
-                        )
-                        .with_help("declare the struct in a shader the graph uses, or give the size in `Bytes(n)`"),
-                );
-                continue;
-            }
-        }
-        let Some(n) = bytes[b] else { continue };
-        let counted = matches!(desc.size, crate::desc::BufferSize::PerObject(_) | crate::desc::BufferSize::PerLight(_));
-        let empty_scene = counted && scene.is_some() && (objects == 0 || lights == 0);
-        if n == 0 && (!counted || empty_scene) {
-            diags.push(parsed.error(Code::BufferSize, &at, format!("buffer `{}` has zero bytes", desc.name)));
-        } else if n % 4 != 0 {
-            diags.push(parsed.error(
-                Code::BufferSize,
-                &at,
-                format!(
-                    "buffer `{}` has {n} bytes, not a whole number of 4-byte words (what wgpu clears and copies)",
-                    desc.name
-                ),
-            ));
-        } else if n > limits.max_buffer_size {
-            diags.push(parsed.error(
-                Code::BufferOverLimit,
-                &at,
-                format!(
-                    "buffer `{}` is {n} bytes, more than `max_buffer_size` ({} bytes), the largest buffer every WebGPU adapter allows",
-                    desc.name, limits.max_buffer_size
-                ),
-            ));
-        }
-        if let BufferInit::File(f) = &desc.init {
-            let path = resolve_path(&parsed.source.path, f);
-            // Through the file source, so that the web build sees fetched bytes.
-            match crate::source::read(&path) {
-                Err(e) => diags.push(parsed.error(
-                    Code::MissingFile,
-                    &format!("buffers[{b}].init"),
-                    format!("cannot read `{}`: {e}", path.display()),
-                )),
-                Ok(bytes) if bytes.len() as u64 > n => diags.push(parsed.error(
-                    Code::BufferInitFile,
-                    &format!("buffers[{b}].init"),
-                    format!("`{}` has {} bytes, more than buffer `{}`'s {n}", path.display(), bytes.len(), desc.name),
-                )),
-                Ok(_) => {}
-            }
-        }
-    }
-
-    let written = |b: usize| graph.buffer_uses.iter().any(|u| u.writes.contains(&b));
-    for (i, pass) in g.passes.iter().enumerate() {
-        let indirect = match pass {
-            PassDesc::Render(r) => match &r.draw {
-                Draw::Indirect { buffer, offset } => {
-                    let count = scene.map_or(0, |s| batches(s, 0..s.objects.len()).len() as u64);
-                    Some((buffer, *offset, DRAW_ARGS_BYTES * count.max(1), "draw"))
-                }
-                _ => None,
-            },
-            PassDesc::Compute(c) => match &c.dispatch {
-                Dispatch::Indirect { buffer, offset } => Some((buffer, *offset, DISPATCH_ARGS_BYTES, "dispatch")),
-                _ => None,
-            },
-            PassDesc::Copy(_) | PassDesc::GenerateMips(_) => None,
-        };
-        if let Some((name, offset, need, field)) = indirect {
-            let Some(&b) = graph.buffers.get(name) else { continue };
-            if !written(b) {
-                diags.push(
-                    parsed
-                        .error(
-                            Code::IndirectNotWritten,
-                            &format!("passes[{i}].{field}.buffer"),
-                            format!(
-                                "pass `{}` takes its {field} arguments from buffer `{name}`, but no pass writes it",
-                                pass.name()
-                            ),
-                        )
-                        .with_help("bind it to the pass that computes the arguments as `StorageBufferReadWrite`"),
-                );
-            }
-            if offset % 4 != 0 {
-                diags.push(parsed.error(
-                    Code::BufferUse,
-                    &format!("passes[{i}].{field}.offset"),
-                    format!("indirect arguments start at a multiple of 4 bytes, not {offset}"),
-                ));
-            } else if let Some(n) = bytes[b].filter(|&n| n < offset.saturating_add(need)) {
-                diags.push(parsed.error(
-                    Code::BufferUse,
-                    &format!("passes[{i}].{field}.buffer"),
-                    format!("pass `{}` reads {need} bytes of {field} arguments at offset {offset} from buffer `{name}`, which has {n}", pass.name()),
-                ));
-            }
-        }
-        for (j, input) in pass.inputs().iter().enumerate() {
-            let misplaced = match (input, pass) {
-                (Input::SceneInstances { .. }, PassDesc::Render(r)) if !matches!(r.draw, Draw::Objects(_)) => {
-                    Some("`SceneInstances` lists the objects a pass draws with `draw: Objects(..)`")
-                }
-                (Input::SceneInstances { .. }, PassDesc::Compute(_)) => {
-                    Some("`SceneInstances` lists the objects a render pass draws; compute passes draw none")
-                }
-                _ => None,
-            };
-            if let Some(m) = misplaced {
-                diags.push(parsed.error(Code::BufferUse, &format!("passes[{i}].inputs[{j}]"), m));
-            }
-        }
-        // Batched draws have no per-object uniform block to point at.
-        if let PassDesc::Render(r) = pass {
-            let instanced = r.inputs.iter().any(|i| matches!(i, Input::SceneInstances { .. }));
-            let batched = instanced || matches!(r.draw, Draw::Indirect { .. });
-            let pipeline = graph.pipelines.get(&r.pipeline).map(|&p| &g.pipelines[p]);
-            if batched && pipeline.is_some_and(|p| p.uniforms().contains(&crate::desc::Uniform::Object)) {
-                diags.push(
-                    parsed
-                        .error(
-                            Code::BufferUse,
-                            &format!("passes[{i}].pipeline"),
-                            format!("pass `{}` draws per batch, but its pipeline `{}` binds per-object `Object` uniforms", r.name, r.pipeline),
-                        )
-                        .with_help("read each object from `SceneObjects` by `instance_index`, and leave `Object` out of the pipeline's `uniforms`"),
-                );
-            }
-        }
-    }
 }
 
 /// Every buffer's bytes (`None` where its struct is unknown).

@@ -4,6 +4,7 @@
 mod at_size;
 mod binding_kinds;
 mod bindings;
+mod buffer_checks;
 mod buffer_copies;
 mod buffers;
 mod copies;
@@ -136,7 +137,7 @@ pub fn validate(
     history_buffers::check(&parsed, &graph, &mut diags);
     on_change::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, scene, &mut diags);
-    buffers::check(&parsed, &graph, scene, shaders, &mut diags);
+    buffer_checks::check(&parsed, &graph, scene, shaders, &mut diags);
     buffer_copies::check(&parsed, &graph, &buffers::bytes_of(&parsed, shaders, scene), &mut diags);
     copies::check(&parsed, &graph, &mut diags);
     generate_mips::check(&parsed, &graph, &mut diags);

@@ -67,7 +67,7 @@ fn check_dispatch(parsed: &Parsed<GraphDesc>, graph: &Graph, i: usize, dispatch:
                 ));
             }
         }
-        // Checked with the buffers (`buffers::check`).
+        // Checked with the buffers (`buffer_checks::check`).
         Dispatch::Indirect { .. } => {}
         Dispatch::Cover { workgroup, mip, texture } => {
             let mips = graph.textures.get(texture).and_then(|&t| parsed.value.textures[t].known_mips());
