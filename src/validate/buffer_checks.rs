@@ -89,7 +89,7 @@ fn check_byte_count(cx: &BufferCx, b: usize, desc: &BufferDesc, n: u64, diags: &
     let empty_scene = counted && scene.is_some() && (objects == 0 || lights == 0);
     if n == 0 && (!counted || empty_scene) {
         diags.push(parsed.error(Code::BufferSize, &at, format!("buffer `{}` has zero bytes", desc.name)));
-    } else if n % 4 != 0 {
+    } else if !n.is_multiple_of(4) {
         diags.push(parsed.error(
             Code::BufferSize,
             &at,
