@@ -1,20 +1,19 @@
 //! Scene file to [`Scene`], with every mistake located.
 
 use std::collections::{BTreeMap, HashMap};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use glam::{EulerRot, Mat4, Quat, Vec3};
 
+use super::checks::{
+    check_lights_and_cameras, check_material_files, check_meshes, check_objects, check_planes, unique,
+};
 use super::{Camera, Light, Material, MeshData, Object, Pbr, Plane, Scene, TextureInfo};
-use crate::desc::{LightDesc, SceneDesc, Shape};
+use crate::desc::{LightDesc, MaterialDesc, ModelDesc, ObjectDesc, SceneDesc};
 use crate::diag::{Code, Diagnostics, Source};
 use crate::gltf::Model;
 use crate::load::{parse_str, read_source, resolve, Parsed};
-use crate::names::did_you_mean;
 use crate::uniforms::MAX_LIGHTS;
-
-/// Largest grid resolution or sphere segment count accepted (keeps meshes reasonable).
-const MAX_RESOLUTION: u32 = 1024;
 
 /// Loads and checks a scene file: RON, or a glTF file (`.gltf`, `.glb`) as a scene of its own.
 pub fn load_scene(path: &Path) -> Result<Scene, Diagnostics> {
@@ -158,91 +157,54 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
     unique(&parsed, &mut diags, "objects", desc.objects.iter().map(|m| m.name.as_str()));
     unique(&parsed, &mut diags, "cameras", desc.cameras.iter().map(|m| m.name.as_str()));
     unique(&parsed, &mut diags, "planes", desc.planes.iter().map(|m| m.name.as_str()));
-
-    for (i, m) in desc.meshes.iter().enumerate() {
-        let at = format!("meshes[{i}].shape");
-        let bad = match m.shape {
-            Shape::Plane { size, subdivisions } => {
-                !positive(size) || subdivisions == 0 || subdivisions > MAX_RESOLUTION
-            }
-            Shape::Cube { size } => !positive(size),
-            Shape::Sphere { radius, segments, rings } => {
-                !positive(radius) || segments < 3 || rings < 2 || segments > MAX_RESOLUTION || rings > MAX_RESOLUTION
-            }
-            Shape::Heightfield { size, resolution, depth, flat_radius, .. } => {
-                !positive(size)
-                    || resolution == 0
-                    || resolution > MAX_RESOLUTION
-                    || !depth.is_finite()
-                    || !(0.0..1.0).contains(&flat_radius)
-            }
-        };
-        if bad {
-            diags.push(parsed.error(
-                Code::BadValue,
-                &at,
-                format!("mesh `{}` has an impossible shape: sizes must be > 0, counts between 1 (3 for sphere segments) and {MAX_RESOLUTION}, flat_radius in 0..1", m.name),
-            ));
-        }
-    }
-    for (i, m) in desc.materials.iter().enumerate() {
-        for (slot, file) in &m.textures {
-            let p = resolve(path, file);
-            if !crate::source::is_file(&p) {
-                diags.push(parsed.error(
-                    Code::MissingFile,
-                    &format!("materials[{i}].textures.{slot}"),
-                    format!("texture `{}` of material `{}` does not exist", p.display(), m.name),
-                ));
-            }
-        }
-    }
-    for (i, o) in desc.objects.iter().enumerate() {
-        if !meshes.contains_key(o.mesh.as_str()) {
-            diags.push(unknown(&parsed, &format!("objects[{i}].mesh"), "mesh", &o.mesh, meshes.keys().copied()));
-        }
-        if !materials.contains_key(o.material.as_str()) {
-            diags.push(unknown(
-                &parsed,
-                &format!("objects[{i}].material"),
-                "material",
-                &o.material,
-                materials.keys().copied(),
-            ));
-        }
-        if o.scale.iter().any(|s| *s == 0.0 || !s.is_finite()) {
-            diags.push(parsed.error(
-                Code::BadValue,
-                &format!("objects[{i}].scale"),
-                "a scale of zero (or not finite) flattens the object",
-            ));
-        }
-    }
-    if desc.lights.len() > MAX_LIGHTS {
-        diags.push(parsed.error(
-            Code::BadValue,
-            &format!("lights[{MAX_LIGHTS}]"),
-            format!("at most {MAX_LIGHTS} lights; this scene has {}", desc.lights.len()),
-        ));
-    }
-    if desc.cameras.is_empty() {
-        diags.push(parsed.error(Code::BadValue, "cameras", "a scene needs at least one camera"));
-    }
-    for (i, c) in desc.cameras.iter().enumerate() {
-        super::cameras::check(&parsed, i, c, &mut diags);
-    }
+    check_meshes(&parsed, &mut diags);
+    check_material_files(&parsed, path, &mut diags);
+    check_objects(&parsed, &meshes, &materials, &mut diags);
+    check_lights_and_cameras(&parsed, &mut diags);
     super::keys::check(&parsed, &mut diags);
-    for (i, p) in desc.planes.iter().enumerate() {
-        if Vec3::from(p.normal).length() < 1e-6 {
-            diags.push(parsed.error(
-                Code::BadValue,
-                &format!("planes[{i}].normal"),
-                format!("plane `{}` has a zero normal", p.name),
-            ));
-        }
+    check_planes(&parsed, &mut diags);
+    let models = load_models(&parsed, path, &mut diags);
+    unique(&parsed, &mut diags, "models", desc.models.iter().map(|m| m.name.as_str()));
+    if diags.has_errors() {
+        return Err(diags);
     }
+
+    let meshes_data: Vec<MeshData> = desc.meshes.iter().map(|m| MeshData::generate(&m.name, &m.shape)).collect();
+    let objects = desc.objects.iter().map(|o| object(o, &meshes, &materials, &meshes_data)).collect();
+    let mut scene = Scene {
+        path: path.to_path_buf(),
+        meshes: meshes_data,
+        materials: desc.materials.iter().map(|m| material(path, m)).collect(),
+        objects,
+        lights: desc.lights.iter().map(light).collect(),
+        light_names: desc.lights.iter().enumerate().filter_map(|(i, l)| Some((l.name()?.to_owned(), i))).collect(),
+        cameras: desc.cameras.iter().map(super::cameras::camera).collect(),
+        planes: desc
+            .planes
+            .iter()
+            .map(|p| (p.name.clone(), Plane::from_point_normal(p.point.into(), p.normal.into())))
+            .collect::<BTreeMap<_, _>>(),
+        images: BTreeMap::new(),
+        files: Vec::new(),
+        animation: Default::default(),
+        warnings: Default::default(),
+    };
+    super::keys::build(desc, &mut scene.animation);
+    for (m, file, model) in models {
+        place_model(&mut scene, m, file, model);
+    }
+    pose_at_zero(&mut scene);
+    Ok(scene)
+}
+
+/// The glTF models the scene places, loaded; a missing or foreign file is reported.
+fn load_models<'a>(
+    parsed: &'a Parsed<SceneDesc>,
+    path: &Path,
+    diags: &mut Diagnostics,
+) -> Vec<(&'a ModelDesc, PathBuf, Model)> {
     let mut models = Vec::new();
-    for (i, m) in desc.models.iter().enumerate() {
+    for (i, m) in parsed.value.models.iter().enumerate() {
         let file = resolve(path, &m.file);
         if !crate::source::is_file(&file) {
             diags.push(parsed.error(
@@ -263,105 +225,86 @@ pub fn load_scene_source(source: Source) -> Result<Scene, Diagnostics> {
             }
         }
     }
-    unique(&parsed, &mut diags, "models", desc.models.iter().map(|m| m.name.as_str()));
-    if diags.has_errors() {
-        return Err(diags);
-    }
+    models
+}
 
-    let meshes_data: Vec<MeshData> = desc.meshes.iter().map(|m| MeshData::generate(&m.name, &m.shape)).collect();
-    let objects = desc
-        .objects
-        .iter()
-        .map(|o| {
-            let mesh = meshes[o.mesh.as_str()];
-            let r = o.rotation.map(f32::to_radians);
-            let world = Mat4::from_scale_rotation_translation(
-                Vec3::from(o.scale),
-                Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]),
-                Vec3::from(o.translation),
-            );
-            Object {
-                name: o.name.clone(),
-                mesh,
-                material: materials[o.material.as_str()],
-                world,
-                spin: Vec3::from(o.spin),
-                tags: o.tags.clone(),
-                bounds: world_bounds(&world, meshes_data[mesh].bounds()),
-                visible: true,
-            }
-        })
-        .collect();
-    let mut scene = Scene {
-        path: path.to_path_buf(),
-        meshes: meshes_data,
-        materials: desc
-            .materials
-            .iter()
-            .map(|m| Material {
-                name: m.name.clone(),
-                textures: m.textures.iter().map(|(k, v)| (k.clone(), resolve(path, v))).collect(),
-                color: m.color,
-                shininess: m.shininess,
-                specular: m.specular,
-                uv_scale: m.uv_scale,
-                emissive: m.emissive,
-                pbr: Pbr {
-                    base_color: m.color,
-                    metallic: m.metallic,
-                    roughness: m.roughness,
-                    emissive: [m.color[0] * m.emissive, m.color[1] * m.emissive, m.color[2] * m.emissive],
-                    alpha: m.alpha,
-                    alpha_cutoff: m.alpha_cutoff,
-                    double_sided: m.double_sided,
-                    ..Pbr::default()
-                },
-                texture_info: m
-                    .textures
-                    .keys()
-                    .map(|k| {
-                        let t = [[m.uv_scale, 0.0, 0.0], [0.0, m.uv_scale, 0.0]];
-                        (k.clone(), TextureInfo { transform: t, ..TextureInfo::default() })
-                    })
-                    .collect(),
+/// One object of the scene file, placed.
+fn object(
+    o: &ObjectDesc,
+    meshes: &HashMap<&str, usize>,
+    materials: &HashMap<&str, usize>,
+    meshes_data: &[MeshData],
+) -> Object {
+    let mesh = meshes[o.mesh.as_str()];
+    let r = o.rotation.map(f32::to_radians);
+    let world = Mat4::from_scale_rotation_translation(
+        Vec3::from(o.scale),
+        Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]),
+        Vec3::from(o.translation),
+    );
+    Object {
+        name: o.name.clone(),
+        mesh,
+        material: materials[o.material.as_str()],
+        world,
+        spin: Vec3::from(o.spin),
+        tags: o.tags.clone(),
+        bounds: world_bounds(&world, meshes_data[mesh].bounds()),
+        visible: true,
+    }
+}
+
+/// One material of the scene file; its textures resolve against the scene's folder.
+fn material(path: &Path, m: &MaterialDesc) -> Material {
+    Material {
+        name: m.name.clone(),
+        textures: m.textures.iter().map(|(k, v)| (k.clone(), resolve(path, v))).collect(),
+        color: m.color,
+        shininess: m.shininess,
+        specular: m.specular,
+        uv_scale: m.uv_scale,
+        emissive: m.emissive,
+        pbr: Pbr {
+            base_color: m.color,
+            metallic: m.metallic,
+            roughness: m.roughness,
+            emissive: [m.color[0] * m.emissive, m.color[1] * m.emissive, m.color[2] * m.emissive],
+            alpha: m.alpha,
+            alpha_cutoff: m.alpha_cutoff,
+            double_sided: m.double_sided,
+            ..Pbr::default()
+        },
+        texture_info: m
+            .textures
+            .keys()
+            .map(|k| {
+                let t = [[m.uv_scale, 0.0, 0.0], [0.0, m.uv_scale, 0.0]];
+                (k.clone(), TextureInfo { transform: t, ..TextureInfo::default() })
             })
             .collect(),
-        objects,
-        lights: desc.lights.iter().map(light).collect(),
-        light_names: desc.lights.iter().enumerate().filter_map(|(i, l)| Some((l.name()?.to_owned(), i))).collect(),
-        cameras: desc.cameras.iter().map(super::cameras::camera).collect(),
-        planes: desc
-            .planes
-            .iter()
-            .map(|p| (p.name.clone(), Plane::from_point_normal(p.point.into(), p.normal.into())))
-            .collect::<BTreeMap<_, _>>(),
-        images: BTreeMap::new(),
-        files: Vec::new(),
-        animation: Default::default(),
-        warnings: Default::default(),
-    };
-    super::keys::build(desc, &mut scene.animation);
-    for (m, file, model) in models {
-        let r = m.rotation.map(f32::to_radians);
-        let transform = Mat4::from_scale_rotation_translation(
-            Vec3::from(m.scale),
-            Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]),
-            Vec3::from(m.translation),
-        );
-        let (lights, cameras) = (scene.lights.len(), scene.cameras.len());
-        let first = scene.objects.len();
-        add_model(&mut scene, model, &m.name, transform, &m.tags);
-        for o in &mut scene.objects[first..] {
-            o.spin = Vec3::from(m.spin);
-        }
-        // A placed model brings its meshes and materials; the scene file keeps its own
-        // lights and cameras.
-        scene.lights.truncate(lights);
-        scene.cameras.truncate(cameras);
-        scene.files.push(file);
     }
-    pose_at_zero(&mut scene);
-    Ok(scene)
+}
+
+/// Places a loaded model: its objects (spinning as the model does) and their meshes and
+/// materials join the scene; the scene file keeps its own lights and cameras.
+fn place_model(scene: &mut Scene, m: &ModelDesc, file: PathBuf, model: Model) {
+    let r = m.rotation.map(f32::to_radians);
+    let transform = Mat4::from_scale_rotation_translation(
+        Vec3::from(m.scale),
+        Quat::from_euler(EulerRot::ZYX, r[2], r[1], r[0]),
+        Vec3::from(m.translation),
+    );
+    let (lights, cameras) = (scene.lights.len(), scene.cameras.len());
+    let first = scene.objects.len();
+    add_model(scene, model, &m.name, transform, &m.tags);
+    for o in &mut scene.objects[first..] {
+        o.spin = Vec3::from(m.spin);
+    }
+    // A placed model brings its meshes and materials; the scene file keeps its own
+    // lights and cameras.
+    scene.lights.truncate(lights);
+    scene.cameras.truncate(cameras);
+    scene.files.push(file);
 }
 
 /// Animated objects take their pose (and bounds) at time 0, which selections by plane side
@@ -375,11 +318,6 @@ fn pose_at_zero(scene: &mut Scene) {
             obj.bounds = world_bounds(&world, scene.meshes[obj.mesh].bounds());
         }
     }
-}
-
-/// `x > 0`, false for NaN.
-fn positive(x: f32) -> bool {
-    x > 0.0
 }
 
 fn light(l: &LightDesc) -> Light {
@@ -415,38 +353,4 @@ pub(crate) fn world_bounds(m: &Mat4, (lo, hi): (Vec3, Vec3)) -> (Vec3, Vec3) {
         whi = whi.max(w);
     }
     (wlo, whi)
-}
-
-/// Indices by name; reports duplicates at the second occurrence.
-fn unique<'a, T>(
-    parsed: &Parsed<T>,
-    diags: &mut Diagnostics,
-    list: &str,
-    names: impl Iterator<Item = &'a str>,
-) -> HashMap<&'a str, usize> {
-    let mut map = HashMap::new();
-    for (i, name) in names.enumerate() {
-        if map.insert(name, i).is_some() {
-            diags.push(parsed.error(
-                Code::DuplicateName,
-                &format!("{list}[{i}].name"),
-                format!("`{name}` is defined twice in `{list}`"),
-            ));
-        }
-    }
-    map
-}
-
-fn unknown<'a, T>(
-    parsed: &Parsed<T>,
-    at: &str,
-    what: &str,
-    name: &str,
-    candidates: impl Iterator<Item = &'a str>,
-) -> crate::diag::Diagnostic {
-    let d = parsed.error(Code::UnknownName, at, format!("unknown {what} `{name}`"));
-    match did_you_mean(name, candidates) {
-        Some(best) => d.with_help(format!("did you mean `{best}`?")),
-        None => d,
-    }
 }

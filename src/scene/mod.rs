@@ -3,6 +3,7 @@
 pub mod animation;
 mod camera;
 mod cameras;
+mod checks;
 pub mod deform;
 mod keys;
 pub mod light_view;
