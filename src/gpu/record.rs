@@ -3,8 +3,10 @@
 
 use super::frame::Frame;
 use super::renderer::{GpuPass, PassPipeline, Renderer};
-use super::resources::GpuTexture;
+use super::resources::{GpuMesh, GpuTexture};
+use super::timing::GpuTimer;
 use crate::desc::TextureKind;
+use crate::scene::Scene;
 use crate::uniforms::{FrameUniforms, ObjectUniforms};
 
 /// The most colour attachments a pass can have: WebGPU's limit, which validation enforces
@@ -25,8 +27,35 @@ impl Renderer {
         if let Err(e) = self.sync_world(queue) {
             self.world_error = Some(e.to_string());
         }
-        let scene = self.world.scene();
         let prev_time = self.clock.previous.as_ref().map_or(frame.time, |p| p.time);
+        self.write_uniforms(queue, frame, prev_time);
+        let scene = self.world.scene();
+        self.scene_buffers.update(queue, scene, frame.time, prev_time);
+        // Deforming meshes are posed before any pass draws them.
+        self.deform.update(queue, scene, frame.time);
+        self.deform.record(encoder);
+
+        if self.clock.since_reset == 0 {
+            self.clear_previous_copies(encoder);
+            self.buffers.reset_history(encoder);
+        }
+        let mut started = self.record_passes(encoder, target);
+        if let Some(t) = &self.timer {
+            t.resolve(encoder);
+            started = web_time::Instant::now();
+        }
+        self.frame_cpu_us = (started - frame_start).as_secs_f64() * 1e6;
+        // This frame's copies become the next frame's previous ones.
+        self.clock.advance(frame);
+        if !self.passes_odd.is_empty() {
+            self.parity ^= 1;
+        }
+    }
+
+    /// Writes each pass's frame uniforms and its moving objects' blocks into the arena (sorting
+    /// its blended draws on the way), then uploads the arena once.
+    fn write_uniforms(&mut self, queue: &wgpu::Queue, frame: &Frame, prev_time: f32) {
+        let scene = self.world.scene();
         let shadows = super::shadow::ShadowTable::build(
             &self.transforms,
             self.passes.iter().map(|p| p.target),
@@ -42,19 +71,7 @@ impl Renderer {
             let f = tr.frame_uniforms(scene, frame, gp.target, view_size, &self.clock, &shadows);
             let at = slots.frame as usize;
             self.arena_cpu[at..at + std::mem::size_of::<FrameUniforms>()].copy_from_slice(bytemuck::bytes_of(&f));
-            // Blended objects farthest first, seen from this frame's camera (sorted in place:
-            // an unstable sort allocates nothing).
-            let gp = &mut self.passes[k];
-            if gp.blend_from + 1 < gp.draws.len() {
-                for d in &mut gp.draws[gp.blend_from..] {
-                    if let Some((o, c)) = d.moving {
-                        d.centre = scene.world_at(o, frame.time).transform_point3(c);
-                    }
-                }
-                let view = glam::Mat4::from_cols_array_2d(&f.view) * tr.world;
-                let depth = |c: glam::Vec3| view.transform_point3(c).z;
-                gp.draws[gp.blend_from..].sort_unstable_by(|a, b| depth(a.centre).total_cmp(&depth(b.centre)));
-            }
+            sort_blended(&mut self.passes[k], scene, frame.time, &f, tr.world);
             // Only moving objects: the others' blocks were written when the renderer was built.
             objects += slots.moving.len();
             for &(o, offset) in &slots.moving {
@@ -65,15 +82,15 @@ impl Renderer {
         }
         queue.write_buffer(&self.arena, 0, &self.arena_cpu[..self.per_frame]);
         self.uploads = super::renderer::Uploads { objects, bytes: self.per_frame, arena_bytes: self.arena_cpu.len() };
-        self.scene_buffers.update(queue, scene, frame.time, prev_time);
-        // Deforming meshes are posed before any pass draws them.
-        self.deform.update(queue, scene, frame.time);
-        self.deform.record(encoder);
+    }
 
-        if self.clock.since_reset == 0 {
-            self.clear_previous_copies(encoder);
-            self.buffers.reset_history(encoder);
-        }
+    /// Records every scheduled pass of this parity, skipping those that are up to date, and
+    /// times each on the CPU; returns when the last one ended.
+    fn record_passes(
+        &mut self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: Option<&wgpu::TextureView>,
+    ) -> web_time::Instant {
         let output = self.compiled.graph.output;
         let table = ViewTable {
             textures: &self.textures,
@@ -89,7 +106,7 @@ impl Renderer {
                 _ => table.get(v),
             }
         };
-        let timer = self.timer.as_ref();
+        let rec = Recorder { view: &view, timer: self.timer.as_ref(), meshes: &self.meshes };
         let passes = if self.parity == 1 && !self.passes_odd.is_empty() { &self.passes_odd } else { &self.passes };
         // One clock reading per pass boundary: a pass's end is the next one's start.
         let mut started = web_time::Instant::now();
@@ -98,107 +115,23 @@ impl Renderer {
             if self.on_change.skips(k) {
                 // Up to date: its persistent outputs hold what it made. Its timestamps are
                 // still written, so every query the frame resolves was written.
-                if let Some(t) = timer {
-                    for i in 0..2 {
-                        drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                            label: None,
-                            timestamp_writes: Some(t.stamp(k, i)),
-                        }));
+                rec.stamp(encoder, k, 0);
+                rec.stamp(encoder, k, 1);
+            } else {
+                self.on_change.ran(k);
+                match &self.pipelines[k] {
+                    PassPipeline::Render { pipeline, mirrored, .. } => {
+                        rec.render(encoder, k, gp, pipeline, mirrored.as_ref())
                     }
-                }
-                let ended = web_time::Instant::now();
-                self.cpu_us[k] = (ended - started).as_secs_f64() * 1e6;
-                started = ended;
-                continue;
-            }
-            self.on_change.ran(k);
-            match &self.pipelines[k] {
-                PassPipeline::Render { pipeline, mirrored, .. } => {
-                    let mut rp = begin_attachments(encoder, gp, &view, timer.map(|t| t.render_writes(k)));
-                    rp.set_pipeline(pipeline);
-                    let mut pipelines =
-                        super::indirect::Pipelines { own: pipeline, mirrored: mirrored.as_ref(), set_mirrored: false };
-                    if let Some([x, y, w, h]) = gp.viewport {
-                        rp.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
-                    }
-                    if let Some([x, y, w, h]) = gp.scissor {
-                        rp.set_scissor_rect(x, y, w, h);
-                    }
-                    rp.set_bind_group(0, gp.bind0.as_ref(), &[]);
-                    if gp.full_screen {
-                        if let Some(b) = gp.bind1.first() {
-                            rp.set_bind_group(1, b, &[]);
-                        }
-                        rp.draw(0..3, 0..1);
-                    }
-                    for d in gp.draws.iter().filter(|d| d.shown) {
-                        pipelines.select(&mut rp, d.mirrored);
-                        let offsets = [d.offset];
-                        rp.set_bind_group(1, &gp.bind1[d.bind1], if gp.dynamic { &offsets[..] } else { &[] });
-                        let mesh = &self.meshes[d.mesh];
-                        for (slot, &stream) in gp.streams.iter().enumerate() {
-                            rp.set_vertex_buffer(slot as u32, mesh.stream(stream).slice(..));
-                        }
-                        rp.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
-                        rp.draw_indexed(0..mesh.count, 0, 0..1);
-                    }
-                    super::indirect::record_batches(
-                        &mut rp,
-                        &mut pipelines,
-                        &gp.batched,
-                        &gp.bind1,
-                        gp.dynamic,
-                        &gp.streams,
-                        &self.meshes,
-                    );
-                }
-                PassPipeline::Compute { pipeline, .. } => {
-                    let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                        label: None,
-                        timestamp_writes: timer.map(|t| t.compute_writes(k)),
-                    });
-                    cp.set_pipeline(pipeline);
-                    cp.set_bind_group(0, gp.bind0.as_ref(), &[]);
-                    match &gp.batched.dispatch {
-                        Some((args, offset)) => cp.dispatch_workgroups_indirect(args, *offset),
-                        None => cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]),
-                    }
-                }
-                PassPipeline::Builtin => {
-                    // Copies have no pass of their own to time: empty compute passes
-                    // before and after carry the timestamps.
-                    let stamp = |encoder: &mut wgpu::CommandEncoder, i: u32| {
-                        if let Some(t) = timer {
-                            drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                                label: None,
-                                timestamp_writes: Some(t.stamp(k, i)),
-                            }));
-                        }
-                    };
-                    stamp(encoder, 0);
-                    if let Some(op) = &gp.copy {
-                        super::copy::record_copy(encoder, op);
-                    }
-                    if let Some(steps) = &gp.mips {
-                        steps.record(encoder);
-                    }
-                    stamp(encoder, 1);
+                    PassPipeline::Compute { pipeline, .. } => rec.compute(encoder, k, gp, pipeline),
+                    PassPipeline::Builtin => rec.builtin(encoder, k, gp),
                 }
             }
             let ended = web_time::Instant::now();
             self.cpu_us[k] = (ended - started).as_secs_f64() * 1e6;
             started = ended;
         }
-        if let Some(t) = timer {
-            t.resolve(encoder);
-            started = web_time::Instant::now();
-        }
-        self.frame_cpu_us = (started - frame_start).as_secs_f64() * 1e6;
-        // This frame's copies become the next frame's previous ones.
-        self.clock.advance(frame);
-        if !self.passes_odd.is_empty() {
-            self.parity ^= 1;
-        }
+        started
     }
 
     /// Where there is no previous frame, the copies that passes read as last frame's hold
@@ -345,6 +278,119 @@ fn begin_attachments<'e, 'v>(
         occlusion_query_set: None,
         multiview_mask: None,
     })
+}
+
+/// Sorts a pass's blended draws farthest first, seen from this frame's camera (`f`, the pass
+/// transformed by `world`): moving ones at their place now. Sorted in place: an unstable
+/// sort allocates nothing.
+fn sort_blended(gp: &mut GpuPass, scene: &Scene, time: f32, f: &FrameUniforms, world: glam::Mat4) {
+    if gp.blend_from + 1 >= gp.draws.len() {
+        return;
+    }
+    for d in &mut gp.draws[gp.blend_from..] {
+        if let Some((o, c)) = d.moving {
+            d.centre = scene.world_at(o, time).transform_point3(c);
+        }
+    }
+    let view = glam::Mat4::from_cols_array_2d(&f.view) * world;
+    let depth = |c: glam::Vec3| view.transform_point3(c).z;
+    gp.draws[gp.blend_from..].sort_unstable_by(|a, b| depth(a.centre).total_cmp(&depth(b.centre)));
+}
+
+/// What recording a scheduled pass reads besides the pass itself: the frame's views, the
+/// timer and the meshes.
+struct Recorder<'a, 'v> {
+    view: &'a dyn Fn(usize) -> &'v wgpu::TextureView,
+    timer: Option<&'a GpuTimer>,
+    meshes: &'a [GpuMesh],
+}
+
+impl Recorder<'_, '_> {
+    /// Writes timestamp `i` of pass `k` through an empty compute pass, where the frame is
+    /// timed: for passes that have no pass of their own to time, or are skipped.
+    fn stamp(&self, encoder: &mut wgpu::CommandEncoder, k: usize, i: u32) {
+        if let Some(t) = self.timer {
+            drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: None,
+                timestamp_writes: Some(t.stamp(k, i)),
+            }));
+        }
+    }
+
+    /// A render pass: its viewport and scissor, a full-screen triangle or each shown draw,
+    /// then its batched draws.
+    fn render(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        k: usize,
+        gp: &GpuPass,
+        pipeline: &wgpu::RenderPipeline,
+        mirrored: Option<&wgpu::RenderPipeline>,
+    ) {
+        let mut rp = begin_attachments(encoder, gp, self.view, self.timer.map(|t| t.render_writes(k)));
+        rp.set_pipeline(pipeline);
+        let mut pipelines = super::indirect::Pipelines { own: pipeline, mirrored, set_mirrored: false };
+        if let Some([x, y, w, h]) = gp.viewport {
+            rp.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+        }
+        if let Some([x, y, w, h]) = gp.scissor {
+            rp.set_scissor_rect(x, y, w, h);
+        }
+        rp.set_bind_group(0, gp.bind0.as_ref(), &[]);
+        if gp.full_screen {
+            if let Some(b) = gp.bind1.first() {
+                rp.set_bind_group(1, b, &[]);
+            }
+            rp.draw(0..3, 0..1);
+        }
+        for d in gp.draws.iter().filter(|d| d.shown) {
+            pipelines.select(&mut rp, d.mirrored);
+            let offsets = [d.offset];
+            rp.set_bind_group(1, &gp.bind1[d.bind1], if gp.dynamic { &offsets[..] } else { &[] });
+            let mesh = &self.meshes[d.mesh];
+            for (slot, &stream) in gp.streams.iter().enumerate() {
+                rp.set_vertex_buffer(slot as u32, mesh.stream(stream).slice(..));
+            }
+            rp.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            rp.draw_indexed(0..mesh.count, 0, 0..1);
+        }
+        super::indirect::record_batches(
+            &mut rp,
+            &mut pipelines,
+            &gp.batched,
+            &gp.bind1,
+            gp.dynamic,
+            &gp.streams,
+            self.meshes,
+        );
+    }
+
+    /// A compute pass: its fixed or indirect dispatch.
+    fn compute(&self, encoder: &mut wgpu::CommandEncoder, k: usize, gp: &GpuPass, pipeline: &wgpu::ComputePipeline) {
+        let mut cp = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: None,
+            timestamp_writes: self.timer.map(|t| t.compute_writes(k)),
+        });
+        cp.set_pipeline(pipeline);
+        cp.set_bind_group(0, gp.bind0.as_ref(), &[]);
+        match &gp.batched.dispatch {
+            Some((args, offset)) => cp.dispatch_workgroups_indirect(args, *offset),
+            None => cp.dispatch_workgroups(gp.dispatch[0], gp.dispatch[1], gp.dispatch[2]),
+        }
+    }
+
+    /// A built-in pass (a copy, mip generation): copies have no pass of their own to time, so
+    /// empty compute passes before and after carry the timestamps.
+    fn builtin(&self, encoder: &mut wgpu::CommandEncoder, k: usize, gp: &GpuPass) {
+        self.stamp(encoder, k, 0);
+        if let Some(op) = &gp.copy {
+            super::copy::record_copy(encoder, op);
+        }
+        if let Some(steps) = &gp.mips {
+            steps.record(encoder);
+        }
+        self.stamp(encoder, k, 1);
+    }
 }
 
 /// Every view a pass may name, by index: logical textures' own (a history texture's copy of
