@@ -32,6 +32,16 @@ struct Access {
     reads: bool,
 }
 
+/// Who uses each texture and who follows each pass, in flat per-key lists.
+struct Uses {
+    /// Per texture: the passes that read it.
+    readers: Lists<Access>,
+    /// Per texture: the passes that write it (loads included).
+    writers: Lists<Access>,
+    /// Per pass: the passes that name it in `after`.
+    followers: Lists<u32>,
+}
+
 /// Orders, culls and measures lifetimes. `names` is the passes' order by name, the
 /// tie-break (a graph computes it once, when it is built). All errors are collected.
 ///
@@ -46,79 +56,148 @@ pub fn schedule(
 ) -> Result<Plan, Vec<PlanError>> {
     let mut errors = Vec::new();
     let n = passes.len();
-    let mut read_counts = vec![0u32; textures.len() + 2];
-    let mut write_counts = vec![0u32; textures.len() + 2];
-    let mut any_after = false;
-    for (p, pass) in passes.iter().enumerate() {
-        for r in &pass.reads {
-            read_counts[r.texture + 2] += 1;
-        }
-        any_after |= !pass.after.is_empty();
-        for &(w, _) in &pass.writes {
-            write_counts[w.texture + 2] += 1;
-            if textures[w.texture].residency == Residency::Image {
-                errors.push(PlanError::WritesImage { texture: w.texture, pass: p });
-            }
-            if pass.reads.iter().any(|r| r.texture == w.texture && r.sub.overlaps(&w.sub)) {
-                errors.push(PlanError::ReadsOwnWrite { texture: w.texture, pass: p });
-            }
-        }
-    }
-    let readers = Lists::from_counts(
-        read_counts,
-        passes.iter().enumerate().flat_map(|(p, pass)| {
-            pass.reads.iter().map(move |r| (r.texture, Access { pass: p as u32, sub: r.sub, load: false, reads: true }))
-        }),
-    );
-    let writers = Lists::from_counts(
-        write_counts,
-        passes.iter().enumerate().flat_map(|(p, pass)| {
-            pass.writes.iter().map(move |&(w, mode)| {
-                (w.texture, Access { pass: p as u32, sub: w.sub, load: mode.keeps(), reads: mode == WriteMode::Load })
-            })
-        }),
-    );
-    let followers = if any_after {
-        Lists::new(n, passes.iter().enumerate().flat_map(|(p, pass)| pass.after.iter().map(move |&a| (a, p as u32))))
-    } else {
-        Lists::empty()
-    };
+    let uses = Uses::new(textures, passes, &mut errors);
     let mut unread = Vec::new();
     let mut any_loads = false;
     for (t, node) in textures.iter().enumerate() {
-        let ws = writers.of(t);
-        let residency = node.residency;
-        for (i, a) in ws.iter().enumerate().filter(|(_, a)| !a.load) {
-            if let Some(b) = ws[i + 1..].iter().find(|b| !b.load && b.pass != a.pass && b.sub.overlaps(&a.sub)) {
-                errors.push(PlanError::TwoClears { texture: t, passes: (a.pass as usize, b.pass as usize) });
-            }
-        }
-        for l in ws.iter().filter(|l| l.load) {
-            any_loads = true;
-            if !l.reads {
-                continue;
-            }
-            let cleared = ws.iter().any(|c| !c.load && c.pass != l.pass && c.sub.overlaps(&l.sub));
-            if !cleared && matches!(residency, Residency::Transient | Residency::History) {
-                errors.push(PlanError::LoadWithoutClear { texture: t, pass: l.pass as usize });
-            }
-        }
-        if residency != Residency::Image {
-            for r in readers.of(t) {
-                if !ws.iter().any(|w| w.sub.overlaps(&r.sub)) {
-                    errors.push(PlanError::ReadBeforeWrite { texture: t, pass: r.pass as usize });
-                }
-            }
-        }
-        let cleared = ws.iter().any(|w| !w.load);
-        let next_frame = matches!(residency, Residency::History | Residency::HistoryBuffer);
-        if cleared && t != output && !next_frame && readers.of(t).is_empty() && ws.iter().all(|w| !w.load) {
+        any_loads |= check_texture_uses(t, node.residency, &uses, &mut errors);
+        if is_unread(t, node.residency, &uses, output) {
             unread.push(t);
         }
     }
 
-    // Each pass's successors, sorted and without repeats, as petgraph's CSR wants them.
-    let mut edges: Vec<(u32, u32)> = Vec::with_capacity(n + readers.len());
+    let (edges, mut indegree) = dependency_edges(passes, &uses);
+    let mut graph = Dependencies::from_sorted_edges(&edges).expect("edges are generated sorted and without repeats");
+    while graph.node_count() < n {
+        graph.add_node(());
+    }
+    let order = match topological_order(&graph, &edges, &mut indegree, names) {
+        Ok(order) => order,
+        Err(cycle) => {
+            errors.push(PlanError::Cycle(cycle));
+            return Err(errors);
+        }
+    };
+    if any_loads {
+        ambiguous_loads(&graph, &order, &uses.writers, textures.len(), &mut errors);
+    }
+
+    // Kahn's order left every indegree at zero: the array serves as the flags.
+    let keep = &mut indegree;
+    if !keep_lasting_writers(textures, &uses.writers, output, keep) {
+        errors.push(PlanError::OutputNotWritten);
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let (order, culled) = cull(&graph, order, keep);
+    Ok(Plan {
+        lifetimes: lifetimes(passes, &order, textures.len()),
+        order,
+        culled,
+        unread,
+        buffer_lifetimes: Vec::new(),
+    })
+}
+
+impl Uses {
+    /// The per-texture readers and writers and the per-pass followers, counted in one walk
+    /// over the passes, which also reports writes to images and writes over what the same
+    /// pass reads.
+    fn new(textures: &[TextureNode], passes: &[PassNode], errors: &mut Vec<PlanError>) -> Uses {
+        let mut read_counts = vec![0u32; textures.len() + 2];
+        let mut write_counts = vec![0u32; textures.len() + 2];
+        let mut any_after = false;
+        for (p, pass) in passes.iter().enumerate() {
+            for r in &pass.reads {
+                read_counts[r.texture + 2] += 1;
+            }
+            any_after |= !pass.after.is_empty();
+            for &(w, _) in &pass.writes {
+                write_counts[w.texture + 2] += 1;
+                if textures[w.texture].residency == Residency::Image {
+                    errors.push(PlanError::WritesImage { texture: w.texture, pass: p });
+                }
+                if pass.reads.iter().any(|r| r.texture == w.texture && r.sub.overlaps(&w.sub)) {
+                    errors.push(PlanError::ReadsOwnWrite { texture: w.texture, pass: p });
+                }
+            }
+        }
+        let readers = Lists::from_counts(
+            read_counts,
+            passes.iter().enumerate().flat_map(|(p, pass)| {
+                pass.reads
+                    .iter()
+                    .map(move |r| (r.texture, Access { pass: p as u32, sub: r.sub, load: false, reads: true }))
+            }),
+        );
+        let writers = Lists::from_counts(
+            write_counts,
+            passes.iter().enumerate().flat_map(|(p, pass)| {
+                pass.writes.iter().map(move |&(w, mode)| {
+                    (
+                        w.texture,
+                        Access { pass: p as u32, sub: w.sub, load: mode.keeps(), reads: mode == WriteMode::Load },
+                    )
+                })
+            }),
+        );
+        let followers = if any_after {
+            let pairs = passes.iter().enumerate().flat_map(|(p, pass)| pass.after.iter().map(move |&a| (a, p as u32)));
+            Lists::new(passes.len(), pairs)
+        } else {
+            Lists::empty()
+        };
+        Uses { readers, writers, followers }
+    }
+}
+
+/// Texture `t`'s writers and readers agree: no part is cleared by two passes, a transient
+/// or history part that is loaded and read was cleared by another pass, and (but for an
+/// image) every part read is written. Returns whether any pass loads it.
+fn check_texture_uses(t: usize, residency: Residency, uses: &Uses, errors: &mut Vec<PlanError>) -> bool {
+    let ws = uses.writers.of(t);
+    for (i, a) in ws.iter().enumerate().filter(|(_, a)| !a.load) {
+        if let Some(b) = ws[i + 1..].iter().find(|b| !b.load && b.pass != a.pass && b.sub.overlaps(&a.sub)) {
+            errors.push(PlanError::TwoClears { texture: t, passes: (a.pass as usize, b.pass as usize) });
+        }
+    }
+    let mut any_loads = false;
+    for l in ws.iter().filter(|l| l.load) {
+        any_loads = true;
+        if !l.reads {
+            continue;
+        }
+        let cleared = ws.iter().any(|c| !c.load && c.pass != l.pass && c.sub.overlaps(&l.sub));
+        if !cleared && matches!(residency, Residency::Transient | Residency::History) {
+            errors.push(PlanError::LoadWithoutClear { texture: t, pass: l.pass as usize });
+        }
+    }
+    if residency != Residency::Image {
+        for r in uses.readers.of(t) {
+            if !ws.iter().any(|w| w.sub.overlaps(&r.sub)) {
+                errors.push(PlanError::ReadBeforeWrite { texture: t, pass: r.pass as usize });
+            }
+        }
+    }
+    any_loads
+}
+
+/// Whether texture `t` is cleared and never read: not the output, not kept for the next
+/// frame, read by no pass and loaded by none.
+fn is_unread(t: usize, residency: Residency, uses: &Uses, output: usize) -> bool {
+    let ws = uses.writers.of(t);
+    let cleared = ws.iter().any(|w| !w.load);
+    let next_frame = matches!(residency, Residency::History | Residency::HistoryBuffer);
+    cleared && t != output && !next_frame && uses.readers.of(t).is_empty() && ws.iter().all(|w| !w.load)
+}
+
+/// Each pass's successors, sorted and without repeats, as petgraph's CSR wants them: the
+/// readers of what it writes, the loads of what it clears, and its followers. Also returns
+/// each pass's count of predecessors.
+fn dependency_edges(passes: &[PassNode], uses: &Uses) -> (Vec<(u32, u32)>, Vec<u32>) {
+    let n = passes.len();
+    let mut edges: Vec<(u32, u32)> = Vec::with_capacity(n + uses.readers.len());
     let mut indegree = vec![0u32; n];
     let mut next: Vec<u32> = Vec::new();
     for (p, pass) in passes.iter().enumerate() {
@@ -126,12 +205,12 @@ pub fn schedule(
         for &(w, mode) in &pass.writes {
             let me = p as u32;
             let meets = |a: &&Access| a.pass != me && a.sub.overlaps(&w.sub);
-            next.extend(readers.of(w.texture).iter().filter(meets).map(|a| a.pass));
+            next.extend(uses.readers.of(w.texture).iter().filter(meets).map(|a| a.pass));
             if !mode.keeps() {
-                next.extend(writers.of(w.texture).iter().filter(|a| a.load).filter(meets).map(|a| a.pass));
+                next.extend(uses.writers.of(w.texture).iter().filter(|a| a.load).filter(meets).map(|a| a.pass));
             }
         }
-        next.extend_from_slice(followers.of(p));
+        next.extend_from_slice(uses.followers.of(p));
         if next.len() > 1 {
             next.sort_unstable();
             next.dedup();
@@ -141,27 +220,13 @@ pub fn schedule(
             edges.push((p as u32, s));
         }
     }
-    let mut graph = Dependencies::from_sorted_edges(&edges).expect("edges are generated sorted and without repeats");
-    while graph.node_count() < n {
-        graph.add_node(());
-    }
+    (edges, indegree)
+}
 
-    let order = match topological_order(&graph, &edges, &mut indegree, names) {
-        Ok(order) => order,
-        Err(cycle) => {
-            errors.push(PlanError::Cycle(cycle));
-            return Err(errors);
-        }
-    };
-    if any_loads {
-        ambiguous_loads(&graph, &order, &writers, textures.len(), &mut errors);
-    }
-
-    // Culling, in reverse order: a pass is kept if it writes the output or a resource whose
-    // contents outlive the frame (persistent and history ones: a later frame reads them), or
-    // precedes a kept pass. Kahn's order left every indegree at zero: the array serves as
-    // the flags.
-    let keep = &mut indegree;
+/// Flags in `keep` the passes that write the output or a resource whose contents outlive
+/// the frame (persistent and history ones: a later frame reads them). Returns whether any
+/// pass writes the output.
+fn keep_lasting_writers(textures: &[TextureNode], writers: &Lists<Access>, output: usize, keep: &mut [u32]) -> bool {
     let mut any = false;
     for w in writers.of(output) {
         keep[w.pass as usize] = 1;
@@ -174,27 +239,20 @@ pub fn schedule(
             }
         }
     }
-    if !any {
-        errors.push(PlanError::OutputNotWritten);
-    }
-    if !errors.is_empty() {
-        return Err(errors);
-    }
+    any
+}
+
+/// Culling, in reverse order: a pass is kept if it is flagged in `keep` or precedes a kept
+/// pass. Returns the kept order and the culled passes.
+fn cull(graph: &Dependencies, mut order: Vec<usize>, keep: &mut [u32]) -> (Vec<usize>, Vec<usize>) {
     for &p in order.iter().rev() {
         if keep[p] == 0 {
             keep[p] = u32::from(graph.neighbors_slice(p as u32).iter().any(|&s| keep[s as usize] != 0));
         }
     }
-    let culled = (0..n).filter(|&p| keep[p] == 0).collect();
-    let mut order = order;
+    let culled = (0..keep.len()).filter(|&p| keep[p] == 0).collect();
     order.retain(|&p| keep[p] != 0);
-    Ok(Plan {
-        lifetimes: lifetimes(passes, &order, textures.len()),
-        order,
-        culled,
-        unread,
-        buffer_lifetimes: Vec::new(),
-    })
+    (order, culled)
 }
 
 /// Kahn's algorithm, ties broken by name. On a cycle, returns one cycle's passes.
