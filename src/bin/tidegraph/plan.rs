@@ -15,6 +15,16 @@ pub struct Args {
     no_reuse: bool,
 }
 
+/// What the report of one plan reads: the compiled graph at one output size and its memory
+/// plans.
+struct Report<'a> {
+    c: &'a tidegraph::Compiled,
+    size: (u32, u32),
+    reuse: bool,
+    memory: &'a tidegraph::plan::MemoryPlan,
+    buffer_memory: &'a tidegraph::buffers::BufferMemory,
+}
+
 pub fn run(args: Args) -> u8 {
     let c = match args.input.open() {
         Ok((_, c)) => c,
@@ -24,15 +34,68 @@ pub fn run(args: Args) -> u8 {
         eprint!("{d}");
         return crate::EXIT_INVALID;
     }
-    let g = &c.graph;
-    let plan = &c.plan;
     let memory = c.memory_plan(args.size, !args.no_reuse);
     let buffer_memory = c.buffer_memory(!args.no_reuse);
-    let pass_name = |p: usize| g.desc.passes[p].name().to_owned();
-    let comp = &c.composition;
-    let origin = |name: &str| comp.origins.get(name).cloned().unwrap_or_default();
+    let r = Report { c: &c, size: args.size, reuse: !args.no_reuse, memory: &memory, buffer_memory: &buffer_memory };
     if args.json {
-        let options: Vec<serde_json::Value> = comp
+        println!("{}", serde_json::to_string_pretty(&r.json()).unwrap_or_default());
+        return 0;
+    }
+    r.print();
+    0
+}
+
+impl Report<'_> {
+    /// A pass's name.
+    fn pass_name(&self, p: usize) -> String {
+        self.c.graph.desc.passes[p].name().to_owned()
+    }
+
+    /// Where a pass comes from (a template or an included file); empty for the graph's own.
+    fn origin(&self, name: &str) -> String {
+        self.c.composition.origins.get(name).cloned().unwrap_or_default()
+    }
+
+    /// The whole plan as JSON.
+    fn json(&self) -> serde_json::Value {
+        let (c, g, plan, comp, memory) = (self.c, &self.c.graph, &self.c.plan, &self.c.composition, self.memory);
+        let origins: Vec<serde_json::Value> = g
+            .desc
+            .passes
+            .iter()
+            .map(|p| serde_json::json!({"pass": p.name(), "origin": self.origin(p.name())}))
+            .collect();
+        serde_json::json!({
+            "graph": g.path.display().to_string(),
+            "size": [self.size.0, self.size.1],
+            "reuse": self.reuse,
+            "passes": plan.order.iter().map(|&p| self.pass_name(p)).collect::<Vec<_>>(),
+            "culled": plan.culled.iter().map(|&c| serde_json::json!({"pass": self.pass_name(c), "reason": g.why_culled(c)})).collect::<Vec<_>>(),
+            "options": self.options_json(),
+            "pass_origins": origins,
+            "disabled": comp
+                .disabled
+                .iter()
+                .map(|d| serde_json::json!({"pass": d.name, "origin": d.origin, "enabled": d.enabled, "disabled_by": d.disabled_by}))
+                .collect::<Vec<_>>(),
+            "instances": comp.instances.iter().zip(&comp.instance_parents).map(|((i, t), p)| {
+                serde_json::json!({"name": i, "template": t, "in": p.map(|p| comp.instances[p].0.clone())})
+            }).collect::<Vec<_>>(),
+            "textures": self.textures_json(),
+            "slots": memory.slots().map(|m| m.iter().map(|&t| g.desc.textures[t].name.clone()).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            "naive_bytes": memory.naive_bytes,
+            "planned_bytes": memory.planned_bytes,
+            "optimal_bytes": memory.optimal_bytes,
+            "buffers": buffers_json(c, self.buffer_memory),
+            "buffer_naive_bytes": self.buffer_memory.naive_bytes,
+            "buffer_planned_bytes": self.buffer_memory.planned_bytes,
+        })
+    }
+
+    /// The composition's options: type, default, value and doc.
+    fn options_json(&self) -> Vec<serde_json::Value> {
+        self.c
+            .composition
             .options
             .iter()
             .map(|o| {
@@ -44,21 +107,19 @@ pub fn run(args: Args) -> u8 {
                     "doc": o.decl.doc,
                 })
             })
-            .collect();
-        let disabled: Vec<serde_json::Value> = comp
-            .disabled
-            .iter()
-            .map(|d| serde_json::json!({"pass": d.name, "origin": d.origin, "enabled": d.enabled, "disabled_by": d.disabled_by}))
-            .collect();
-        let origins: Vec<serde_json::Value> =
-            g.desc.passes.iter().map(|p| serde_json::json!({"pass": p.name(), "origin": origin(p.name())})).collect();
-        let textures: Vec<serde_json::Value> = g
+            .collect()
+    }
+
+    /// Every texture: its description at this size, bytes, lifetime and slot.
+    fn textures_json(&self) -> Vec<serde_json::Value> {
+        let (c, size) = (self.c, self.size);
+        c.graph
             .desc
             .textures
             .iter()
             .enumerate()
             .map(|(t, desc)| {
-                let (w, h) = c.texture_extent(t, args.size);
+                let (w, h) = c.texture_extent(t, size);
                 serde_json::json!({
                     "name": desc.name,
                     "format": format!("{:?}", desc.format),
@@ -70,107 +131,118 @@ pub fn run(args: Args) -> u8 {
                     "mip_levels": desc.mip_count((w, h)),
                     "history": desc.kind.is_history(),
                     "kind": format!("{:?}", desc.kind),
-                    "bytes": c.texture_bytes(t, args.size),
-                    "lifetime": plan.lifetimes[t].map(|l| serde_json::json!({"first": l.first, "last": l.last})),
-                    "slot": memory.slot_of[t],
+                    "bytes": c.texture_bytes(t, size),
+                    "lifetime": c.plan.lifetimes[t].map(|l| serde_json::json!({"first": l.first, "last": l.last})),
+                    "slot": self.memory.slot_of[t],
                 })
             })
-            .collect();
-        let out = serde_json::json!({
-            "graph": g.path.display().to_string(),
-            "size": [args.size.0, args.size.1],
-            "reuse": !args.no_reuse,
-            "passes": plan.order.iter().map(|&p| pass_name(p)).collect::<Vec<_>>(),
-            "culled": plan.culled.iter().map(|&c| serde_json::json!({"pass": pass_name(c), "reason": g.why_culled(c)})).collect::<Vec<_>>(),
-            "options": options,
-            "pass_origins": origins,
-            "disabled": disabled,
-            "instances": comp.instances.iter().zip(&comp.instance_parents).map(|((i, t), p)| {
-                serde_json::json!({"name": i, "template": t, "in": p.map(|p| comp.instances[p].0.clone())})
-            }).collect::<Vec<_>>(),
-            "textures": textures,
-            "slots": memory.slots().map(|m| m.iter().map(|&t| g.desc.textures[t].name.clone()).collect::<Vec<_>>()).collect::<Vec<_>>(),
-            "naive_bytes": memory.naive_bytes,
-            "planned_bytes": memory.planned_bytes,
-            "optimal_bytes": memory.optimal_bytes,
-            "buffers": buffers_json(&c, &buffer_memory),
-            "buffer_naive_bytes": buffer_memory.naive_bytes,
-            "buffer_planned_bytes": buffer_memory.planned_bytes,
-        });
-        println!("{}", serde_json::to_string_pretty(&out).unwrap_or_default());
-        return 0;
+            .collect()
     }
-    println!("{} at {}x{}", g.path.display(), args.size.0, args.size.1);
-    if !comp.options.is_empty() {
+
+    /// The plan as text: options, the passes in order, those disabled and culled, the
+    /// textures' lifetimes, shared memory, the buffers and the totals.
+    fn print(&self) {
+        let (c, memory) = (self.c, self.memory);
+        println!("{} at {}x{}", c.graph.path.display(), self.size.0, self.size.1);
+        self.print_options();
+        self.print_order();
+        if !c.composition.disabled.is_empty() {
+            println!("\ndisabled by options:");
+            for d in &c.composition.disabled {
+                println!("  {}: disabled by {} (enabled: \"{}\")", d.name, d.disabled_by.join(", "), d.enabled);
+            }
+        }
+        if !c.plan.culled.is_empty() {
+            println!("\nculled:");
+            for &p in &c.plan.culled {
+                println!("  {}: {}", self.pass_name(p), c.graph.why_culled(p));
+            }
+        }
+        self.print_textures();
+        self.print_shared();
+        print_buffers(c, self.buffer_memory);
+        println!("\nwithout reuse: {}", human(memory.naive_bytes));
+        println!("planned:       {}", human(memory.planned_bytes));
+        println!("optimum:       {} (peak of compatible textures alive at once)", human(memory.optimal_bytes));
+    }
+
+    /// The options, with their defaults where set otherwise.
+    fn print_options(&self) {
+        let comp = &self.c.composition;
+        if comp.options.is_empty() {
+            return;
+        }
         println!("\noptions:");
         for o in &comp.options {
             let set = if o.value == o.decl.default { String::new() } else { format!(" (default {})", o.decl.default) };
             println!("  {}={}{set}  [{}] {}", o.decl.name, o.value, o.decl.kind.describe(), o.decl.doc);
         }
     }
-    println!("\npasses, in order:");
-    for (i, &p) in plan.order.iter().enumerate() {
-        // Passes from a template or an included file say so.
-        let from = origin(&pass_name(p)).split_once("; ").map(|(_, n)| format!("  ({n})")).unwrap_or_default();
-        let on_change =
-            if g.desc.passes[p].run() == tidegraph::desc::Run::OnChange { "  [runs on change]" } else { "" };
-        println!("  {:>2}. {}{on_change}{from}", i + 1, pass_name(p));
-    }
-    if !comp.disabled.is_empty() {
-        println!("\ndisabled by options:");
-        for d in &comp.disabled {
-            println!("  {}: disabled by {} (enabled: \"{}\")", d.name, d.disabled_by.join(", "), d.enabled);
+
+    /// The passes in order, with where each comes from and whether it runs on change.
+    fn print_order(&self) {
+        let g = &self.c.graph;
+        println!("\npasses, in order:");
+        for (i, &p) in self.c.plan.order.iter().enumerate() {
+            // Passes from a template or an included file say so.
+            let from =
+                self.origin(&self.pass_name(p)).split_once("; ").map(|(_, n)| format!("  ({n})")).unwrap_or_default();
+            let on_change =
+                if g.desc.passes[p].run() == tidegraph::desc::Run::OnChange { "  [runs on change]" } else { "" };
+            println!("  {:>2}. {}{on_change}{from}", i + 1, self.pass_name(p));
         }
     }
-    if !plan.culled.is_empty() {
-        println!("\nculled:");
-        for &c in &plan.culled {
-            println!("  {}: {}", pass_name(c), g.why_culled(c));
+
+    /// Each texture's row: a column per pass (used, alive, neither), its slot, format, size,
+    /// shape and bytes.
+    fn print_textures(&self) {
+        let (c, g, plan) = (self.c, &self.c.graph, &self.c.plan);
+        let width = g.desc.textures.iter().map(|t| t.name.len()).max().unwrap_or(4).max(7);
+        println!("\ntextures (a column per pass in order: # used, - alive between uses):");
+        for (t, desc) in g.desc.textures.iter().enumerate() {
+            let row: String = (0..plan.order.len())
+                .map(|pos| {
+                    let node = &g.pass_nodes[plan.order[pos]];
+                    let used =
+                        node.reads.iter().any(|r| r.texture == t) || node.writes.iter().any(|w| w.0.texture == t);
+                    match plan.lifetimes[t] {
+                        _ if used => '#',
+                        Some(l) if l.first <= pos && pos <= l.last => '-',
+                        _ => '.',
+                    }
+                })
+                .collect();
+            let (w, h) = c.texture_extent(t, self.size);
+            let slot = self.memory.slot_of[t].map_or("-".to_string(), |s| format!("slot {s}"));
+            println!(
+                "  {:<width$} {row}  {slot:<7} {:?} {w}x{h}{} {}",
+                desc.name,
+                desc.format,
+                shape_note(desc, (w, h)),
+                human(c.texture_bytes(t, self.size))
+            );
         }
     }
-    let width = g.desc.textures.iter().map(|t| t.name.len()).max().unwrap_or(4).max(7);
-    println!("\ntextures (a column per pass in order: # used, - alive between uses):");
-    for (t, desc) in g.desc.textures.iter().enumerate() {
-        let row: String = (0..plan.order.len())
-            .map(|pos| {
-                let node = &g.pass_nodes[plan.order[pos]];
-                let used = node.reads.iter().any(|r| r.texture == t) || node.writes.iter().any(|w| w.0.texture == t);
-                match plan.lifetimes[t] {
-                    _ if used => '#',
-                    Some(l) if l.first <= pos && pos <= l.last => '-',
-                    _ => '.',
-                }
+
+    /// The memory slots that more than one texture shares.
+    fn print_shared(&self) {
+        let g = &self.c.graph;
+        let shared: Vec<String> = self
+            .memory
+            .slots()
+            .enumerate()
+            .filter(|(_, m)| m.len() > 1)
+            .map(|(s, m)| {
+                format!(
+                    "  slot {s}: {}",
+                    m.iter().map(|&t| g.desc.textures[t].name.as_str()).collect::<Vec<_>>().join(", ")
+                )
             })
             .collect();
-        let (w, h) = c.texture_extent(t, args.size);
-        let slot = memory.slot_of[t].map_or("-".to_string(), |s| format!("slot {s}"));
-        println!(
-            "  {:<width$} {row}  {slot:<7} {:?} {w}x{h}{} {}",
-            desc.name,
-            desc.format,
-            shape_note(desc, (w, h)),
-            human(c.texture_bytes(t, args.size))
-        );
+        if !shared.is_empty() {
+            println!("\nshared memory:\n{}", shared.join("\n"));
+        }
     }
-    let shared: Vec<String> = memory
-        .slots()
-        .enumerate()
-        .filter(|(_, m)| m.len() > 1)
-        .map(|(s, m)| {
-            format!(
-                "  slot {s}: {}",
-                m.iter().map(|&t| g.desc.textures[t].name.as_str()).collect::<Vec<_>>().join(", ")
-            )
-        })
-        .collect();
-    if !shared.is_empty() {
-        println!("\nshared memory:\n{}", shared.join("\n"));
-    }
-    print_buffers(&c, &buffer_memory);
-    println!("\nwithout reuse: {}", human(memory.naive_bytes));
-    println!("planned:       {}", human(memory.planned_bytes));
-    println!("optimum:       {} (peak of compatible textures alive at once)", human(memory.optimal_bytes));
-    0
 }
 
 /// Every buffer: name, kind, bytes, lifetime and slot.
