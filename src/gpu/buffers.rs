@@ -4,6 +4,7 @@
 
 use super::renderer::Renderer;
 use super::GpuError;
+use crate::buffers::BufferMemory;
 use crate::compile::Compiled;
 use crate::desc::{BufferKind, Dispatch, Draw, Input, PassDesc};
 
@@ -104,6 +105,9 @@ fn contents_hash(c: Option<&[u8]>) -> u64 {
     h.finish()
 }
 
+/// A kept persistent or history buffer: its copy 0 and, for a history buffer, its copy 1.
+type Kept = (GpuBuffer, Option<GpuBuffer>);
+
 impl GpuBuffers {
     /// Creates the buffers, refusing any past the device's limits before allocating. A
     /// persistent or history buffer that `previous` has with the same name, kind, bytes,
@@ -116,37 +120,10 @@ impl GpuBuffers {
         previous: Option<Previous<'_>>,
     ) -> Result<GpuBuffers, GpuError> {
         let g = &compiled.graph.desc;
-        let limits = device.limits();
         let usage = usages(compiled);
         let memory = compiled.buffer_memory(reuse);
-        for (b, desc) in g.buffers.iter().enumerate() {
-            let bytes = compiled.buffer_bytes(b);
-            let over = |limit: &'static str, max: u64| GpuError::BufferTooLarge {
-                buffer: desc.name.clone(),
-                bytes,
-                limit,
-                max,
-            };
-            if bytes > limits.max_buffer_size {
-                return Err(over("max_buffer_size", limits.max_buffer_size));
-            }
-            if usage[b].contains(wgpu::BufferUsages::STORAGE) && bytes > limits.max_storage_buffer_binding_size {
-                return Err(over("max_storage_buffer_binding_size", limits.max_storage_buffer_binding_size));
-            }
-            if usage[b].contains(wgpu::BufferUsages::UNIFORM) && bytes > limits.max_uniform_buffer_binding_size {
-                return Err(over("max_uniform_buffer_binding_size", limits.max_uniform_buffer_binding_size));
-            }
-        }
-        let mut contents = Vec::with_capacity(g.buffers.len());
-        for b in 0..g.buffers.len() {
-            contents.push(match compiled.buffer_init_path(b) {
-                Some(path) => Some(
-                    crate::source::read(&path)
-                        .map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })?,
-                ),
-                None => None,
-            });
-        }
+        check_limits(&device.limits(), compiled, &usage)?;
+        let contents = read_contents(compiled)?;
         let keys: Vec<Option<KeepKey>> = (0..g.buffers.len())
             .map(|b| {
                 memory.slot_of[b].map(|_| KeepKey {
@@ -158,50 +135,8 @@ impl GpuBuffers {
                 })
             })
             .collect();
-        // Persistent and history buffers own their slots, so a kept one is its slot's buffer.
-        let kept: Vec<Option<(GpuBuffer, Option<GpuBuffer>)>> = (0..g.buffers.len())
-            .map(|b| {
-                let key = keys[b].as_ref().filter(|k| k.kind != BufferKind::Transient)?;
-                let p = previous.as_ref()?;
-                let old = p.buffers.keys.iter().position(|k| k.as_ref() == Some(key))?;
-                let first = p.buffers.buffers[old].clone()?;
-                match &p.buffers.history[old] {
-                    // This renderer's parity 0 is the copy the previous one would have written next.
-                    Some(h) if p.parity == 1 => Some((h.other.clone(), Some(first))),
-                    Some(h) => Some((first, Some(h.other.clone()))),
-                    None => Some((first, None)),
-                }
-            })
-            .collect();
-        let mut slots: Vec<Option<wgpu::Buffer>> = vec![None; memory.slot_bytes.len()];
-        for (s, slot) in slots.iter_mut().enumerate() {
-            let members: Vec<usize> = (0..g.buffers.len()).filter(|&b| memory.slot_of[b] == Some(s)).collect();
-            if let Some((first, _)) = members.first().and_then(|&b| kept[b].as_ref()) {
-                *slot = Some(first.buffer.clone());
-                continue;
-            }
-            let usage = members.iter().fold(wgpu::BufferUsages::empty(), |u, &b| u | usage[b]);
-            let label: Vec<&str> = members.iter().map(|&b| g.buffers[b].name.as_str()).collect();
-            *slot = Some(device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(&label.join("+")),
-                // wgpu wants sizes in whole words; validation keeps buffers to them.
-                size: memory.slot_bytes[s].max(4).next_multiple_of(4),
-                usage,
-                mapped_at_creation: false,
-            }));
-        }
-        let init_source = |desc: &crate::desc::BufferDesc, bytes: u64, c: &Option<Vec<u8>>| {
-            c.as_ref().map(|c| {
-                let src = device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some(&format!("{} init", desc.name)),
-                    size: bytes.max(4).next_multiple_of(4),
-                    usage: wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
-                    mapped_at_creation: false,
-                });
-                queue.write_buffer(&src, 0, &padded(c));
-                src
-            })
-        };
+        let kept: Vec<Option<Kept>> = keys.iter().map(|k| kept_buffer(k.as_ref(), previous.as_ref())).collect();
+        let slots = create_slots(device, compiled, &memory, &usage, &kept);
         let mut buffers = Vec::with_capacity(g.buffers.len());
         let mut history = Vec::with_capacity(g.buffers.len());
         let mut inits = vec![Vec::new(); compiled.plan.order.len()];
@@ -233,11 +168,11 @@ impl GpuBuffers {
                             mapped_at_creation: false,
                         }),
                     };
-                    let init = init_source(desc, bytes, &contents[b]);
+                    let init = init_source(device, queue, desc, bytes, &contents[b]);
                     history[b] = Some(HistoryBuffer { other: GpuBuffer { buffer: other, bytes }, init });
                 }
                 BufferKind::Transient => {
-                    let source = init_source(desc, bytes, &contents[b]);
+                    let source = init_source(device, queue, desc, bytes, &contents[b]);
                     if let Some(first) = compiled.plan.buffer_lifetimes[b].map(|l| l.first) {
                         inits[first].push((b, source));
                     }
@@ -301,6 +236,108 @@ impl GpuBuffers {
             }
         }
     }
+}
+
+/// Refuses a buffer past the device's limits: its size, and its binding size where it is
+/// bound as storage or uniforms.
+fn check_limits(limits: &wgpu::Limits, compiled: &Compiled, usage: &[wgpu::BufferUsages]) -> Result<(), GpuError> {
+    for (b, desc) in compiled.graph.desc.buffers.iter().enumerate() {
+        let bytes = compiled.buffer_bytes(b);
+        let over =
+            |limit: &'static str, max: u64| GpuError::BufferTooLarge { buffer: desc.name.clone(), bytes, limit, max };
+        if bytes > limits.max_buffer_size {
+            return Err(over("max_buffer_size", limits.max_buffer_size));
+        }
+        if usage[b].contains(wgpu::BufferUsages::STORAGE) && bytes > limits.max_storage_buffer_binding_size {
+            return Err(over("max_storage_buffer_binding_size", limits.max_storage_buffer_binding_size));
+        }
+        if usage[b].contains(wgpu::BufferUsages::UNIFORM) && bytes > limits.max_uniform_buffer_binding_size {
+            return Err(over("max_uniform_buffer_binding_size", limits.max_uniform_buffer_binding_size));
+        }
+    }
+    Ok(())
+}
+
+/// Each buffer's initial contents read from its `init` file (`None`: zero).
+fn read_contents(compiled: &Compiled) -> Result<Vec<Option<Vec<u8>>>, GpuError> {
+    let n = compiled.graph.desc.buffers.len();
+    let mut contents = Vec::with_capacity(n);
+    for b in 0..n {
+        contents.push(match compiled.buffer_init_path(b) {
+            Some(path) => Some(
+                crate::source::read(&path)
+                    .map_err(|e| GpuError::Image { path: path.display().to_string(), message: e.to_string() })?,
+            ),
+            None => None,
+        });
+    }
+    Ok(contents)
+}
+
+/// The previous renderer's persistent or history buffer of the same key, if it has one.
+/// Persistent and history buffers own their slots, so a kept one is its slot's buffer.
+fn kept_buffer(key: Option<&KeepKey>, previous: Option<&Previous<'_>>) -> Option<Kept> {
+    let key = key.filter(|k| k.kind != BufferKind::Transient)?;
+    let p = previous?;
+    let old = p.buffers.keys.iter().position(|k| k.as_ref() == Some(key))?;
+    let first = p.buffers.buffers[old].clone()?;
+    match &p.buffers.history[old] {
+        // This renderer's parity 0 is the copy the previous one would have written next.
+        Some(h) if p.parity == 1 => Some((h.other.clone(), Some(first))),
+        Some(h) => Some((first, Some(h.other.clone()))),
+        None => Some((first, None)),
+    }
+}
+
+/// One wgpu buffer per slot of the memory plan, with its members' usages: a kept buffer's
+/// own where its slot has one.
+fn create_slots(
+    device: &wgpu::Device,
+    compiled: &Compiled,
+    memory: &BufferMemory,
+    usage: &[wgpu::BufferUsages],
+    kept: &[Option<Kept>],
+) -> Vec<Option<wgpu::Buffer>> {
+    let g = &compiled.graph.desc;
+    let mut slots: Vec<Option<wgpu::Buffer>> = vec![None; memory.slot_bytes.len()];
+    for (s, slot) in slots.iter_mut().enumerate() {
+        let members: Vec<usize> = (0..g.buffers.len()).filter(|&b| memory.slot_of[b] == Some(s)).collect();
+        if let Some((first, _)) = members.first().and_then(|&b| kept[b].as_ref()) {
+            *slot = Some(first.buffer.clone());
+            continue;
+        }
+        let usage = members.iter().fold(wgpu::BufferUsages::empty(), |u, &b| u | usage[b]);
+        let label: Vec<&str> = members.iter().map(|&b| g.buffers[b].name.as_str()).collect();
+        *slot = Some(device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(&label.join("+")),
+            // wgpu wants sizes in whole words; validation keeps buffers to them.
+            size: memory.slot_bytes[s].max(4).next_multiple_of(4),
+            usage,
+            mapped_at_creation: false,
+        }));
+    }
+    slots
+}
+
+/// A buffer holding a buffer's initial contents `c`, to copy from (`None` where there are
+/// none: zero).
+fn init_source(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    desc: &crate::desc::BufferDesc,
+    bytes: u64,
+    c: &Option<Vec<u8>>,
+) -> Option<wgpu::Buffer> {
+    c.as_ref().map(|c| {
+        let src = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(&format!("{} init", desc.name)),
+            size: bytes.max(4).next_multiple_of(4),
+            usage: wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        queue.write_buffer(&src, 0, &padded(c));
+        src
+    })
 }
 
 /// File contents padded to whole words, as `write_buffer` wants.
