@@ -115,7 +115,19 @@ impl ViewDesc {
     /// without an output size (full chains of relative sizes are checked on the device).
     pub fn resolve(&self, tex: &TextureDesc, usage: ViewUse) -> Result<View, ViewError> {
         let mips_total = tex.known_mips();
-        let layers_total = tex.array_layers();
+        let mips = self.mip_range(tex)?;
+        let layers = self.layer_range(tex)?;
+        let dimension = self.dimension_of(tex, layers)?;
+        let one_mip = mips.1 == 1 || mips_total == Some(1) && mips.1 == u32::MAX;
+        let mips = if one_mip { (mips.0, 1) } else { mips };
+        check_use(tex, usage, one_mip, layers, dimension)?;
+        Ok(View { mips, layers, dimension })
+    }
+
+    /// The first mip level and count the view names (`u32::MAX` for the rest of a chain not
+    /// known yet), within the levels `tex` has where they are known.
+    fn mip_range(&self, tex: &TextureDesc) -> Result<(u32, u32), ViewError> {
+        let mips_total = tex.known_mips();
         // No texture has a level past 31: refused first, so the arithmetic below stays small.
         if let Some(m) = self.mip.or(self.mips.map(|(_, last)| last)).filter(|&m| m >= MAX_MIPS) {
             let field = if self.mip.is_some() { "mip" } else { "mips" };
@@ -148,6 +160,13 @@ impl ViewDesc {
                 ));
             }
         }
+        Ok(mips)
+    }
+
+    /// The first layer and count the view names: by one of `layer`, `layers` and `face`
+    /// (none for a 3D texture, a face only of a cube), within the layers `tex` has.
+    fn layer_range(&self, tex: &TextureDesc) -> Result<(u32, u32), ViewError> {
+        let layers_total = tex.array_layers();
         let is_cube = matches!(tex.dimension, Dimension::Cube | Dimension::CubeArray);
         let picks = [self.layer.is_some(), self.layers.is_some(), self.face.is_some()];
         if picks.iter().filter(|&&p| p).count() > 1 {
@@ -187,7 +206,13 @@ impl ViewDesc {
                 ),
             ));
         }
-        let whole_layers = layers == (0, layers_total);
+        Ok(layers)
+    }
+
+    /// The dimension the view is seen as (given, or that of what it names), where it can
+    /// be made of `layers` of `tex`.
+    fn dimension_of(&self, tex: &TextureDesc, layers: (u32, u32)) -> Result<Dimension, ViewError> {
+        let whole_layers = layers == (0, tex.array_layers());
         let dimension = match self.dimension {
             Some(d) => d,
             None if tex.dimension == Dimension::D3 => Dimension::D3,
@@ -211,24 +236,35 @@ impl ViewDesc {
                 ),
             ));
         }
-        let one_mip = mips.1 == 1 || mips_total == Some(1) && mips.1 == u32::MAX;
-        let mips = if one_mip { (mips.0, 1) } else { mips };
-        match usage {
-            ViewUse::Attachment if !one_mip || layers.1 != 1 || dimension == Dimension::D3 => Err(bad(
-                "mip",
-                format!(
-                    "an attachment is one mip level of one layer of a 2D texture, array or cube; name one with `view: (mip: M, layer: L)` (`{}` is {:?} with {} mip level(s) and {layers_total} layer(s))",
-                    tex.name,
-                    tex.dimension,
-                    mips_total.map_or("a full chain of".into(), |m| m.to_string())
-                ),
-            )),
-            ViewUse::Storage | ViewUse::Copy if !one_mip => Err(bad(
-                "mip",
-                format!("a storage or copy view is one mip level; name it with `view: (mip: M)` (`{}` has several)", tex.name),
-            )),
-            _ => Ok(View { mips, layers, dimension }),
-        }
+        Ok(dimension)
+    }
+}
+
+/// A view fits its use: an attachment is one mip level of one layer (not of a 3D texture),
+/// a storage or copy view one mip level.
+fn check_use(
+    tex: &TextureDesc,
+    usage: ViewUse,
+    one_mip: bool,
+    layers: (u32, u32),
+    dimension: Dimension,
+) -> Result<(), ViewError> {
+    match usage {
+        ViewUse::Attachment if !one_mip || layers.1 != 1 || dimension == Dimension::D3 => Err(bad(
+            "mip",
+            format!(
+                "an attachment is one mip level of one layer of a 2D texture, array or cube; name one with `view: (mip: M, layer: L)` (`{}` is {:?} with {} mip level(s) and {} layer(s))",
+                tex.name,
+                tex.dimension,
+                tex.known_mips().map_or("a full chain of".into(), |m| m.to_string()),
+                tex.array_layers()
+            ),
+        )),
+        ViewUse::Storage | ViewUse::Copy if !one_mip => Err(bad(
+            "mip",
+            format!("a storage or copy view is one mip level; name it with `view: (mip: M)` (`{}` has several)", tex.name),
+        )),
+        _ => Ok(()),
     }
 }
 
