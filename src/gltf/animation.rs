@@ -24,6 +24,23 @@ pub fn rig(doc: &gltf::Document, buffers: &[Vec<u8>], skipped: &mut Vec<Fault>) 
     if doc.animations().len() == 0 {
         return Ok(None);
     }
+    let mut nodes = rest_nodes(doc);
+    let reader = ChannelReader { doc, buffers, nodes: nodes.len() };
+    let mut weights = Vec::new();
+    for (a, anim) in doc.as_json().animations.iter().enumerate() {
+        // Read every sampler this animation's channels use, then its duration.
+        let mut tracks: Vec<(usize, Property, Sampled)> = Vec::new();
+        for (c, channel) in anim.channels.iter().enumerate() {
+            tracks.extend(reader.channel(a, anim, c, channel, skipped)?);
+        }
+        add_tracks(&mut nodes, &mut weights, tracks);
+    }
+    let moving = moving_nodes(&nodes);
+    Ok(Some((Rig { nodes }, moving, weights)))
+}
+
+/// The file's nodes at rest, each with its parent and no channels yet.
+fn rest_nodes(doc: &gltf::Document) -> Vec<Node> {
     let mut nodes: Vec<Node> = doc
         .nodes()
         .map(|n| {
@@ -44,82 +61,100 @@ pub fn rig(doc: &gltf::Document, buffers: &[Vec<u8>], skipped: &mut Vec<Fault>) 
             }
         }
     }
-    let json = doc.as_json();
-    let mut weights = Vec::new();
-    for (a, anim) in json.animations.iter().enumerate() {
-        // Read every sampler this animation's channels use, then its duration.
-        let mut tracks: Vec<(usize, Property, Sampled)> = Vec::new();
-        for (c, channel) in anim.channels.iter().enumerate() {
-            let at = format!("animations[{a}].channels[{c}]");
-            let s = channel.sampler.value();
-            let Some(sampler) = anim.samplers.get(s) else {
-                return Err(Fault::new(
-                    Code::GltfAnimation,
-                    &format!("{at}.sampler"),
-                    format!("sampler {s} does not exist: the animation has {}", anim.samplers.len()),
-                ));
-            };
-            let node = channel.target.node.value();
-            if node >= nodes.len() {
-                return Err(Fault::new(
-                    Code::GltfAnimation,
-                    &format!("{at}.target.node"),
-                    format!("node {node} does not exist"),
-                ));
-            }
-            let property = match channel.target.path {
-                gltf::json::validation::Checked::Valid(p) => p,
-                gltf::json::validation::Checked::Invalid => {
-                    return Err(Fault::new(
-                        Code::GltfAnimation,
-                        &format!("{at}.target.path"),
-                        "an unknown target path",
-                    ));
-                }
-            };
-            let targets = morph_targets(doc, node);
-            if property == Property::MorphTargetWeights && (targets == 0 || targets > MAX_MORPH_TARGETS) {
-                skipped.push(Fault::new(
-                    Code::GltfAnimationSkipped,
-                    &format!("{at}.target.path"),
-                    format!("morph weights of {targets} targets; tidegraph animates 1 to {MAX_MORPH_TARGETS}: this channel is skipped"),
-                ));
-                continue;
-            }
-            let interpolation = match sampler.interpolation {
-                gltf::json::validation::Checked::Valid(i) => i,
-                gltf::json::validation::Checked::Invalid => GltfInterpolation::Linear,
-            };
-            let at = format!("animations[{a}].samplers[{s}]");
-            let sampled = if property == Property::MorphTargetWeights {
-                sample_weights(doc, buffers, &at, sampler, interpolation, targets)?
-            } else {
-                sample(doc, buffers, &at, sampler, interpolation, property)?
-            };
-            tracks.push((node, property, sampled));
+    nodes
+}
+
+/// Reads animation channels from a file with `nodes` nodes.
+struct ChannelReader<'a> {
+    doc: &'a gltf::Document,
+    buffers: &'a [Vec<u8>],
+    nodes: usize,
+}
+
+impl ChannelReader<'_> {
+    /// Channel `c` of animation `a`: its node, property and sampled keys; `None` where it
+    /// animates morph weights of a mesh tidegraph cannot deform (pushed to `skipped`).
+    fn channel(
+        &self,
+        a: usize,
+        anim: &gltf::json::Animation,
+        c: usize,
+        channel: &gltf::json::animation::Channel,
+        skipped: &mut Vec<Fault>,
+    ) -> Result<Option<(usize, Property, Sampled)>, Fault> {
+        let at = format!("animations[{a}].channels[{c}]");
+        let s = channel.sampler.value();
+        let Some(sampler) = anim.samplers.get(s) else {
+            return Err(Fault::new(
+                Code::GltfAnimation,
+                &format!("{at}.sampler"),
+                format!("sampler {s} does not exist: the animation has {}", anim.samplers.len()),
+            ));
+        };
+        let node = channel.target.node.value();
+        if node >= self.nodes {
+            return Err(Fault::new(
+                Code::GltfAnimation,
+                &format!("{at}.target.node"),
+                format!("node {node} does not exist"),
+            ));
         }
-        let period = tracks.iter().filter_map(|t| t.2.times.last()).fold(0.0f32, |m, &t| m.max(t));
-        for (node, property, s) in tracks {
-            let ch = &mut nodes[node].channels;
-            match property {
-                Property::Translation => ch.translation = Some(s.track(period, |v| Vec3::new(v[0], v[1], v[2]))),
-                Property::Scale => ch.scale = Some(s.track(period, |v| Vec3::new(v[0], v[1], v[2]))),
-                Property::Rotation => {
-                    let mut t = s.track(period, Quat::from_array);
-                    // Keys are unit quaternions (normalized integers only nearly so); tangents
-                    // are rates and stay as they are.
-                    for q in &mut t.values {
-                        *q = if q.length() > 1e-6 { q.normalize() } else { Quat::IDENTITY };
-                    }
-                    ch.rotation = Some(t);
-                }
-                Property::MorphTargetWeights => weights.push((node, s.weights_track(period))),
+        let property = match channel.target.path {
+            gltf::json::validation::Checked::Valid(p) => p,
+            gltf::json::validation::Checked::Invalid => {
+                return Err(Fault::new(Code::GltfAnimation, &format!("{at}.target.path"), "an unknown target path"));
             }
+        };
+        let targets = morph_targets(self.doc, node);
+        if property == Property::MorphTargetWeights && (targets == 0 || targets > MAX_MORPH_TARGETS) {
+            skipped.push(Fault::new(
+                Code::GltfAnimationSkipped,
+                &format!("{at}.target.path"),
+                format!("morph weights of {targets} targets; tidegraph animates 1 to {MAX_MORPH_TARGETS}: this channel is skipped"),
+            ));
+            return Ok(None);
+        }
+        let interpolation = match sampler.interpolation {
+            gltf::json::validation::Checked::Valid(i) => i,
+            gltf::json::validation::Checked::Invalid => GltfInterpolation::Linear,
+        };
+        let at = format!("animations[{a}].samplers[{s}]");
+        let sampled = if property == Property::MorphTargetWeights {
+            sample_weights(self.doc, self.buffers, &at, sampler, interpolation, targets)?
+        } else {
+            sample(self.doc, self.buffers, &at, sampler, interpolation, property)?
+        };
+        Ok(Some((node, property, sampled)))
+    }
+}
+
+/// One animation's tracks, each looping over the animation's duration, given to their nodes
+/// (morph weights to `weights`).
+fn add_tracks(nodes: &mut [Node], weights: &mut Vec<(usize, Track<Weights>)>, tracks: Vec<(usize, Property, Sampled)>) {
+    let period = tracks.iter().filter_map(|t| t.2.times.last()).fold(0.0f32, |m, &t| m.max(t));
+    for (node, property, s) in tracks {
+        let ch = &mut nodes[node].channels;
+        match property {
+            Property::Translation => ch.translation = Some(s.track(period, |v| Vec3::new(v[0], v[1], v[2]))),
+            Property::Scale => ch.scale = Some(s.track(period, |v| Vec3::new(v[0], v[1], v[2]))),
+            Property::Rotation => {
+                let mut t = s.track(period, Quat::from_array);
+                // Keys are unit quaternions (normalized integers only nearly so); tangents
+                // are rates and stay as they are.
+                for q in &mut t.values {
+                    *q = if q.length() > 1e-6 { q.normalize() } else { Quat::IDENTITY };
+                }
+                ch.rotation = Some(t);
+            }
+            Property::MorphTargetWeights => weights.push((node, s.weights_track(period))),
         }
     }
-    // Which nodes move: by their own channels or a moving ancestor's (the hierarchy was
-    // checked for cycles before; the walk is bounded anyway).
-    let moving = (0..nodes.len())
+}
+
+/// Which nodes move: by their own channels or a moving ancestor's (the hierarchy was
+/// checked for cycles before; the walk is bounded anyway).
+fn moving_nodes(nodes: &[Node]) -> Vec<bool> {
+    (0..nodes.len())
         .map(|n| {
             let mut at = Some(n);
             for _ in 0..nodes.len() {
@@ -131,8 +166,7 @@ pub fn rig(doc: &gltf::Document, buffers: &[Vec<u8>], skipped: &mut Vec<Fault>) 
             }
             false
         })
-        .collect();
-    Ok(Some((Rig { nodes }, moving, weights)))
+        .collect()
 }
 
 /// A sampler's keys as read: times, values and (cubic) tangents, four components each, or,
