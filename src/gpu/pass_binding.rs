@@ -35,24 +35,7 @@ impl Renderer {
             _ => None,
         };
         if let Some((copy, mips)) = builtin {
-            return Ok(GpuPass {
-                bind0: None,
-                copy,
-                mips,
-                bind1: SmallVec::new(),
-                draws: SmallVec::new(),
-                dispatch: [0; 3],
-                target: self.size,
-                colors: SmallVec::new(),
-                depth: None,
-                dynamic: false,
-                full_screen: false,
-                blend_from: 0,
-                streams: SmallVec::new(),
-                viewport: None,
-                scissor: None,
-                batched: Default::default(),
-            });
+            return Ok(self.builtin_pass(copy, mips));
         }
         let pi = lookup(&compiled.graph.pipelines, "pipeline", pass.pipeline().unwrap_or_default())?;
         let pipeline = &compiled.graph.desc.pipelines[pi];
@@ -79,20 +62,7 @@ impl Renderer {
                 }));
             }
         }
-        let dispatch = match pass {
-            PassDesc::Compute(c) => match &c.dispatch {
-                Dispatch::Fixed(x, y, z) => [*x, *y, *z],
-                Dispatch::Cover { texture, mip, workgroup } => {
-                    // The texture's own size: an image's is its file's, not the output's.
-                    let size = self.texture_size(lookup(&compiled.graph.textures, "texture", texture)?);
-                    let (w, h) = crate::desc::mip_extent(size, *mip);
-                    [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
-                }
-                // The counts are in a buffer: see `batched`.
-                Dispatch::Indirect { .. } => [0; 3],
-            },
-            _ => [0; 3],
-        };
+        let dispatch = self.dispatch_size(pass)?;
         let pdesc = match pipeline {
             PipelineDesc::Render(p) => Some(p),
             PipelineDesc::Compute(_) => None,
@@ -123,10 +93,49 @@ impl Renderer {
             full_screen: matches!(pass, PassDesc::Render(r) if matches!(r.draw, Draw::FullScreen)),
             blend_from,
             batched,
-            streams: match pipeline {
-                PipelineDesc::Render(p) => super::vertex::slots(&p.vertex_layout).iter().map(|s| s.0).collect(),
-                PipelineDesc::Compute(_) => SmallVec::new(),
+            streams: match pdesc {
+                Some(p) => super::vertex::slots(&p.vertex_layout).iter().map(|s| s.0).collect(),
+                None => SmallVec::new(),
             },
+        })
+    }
+
+    /// A built-in pass's GPU side (a copy or mip generation): no bind groups, draws or
+    /// attachments of its own.
+    fn builtin_pass(&self, copy: Option<super::copy::CopyOp>, mips: Option<super::mipgen::MipSteps>) -> GpuPass {
+        GpuPass {
+            bind0: None,
+            copy,
+            mips,
+            bind1: SmallVec::new(),
+            draws: SmallVec::new(),
+            dispatch: [0; 3],
+            target: self.size,
+            colors: SmallVec::new(),
+            depth: None,
+            dynamic: false,
+            full_screen: false,
+            blend_from: 0,
+            streams: SmallVec::new(),
+            viewport: None,
+            scissor: None,
+            batched: Default::default(),
+        }
+    }
+
+    /// A compute pass's workgroup counts: fixed, or covering its texture's mip level (the
+    /// texture's own size: an image's is its file's, not the output's); zero where they are
+    /// read from a buffer (see `batched`) and for other passes.
+    fn dispatch_size(&self, pass: &PassDesc) -> Result<[u32; 3], GpuError> {
+        let PassDesc::Compute(c) = pass else { return Ok([0; 3]) };
+        Ok(match &c.dispatch {
+            Dispatch::Fixed(x, y, z) => [*x, *y, *z],
+            Dispatch::Cover { texture, mip, workgroup } => {
+                let size = self.texture_size(lookup(&self.compiled.graph.textures, "texture", texture)?);
+                let (w, h) = crate::desc::mip_extent(size, *mip);
+                [w.div_ceil(workgroup.0), h.div_ceil(workgroup.1), 1]
+            }
+            Dispatch::Indirect { .. } => [0; 3],
         })
     }
 
