@@ -168,89 +168,108 @@ pub fn read_floats_with<const N: usize>(
             ),
         ));
     }
-    let n = components(dim);
-    let size = component_size(dt);
-    let count = acc.count();
-    let mut out = vec![[0.0f32; N]; 0];
-    let push = |bytes: &[u8], out: &mut Vec<[f32; N]>| {
+    let shape = FloatShape { dt, normalized: acc.normalized(), n: components(dim), size: component_size(dt) };
+    let mut out = read_dense(doc, buffers, &acc, index, path, &shape)?;
+    if let Some(sparse) = acc.sparse() {
+        apply_sparse(doc, buffers, &sparse, index, &shape, &mut out)?;
+    }
+    Ok(out)
+}
+
+/// How an accessor's float vectors are stored: component type, normalization, components
+/// per element and bytes per component.
+struct FloatShape {
+    dt: DataType,
+    normalized: bool,
+    n: usize,
+    size: usize,
+}
+
+impl FloatShape {
+    /// One element as an `N`-vector; a missing fourth component (RGB colours) is opaque.
+    fn decode<const N: usize>(&self, bytes: &[u8]) -> [f32; N] {
         let mut v = [0.0; N];
-        for (c, slot) in v.iter_mut().enumerate().take(n.min(N)) {
-            *slot = component(dt, acc.normalized(), &bytes[c * size..]);
+        for (c, slot) in v.iter_mut().enumerate().take(self.n.min(N)) {
+            *slot = component(self.dt, self.normalized, &bytes[c * self.size..]);
         }
-        // A missing fourth component (RGB colours) is opaque.
-        if N == 4 && n == 3 {
+        if N == 4 && self.n == 3 {
             v[3] = 1.0;
         }
-        out.push(v);
-    };
-    match acc.view() {
-        Some(view) => {
-            let elems = elements(doc, buffers, view.index(), acc.offset(), count, n * size, path)?;
-            out.reserve_exact(count);
-            if dt == DataType::F32 && n == N {
-                // Plain floats, the usual case: no per-component dispatch.
-                for e in elems.iter() {
-                    let mut v = [0.0f32; N];
-                    for (c, slot) in v.iter_mut().enumerate() {
-                        *slot = f32::from_le_bytes([e[4 * c], e[4 * c + 1], e[4 * c + 2], e[4 * c + 3]]);
-                    }
-                    out.push(v);
-                }
-            } else {
-                for e in elems.iter() {
-                    push(e, &mut out);
-                }
-            }
-        }
-        None => {
-            if count > MAX_VIEWLESS {
-                return Err(Fault::new(
-                    Code::GltfInvalid,
-                    path,
-                    format!("accessor {index} has {count} values and no data"),
-                ));
-            }
-            out = vec![[0.0; N]; count];
-        }
+        v
     }
-    if let Some(sparse) = acc.sparse() {
-        let idx = sparse.indices();
-        let vals = sparse.values();
-        let spath = format!("accessors[{index}].sparse");
-        let is = elements(
-            doc,
-            buffers,
-            idx.view().index(),
-            idx.offset(),
-            sparse.count(),
-            component_size(match idx.index_type() {
-                gltf::accessor::sparse::IndexType::U8 => DataType::U8,
-                gltf::accessor::sparse::IndexType::U16 => DataType::U16,
-                gltf::accessor::sparse::IndexType::U32 => DataType::U32,
-            }),
-            &spath,
-        )?;
-        let vs = elements(doc, buffers, vals.view().index(), vals.offset(), sparse.count(), n * size, &spath)?;
-        let it = match idx.index_type() {
-            gltf::accessor::sparse::IndexType::U8 => DataType::U8,
-            gltf::accessor::sparse::IndexType::U16 => DataType::U16,
-            gltf::accessor::sparse::IndexType::U32 => DataType::U32,
-        };
-        for (i, v) in is.iter().zip(vs.iter()) {
-            let at = integer(it, i) as usize;
-            if at >= out.len() {
-                return Err(Fault::new(
-                    Code::GltfInvalid,
-                    &spath,
-                    format!("sparse index {at} is past the accessor's {} values", out.len()),
-                ));
+}
+
+/// The accessor's values before sparse substitution: from its buffer view, or zeros where
+/// it has none (up to [`MAX_VIEWLESS`] of them).
+fn read_dense<const N: usize>(
+    doc: &gltf::Document,
+    buffers: &[Vec<u8>],
+    acc: &gltf::Accessor,
+    index: usize,
+    path: &str,
+    shape: &FloatShape,
+) -> Result<Vec<[f32; N]>, Fault> {
+    let count = acc.count();
+    let Some(view) = acc.view() else {
+        if count > MAX_VIEWLESS {
+            return Err(Fault::new(
+                Code::GltfInvalid,
+                path,
+                format!("accessor {index} has {count} values and no data"),
+            ));
+        }
+        return Ok(vec![[0.0; N]; count]);
+    };
+    let elems = elements(doc, buffers, view.index(), acc.offset(), count, shape.n * shape.size, path)?;
+    let mut out = Vec::with_capacity(count);
+    if shape.dt == DataType::F32 && shape.n == N {
+        // Plain floats, the usual case: no per-component dispatch.
+        for e in elems.iter() {
+            let mut v = [0.0f32; N];
+            for (c, slot) in v.iter_mut().enumerate() {
+                *slot = f32::from_le_bytes([e[4 * c], e[4 * c + 1], e[4 * c + 2], e[4 * c + 3]]);
             }
-            let mut tmp = Vec::with_capacity(1);
-            push(v, &mut tmp);
-            out[at] = tmp[0];
+            out.push(v);
+        }
+    } else {
+        for e in elems.iter() {
+            out.push(shape.decode(e));
         }
     }
     Ok(out)
+}
+
+/// Replaces the values a sparse accessor names, each index checked against the values.
+fn apply_sparse<const N: usize>(
+    doc: &gltf::Document,
+    buffers: &[Vec<u8>],
+    sparse: &gltf::accessor::sparse::Sparse,
+    index: usize,
+    shape: &FloatShape,
+    out: &mut [[f32; N]],
+) -> Result<(), Fault> {
+    let idx = sparse.indices();
+    let vals = sparse.values();
+    let spath = format!("accessors[{index}].sparse");
+    let it = match idx.index_type() {
+        gltf::accessor::sparse::IndexType::U8 => DataType::U8,
+        gltf::accessor::sparse::IndexType::U16 => DataType::U16,
+        gltf::accessor::sparse::IndexType::U32 => DataType::U32,
+    };
+    let is = elements(doc, buffers, idx.view().index(), idx.offset(), sparse.count(), component_size(it), &spath)?;
+    let vs = elements(doc, buffers, vals.view().index(), vals.offset(), sparse.count(), shape.n * shape.size, &spath)?;
+    for (i, v) in is.iter().zip(vs.iter()) {
+        let at = integer(it, i) as usize;
+        if at >= out.len() {
+            return Err(Fault::new(
+                Code::GltfInvalid,
+                &spath,
+                format!("sparse index {at} is past the accessor's {} values", out.len()),
+            ));
+        }
+        out[at] = shape.decode(v);
+    }
+    Ok(())
 }
 
 /// Reads an index accessor (unsigned byte, short or int scalars), each index checked
