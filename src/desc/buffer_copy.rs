@@ -194,48 +194,9 @@ impl CopyPassDesc {
             return fail(Fault::Misuse, at_buffer, "not a buffer end".into());
         };
         let corner = texture_end.origin();
-        if corner.0 >= level.0 || corner.1 >= level.1 {
-            return fail(
-                Fault::Region,
-                at_origin,
-                format!("the origin {corner:?} lies outside the texture's {}x{} texels", level.0, level.1),
-            );
-        }
-        let extent = self.size.unwrap_or((level.0 - corner.0, level.1 - corner.1));
-        if extent.0 == 0 || extent.1 == 0 {
-            return fail(Fault::Region, "size", format!("the copy's size {}x{} is empty", extent.0, extent.1));
-        }
-        if u64::from(corner.0) + u64::from(extent.0) > u64::from(level.0)
-            || u64::from(corner.1) + u64::from(extent.1) > u64::from(level.1)
-        {
-            return fail(
-                Fault::Region,
-                "size",
-                format!(
-                    "{}x{} texels from {corner:?} reach past the texture's {}x{}",
-                    extent.0, extent.1, level.0, level.1
-                ),
-            );
-        }
+        let extent = self.texel_region(corner, level, at_origin)?;
         let row = u64::from(extent.0) * u64::from(block);
-        let pitch = match *bytes_per_row {
-            Some(p) if !p.is_multiple_of(ROW_ALIGN) => {
-                return fail(
-                    Fault::Alignment,
-                    at_pitch,
-                    format!("rows of texels in a buffer start a multiple of {ROW_ALIGN} bytes apart, not {p}"),
-                )
-            }
-            Some(p) if u64::from(p) < row => {
-                return fail(
-                    Fault::Range,
-                    at_pitch,
-                    format!("a row of {} texels takes {row} bytes, more than `bytes_per_row` {p}", extent.0),
-                )
-            }
-            Some(p) => u64::from(p),
-            None => row.next_multiple_of(u64::from(ROW_ALIGN)),
-        };
+        let pitch = row_pitch(*bytes_per_row, row, extent.0, at_pitch)?;
         if !offset.is_multiple_of(u64::from(block)) {
             return fail(
                 Fault::Alignment,
@@ -266,5 +227,59 @@ impl CopyPassDesc {
             bytes_per_row: pitch,
             rows_per_image: extent.1,
         })
+    }
+
+    /// The extent of the texels copied from `corner` (the copy's size, else the rest of the
+    /// level): the corner inside the level's `level` texels, and the region not empty and
+    /// within them.
+    fn texel_region(
+        &self,
+        corner: (u32, u32),
+        level: (u32, u32),
+        at_origin: &'static str,
+    ) -> Result<(u32, u32), BufferCopyError> {
+        if corner.0 >= level.0 || corner.1 >= level.1 {
+            return fail(
+                Fault::Region,
+                at_origin,
+                format!("the origin {corner:?} lies outside the texture's {}x{} texels", level.0, level.1),
+            );
+        }
+        let extent = self.size.unwrap_or((level.0 - corner.0, level.1 - corner.1));
+        if extent.0 == 0 || extent.1 == 0 {
+            return fail(Fault::Region, "size", format!("the copy's size {}x{} is empty", extent.0, extent.1));
+        }
+        if u64::from(corner.0) + u64::from(extent.0) > u64::from(level.0)
+            || u64::from(corner.1) + u64::from(extent.1) > u64::from(level.1)
+        {
+            return fail(
+                Fault::Region,
+                "size",
+                format!(
+                    "{}x{} texels from {corner:?} reach past the texture's {}x{}",
+                    extent.0, extent.1, level.0, level.1
+                ),
+            );
+        }
+        Ok(extent)
+    }
+}
+
+/// The bytes from one row of texels to the next in the buffer: `bytes_per_row` where given
+/// (aligned, and holding a `row` of `width` texels), else the row aligned.
+fn row_pitch(bytes_per_row: Option<u32>, row: u64, width: u32, at_pitch: &'static str) -> Result<u64, BufferCopyError> {
+    match bytes_per_row {
+        Some(p) if !p.is_multiple_of(ROW_ALIGN) => fail(
+            Fault::Alignment,
+            at_pitch,
+            format!("rows of texels in a buffer start a multiple of {ROW_ALIGN} bytes apart, not {p}"),
+        ),
+        Some(p) if u64::from(p) < row => fail(
+            Fault::Range,
+            at_pitch,
+            format!("a row of {width} texels takes {row} bytes, more than `bytes_per_row` {p}"),
+        ),
+        Some(p) => Ok(u64::from(p)),
+        None => Ok(row.next_multiple_of(u64::from(ROW_ALIGN))),
     }
 }
