@@ -9,6 +9,7 @@ use super::renderer::Renderer;
 use super::resources::{create_texture, usages, GpuTexture};
 use super::GpuError;
 use crate::desc::{mip_extent, Dimension, Input, PassDesc, TextureDesc, TextureKind, View, ViewDesc, ViewUse};
+use crate::plan::MemoryPlan;
 
 impl Renderer {
     /// Creates the size-dependent textures and every pass's bind groups.
@@ -118,23 +119,7 @@ impl Renderer {
         let g = &compiled.graph.desc;
         let mut usage = self.texture_usages()?;
         let memory = compiled.memory_plan_for(self.size, self.options.reuse, self.options.srgb_views);
-        let mut transient = vec![false; g.textures.len()];
-        if self.options.transient_attachments && !self.options.inspectable {
-            for (t, lifetime) in compiled.plan.lifetimes.iter().enumerate() {
-                let single = lifetime.is_some_and(|l| l.first == l.last)
-                    && memory.slot_of[t].is_some_and(|s| memory.slot(s).len() == 1);
-                let attachment_only =
-                    usage[t] & !wgpu::TextureUsages::COPY_SRC == wgpu::TextureUsages::RENDER_ATTACHMENT;
-                if single
-                    && attachment_only
-                    && t != compiled.graph.output
-                    && g.textures[t].kind == TextureKind::Transient
-                {
-                    transient[t] = true;
-                    usage[t] = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TRANSIENT_ATTACHMENT;
-                }
-            }
-        }
+        let transient = self.transient_attachments(&memory, &mut usage);
         let mut textures: Vec<Option<GpuTexture>> = (0..g.textures.len()).map(|_| None).collect();
         let mut history: Vec<Option<[GpuTexture; 2]>> = (0..g.textures.len()).map(|_| None).collect();
         let mut view_usage = vec![None; g.textures.len()];
@@ -146,57 +131,17 @@ impl Renderer {
             if matches!(g.textures[first].kind, TextureKind::Image(_)) {
                 continue; // images are loaded once, in `images`
             }
-            let slot_usage = members.iter().fold(wgpu::TextureUsages::empty(), |u, &t| u | usage[t]);
-            // Members whose formats differ in sRGB-ness share one texture of the linear format
-            // (the one that can be a storage texture), each seen through a view of its own.
-            let own = g.textures[first].format.to_wgpu();
-            let mixed = members.iter().any(|&t| g.textures[t].format.to_wgpu() != own);
-            let format = if mixed { own.remove_srgb_suffix() } else { own };
-            let mut view_formats: Vec<wgpu::TextureFormat> =
-                members.iter().map(|&t| g.textures[t].format.to_wgpu()).filter(|f| *f != format).collect();
-            view_formats.dedup();
-            let size = g.textures[first].size.resolve(self.size);
-            // A persistent texture of the same description keeps its contents across a rebuild.
-            let kept = (g.textures[first].kind == TextureKind::Persistent)
-                .then(|| previous.and_then(|p| p.persistent_texture(&g.textures[first], size, slot_usage)))
-                .flatten();
-            let is_history = g.textures[first].kind.is_history();
-            // History copies are cleared as attachments where there is no previous frame.
-            let slot_usage = if is_history { slot_usage | wgpu::TextureUsages::RENDER_ATTACHMENT } else { slot_usage };
-            // A history texture of the same description keeps both copies.
-            let kept_history = is_history
-                .then(|| previous.and_then(|p| p.history_textures(&g.textures[first], size, slot_usage)))
-                .flatten();
-            all_history_kept &= !is_history || kept_history.is_some();
-            let (kept, kept_other) = match kept_history {
-                Some([a, b]) => (Some(a), Some(b)),
-                None => (kept, None),
-            };
-            let made = kept.is_none();
-            let physical = match kept {
-                Some(texture) => texture,
-                None => create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?,
-            };
-            if is_history {
-                let other = match kept_other {
-                    Some(t) => t,
-                    None => create_texture(device, &g.textures[first], format, size, slot_usage, &view_formats)?,
-                };
-                let whole = g.textures[first].whole_view();
-                let copy = |t: wgpu::Texture| {
-                    let view = create_view(&t, &g.textures[first], whole, None, false);
-                    GpuTexture { texture: t, view }
-                };
-                history[first] = Some([copy(physical.clone()), copy(other)]);
-            }
+            let slot = self.slot_texture(device, previous, members, &usage)?;
+            all_history_kept &= slot.history_kept;
+            history[first] = slot.history;
             for &t in members {
-                created[t] = made;
+                created[t] = slot.made;
                 shared[t] = members.len() > 1;
                 // A view may use only what its own format allows (no storage through sRGB).
-                view_usage[t] = mixed.then_some(usage[t] & !wgpu::TextureUsages::COPY_SRC);
+                view_usage[t] = slot.mixed.then_some(usage[t] & !wgpu::TextureUsages::COPY_SRC);
                 let whole = g.textures[t].whole_view();
-                let view = create_view(&physical, &g.textures[t], whole, view_usage[t], false);
-                textures[t] = Some(GpuTexture { texture: physical.clone(), view });
+                let view = create_view(&slot.physical, &g.textures[t], whole, view_usage[t], false);
+                textures[t] = Some(GpuTexture { texture: slot.physical.clone(), view });
             }
         }
         self.textures = textures;
@@ -206,6 +151,86 @@ impl Renderer {
         self.transient = transient;
         self.create_sub_views(&view_usage)?;
         Ok(all_history_kept)
+    }
+
+    /// Which textures can be transient attachments (memoryless where the device allows):
+    /// transient ones of one pass, alone in their slot, used only as attachments and not the
+    /// output. Their usages become those of a transient attachment.
+    fn transient_attachments(&self, memory: &MemoryPlan, usage: &mut [wgpu::TextureUsages]) -> Vec<bool> {
+        let compiled = &self.compiled;
+        let g = &compiled.graph.desc;
+        let mut transient = vec![false; g.textures.len()];
+        if !self.options.transient_attachments || self.options.inspectable {
+            return transient;
+        }
+        for (t, lifetime) in compiled.plan.lifetimes.iter().enumerate() {
+            let single = lifetime.is_some_and(|l| l.first == l.last)
+                && memory.slot_of[t].is_some_and(|s| memory.slot(s).len() == 1);
+            let attachment_only = usage[t] & !wgpu::TextureUsages::COPY_SRC == wgpu::TextureUsages::RENDER_ATTACHMENT;
+            if single && attachment_only && t != compiled.graph.output && g.textures[t].kind == TextureKind::Transient {
+                transient[t] = true;
+                usage[t] = wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TRANSIENT_ATTACHMENT;
+            }
+        }
+        transient
+    }
+
+    /// The physical texture of one memory slot (`members`, the first describing it), kept
+    /// from `previous` where it has a persistent or history texture of the same description,
+    /// else made; a history texture's two copies with it.
+    fn slot_texture(
+        &self,
+        device: &wgpu::Device,
+        previous: Option<&Renderer>,
+        members: &[usize],
+        usage: &[wgpu::TextureUsages],
+    ) -> Result<SlotTexture, GpuError> {
+        let g = &self.compiled.graph.desc;
+        let desc = &g.textures[members[0]];
+        let slot_usage = members.iter().fold(wgpu::TextureUsages::empty(), |u, &t| u | usage[t]);
+        // Members whose formats differ in sRGB-ness share one texture of the linear format
+        // (the one that can be a storage texture), each seen through a view of its own.
+        let own = desc.format.to_wgpu();
+        let mixed = members.iter().any(|&t| g.textures[t].format.to_wgpu() != own);
+        let format = if mixed { own.remove_srgb_suffix() } else { own };
+        let mut view_formats: Vec<wgpu::TextureFormat> =
+            members.iter().map(|&t| g.textures[t].format.to_wgpu()).filter(|f| *f != format).collect();
+        view_formats.dedup();
+        let size = desc.size.resolve(self.size);
+        // A persistent texture of the same description keeps its contents across a rebuild.
+        let kept = (desc.kind == TextureKind::Persistent)
+            .then(|| previous.and_then(|p| p.persistent_texture(desc, size, slot_usage)))
+            .flatten();
+        let is_history = desc.kind.is_history();
+        // History copies are cleared as attachments where there is no previous frame.
+        let slot_usage = if is_history { slot_usage | wgpu::TextureUsages::RENDER_ATTACHMENT } else { slot_usage };
+        // A history texture of the same description keeps both copies.
+        let kept_history =
+            is_history.then(|| previous.and_then(|p| p.history_textures(desc, size, slot_usage))).flatten();
+        let history_kept = !is_history || kept_history.is_some();
+        let (kept, kept_other) = match kept_history {
+            Some([a, b]) => (Some(a), Some(b)),
+            None => (kept, None),
+        };
+        let made = kept.is_none();
+        let physical = match kept {
+            Some(texture) => texture,
+            None => create_texture(device, desc, format, size, slot_usage, &view_formats)?,
+        };
+        let mut history = None;
+        if is_history {
+            let other = match kept_other {
+                Some(t) => t,
+                None => create_texture(device, desc, format, size, slot_usage, &view_formats)?,
+            };
+            let whole = desc.whole_view();
+            let copy = |t: wgpu::Texture| {
+                let view = create_view(&t, desc, whole, None, false);
+                GpuTexture { texture: t, view }
+            };
+            history = Some([copy(physical.clone()), copy(other)]);
+        }
+        Ok(SlotTexture { physical, made, mixed, history, history_kept })
     }
 
     /// Both copies of a history texture of this renderer matching a description, for a
@@ -346,4 +371,17 @@ fn create_view(
         base_array_layer: view.layers.0,
         array_layer_count: Some(view.layers.1),
     })
+}
+
+/// One memory slot's physical texture, as made or kept.
+struct SlotTexture {
+    physical: wgpu::Texture,
+    /// Made by this build rather than kept from the previous renderer.
+    made: bool,
+    /// Its members' formats differ in sRGB-ness: each is seen through a view of its own.
+    mixed: bool,
+    /// For a history texture: both copies, with their views.
+    history: Option<[GpuTexture; 2]>,
+    /// False for a history texture whose copies were made anew.
+    history_kept: bool,
 }
