@@ -324,24 +324,10 @@ impl State {
         self.rebind();
     }
 
+    /// One frame: reloads what changed, advances the clock, renders and blits into the
+    /// window, draws the overlay and presents; the title is updated twice a second.
     fn redraw(&mut self) {
-        if let Some(changes) = self.watcher.wait(Duration::ZERO) {
-            match self.live.reload(&self.ctx) {
-                ReloadOutcome::Reloaded { ms, .. } => {
-                    let names: Vec<String> = changes.paths.iter().map(|p| p.display().to_string()).collect();
-                    println!("reloaded {} in {ms:.1} ms", names.join(", "));
-                    let _ = self.watcher.watch_files(self.live.files());
-                    self.gpu_timed = self.live.renderer_mut().enable_gpu_timing(&self.ctx.device, &self.ctx.queue);
-                    self.timings.clear();
-                }
-                ReloadOutcome::Failed { message, repeated } => {
-                    if !repeated {
-                        eprintln!("reload failed; still showing the last good frame:\n{message}");
-                    }
-                }
-            }
-            self.rebind();
-        }
+        self.reload_if_changed();
         let now = Instant::now();
         if !self.paused {
             self.time += (now - self.last).as_secs_f32();
@@ -367,6 +353,40 @@ impl State {
         if let Some(bind) = &self.bind {
             self.blit.draw(&mut encoder, &view, bind);
         }
+        self.draw_overlay(&mut encoder, &view);
+        self.ctx.queue.submit([encoder.finish()]);
+        self.ctx.queue.present(surface);
+        if let Some((name, value)) = self.overlay.requested.take() {
+            self.set_option(&name, &value);
+        }
+        self.report_wgpu_errors();
+        self.frames += 1;
+        self.update_title();
+    }
+
+    /// Reloads the graph where a watched file changed, watching the files the reloaded one
+    /// reads; a failure keeps the last good frame and says why once.
+    fn reload_if_changed(&mut self) {
+        let Some(changes) = self.watcher.wait(Duration::ZERO) else { return };
+        match self.live.reload(&self.ctx) {
+            ReloadOutcome::Reloaded { ms, .. } => {
+                let names: Vec<String> = changes.paths.iter().map(|p| p.display().to_string()).collect();
+                println!("reloaded {} in {ms:.1} ms", names.join(", "));
+                let _ = self.watcher.watch_files(self.live.files());
+                self.gpu_timed = self.live.renderer_mut().enable_gpu_timing(&self.ctx.device, &self.ctx.queue);
+                self.timings.clear();
+            }
+            ReloadOutcome::Failed { message, repeated } => {
+                if !repeated {
+                    eprintln!("reload failed; still showing the last good frame:\n{message}");
+                }
+            }
+        }
+        self.rebind();
+    }
+
+    /// The overlay: status, timings, the timeline and the options.
+    fn draw_overlay(&mut self, encoder: &mut wgpu::CommandEncoder, view: &wgpu::TextureView) {
         let options = self.live.renderer().compiled().composition.options.clone();
         let timeline = crate::timeline::timeline(self.live.renderer().compiled(), &self.timings);
         let readout = Readout {
@@ -383,19 +403,21 @@ impl State {
             timeline: &timeline,
             options: &options,
         };
-        self.overlay.draw(&self.window, &self.ctx.device, &self.ctx.queue, &mut encoder, &view, &readout);
-        self.ctx.queue.submit([encoder.finish()]);
-        self.ctx.queue.present(surface);
-        if let Some((name, value)) = self.overlay.requested.take() {
-            self.set_option(&name, &value);
-        }
+        self.overlay.draw(&self.window, &self.ctx.device, &self.ctx.queue, encoder, view, &readout);
+    }
+
+    /// Prints each error wgpu reports, once: a broken state would otherwise repeat it every
+    /// frame.
+    fn report_wgpu_errors(&mut self) {
         for e in self.ctx.take_uncaptured() {
-            // Said once: a broken state would otherwise repeat it every frame.
             if self.reported.insert(e.clone()) {
                 eprintln!("warning: wgpu reported: {e}");
             }
         }
-        self.frames += 1;
+    }
+
+    /// Twice a second: the timings and frame rate are read again and the title shows them.
+    fn update_title(&mut self) {
         let elapsed = self.title_at.elapsed().as_secs_f64();
         if elapsed > 0.5 {
             self.timings = self.live.renderer().timings(&self.ctx.device);
@@ -403,14 +425,14 @@ impl State {
             let passes = self.live.renderer().compiled().plan.order.len();
             let status = if self.live.error().is_some() { " | RELOAD FAILED (see terminal)" } else { "" };
             self.window.set_title(&format!(
-                "tidegraph | {} | showing {} (Tab) | t = {:.1} s{} | {:.0} fps | CPU record {:.3} ms for {passes} passes{status}",
-                self.live.renderer().compiled().graph.path.display(),
-                self.shown_name,
-                self.time,
-                if self.paused { " paused" } else { "" },
-                self.fps,
-                self.record_ms / f64::from(self.frames),
-            ));
+            "tidegraph | {} | showing {} (Tab) | t = {:.1} s{} | {:.0} fps | CPU record {:.3} ms for {passes} passes{status}",
+            self.live.renderer().compiled().graph.path.display(),
+            self.shown_name,
+            self.time,
+            if self.paused { " paused" } else { "" },
+            self.fps,
+            self.record_ms / f64::from(self.frames),
+        ));
             self.frames = 0;
             self.record_ms = 0.0;
             self.title_at = Instant::now();
