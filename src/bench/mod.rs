@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use crate::compile::Compiled;
 use crate::desc::{Input, LoadColor, LoadDepth, PassDesc};
-use crate::gpu::{GpuContext, GpuError, RenderOptions, Renderer};
+use crate::gpu::{GpuContext, GpuError, PassTiming, RenderOptions, Renderer};
 use crate::Frame;
 
 /// One pass's figures.
@@ -73,6 +73,47 @@ pub struct BenchReport {
     pub fill_ms: Option<f64>,
 }
 
+/// The times measured over the kept frames: per pass, and per frame.
+struct Samples {
+    /// Per pass: GPU milliseconds of each frame that timed it.
+    gpu: Vec<Vec<f64>>,
+    /// Per pass: CPU microseconds of each frame.
+    cpu: Vec<Vec<f64>>,
+    /// The frame's GPU milliseconds (sum of its passes), where every pass was timed.
+    frame_gpu: Vec<f64>,
+    /// GPU milliseconds from the first pass's start to the last one's end.
+    whole_gpu: Vec<f64>,
+    /// CPU microseconds of the whole frame.
+    frame_cpu: Vec<f64>,
+}
+
+impl Samples {
+    fn new(passes: usize) -> Samples {
+        Samples {
+            gpu: vec![Vec::new(); passes],
+            cpu: vec![Vec::new(); passes],
+            frame_gpu: Vec::new(),
+            whole_gpu: Vec::new(),
+            frame_cpu: Vec::new(),
+        }
+    }
+
+    /// One frame's times: its passes' (`t`), the whole span on the GPU and its CPU time.
+    fn add(&mut self, t: &[PassTiming], whole: Option<f64>, frame_cpu_us: f64) {
+        for (k, p) in t.iter().enumerate() {
+            if let Some(g) = p.gpu_ms {
+                self.gpu[k].push(g);
+            }
+            self.cpu[k].push(p.cpu_us);
+        }
+        if t.iter().all(|p| p.gpu_ms.is_some()) {
+            self.frame_gpu.push(t.iter().filter_map(|p| p.gpu_ms).sum());
+        }
+        self.whole_gpu.extend(whole);
+        self.frame_cpu.push(frame_cpu_us);
+    }
+}
+
 /// Renders `warmup` then `frames` frames, waiting for each, and summarises the times. Each
 /// frame is paired with a round of its passes' floors on the same textures; which of the two
 /// goes first alternates, so that neither always follows the other's wait.
@@ -89,9 +130,7 @@ pub fn run(
     renderer.enable_gpu_timing(&ctx.device, &ctx.queue);
     let mut floors = Floors::new(ctx, &renderer)?;
     let n = renderer.compiled().plan.order.len();
-    let mut gpu: Vec<Vec<f64>> = vec![Vec::new(); n];
-    let mut cpu: Vec<Vec<f64>> = vec![Vec::new(); n];
-    let (mut frame_gpu, mut whole_gpu, mut frame_cpu) = (Vec::new(), Vec::new(), Vec::new());
+    let mut samples = Samples::new(n);
     for i in 0..warmup + frames {
         let keep = i >= warmup;
         if i % 2 == 1 {
@@ -112,20 +151,9 @@ pub fn run(
                 f.measure(ctx, &renderer, keep)?;
             }
         }
-        if !keep {
-            continue;
+        if keep {
+            samples.add(&t, whole, renderer.frame_cpu_us());
         }
-        for (k, p) in t.iter().enumerate() {
-            if let Some(g) = p.gpu_ms {
-                gpu[k].push(g);
-            }
-            cpu[k].push(p.cpu_us);
-        }
-        if t.iter().all(|p| p.gpu_ms.is_some()) {
-            frame_gpu.push(t.iter().filter_map(|p| p.gpu_ms).sum());
-        }
-        whole_gpu.extend(whole);
-        frame_cpu.push(renderer.frame_cpu_us());
     }
     // Errors outside any scope (device loss among them) mean the times are of invalid work.
     let reported = ctx.take_uncaptured();
@@ -133,9 +161,36 @@ pub fn run(
         return Err(GpuError::Reported { what: "benchmarking".into(), messages: reported });
     }
     let floors = floors.map_or_else(|| vec![(None, None); n], |f| f.medians());
-    let c = renderer.compiled();
-    let passes: Vec<PassStats> = c
-        .plan
+    let passes = pass_stats(renderer.compiled(), &samples, &bytes, &floors);
+    let sum = |v: &mut dyn Iterator<Item = Option<f64>>| v.flatten().reduce(|a, b| a + b);
+    let s = &samples;
+    Ok(BenchReport {
+        adapter: ctx.info.name.clone(),
+        backend: format!("{:?}", ctx.info.backend),
+        size,
+        frames,
+        frame_gpu_ms_median: median(&s.frame_gpu),
+        frame_gpu_ms_p95: percentile(&s.frame_gpu, 95.0),
+        whole_frame_gpu_ms: median(&s.whole_gpu),
+        whole_frame_gpu_ms_p95: percentile(&s.whole_gpu, 95.0),
+        frame_cpu_us_median: median(&s.frame_cpu).unwrap_or(0.0),
+        frame_cpu_us_p95: percentile(&s.frame_cpu, 95.0).unwrap_or(0.0),
+        floor_ms: sum(&mut floors.iter().map(|f| f.0)),
+        fill_ms: sum(&mut floors.iter().map(|f| f.1)),
+        passes,
+    })
+}
+
+/// Each scheduled pass's figures: its times' median and 95th percentile, the bytes it
+/// touches (`bytes`, by pass index) and its floors (by schedule position).
+fn pass_stats(
+    c: &Compiled,
+    samples: &Samples,
+    bytes: &[(u64, u64)],
+    floors: &[(Option<f64>, Option<f64>)],
+) -> Vec<PassStats> {
+    let (gpu, cpu) = (&samples.gpu, &samples.cpu);
+    c.plan
         .order
         .iter()
         .enumerate()
@@ -150,23 +205,7 @@ pub fn run(
             floor_ms: floors[k].0,
             fill_ms: floors[k].1,
         })
-        .collect();
-    let sum = |v: &mut dyn Iterator<Item = Option<f64>>| v.flatten().reduce(|a, b| a + b);
-    Ok(BenchReport {
-        adapter: ctx.info.name.clone(),
-        backend: format!("{:?}", ctx.info.backend),
-        size,
-        frames,
-        frame_gpu_ms_median: median(&frame_gpu),
-        frame_gpu_ms_p95: percentile(&frame_gpu, 95.0),
-        whole_frame_gpu_ms: median(&whole_gpu),
-        whole_frame_gpu_ms_p95: percentile(&whole_gpu, 95.0),
-        frame_cpu_us_median: median(&frame_cpu).unwrap_or(0.0),
-        frame_cpu_us_p95: percentile(&frame_cpu, 95.0).unwrap_or(0.0),
-        floor_ms: sum(&mut floors.iter().map(|f| f.0)),
-        fill_ms: sum(&mut floors.iter().map(|f| f.1)),
-        passes,
-    })
+        .collect()
 }
 
 /// Per pass (by pass index): bytes of the textures it reads (samples or loads) and writes.
