@@ -2,7 +2,9 @@
 //! each located in the file it concerns. Nothing here needs a GPU.
 
 mod at_size;
+mod binding_kinds;
 mod bindings;
+mod buffer_checks;
 mod buffer_copies;
 mod buffers;
 mod copies;
@@ -14,7 +16,9 @@ mod light_views;
 mod name_index;
 mod names;
 mod on_change;
+mod params;
 mod passes;
+mod render_passes;
 mod schedule;
 mod shapes;
 mod storage_modes;
@@ -133,7 +137,7 @@ pub fn validate(
     history_buffers::check(&parsed, &graph, &mut diags);
     on_change::check(&parsed, &graph, &mut diags);
     bindings::check(&parsed, &graph, shaders, scene, &mut diags);
-    buffers::check(&parsed, &graph, scene, shaders, &mut diags);
+    buffer_checks::check(&parsed, &graph, scene, shaders, &mut diags);
     buffer_copies::check(&parsed, &graph, &buffers::bytes_of(&parsed, shaders, scene), &mut diags);
     copies::check(&parsed, &graph, &mut diags);
     generate_mips::check(&parsed, &graph, &mut diags);
