@@ -11,10 +11,13 @@ use tidegraph::reload::{LiveGraph, ReloadOutcome, Watcher, DEFAULT_DEBOUNCE};
 use tidegraph::{Frame, GpuContext};
 
 fn copy_tree(from: &Path, to: &Path) {
-    for sub in ["graphs", "shaders", "assets/scenes", "assets/textures"] {
+    for sub in ["graphs", "shaders", "shaders/modules", "assets/scenes", "assets/textures"] {
         std::fs::create_dir_all(to.join(sub)).unwrap();
         for e in std::fs::read_dir(from.join(sub)).unwrap() {
             let p = e.unwrap().path();
+            if p.is_dir() {
+                continue;
+            }
             std::fs::copy(&p, to.join(sub).join(p.file_name().unwrap())).unwrap();
         }
     }

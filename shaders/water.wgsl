@@ -41,29 +41,9 @@ struct WaterParams {
     clarity: f32,
 }
 
-struct VsIn {
-    @location(0) position: vec3f,
-    @location(1) normal: vec3f,
-    @location(2) uv: vec2f,
-}
-
-struct VsOut {
-    @builtin(position) position: vec4f,
-    @location(0) world: vec3f,
-    @location(1) uv: vec2f,
-    @location(2) projected: vec4f,
-}
-
-@vertex
-fn vs_main(v: VsIn) -> VsOut {
-    let world = object.world * vec4f(v.position, 1.0);
-    var out: VsOut;
-    out.position = frame.view_proj * world;
-    out.projected = out.position;
-    out.world = world.xyz;
-    out.uv = v.uv * object.material.z;
-    return out;
-}
+// The vertex stage (`VsIn`, `VsOut`, `vs_main`), shared by the passes that sample pictures of
+// the scene at projective coordinates.
+#import "modules/projected.wgsl"
 
 // Reading the refraction's depth needs DEPTH_LOAD (not on GL); without it the soft shore,
 // the depth re-check and the absorption are off and the rest of the water stays.

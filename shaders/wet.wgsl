@@ -17,26 +17,9 @@ struct WetParams {
     ripple_scale: f32,
 }
 
-struct VsIn {
-    @location(0) position: vec3f,
-    @location(1) normal: vec3f,
-    @location(2) uv: vec2f,
-}
-
-struct VsOut {
-    @builtin(position) position: vec4f,
-    @location(0) world: vec3f,
-    @location(1) normal: vec3f,
-    @location(2) uv: vec2f,
-    @location(3) projected: vec4f,
-}
-
-@vertex
-fn vs_main(v: VsIn) -> VsOut {
-    let world = object.world * vec4f(v.position, 1.0);
-    let clip = frame.view_proj * world;
-    return VsOut(clip, world.xyz, (object.normal_world * vec4f(v.normal, 0.0)).xyz, v.uv * object.material.z, clip);
-}
+// The vertex stage (`VsIn`, `VsOut`, `vs_main`), shared by the passes that sample pictures of
+// the scene at projective coordinates.
+#import "modules/projected.wgsl"
 
 @fragment
 fn fs_main(in: VsOut) -> @location(0) vec4f {

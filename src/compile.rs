@@ -36,7 +36,8 @@ pub struct Compiled {
 }
 
 impl Compiled {
-    /// Every file this graph depends on: the graph, its scene, shaders, images and textures.
+    /// Every file this graph depends on: the graph, its scene, shaders and the modules they
+    /// import, images and textures.
     pub fn files(&self) -> Vec<PathBuf> {
         let mut files = vec![self.graph.path.clone()];
         files.extend(self.composition.files.iter().cloned());
@@ -44,6 +45,7 @@ impl Compiled {
             files.push(self.scene.path.clone());
         }
         files.extend(self.shaders.keys().cloned());
+        files.extend(self.shaders.values().flat_map(|s| s.modules.iter().map(|m| m.path.clone())));
         files.extend(self.graph.image_paths.iter().flatten().cloned());
         for m in &self.scene.materials {
             // Images decoded from glTF files are watched through their files.
@@ -193,11 +195,14 @@ pub fn compile_source_cached(
 pub struct ShaderCache(BTreeMap<(PathBuf, Vec<String>), Result<ShaderInfo, Diagnostics>>);
 
 impl ShaderCache {
-    /// Drops every shader whose file (read through the current source) is no longer the
-    /// text it was loaded from, and every failed load (its file may exist now).
+    /// Drops every shader whose file or one of whose modules (read through the current
+    /// source) is no longer the text it was loaded from, and every failed load (its file may
+    /// exist now).
     pub fn forget_changed(&mut self) {
-        self.0.retain(|(path, _), loaded| match loaded {
-            Ok(info) => crate::source::read(path).is_ok_and(|bytes| bytes == info.source.text.as_bytes()),
+        self.0.retain(|_, loaded| match loaded {
+            Ok(info) => {
+                info.files().all(|f| crate::source::read(&f.path).is_ok_and(|bytes| bytes == f.text.as_bytes()))
+            }
             Err(_) => false,
         });
     }
@@ -326,10 +331,8 @@ pub fn check_all_configurations_at(
     let first = compile_cached(source.clone(), None, &Settings::none(), &[], &mut cache)?;
     let options = first.composition.options.clone();
     let (rows, coverage) = crate::compose::configs::configurations(&options);
-    let capabilities: Vec<&str> = crate::shader::CAPABILITIES
-        .into_iter()
-        .filter(|c| first.shaders.values().any(|s| s.source.text.contains(c)))
-        .collect();
+    let capabilities: Vec<&str> =
+        crate::shader::CAPABILITIES.into_iter().filter(|c| first.shaders.values().any(|s| s.mentions(c))).collect();
     let sets: Vec<Vec<&str>> = (0..1u32 << capabilities.len())
         .map(|mask| capabilities.iter().enumerate().filter(|(i, _)| mask & (1 << i) != 0).map(|(_, c)| *c).collect())
         .collect();

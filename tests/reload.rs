@@ -79,6 +79,45 @@ fn shader_edits_reload_and_broken_shaders_keep_the_old_pipeline() {
 
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+fn module_edits_reload_the_shaders_that_import_them() {
+    let ctx = gpu_or_skip!();
+    let dir = common::project_copy();
+    let mut live = live(dir.path(), "water.ron");
+    let before = frame(&mut live);
+    // water.wgsl imports the vertex stage; lit.wgsl does not.
+    let module = dir.path().join("shaders/modules/projected.wgsl");
+    assert!(live.files().contains(&module), "{:?}", live.files());
+    let mut w = Watcher::new(Duration::from_millis(30)).unwrap();
+    w.watch_files(live.files()).unwrap();
+
+    edit(&module, "v.uv * object.material.z", "v.uv * object.material.z * 3.0");
+    let changes = w.wait(Duration::from_secs(5)).expect("the module's edit is seen");
+    assert!(changes.paths.contains(&module.canonicalize().unwrap()), "{:?}", changes.paths);
+    match live.reload(ctx) {
+        ReloadOutcome::Reloaded { pipelines_built, .. } => assert_eq!(pipelines_built, 1, "only the water pipeline"),
+        other => panic!("{other:?}"),
+    }
+    let edited = frame(&mut live);
+    assert!(edited != before, "the module's edit did not change the picture");
+
+    // Broken: refused at the module's own line; the last good state keeps rendering.
+    let good = std::fs::read_to_string(&module).unwrap();
+    std::fs::write(&module, format!("{good}\nfn broken( {{\n")).unwrap();
+    let line = good.lines().count() + 2;
+    match live.reload(ctx) {
+        ReloadOutcome::Failed { message, .. } => {
+            assert!(message.contains(&format!("modules/projected.wgsl:{line}:")), "{message}")
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(frame(&mut live) == edited, "a failed reload changed the picture");
+    std::fs::write(&module, &good).unwrap();
+    assert!(matches!(live.reload(ctx), ReloadOutcome::Reloaded { .. }));
+    assert!(frame(&mut live) == edited);
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 fn graph_edits_reschedule_and_cycles_are_refused() {
     let ctx = gpu_or_skip!();
     let dir = common::project_copy();

@@ -1,9 +1,9 @@
 //! The showcase's water frame (`graphs/water.ron` drawing `assets/scenes/pool.ron`) written by
 //! hand against wgpu, glam and naga, with no graph and nothing from tidegraph: its own scene
-//! constants, meshes, uniform blocks and maths, and its own copies of the shaders with the
-//! prelude pasted in. `tidegraph bench --against-baseline` measures the graph against it, and
-//! a test checks that the two draw the same pixels, so that identical pictures mean two
-//! separate implementations agree.
+//! constants, meshes, uniform blocks and maths, and its own copies of the shaders, each with
+//! its one copy of the prelude after it. `tidegraph bench --against-baseline` measures the
+//! graph against it, and a test checks that the two draw the same pixels, so that identical
+//! pictures mean two separate implementations agree.
 //!
 //! It lives outside `src/` because it knows about water; the CLI and a test include it.
 

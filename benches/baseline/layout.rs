@@ -6,9 +6,10 @@ use super::scene::WaterParams;
 use super::uniforms::{FrameBlock, LightBlock, ObjectBlock};
 use super::{COLOR, DEPTH};
 
-const LIT_CLIP: &str = include_str!("lit_clip.wgsl");
-const LIT_DISCARD: &str = include_str!("lit_discard.wgsl");
-const WATER: &str = include_str!("water.wgsl");
+// Each shader with the prelude's one copy after it.
+const LIT_CLIP: &str = concat!(include_str!("lit_clip.wgsl"), "\n", include_str!("prelude.wgsl"));
+const LIT_DISCARD: &str = concat!(include_str!("lit_discard.wgsl"), "\n", include_str!("prelude.wgsl"));
+const WATER: &str = concat!(include_str!("water.wgsl"), "\n", include_str!("prelude.wgsl"));
 
 /// Parses and validates the shaders with naga, and checks that the Rust blocks have the
 /// sizes naga lays the WGSL structs out with.

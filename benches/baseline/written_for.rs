@@ -10,14 +10,16 @@ pub const GRAPH: (&str, &str) = ("graphs/water.ron", include_str!("../../graphs/
 /// Its scene.
 pub const SCENE: (&str, &str) = ("assets/scenes/pool.ron", include_str!("../../assets/scenes/pool.ron"));
 
-/// The shaders it names, by file name (`fill.wgsl` draws only where an option disables the
-/// reflection, `shadow.wgsl` only where shadows are on, neither of which the baseline
-/// follows).
-pub const SHADERS: [(&str, &str); 4] = [
+/// The shaders it names and the modules they import, by their paths under `shaders/`
+/// (`fill.wgsl` draws only where an option disables the reflection, `shadow.wgsl` only where
+/// shadows are on, neither of which the baseline follows).
+pub const SHADERS: [(&str, &str); 6] = [
     ("lit.wgsl", include_str!("../../shaders/lit.wgsl")),
     ("water.wgsl", include_str!("../../shaders/water.wgsl")),
     ("fill.wgsl", include_str!("../../shaders/fill.wgsl")),
     ("shadow.wgsl", include_str!("../../shaders/shadow.wgsl")),
+    ("modules/shadow.wgsl", include_str!("../../shaders/modules/shadow.wgsl")),
+    ("modules/projected.wgsl", include_str!("../../shaders/modules/projected.wgsl")),
 ];
 
 /// The images the graph and the scene name, by file name (the same bytes the baseline

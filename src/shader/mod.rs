@@ -1,9 +1,12 @@
-//! WGSL files: preprocessing, the framework prelude, naga parsing and validation with the
-//! shader's own locations, and reflection of bindings and entry points.
+//! WGSL files: modules (`#import`), preprocessing, the framework prelude, naga parsing and
+//! validation with the locations of the files written, and reflection of bindings and entry
+//! points.
 
+mod modules;
 mod preprocess;
 mod reflect;
 
+pub use modules::PRELUDE_MODULE;
 pub use preprocess::{preprocess, PreprocessError};
 pub use reflect::{BindingKind, EntryPoint, Member, SampleKind, ShaderBinding, StageIo};
 
@@ -12,8 +15,10 @@ use std::path::Path;
 
 use crate::diag::{Code, Diagnostic, Diagnostics, Location, Source};
 use crate::source::{memo_key, Memo};
+use modules::{Origin, SourceMap};
 
-/// The WGSL the framework appends to every shader: `TgFrame`, `TgObject`, `TgLight` and helpers.
+/// The WGSL the framework appends to every shader: `TgFrame`, `TgObject`, `TgLight` and helpers
+/// (the module [`PRELUDE_MODULE`]).
 pub const PRELUDE: &str = include_str!("prelude.wgsl");
 
 /// The name a shader tests with `#ifdef` to use hardware clip distances.
@@ -31,6 +36,9 @@ pub const CAPABILITIES: [&str; 2] = [CLIP_DISTANCES, DEPTH_LOAD];
 pub struct ShaderInfo {
     /// The file's text, as written.
     pub source: Source,
+    /// The modules it imports (`#import`), directly or through others, as written, in the
+    /// order they follow its text; the prelude is not among them.
+    pub modules: Vec<Source>,
     /// Bindings by (group, binding).
     pub bindings: BTreeMap<(u32, u32), ShaderBinding>,
     /// Its entry points.
@@ -41,12 +49,15 @@ pub struct ShaderInfo {
     /// Every named struct's size in bytes (its stride in an array), the framework's
     /// included: for buffers sized by `Struct`, `PerObject` and `PerLight`.
     pub structs: BTreeMap<String, u32>,
+    /// The plain variant's text as naga saw it, and where its lines came from: the offsets
+    /// above are into it.
+    joined: (Source, SourceMap),
 }
 
 impl ShaderInfo {
-    /// Reads, preprocesses, parses and validates a WGSL file, with every combination of the
-    /// capability names it tests (`CLIP_DISTANCES`, `DEPTH_LOAD`), so that every variant is
-    /// known to compile.
+    /// Reads, preprocesses, parses and validates a WGSL file and the modules it imports, with
+    /// every combination of the capability names they test (`CLIP_DISTANCES`, `DEPTH_LOAD`),
+    /// so that every variant is known to compile.
     pub fn load(path: &Path) -> Result<ShaderInfo, Diagnostics> {
         Self::load_with(path, &[])
     }
@@ -81,30 +92,33 @@ impl ShaderInfo {
         Self::from_source_with(source, &[])
     }
 
-    /// [`ShaderInfo::load_with`] for WGSL text in memory.
+    /// [`ShaderInfo::load_with`] for WGSL text in memory (its modules are read relative to
+    /// its path).
     pub fn from_source_with(source: Source, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
+        let modules = modules::resolve(&source)?;
         // Parsing and validating every variant is most of a graph's validation: the same
-        // text is compiled once per process.
+        // text, with the same modules, is compiled once per process.
         static MADE: Memo<ShaderInfo> = Memo::new(64);
-        let key = memo_key((&source.path, &source.text, extra));
+        let texts: Vec<(&Path, &str)> = modules.iter().map(|m| (m.path.as_path(), m.text.as_str())).collect();
+        let key = memo_key((&source.path, &source.text, extra, texts));
         if let Some(info) = MADE.get(key) {
             return Ok((*info).clone());
         }
-        let info = Self::compile_variants(source, extra)?;
+        let info = Self::compile_variants(source, modules, extra)?;
         Ok((*MADE.put(key, info)).clone())
     }
 
-    fn compile_variants(source: Source, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
-        // Every combination of the capability names the shader tests must compile.
-        // (Those `extra` fixes are not varied.)
-        let used: Vec<&str> =
-            CAPABILITIES.into_iter().filter(|d| source.text.contains(d) && !extra.contains(d)).collect();
-        let (plain, info) = compile(&source, extra)?;
-        let (mut bindings, entry_points) = reflect::reflect(&plain, &info, &source.text);
+    fn compile_variants(source: Source, modules: Vec<Source>, extra: &[&str]) -> Result<ShaderInfo, Diagnostics> {
+        // Every combination of the capability names the shader and its modules test must
+        // compile. (Those `extra` fixes are not varied.)
+        let mentioned = |d: &str| source.text.contains(d) || modules.iter().any(|m| m.text.contains(d));
+        let used: Vec<&str> = CAPABILITIES.into_iter().filter(|d| mentioned(d) && !extra.contains(d)).collect();
+        let (plain, info, joined) = compile(&source, &modules, extra)?;
+        let (mut bindings, entry_points) = reflect::reflect(&plain, &info, &joined.0.text);
         for mask in 1..(1u32 << used.len()) {
             let mut defines: Vec<&str> = extra.to_vec();
             defines.extend(used.iter().enumerate().filter(|(i, _)| mask & (1 << i) != 0).map(|(_, d)| *d));
-            let (module, info) = compile(&source, &defines)?;
+            let (module, info, _) = compile(&source, &modules, &defines)?;
             // A binding an entry point uses in some variant (a depth texture read only where
             // the backend can) is that entry point's in all.
             for (slot, by) in reflect::users(&module, &info) {
@@ -119,7 +133,17 @@ impl ShaderInfo {
         }
         let sampled_with = reflect::sampled_with(&plain);
         let structs = reflect::struct_sizes(&plain);
-        Ok(ShaderInfo { source, bindings, entry_points, sampled_with, structs })
+        Ok(ShaderInfo { source, modules, bindings, entry_points, sampled_with, structs, joined })
+    }
+
+    /// Whether the shader or one of its modules mentions `name` (a define it may test).
+    pub fn mentions(&self, name: &str) -> bool {
+        self.files().any(|f| f.text.contains(name))
+    }
+
+    /// The shader's own file, then each module it imports.
+    pub fn files(&self) -> impl Iterator<Item = &Source> {
+        std::iter::once(&self.source).chain(&self.modules)
     }
 
     /// This shader as a pipeline with these entry points sees it: without the bindings only
@@ -141,27 +165,49 @@ impl ShaderInfo {
         std::borrow::Cow::Owned(restricted)
     }
 
-    /// The full WGSL handed to the device: preprocessed for `defines`, with the prelude.
+    /// The full WGSL handed to the device: the shader, its modules and the prelude, each
+    /// preprocessed for `defines`.
     pub fn gpu_source(&self, defines: &[&str]) -> String {
-        let body = preprocess(&self.source.text, defines).unwrap_or_default();
-        format!("{body}\n{PRELUDE}")
+        modules::join(&self.source.text, &self.modules, defines).map(|(text, _)| text).unwrap_or_default()
     }
 
-    /// The location of a byte offset in the shader's own text.
+    /// The file and location of a byte offset in the text naga saw (the offsets of
+    /// [`ShaderBinding`], [`EntryPoint`] and [`StageIo`]): the shader's own file or the module
+    /// it was written in, underlined to the end of its line.
+    pub fn place(&self, offset: usize) -> (&Source, Location) {
+        let (joined, map) = &self.joined;
+        let at = joined.locate(offset, 1);
+        let (origin, line) = map.line(at.line);
+        let source = match origin {
+            Origin::Root => &self.source,
+            Origin::Module(i) => &self.modules[i],
+            Origin::Prelude => return (&self.source, Location { line: 1, col: 1, len: 0 }),
+        };
+        let len = source.line(line).map_or(1, |l| l.chars().count().saturating_sub(at.col - 1));
+        (source, Location { line, col: at.col, len: len.max(1) })
+    }
+
+    /// [`ShaderInfo::place`] without the file: the location of a byte offset in the file it
+    /// was written in.
     pub fn locate(&self, offset: usize) -> Location {
-        let loc = self.source.locate(offset, 1);
-        let len = self.source.line(loc.line).map_or(1, |l| l.chars().count().saturating_sub(loc.col - 1));
-        Location { len: len.max(1), ..loc }
+        self.place(offset).1
     }
 }
 
+/// One variant's module, its validation and the text naga saw, with where its lines came from.
+type Compiled = (naga::Module, naga::valid::ModuleInfo, (Source, SourceMap));
+
 /// Preprocesses, parses and validates one variant.
-fn compile(source: &Source, defines: &[&str]) -> Result<(naga::Module, naga::valid::ModuleInfo), Diagnostics> {
-    let body = preprocess(&source.text, defines).map_err(|e| {
-        let loc = Location { line: e.line, col: 1, len: source.line(e.line).map_or(1, str::len) };
-        Diagnostics(vec![Diagnostic::at(Code::WgslParse, source, loc, e.message)])
+fn compile(source: &Source, modules: &[Source], defines: &[&str]) -> Result<Compiled, Diagnostics> {
+    let (full, map) = modules::join(&source.text, modules, defines).map_err(|(origin, e)| {
+        let file = match origin {
+            Origin::Module(i) => &modules[i],
+            _ => source,
+        };
+        let loc = Location { line: e.line, col: 1, len: file.line(e.line).map_or(1, str::len) };
+        Diagnostics(vec![Diagnostic::at(Code::WgslParse, file, loc, e.message)])
     })?;
-    let full = format!("{body}\n{PRELUDE}");
+    let texts = Texts { source, modules, full: &full, map: &map };
     let variant = if defines.is_empty() {
         String::new()
     } else {
@@ -169,10 +215,8 @@ fn compile(source: &Source, defines: &[&str]) -> Result<(naga::Module, naga::val
     };
     let module = naga::front::wgsl::parse_str(&full).map_err(|e| {
         let loc = e.location(&full);
-        Diagnostics(vec![naga_diagnostic(
+        Diagnostics(vec![texts.diagnostic(
             Code::WgslParse,
-            source,
-            &body,
             loc,
             format!("{}{variant}", e.message()),
             e.labels().filter(|(_, l)| !l.is_empty()).map(|(_, l)| l.to_string()).collect(),
@@ -193,45 +237,54 @@ fn compile(source: &Source, defines: &[&str]) -> Result<(naga::Module, naga::val
                 cause = c.source();
             }
             let labels = e.spans().filter(|(_, l)| !l.is_empty()).map(|(_, l)| l.clone()).collect();
-            Diagnostics(vec![naga_diagnostic(
-                Code::WgslValidation,
-                source,
-                &body,
-                loc,
-                format!("{message}{variant}"),
-                labels,
-            )])
+            Diagnostics(vec![texts.diagnostic(Code::WgslValidation, loc, format!("{message}{variant}"), labels)])
         })?;
-    Ok((module, info))
+    Ok((module, info, (Source::new(source.path.clone(), full), map)))
 }
 
-/// Turns a naga location in the full text into one in the user's file.
-fn naga_diagnostic(
-    code: Code,
-    source: &Source,
-    body: &str,
-    loc: Option<naga::SourceLocation>,
-    message: String,
-    labels: Vec<String>,
-) -> Diagnostic {
-    let body_lines = body.split('\n').count();
-    let mut d = match loc {
-        Some(l) if (l.line_number as usize) <= body_lines => {
-            let line = l.line_number as usize;
-            let text = body.split('\n').nth(line - 1).unwrap_or("");
-            let byte_col = (l.line_position as usize).saturating_sub(1).min(text.len());
-            let col = text.get(..byte_col).map_or(byte_col, |s| s.chars().count()) + 1;
-            let len = text.get(byte_col..byte_col + l.length as usize).map_or(1, |s| s.chars().count());
-            Diagnostic::at(code, source, Location { line, col, len: len.max(1) }, message)
+/// The texts of one variant: the shader, its modules, and what naga saw of them joined.
+struct Texts<'a> {
+    source: &'a Source,
+    modules: &'a [Source],
+    full: &'a str,
+    map: &'a SourceMap,
+}
+
+impl Texts<'_> {
+    /// Turns a naga location in the joined text into one in the file it was written in: the
+    /// shader's own, or the module's (with a note naming the shader that imports it).
+    fn diagnostic(
+        &self,
+        code: Code,
+        loc: Option<naga::SourceLocation>,
+        message: String,
+        labels: Vec<String>,
+    ) -> Diagnostic {
+        let source = self.source;
+        let mut d = match loc {
+            Some(l) => {
+                let at = l.line_number as usize;
+                let text = self.full.split('\n').nth(at.saturating_sub(1)).unwrap_or("");
+                let byte_col = (l.line_position as usize).saturating_sub(1).min(text.len());
+                let col = text.get(..byte_col).map_or(byte_col, |s| s.chars().count()) + 1;
+                let len = text.get(byte_col..byte_col + l.length as usize).map_or(1, |s| s.chars().count());
+                let (origin, line) = self.map.line(at);
+                let location = Location { line, col, len: len.max(1) };
+                match origin {
+                    Origin::Root => Diagnostic::at(code, source, location, message),
+                    Origin::Module(i) => Diagnostic::at(code, &self.modules[i], location, message)
+                        .with_note(format!("in a module imported by `{}`", source.path.display())),
+                    Origin::Prelude => Diagnostic::file(code, &source.path, message)
+                        .with_note("the error is in the tidegraph prelude appended to this shader: a name of yours may clash with `TgFrame`, `TgObject`, `TgLight` or a `tg_` function"),
+                }
+            }
+            None => Diagnostic::file(code, &source.path, message),
+        };
+        if let Some(first) = labels.into_iter().find(|l| !l.starts_with("naga::")) {
+            d.help = Some(first);
         }
-        Some(_) => Diagnostic::file(code, &source.path, message)
-            .with_note("the error is in the tidegraph prelude appended to this shader: a name of yours may clash with `TgFrame`, `TgObject`, `TgLight` or a `tg_` function"),
-        None => Diagnostic::file(code, &source.path, message),
-    };
-    if let Some(first) = labels.into_iter().find(|l| !l.starts_with("naga::")) {
-        d.help = Some(first);
+        d
     }
-    d
 }
 
 #[cfg(test)]

@@ -1,4 +1,5 @@
-//! `#ifdef NAME` / `#ifndef NAME` / `#else` / `#endif`, resolved line by line.
+//! `#ifdef NAME` / `#ifndef NAME` / `#else` / `#endif`, resolved line by line. `#import` lines
+//! (read by [`super::modules`]) are left out too.
 //!
 //! Directive lines and the lines they leave out become empty lines, so every line keeps its
 //! number and naga's errors point at the user's own file.
@@ -39,6 +40,7 @@ pub fn preprocess(text: &str, defines: &[&str]) -> Result<String, PreprocessErro
                 Some(_) => return Err(PreprocessError { line: n, message: "a second `#else` in one block".into() }),
                 None => return Err(PreprocessError { line: n, message: "`#else` without `#ifdef`".into() }),
             },
+            Some("#import") => {}
             Some("#endif") => {
                 stack.pop().ok_or_else(|| PreprocessError { line: n, message: "`#endif` without `#ifdef`".into() })?;
             }

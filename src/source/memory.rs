@@ -12,7 +12,8 @@ use super::FileSource;
 /// A loader that asks for a path it does not hold gets "not found", and the path is kept in
 /// [`MemorySource::misses`]: the web viewer compiles, fetches what was missed, and compiles
 /// again until nothing new is asked for, so it fetches exactly what the graph names (its
-/// includes, scene, shaders, images, glTF files and their buffers) without a second list.
+/// includes, scene, shaders and the modules they import, images, glTF files and their
+/// buffers) without a second list.
 #[derive(Debug, Default)]
 pub struct MemorySource {
     files: RefCell<BTreeMap<PathBuf, Result<Vec<u8>, String>>>,

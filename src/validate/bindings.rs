@@ -259,11 +259,12 @@ pub(super) fn check(
                     (0, b) => format!("add an input with `binding: {b}` to the pass"),
                     (g, _) => format!("tidegraph binds groups 0 (pass) and 1 (object) only, not group {g}"),
                 };
+                let (file, at) = shader.place(decl.offset);
                 diags.push(
                     Diagnostic::at(
                         Code::BindingNotProvided,
-                        &shader.source,
-                        shader.locate(decl.offset),
+                        file,
+                        at,
                         format!(
                             "`{}` (group {}, binding {}) is declared here as {}, but pass `{}` in `{}` provides nothing there",
                             decl.name,

@@ -10,7 +10,7 @@ use naga::ScalarKind;
 
 use super::Graph;
 use crate::desc::{Draw, GraphDesc, PassDesc, PipelineDesc, RenderPipelineDesc, Semantic, VertexLayout};
-use crate::diag::{Code, Diagnostic, Diagnostics};
+use crate::diag::{Code, Diagnostic, Diagnostics, Location};
 use crate::load::Parsed;
 use crate::scene::Scene;
 use crate::shader::{ShaderInfo, StageIo};
@@ -151,8 +151,8 @@ fn layout(parsed: &Parsed<GraphDesc>, pi: usize, r: &RenderPipelineDesc, shader:
 }
 
 fn input_note(shader: &ShaderInfo, io: &StageIo) -> String {
-    let loc = shader.source.locate(io.offset, 1);
-    format!("declared at {}:{}:{}", shader.source.path.display(), loc.line, loc.col)
+    let (file, loc) = shader.place(io.offset);
+    format!("declared at {}:{}:{}", file.path.display(), loc.line, loc.col)
 }
 
 /// The vertex stage's outputs against the fragment stage's inputs, located in the WGSL.
@@ -176,11 +176,11 @@ fn interface(r: &RenderPipelineDesc, shader: &ShaderInfo, diags: &mut Diagnostic
             ),
             Some(_) => continue,
         };
-        let loc = shader.source.locate(input.offset, 1);
+        let (file, loc) = shader.place(input.offset);
         diags.push(Diagnostic::at(
             Code::StageInterfaceMismatch,
-            &shader.source,
-            loc,
+            file,
+            Location { len: 1, ..loc },
             format!(
                 "pipeline `{}`: fragment input `{}` at location {} ({}) does not match the vertex stage: {problem}",
                 r.name,

@@ -125,7 +125,15 @@ pub fn temp_files(files: &[(&str, &str)]) -> TempGraph {
 /// files can be edited or broken where the graphs find them.
 pub fn project_copy() -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    for sub in ["graphs", "shaders", "assets/scenes", "assets/textures", "assets/models", "assets/models/harbour"] {
+    for sub in [
+        "graphs",
+        "shaders",
+        "shaders/modules",
+        "assets/scenes",
+        "assets/textures",
+        "assets/models",
+        "assets/models/harbour",
+    ] {
         std::fs::create_dir_all(dir.path().join(sub)).unwrap();
         for e in std::fs::read_dir(repo().join(sub)).unwrap() {
             let p = e.unwrap().path();

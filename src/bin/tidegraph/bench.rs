@@ -187,7 +187,8 @@ fn drawn_from_shipped_files(compiled: &tidegraph::Compiled) -> Result<(), String
             value = o.value
         ));
     }
-    // With the graph and scene unchanged, the files they name are known by name.
+    // With the graph and scene unchanged, the files they name are known by name (a module by
+    // its folder too: `modules/shadow.wgsl` is not `shadow.wgsl`).
     let shipped: Vec<(&str, &[u8])> = SHADERS
         .iter()
         .map(|(name, text)| (*name, text.as_bytes()))
@@ -197,10 +198,13 @@ fn drawn_from_shipped_files(compiled: &tidegraph::Compiled) -> Result<(), String
         if path == *graph || path == *scene {
             continue;
         }
+        let named =
+            shipped.iter().filter(|(n, _)| path.ends_with(n)).max_by_key(|(n, _)| Path::new(n).components().count());
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
-        match shipped.iter().find(|(n, _)| *n == name) {
+        match named {
             Some((_, bytes)) if same(&path, bytes) => {}
-            _ => return Err(differs(&path, name)),
+            Some((n, _)) => return Err(differs(&path, n)),
+            None => return Err(differs(&path, name)),
         }
     }
     Ok(())

@@ -1,0 +1,2 @@
+// Imports the shader that imports it.
+#import "../import_cycle.wgsl"
