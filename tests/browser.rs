@@ -446,6 +446,45 @@ fn a_wgsl_error_is_shown_located_in_the_page_and_the_console() {
 #[test]
 #[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
 #[cfg_attr(tidegraph_skip_browser, ignore = "TIDEGRAPH_SKIP_BROWSER_TESTS=1: browser test skipped")]
+fn an_error_in_an_imported_module_is_shown_at_the_modules_line() {
+    // mirror_floor.ron's floor shader importing a copy of its vertex stage module with a
+    // misspelt type: the page fetches the module and locates the error in it.
+    let repo = common::repo();
+    let graph = std::fs::read_to_string(repo.join("graphs/mirror_floor.ron")).unwrap();
+    let shader = std::fs::read_to_string(repo.join("shaders/mirror.wgsl")).unwrap();
+    let module = std::fs::read_to_string(repo.join("shaders/modules/projected.wgsl")).unwrap();
+    let import = "#import \"modules/projected.wgsl\"";
+    assert!(shader.contains(import), "mirror.wgsl no longer imports its vertex stage");
+    let line = module.lines().position(|l| l.contains("vec4f")).expect("a vec4f in the module") + 1;
+    let broken: String = module
+        .lines()
+        .enumerate()
+        .map(|(i, l)| if i + 1 == line { l.replacen("vec4f", "vec4g", 1) } else { l.to_owned() } + "\n")
+        .collect();
+    let path = "shaders/modules/browser_module_error.wgsl";
+    {
+        let mut files = overlay().lock().unwrap();
+        files.insert(
+            "graphs/browser_module_error.ron".into(),
+            graph.replace("mirror.wgsl", "browser_module_error.wgsl").into_bytes(),
+        );
+        files.insert(
+            "shaders/browser_module_error.wgsl".into(),
+            shader.replace(import, "#import \"modules/browser_module_error.wgsl\"").into_bytes(),
+        );
+        files.insert(path.into(), broken.into_bytes());
+    }
+    let report = run_page("graph=graphs/browser_module_error.ron&size=32x32");
+    assert!(!report.ok());
+    let shown = report.text("diagnostics");
+    let at = format!("{path}:{line}:");
+    assert!(shown.contains(&at), "the page shows {shown:?}, not located at {at}");
+    assert!(shown.contains("vec4g") && shown.contains("imported by"), "{shown:?}");
+}
+
+#[test]
+#[cfg_attr(tidegraph_skip_gpu, ignore = "TIDEGRAPH_SKIP_GPU_TESTS=1: GPU test skipped")]
+#[cfg_attr(tidegraph_skip_browser, ignore = "TIDEGRAPH_SKIP_BROWSER_TESTS=1: browser test skipped")]
 fn a_broken_reload_keeps_the_last_good_frame_and_shows_why() {
     let repo = common::repo();
     let graph = std::fs::read_to_string(repo.join("graphs/mirror_floor.ron")).unwrap();
