@@ -161,3 +161,16 @@ fn a_module_imported_twice_is_joined_once_and_its_edit_is_seen() {
     let e = refused(&main);
     assert!(e.starts_with(&format!("{}:1:", dir.path().join("c.wgsl").display())), "{e}");
 }
+
+#[test]
+fn a_capability_tested_only_in_a_module_is_compiled_both_ways() {
+    // The shader never names DEPTH_LOAD; its module does, with an error only where it is
+    // defined: loading compiles that variant too, and the graph's configurations count it.
+    let dir = tree(&[
+        ("main.wgsl", "#import \"depth.wgsl\"\n@vertex fn vs_main(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f { return tg_fullscreen(i); }\n@fragment fn fs_main() -> @location(0) vec4f { return vec4f(depth()); }\n"),
+        ("depth.wgsl", "#ifdef DEPTH_LOAD\nfn depth() -> f32 { return 1u; }\n#else\nfn depth() -> f32 { return 1.0; }\n#endif\n"),
+    ]);
+    let e = refused(&dir.path().join("main.wgsl"));
+    assert!(e.starts_with(&format!("{}:2:", dir.path().join("depth.wgsl").display())), "{e}");
+    assert!(e.contains("in the variant with DEPTH_LOAD defined"), "{e}");
+}

@@ -6,6 +6,12 @@
 //! once each, in the order they are first imported, then the prelude. WGSL declarations may
 //! come in any order, so nothing needs to be inlined where it is imported, and a [`SourceMap`]
 //! of whole lines takes a place in the joined text back to its file's own line and column.
+//!
+//! Not the WESL crate (`wesl`): its releases that build with this toolchain (0.4.0; later ones
+//! need a newer Rust) print the joined module from their own syntax tree, and their source map
+//! names declarations only, so naga's errors inside a function could not be taken back to the
+//! line and column written; its `@if` would also sit beside the `#ifdef` that graphs' options
+//! and the capability defines already use, and `--all-configurations` enumerates.
 
 use std::path::{Path, PathBuf};
 
