@@ -361,11 +361,12 @@ fn check_declared_provided(cx: &PassCx, seen: &FxHashMap<Slot, At>, unresolved: 
             (0, b) => format!("add an input with `binding: {b}` to the pass"),
             (g, _) => format!("tidegraph binds groups 0 (pass) and 1 (object) only, not group {g}"),
         };
+        let (file, at) = shader.place(decl.offset);
         diags.push(
             Diagnostic::at(
                 Code::BindingNotProvided,
-                &shader.source,
-                shader.locate(decl.offset),
+                file,
+                at,
                 format!(
                     "`{}` (group {}, binding {}) is declared here as {}, but pass `{}` in `{}` provides nothing there",
                     decl.name,
