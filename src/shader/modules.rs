@@ -123,7 +123,7 @@ fn located(code: Code, source: &Source, line: usize, col: usize, len: usize, mes
 pub fn resolve(root: &Source) -> Result<Vec<Source>, Diagnostics> {
     let mut modules: Vec<Source> = Vec::new();
     // Depth first: the chain of files being read, from the root, and each one's next import.
-    let root_path = crate::load::normalize(&root.path);
+    let root_path = crate::source::normalize(&root.path);
     let root_imports = imports(&root.text).map_err(|e| one(root, e))?;
     let mut stack: Vec<(Option<usize>, PathBuf, Vec<Import>, usize)> = vec![(None, root_path, root_imports, 0)];
     while let Some(top) = stack.last_mut() {
