@@ -715,6 +715,17 @@ fn no_loop_among_files_of_different_folders() {
     assert!(loops.is_empty(), "{} loops among files of more than one folder:\n{text}", loops.len());
 }
 
+/// The byte layouts validation and the GPU side share stand on nothing else of the crate.
+#[test]
+fn layouts_use_nothing_of_the_crate() {
+    let house = read_src();
+    let outside: Vec<String> = counted(&house)
+        .filter(|e| e.file == "src/layouts.rs" && top(&e.target).as_deref() != Some("layouts"))
+        .map(|e| format!("{}:{}: `{}`", e.file, e.line, e.path))
+        .collect();
+    assert!(outside.is_empty(), "layouts.rs uses other modules:\n{}", outside.join("\n"));
+}
+
 /// `src/lib.rs` is the table of contents: its modules in the order of their layers.
 #[test]
 fn the_root_lists_the_modules_by_layer() {
