@@ -400,7 +400,7 @@ fn located(dir: &Path, d: &Diagnostics) -> bool {
         && d.errors().all(|e| {
             let file = if e.file.is_absolute() { e.file.clone() } else { dir.join(&e.file) };
             let lines = std::fs::read_to_string(file).map(|t| t.lines().count().max(1)).unwrap_or(0);
-            e.location.line >= 1 && e.location.col >= 1 && e.location.line as usize <= lines
+            e.location.line >= 1 && e.location.col >= 1 && e.location.line <= lines
         })
 }
 
